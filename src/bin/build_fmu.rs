@@ -1,0 +1,129 @@
+//! Packages QuarterCar.fmu: the generated modelDescription.xml (GUID filled in),
+//! `binaries/linux64/QuarterCar.so` and `documentation/index.html`, written with the zip crate.
+//!
+//! Usage: `build-fmu <path to libquartercar.so> <output .fmu>`
+
+use quartercar::contract::{self, Start, VARIABLES};
+use std::io::Write;
+use std::path::Path;
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, ZipWriter};
+
+const DOCUMENTATION_TEMPLATE: &str = include_str!("../../modelDescription/documentation.html");
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The variable table of the documentation, from the contract itself.
+fn variable_table() -> String {
+    let mut rows = String::new();
+    for v in VARIABLES {
+        let start = match v.start {
+            Some(Start::Real(x)) => format!("{x}"),
+            Some(Start::Integer(n)) => format!("{n}"),
+            Some(Start::Boolean(b)) => format!("{b}"),
+            Some(Start::String(s)) => s.to_string(),
+            None => String::new(),
+        };
+        let range = match (v.min, v.max) {
+            (Some(lo), Some(hi)) => format!("{lo} .. {hi}"),
+            (Some(lo), None) => format!("&ge; {lo}"),
+            (None, Some(hi)) => format!("&le; {hi}"),
+            (None, None) => String::new(),
+        };
+        let description = contract_description(v.name);
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{:?}, {:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(v.name),
+            v.value_reference,
+            v.causality,
+            v.variability,
+            v.value_type,
+            escape(v.unit),
+            escape(&start),
+            range,
+            escape(&description)
+        ));
+    }
+    rows
+}
+
+/// The description attribute of a variable, read from the packaged model description.
+fn contract_description(name: &str) -> String {
+    let xml = contract::MODEL_DESCRIPTION_XML;
+    let needle = format!("name=\"{name}\"");
+    xml.find(&needle)
+        .and_then(|at| {
+            let rest = &xml[at..];
+            let end = rest.find('>')?;
+            let tag = &rest[..end];
+            let start = tag.find("description=\"")? + "description=\"".len();
+            let len = tag[start..].find('"')?;
+            Some(tag[start..start + len].to_string())
+        })
+        .unwrap_or_default()
+}
+
+fn documentation() -> String {
+    DOCUMENTATION_TEMPLATE
+        .replace("@GUID@", contract::GUID)
+        .replace("@VARIABLE_COUNT@", &VARIABLES.len().to_string())
+        .replace("@VARIABLE_TABLE@", &variable_table())
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if args.len() != 3 {
+        eprintln!("usage: build-fmu <libquartercar.so> <QuarterCar.fmu>");
+        std::process::exit(2);
+    }
+    let library = std::fs::read(&args[1]).unwrap_or_else(|e| {
+        eprintln!("build-fmu: cannot read the library {}: {e}", args[1]);
+        std::process::exit(1);
+    });
+    let output = Path::new(&args[2]);
+    if let Some(dir) = output.parent() {
+        std::fs::create_dir_all(dir).expect("create the output folder");
+    }
+    let file = std::fs::File::create(output).unwrap_or_else(|e| {
+        eprintln!("build-fmu: cannot create {}: {e}", output.display());
+        std::process::exit(1);
+    });
+    let mut zip = ZipWriter::new(file);
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let binary = format!("binaries/linux64/{}.so", contract::MODEL_IDENTIFIER);
+    let entries: [(&str, &[u8], u32); 3] = [
+        (
+            "modelDescription.xml",
+            contract::MODEL_DESCRIPTION_XML.as_bytes(),
+            0o644,
+        ),
+        (&binary, &library, 0o755),
+        (
+            "documentation/index.html",
+            documentation().leak().as_bytes(),
+            0o644,
+        ),
+    ];
+    for (name, bytes, mode) in entries {
+        zip.start_file(name, options.unix_permissions(mode))
+            .and_then(|_| zip.write_all(bytes).map_err(Into::into))
+            .unwrap_or_else(|e| {
+                eprintln!("build-fmu: cannot write {name}: {e}");
+                std::process::exit(1);
+            });
+    }
+    zip.finish().expect("finish the zip archive");
+    println!(
+        "build-fmu: wrote {} (GUID {}, {} bytes of binary)",
+        output.display(),
+        contract::GUID,
+        library.len()
+    );
+}

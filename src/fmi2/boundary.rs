@@ -1,0 +1,162 @@
+//! The one boundary between C and Rust: every exported function enters through here. It
+//! checks the instance pointer and the call's state, turns a refused call into its status and
+//! a logged message, and catches any panic (returning `fmi2Fatal`) so that none crosses into
+//! the importer. No panic hook is installed: that would be process-wide.
+
+use super::instance::{CallResult, Failure, Instance, MAGIC};
+use super::logging::Category;
+use super::state::{FmiState, Function};
+use super::types::{fmi2Component, fmi2Status};
+use std::any::Any;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// More elements than this in one array argument is taken as a corrupt count.
+const MAX_ARRAY_LENGTH: usize = 1 << 24;
+
+/// The text of a caught panic.
+pub fn panic_message(payload: &(dyn Any + Send)) -> String {
+    if let Some(text) = payload.downcast_ref::<&str>() {
+        (*text).to_string()
+    } else if let Some(text) = payload.downcast_ref::<String>() {
+        text.clone()
+    } else {
+        "a panic without a message".to_string()
+    }
+}
+
+/// The live instance behind `component`, or `None` for NULL, a misaligned pointer, or memory
+/// that does not carry an instance's mark.
+///
+/// # Safety
+/// `component` must be NULL or point to readable memory of at least an `Instance`'s size.
+pub unsafe fn live_instance(component: fmi2Component) -> Option<*mut Instance> {
+    let pointer = component as *mut Instance;
+    if pointer.is_null() || !pointer.is_aligned() {
+        return None;
+    }
+    // SAFETY: non-NULL and aligned; the caller promises readable memory. The mark is read
+    // before anything else is trusted.
+    if unsafe { (*pointer).magic } != MAGIC {
+        return None;
+    }
+    Some(pointer)
+}
+
+/// Runs `body` on the instance behind `component` if `function` is allowed in its state;
+/// logs any refusal and maps it to its status; catches panics.
+pub(crate) fn with_instance(
+    component: fmi2Component,
+    function: Function,
+    body: impl FnOnce(&mut Instance) -> CallResult,
+) -> fmi2Status {
+    // SAFETY: the importer passes back what fmi2Instantiate returned (or NULL, refused here).
+    let Some(pointer) = (unsafe { live_instance(component) }) else {
+        return fmi2Status::fmi2Error;
+    };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `pointer` is a live instance; the importer does not call one instance from
+        // two threads at once (FMI 2.0, section 2.1.5).
+        let instance = unsafe { &mut *pointer };
+        if !function.allowed_in().contains(&instance.state) {
+            return Err(Failure::error(format!(
+                "{} is not allowed in the {} state; nothing changed",
+                function.name(),
+                instance.state.name()
+            )));
+        }
+        body(instance)
+    }));
+    // SAFETY: as above; the closure's borrow has ended.
+    let instance = unsafe { &mut *pointer };
+    match outcome {
+        Ok(Ok(status)) => status,
+        Ok(Err(failure)) => {
+            let category = if failure.status >= fmi2Status::fmi2Error {
+                Category::Error
+            } else {
+                Category::Warning
+            };
+            let message = if failure.message.starts_with("fmi2") {
+                failure.message
+            } else {
+                format!("{}: {}", function.name(), failure.message)
+            };
+            instance.logger.log(failure.status, category, &message);
+            failure.status
+        }
+        Err(payload) => {
+            instance.state = FmiState::Fatal;
+            instance.logger.log(
+                fmi2Status::fmi2Fatal,
+                Category::Error,
+                &format!(
+                    "{}: internal error ({}); the instance can only be reset or freed",
+                    function.name(),
+                    panic_message(payload.as_ref())
+                ),
+            );
+            fmi2Status::fmi2Fatal
+        }
+    }
+}
+
+fn check_array<T>(pointer: *const T, length: usize, what: &str) -> Result<(), Failure> {
+    if length > MAX_ARRAY_LENGTH {
+        return Err(Failure::error(format!(
+            "{what}: a length of {length} is not believable; nothing changed"
+        )));
+    }
+    if pointer.is_null() {
+        return Err(Failure::error(format!(
+            "{what} is a NULL pointer with {length} elements; nothing changed"
+        )));
+    }
+    if !pointer.is_aligned() {
+        return Err(Failure::error(format!("{what} is a misaligned pointer")));
+    }
+    Ok(())
+}
+
+/// The importer's array `pointer[0..length]` (empty when `length` is 0, whatever `pointer`).
+///
+/// # Safety
+/// A non-NULL `pointer` must point to `length` readable elements.
+pub unsafe fn input_slice<'a, T>(
+    pointer: *const T,
+    length: usize,
+    what: &str,
+) -> Result<&'a [T], Failure> {
+    if length == 0 {
+        return Ok(&[]);
+    }
+    check_array(pointer, length, what)?;
+    // SAFETY: checked non-NULL and aligned; the caller vouches for the length.
+    Ok(unsafe { std::slice::from_raw_parts(pointer, length) })
+}
+
+/// The importer's writable array `pointer[0..length]`.
+///
+/// # Safety
+/// A non-NULL `pointer` must point to `length` writable elements.
+pub unsafe fn output_slice<'a, T>(
+    pointer: *mut T,
+    length: usize,
+    what: &str,
+) -> Result<&'a mut [T], Failure> {
+    if length == 0 {
+        return Ok(&mut []);
+    }
+    check_array(pointer, length, what)?;
+    // SAFETY: as for `input_slice`, and writable.
+    Ok(unsafe { std::slice::from_raw_parts_mut(pointer, length) })
+}
+
+/// A required output pointer to one value.
+///
+/// # Safety
+/// A non-NULL `pointer` must be writable.
+pub unsafe fn output_value<'a, T>(pointer: *mut T, what: &str) -> Result<&'a mut T, Failure> {
+    // SAFETY: forwarded contract.
+    let slice = unsafe { output_slice(pointer, 1, what)? };
+    Ok(&mut slice[0])
+}

@@ -1,0 +1,386 @@
+//! One FMU instance: its state machine, settings and simulation. Everything here is safe
+//! Rust; the C ABI in `exports.rs` reaches it only through `boundary.rs`.
+
+use super::logging::{Category, Logger};
+use super::settings::Settings;
+use super::state::FmiState;
+use super::types::fmi2Status;
+use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
+use crate::model::{Outputs, RoadSource, Simulation};
+
+/// A refused or failed call: the status to return and the message to log.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// `fmi2Error`, `fmi2Discard` or `fmi2Fatal`.
+    pub status: fmi2Status,
+    /// What went wrong, naming the variable and the value where there is one.
+    pub message: String,
+}
+
+impl Failure {
+    /// An `fmi2Error`.
+    pub fn error(message: impl Into<String>) -> Self {
+        Self {
+            status: fmi2Status::fmi2Error,
+            message: message.into(),
+        }
+    }
+
+    /// An `fmi2Discard`.
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self {
+            status: fmi2Status::fmi2Discard,
+            message: message.into(),
+        }
+    }
+}
+
+/// What an instance call returns.
+pub type CallResult = Result<fmi2Status, Failure>;
+
+/// Marks a live instance, so that a stray pointer is refused rather than used.
+pub const MAGIC: u64 = 0x5143_4152_464d_5532;
+
+/// One instance of QuarterCar.
+#[derive(Debug)]
+pub struct Instance {
+    pub(crate) magic: u64,
+    pub(crate) logger: Logger,
+    pub(crate) state: FmiState,
+    settings: Settings,
+    /// Built at fmi2ExitInitializationMode; in initialization mode built on demand to answer
+    /// fmi2Get* and rebuilt when a value changes.
+    simulation: Option<Simulation>,
+    simulation_is_stale: bool,
+    time_s: f64,
+    start_time_s: f64,
+    stop_time_s: Option<f64>,
+    resource_location: Option<String>,
+}
+
+impl Instance {
+    /// A just-instantiated instance.
+    pub fn new(logger: Logger, resource_location: Option<String>) -> Self {
+        Self {
+            magic: MAGIC,
+            logger,
+            state: FmiState::Instantiated,
+            settings: Settings::default(),
+            simulation: None,
+            simulation_is_stale: true,
+            time_s: 0.0,
+            start_time_s: 0.0,
+            stop_time_s: None,
+            resource_location,
+        }
+    }
+
+    /// The percent-decoded resource location given at instantiation, if any.
+    pub fn resource_location(&self) -> Option<&str> {
+        self.resource_location.as_deref()
+    }
+
+    /// The instance's current time, s.
+    pub fn time(&self) -> f64 {
+        self.time_s
+    }
+
+    /// Logs an informational message in `logCalls`.
+    pub fn info(&self, message: &str) {
+        self.logger
+            .log(fmi2Status::fmi2OK, Category::Calls, message);
+    }
+
+    /// `fmi2Reset`: back to the just-instantiated state; logging settings are kept.
+    pub fn reset(&mut self) -> CallResult {
+        self.state = FmiState::Instantiated;
+        self.settings = Settings::default();
+        self.simulation = None;
+        self.simulation_is_stale = true;
+        self.time_s = 0.0;
+        self.start_time_s = 0.0;
+        self.stop_time_s = None;
+        self.info("fmi2Reset: back to the instantiated state with the start values");
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(&mut self, start_s: f64, stop_s: Option<f64>) -> CallResult {
+        if !start_s.is_finite() {
+            return Err(Failure::error(format!(
+                "fmi2SetupExperiment: startTime = {start_s} refused: must be a finite number"
+            )));
+        }
+        if let Some(stop) = stop_s {
+            if !(stop.is_finite() && stop >= start_s) {
+                return Err(Failure::error(format!(
+                    "fmi2SetupExperiment: stopTime = {stop} refused: must be finite and at least startTime = {start_s}"
+                )));
+            }
+        }
+        self.start_time_s = start_s;
+        self.stop_time_s = stop_s;
+        self.time_s = start_s;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.time_s = self.start_time_s;
+        self.state = FmiState::InitializationMode;
+        self.simulation_is_stale = true;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2ExitInitializationMode`: checks every value together, then starts the model in
+    /// static equilibrium on the road under the wheel.
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.settings.validate_all().map_err(|e| {
+            Failure::error(format!(
+                "fmi2ExitInitializationMode: {e}; still in initialization mode"
+            ))
+        })?;
+        self.simulation = Some(self.settings.build_simulation());
+        self.simulation_is_stale = false;
+        self.state = FmiState::StepComplete;
+        self.info(&format!(
+            "fmi2ExitInitializationMode: initialized at t = {} s on the {} road",
+            self.time_s,
+            match self.settings.road_source() {
+                RoadSource::External => "external",
+                RoadSource::Generated => "generated",
+            }
+        ));
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> CallResult {
+        self.state = FmiState::Terminated;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    fn variable(
+        &self,
+        value_reference: u32,
+        value_type: ValueType,
+    ) -> Result<&'static Variable, Failure> {
+        if let Some(variable) = contract::find(value_reference, value_type) {
+            return Ok(variable);
+        }
+        Err(Failure::error(
+            match contract::VARIABLES
+                .iter()
+                .find(|v| v.value_reference == value_reference)
+            {
+                Some(other) => format!(
+                    "value reference {value_reference} is {} of type {:?}, not {value_type:?}",
+                    other.name, other.value_type
+                ),
+                None => format!(
+                    "unknown value reference {value_reference} for a {value_type:?} variable"
+                ),
+            },
+        ))
+    }
+
+    /// Whether `variable` may be set now (FMI 2.0 CS: fixed parameters only before
+    /// initialization ends; tunable parameters and inputs also between steps).
+    fn check_settable(&self, variable: &Variable) -> Result<(), Failure> {
+        let refused = |why: &str| {
+            Err(Failure::error(format!(
+                "{} cannot be set {why}",
+                variable.name
+            )))
+        };
+        match variable.causality {
+            Causality::Parameter | Causality::Input => {}
+            Causality::CalculatedParameter => return refused("(it is a calculatedParameter)"),
+            Causality::Output => return refused("(it is an output)"),
+            _ => return refused("(it is not a parameter or an input)"),
+        }
+        let before_initialized = matches!(
+            self.state,
+            FmiState::Instantiated | FmiState::InitializationMode
+        );
+        let between_steps =
+            variable.causality == Causality::Input || variable.variability == Variability::Tunable;
+        if before_initialized || between_steps {
+            Ok(())
+        } else {
+            refused(&format!(
+                "in the {} state: it is a fixed parameter, set it before fmi2ExitInitializationMode",
+                self.state.name()
+            ))
+        }
+    }
+
+    /// Accepts `candidate` as the new settings, keeping the simulation in step.
+    fn commit(&mut self, candidate: Settings) {
+        if candidate == self.settings {
+            return;
+        }
+        let suspension_changed = candidate.suspension != self.settings.suspension;
+        let initial_changed = Settings {
+            speed_m_per_s: 0.0,
+            ..candidate
+        } != Settings {
+            speed_m_per_s: 0.0,
+            ..self.settings
+        };
+        self.settings = candidate;
+        match self.state {
+            FmiState::Instantiated | FmiState::InitializationMode => {
+                if initial_changed {
+                    self.simulation_is_stale = true;
+                }
+            }
+            _ => {
+                if suspension_changed {
+                    if let Some(simulation) = &mut self.simulation {
+                        simulation.set_suspension(candidate.suspension);
+                    }
+                }
+            }
+        }
+    }
+
+    /// `fmi2SetReal`: all values are checked before any is taken.
+    pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
+        let mut candidate = self.settings;
+        for (&value_reference, &value) in value_references.iter().zip(values) {
+            let variable = self.variable(value_reference, ValueType::Real)?;
+            self.check_settable(variable)?;
+            candidate.set_real(value_reference, value);
+        }
+        candidate
+            .validate_values()
+            .map_err(|e| Failure::error(format!("fmi2SetReal: {e}; the previous value is kept")))?;
+        self.commit(candidate);
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetInteger`: all values are checked before any is taken.
+    pub fn set_integer(&mut self, value_references: &[u32], values: &[i32]) -> CallResult {
+        let mut candidate = self.settings;
+        for (&value_reference, &value) in value_references.iter().zip(values) {
+            let variable = self.variable(value_reference, ValueType::Integer)?;
+            self.check_settable(variable)?;
+            candidate.set_integer(value_reference, value);
+        }
+        candidate.validate_values().map_err(|e| {
+            Failure::error(format!("fmi2SetInteger: {e}; the previous value is kept"))
+        })?;
+        self.commit(candidate);
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetBoolean` / `fmi2SetString`: the contract has no such variables.
+    pub fn set_none(&mut self, value_type: ValueType, value_references: &[u32]) -> CallResult {
+        match value_references.first() {
+            None => Ok(fmi2Status::fmi2OK),
+            Some(&value_reference) => self
+                .variable(value_reference, value_type)
+                .map(|_| fmi2Status::fmi2OK),
+        }
+    }
+
+    fn current_outputs(&mut self) -> Result<Outputs, Failure> {
+        if self.state == FmiState::InitializationMode && self.simulation_is_stale {
+            self.settings.validate_all().map_err(|e| {
+                Failure::error(format!("the initial outputs cannot be computed: {e}"))
+            })?;
+            self.simulation = Some(self.settings.build_simulation());
+            self.simulation_is_stale = false;
+        }
+        match &self.simulation {
+            Some(simulation) => Ok(simulation.outputs(self.settings.zg_m)),
+            None => Err(Failure::error("no outputs before initialization mode")),
+        }
+    }
+
+    /// `fmi2GetReal`.
+    pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
+        let mut outputs = None;
+        for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
+            let variable = self.variable(value_reference, ValueType::Real)?;
+            if variable.causality != Causality::Output {
+                *value = self.settings.real(value_reference).ok_or_else(|| {
+                    Failure::error(format!("{} has no value here", variable.name))
+                })?;
+                continue;
+            }
+            let o = match outputs {
+                Some(o) => o,
+                None => {
+                    let o = self.current_outputs()?;
+                    outputs = Some(o);
+                    o
+                }
+            };
+            *value = match value_reference {
+                vr::BODY_ACCELERATION => o.body_acceleration,
+                vr::SUSPENSION_DEFLECTION => o.suspension_deflection,
+                vr::TIRE_DYNAMIC_LOAD => o.tire_dynamic_load,
+                vr::ROAD_DISPLACEMENT => o.road_displacement,
+                vr::Z1 => o.z1,
+                vr::Z2 => o.z2,
+                vr::V1 => o.v1,
+                vr::V2 => o.v2,
+                vr::ROAD_POSITION => o.road_position,
+                _ => {
+                    return Err(Failure::error(format!(
+                        "output {} is declared but not computed",
+                        variable.name
+                    )))
+                }
+            };
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetInteger`.
+    pub fn get_integer(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult {
+        for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
+            let variable = self.variable(value_reference, ValueType::Integer)?;
+            *value = self
+                .settings
+                .integer(value_reference)
+                .ok_or_else(|| Failure::error(format!("{} has no value here", variable.name)))?;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2DoStep`: one exact step with the inputs held.
+    pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> CallResult {
+        if !(step_s.is_finite() && step_s > 0.0) {
+            return Err(Failure::error(format!(
+                "fmi2DoStep: communicationStepSize = {step_s} refused: must be a finite number greater than 0"
+            )));
+        }
+        // Masters accumulate their time in floating point: allow for that drift, refuse more.
+        let tolerance = 1e-9 * (self.time_s.abs() + 1.0) + 1e-6 * step_s;
+        if !(communication_point_s - self.time_s).abs().le(&tolerance) {
+            return Err(Failure::error(format!(
+                "fmi2DoStep: currentCommunicationPoint = {communication_point_s} s does not match the FMU's time {} s",
+                self.time_s
+            )));
+        }
+        let end_s = communication_point_s + step_s;
+        if let Some(stop_s) = self.stop_time_s {
+            if end_s > stop_s + tolerance {
+                return Err(Failure::error(format!(
+                    "fmi2DoStep: a step of {step_s} s from {communication_point_s} s would pass stopTime = {stop_s} s"
+                )));
+            }
+        }
+        let settings = self.settings;
+        let simulation = self
+            .simulation
+            .as_mut()
+            .ok_or_else(|| Failure::error("fmi2DoStep: not initialized"))?;
+        simulation.step(step_s, settings.speed_m_per_s, settings.zg_m, 0.0);
+        self.time_s = end_s;
+        Ok(fmi2Status::fmi2OK)
+    }
+}

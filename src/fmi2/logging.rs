@@ -1,0 +1,157 @@
+//! Logging through the importer's callback: errors always, the rest only when logging is on
+//! and the message's category is enabled. Messages are fully formatted and carry no `%`, since
+//! importers built on ctypes pass them to printf-style code unexpanded.
+
+use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use crate::contract::LOG_CATEGORIES;
+use std::ffi::CString;
+
+/// A log category declared in the model description.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    /// `logStatusError`: refused calls and values.
+    Error,
+    /// `logStatusWarning`: accepted but worth attention.
+    Warning,
+    /// `logCalls`: what each call did.
+    Calls,
+}
+
+impl Category {
+    /// The category's declared name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Category::Error => "logStatusError",
+            Category::Warning => "logStatusWarning",
+            Category::Calls => "logCalls",
+        }
+    }
+}
+
+/// The importer's logger, the instance name, and which categories are on.
+#[derive(Debug)]
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    logging_on: bool,
+    enabled: Vec<bool>,
+}
+
+// The environment pointer is the importer's; we only hand it back to its own callback.
+unsafe impl Send for Logger {}
+
+/// Makes a message safe to hand to a printf-style logger: no `%` (a fullwidth percent sign
+/// stands in) and no NUL.
+pub fn sanitize(message: &str) -> CString {
+    let cleaned: String = message
+        .chars()
+        .map(|ch| match ch {
+            '%' => '\u{FF05}',
+            '\0' => ' ',
+            other => other,
+        })
+        .collect();
+    CString::new(cleaned).unwrap_or_default()
+}
+
+impl Logger {
+    /// A logger for instance `instance_name`; `logging_on` enables every category.
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self {
+            callback,
+            environment,
+            instance_name: sanitize(instance_name),
+            logging_on,
+            enabled: vec![true; LOG_CATEGORIES.len()],
+        }
+    }
+
+    /// The instance name as given to `fmi2Instantiate`.
+    pub fn instance_name(&self) -> String {
+        self.instance_name.to_string_lossy().into_owned()
+    }
+
+    /// `fmi2SetDebugLogging`: `categories` empty sets every category; an unknown category is
+    /// refused and nothing changes.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+        let mut indices = Vec::with_capacity(categories.len());
+        for name in categories {
+            match LOG_CATEGORIES.iter().position(|c| c == name) {
+                Some(i) => indices.push(i),
+                None => {
+                    return Err(format!(
+                        "unknown log category \"{name}\"; the categories are {}",
+                        LOG_CATEGORIES.join(", ")
+                    ))
+                }
+            }
+        }
+        self.logging_on = on;
+        if indices.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = on);
+        } else {
+            for i in indices {
+                self.enabled[i] = on;
+            }
+        }
+        Ok(())
+    }
+
+    fn is_enabled(&self, category: Category) -> bool {
+        if category == Category::Error {
+            return true;
+        }
+        self.logging_on
+            && LOG_CATEGORIES
+                .iter()
+                .position(|c| *c == category.name())
+                .is_some_and(|i| self.enabled[i])
+    }
+
+    /// Hands `message` to the importer if its category is enabled (errors always).
+    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        if !self.is_enabled(category) {
+            return;
+        }
+        log_to(
+            self.callback,
+            self.environment,
+            &self.instance_name,
+            status,
+            category,
+            message,
+        );
+    }
+}
+
+/// Calls an importer's logger directly (also before an instance exists).
+pub(crate) fn log_to(
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: &CString,
+    status: fmi2Status,
+    category: Category,
+    message: &str,
+) {
+    if let Some(callback) = callback {
+        let category = sanitize(category.name());
+        let message = sanitize(message);
+        // SAFETY: the importer gave us this callback for exactly this use; every string is
+        // NUL-terminated and lives across the call; no variadic argument is passed.
+        unsafe {
+            callback(
+                environment,
+                instance_name.as_ptr(),
+                status,
+                category.as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}

@@ -1,0 +1,205 @@
+//! The values an importer sets (parameters and inputs), mapped from value references onto the
+//! model's parameter types, with the refusal rules of each variable.
+
+use crate::contract::{vr, Start, ValueType, VARIABLES};
+use crate::model::parameters::{require_finite, require_non_negative};
+use crate::model::{
+    BumpParameters, ParameterError, RoadClass, RoadParameters, RoadSource, Simulation,
+    SuspensionParameters,
+};
+
+/// Every settable value of one instance, as last accepted.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// `m1`, `m2`, `kw`, `ks`, `c`.
+    pub suspension: SuspensionParameters,
+    /// `roadSource`: 1 external, 2 generated.
+    pub road_source: i32,
+    /// `road.class`: 1..8 = A..H, 9 custom.
+    pub road_class: i32,
+    /// `road.GqCustom`, m³.
+    pub road_gq_custom_m3: f64,
+    /// `road.*` other than the class (its `class` field follows `road_class`).
+    pub road: RoadParameters,
+    /// `bump.*`.
+    pub bump: BumpParameters,
+    /// Input `zg`, m.
+    pub zg_m: f64,
+    /// Input `speed`, m/s.
+    pub speed_m_per_s: f64,
+}
+
+impl Default for Settings {
+    /// The contract's start values.
+    fn default() -> Self {
+        let mut settings = Settings {
+            suspension: SuspensionParameters::PAPER,
+            road_source: 0,
+            road_class: 0,
+            road_gq_custom_m3: 0.0,
+            road: RoadParameters::PAPER,
+            bump: BumpParameters::PAPER,
+            zg_m: 0.0,
+            speed_m_per_s: 0.0,
+        };
+        for variable in VARIABLES {
+            match variable.start {
+                Some(Start::Real(value)) => {
+                    settings.set_real(variable.value_reference, value);
+                }
+                Some(Start::Integer(value)) => {
+                    settings.set_integer(variable.value_reference, value);
+                }
+                _ => {}
+            }
+        }
+        settings
+    }
+}
+
+impl Settings {
+    fn real_slot(&mut self, value_reference: u32) -> Option<&mut f64> {
+        let s = self;
+        Some(match value_reference {
+            vr::M1 => &mut s.suspension.unsprung_mass_kg,
+            vr::M2 => &mut s.suspension.sprung_mass_kg,
+            vr::KW => &mut s.suspension.tire_stiffness_n_per_m,
+            vr::KS => &mut s.suspension.suspension_stiffness_n_per_m,
+            vr::C => &mut s.suspension.damping_n_s_per_m,
+            vr::ROAD_GQ_CUSTOM => &mut s.road_gq_custom_m3,
+            vr::ROAD_N0 => &mut s.road.reference_frequency_per_m,
+            vr::ROAD_N1 => &mut s.road.cutoff_frequency_per_m,
+            vr::ROAD_DX => &mut s.road.cell_length_m,
+            vr::ROAD_OFFSET => &mut s.road.offset_m,
+            vr::BUMP_HEIGHT => &mut s.bump.height_m,
+            vr::BUMP_START => &mut s.bump.start_m,
+            vr::BUMP_LENGTH => &mut s.bump.length_m,
+            vr::ZG => &mut s.zg_m,
+            vr::SPEED => &mut s.speed_m_per_s,
+            _ => return None,
+        })
+    }
+
+    fn integer_slot(&mut self, value_reference: u32) -> Option<&mut i32> {
+        Some(match value_reference {
+            vr::ROAD_SOURCE => &mut self.road_source,
+            vr::ROAD_CLASS => &mut self.road_class,
+            vr::ROAD_SEED => &mut self.road.seed,
+            _ => return None,
+        })
+    }
+
+    /// The settable or calculated Real `value_reference`, if it is one.
+    pub fn real(&self, value_reference: u32) -> Option<f64> {
+        if value_reference == vr::ROAD_GQ {
+            return Some(self.road().gq_m3());
+        }
+        let mut copy = *self;
+        copy.real_slot(value_reference).map(|v| *v)
+    }
+
+    /// The settable Integer `value_reference`, if it is one.
+    pub fn integer(&self, value_reference: u32) -> Option<i32> {
+        let mut copy = *self;
+        copy.integer_slot(value_reference).map(|v| *v)
+    }
+
+    /// Stores a Real without checking it; false if it is not a settable Real.
+    pub fn set_real(&mut self, value_reference: u32, value: f64) -> bool {
+        match self.real_slot(value_reference) {
+            Some(slot) => {
+                *slot = value;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Stores an Integer without checking it; false if it is not a settable Integer.
+    pub fn set_integer(&mut self, value_reference: u32, value: i32) -> bool {
+        match self.integer_slot(value_reference) {
+            Some(slot) => {
+                *slot = value;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// The road parameters in effect (class from `road.class` and `road.GqCustom`).
+    pub fn road(&self) -> RoadParameters {
+        RoadParameters {
+            class: RoadClass::from_selector(self.road_class, self.road_gq_custom_m3)
+                .unwrap_or(RoadClass::Iso(2)),
+            ..self.road
+        }
+    }
+
+    /// The road source in effect.
+    pub fn road_source(&self) -> RoadSource {
+        if self.road_source == 1 {
+            RoadSource::External
+        } else {
+            RoadSource::Generated
+        }
+    }
+
+    /// Every value in its own domain (what a single `fmi2Set*` may refuse).
+    pub fn validate_values(&self) -> Result<(), ParameterError> {
+        self.suspension.validate()?;
+        if !(1..=2).contains(&self.road_source) {
+            return Err(integer_refusal(
+                "roadSource",
+                self.road_source,
+                "must be 1 (external input zg) or 2 (generated road)",
+            ));
+        }
+        if !(1..=9).contains(&self.road_class) {
+            return Err(integer_refusal(
+                "road.class",
+                self.road_class,
+                "must be 1 to 8 (ISO 8608 classes A to H) or 9 (custom road.GqCustom)",
+            ));
+        }
+        require_non_negative("road.GqCustom", self.road_gq_custom_m3)?;
+        self.road().validate()?;
+        self.bump.validate()?;
+        require_finite("zg", self.zg_m)?;
+        require_non_negative("speed", self.speed_m_per_s)
+    }
+
+    /// Everything, including the checks across values (done at fmi2ExitInitializationMode).
+    pub fn validate_all(&self) -> Result<(), ParameterError> {
+        self.validate_values()?;
+        if self.road_source() == RoadSource::Generated {
+            self.road().validate_rebuild_length()?;
+        }
+        Ok(())
+    }
+
+    /// The simulation these settings describe, at its start (call after [`Self::validate_all`]).
+    pub fn build_simulation(&self) -> Simulation {
+        match self.road_source() {
+            RoadSource::External => {
+                Simulation::external(self.suspension, self.road.offset_m, self.zg_m)
+            }
+            RoadSource::Generated => Simulation::generated(self.suspension, self.road(), self.bump),
+        }
+    }
+}
+
+fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> ParameterError {
+    ParameterError {
+        name,
+        value: f64::from(value),
+        requirement: requirement.to_string(),
+    }
+}
+
+/// Whether the contract's variable `value_reference` of `value_type` exists.
+pub fn value_type_of(value_reference: u32) -> Option<ValueType> {
+    VARIABLES
+        .iter()
+        .find(|v| v.value_reference == value_reference)
+        .map(|v| v.value_type)
+}

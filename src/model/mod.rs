@@ -1,0 +1,14 @@
+//! The physics, in pure Rust with no FFI: validated parameters, the quarter-car state space,
+//! exact stepping by matrix exponential, and the ISO 8608 road generator.
+
+pub mod exact;
+pub mod parameters;
+pub mod road;
+pub mod simulation;
+pub mod suspension;
+
+pub use parameters::{
+    BumpParameters, ParameterError, RoadClass, RoadParameters, SuspensionParameters,
+};
+pub use road::{NoiseStream, RoadProfile, RoadWalker};
+pub use simulation::{Outputs, RoadSource, Simulation};

@@ -1,0 +1,350 @@
+//! A running quarter car: the suspension stepped exactly together with its road, either the
+//! external input `zg` (held, or ramped when its rate is given) or the generated ISO 8608 road
+//! with the bump.
+
+use super::exact::TransitionCache;
+use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
+use super::road::{RoadProfile, RoadWalker};
+use super::suspension::{BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY};
+use nalgebra::{SMatrix, SVector};
+use std::f64::consts::TAU;
+
+/// Where the road displacement under the tire comes from (`roadSource`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RoadSource {
+    /// 1: the input `zg`.
+    External,
+    /// 2: the internal generator.
+    Generated,
+}
+
+/// The model's outputs at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    /// `z2''`, m/s².
+    pub body_acceleration: f64,
+    /// `z2 - z1`, m.
+    pub suspension_deflection: f64,
+    /// `kw (z1 - zg)`, N.
+    pub tire_dynamic_load: f64,
+    /// The `zg` in effect, m.
+    pub road_displacement: f64,
+    /// Wheel displacement, m.
+    pub z1: f64,
+    /// Body displacement, m.
+    pub z2: f64,
+    /// Wheel velocity, m/s.
+    pub v1: f64,
+    /// Body velocity, m/s.
+    pub v2: f64,
+    /// `road.offset` plus the distance travelled, m.
+    pub road_position: f64,
+}
+
+/// External road: `y = [X, zg, zg']`, the input held (or ramped) over the step.
+const EXTERNAL_STATES: usize = 6;
+const EXTERNAL_ROAD: usize = 4;
+const EXTERNAL_ROAD_RATE: usize = 5;
+
+/// Generated road: `y = [X, zn, bc, bs, ξ, hb]`; `zg = zn + hb - bc`, with `zn` the filtered
+/// noise, `(bc, bs) = hb (cos θ, sin θ)` the bump's phase `θ = 2π (x - start) / L`, `ξ` the
+/// held noise and `hb` half the bump height (0 outside the bump).
+const GENERATED_STATES: usize = 9;
+const ROAD_NOISE: usize = 4;
+const BUMP_COS: usize = 5;
+const BUMP_SIN: usize = 6;
+const NOISE_INPUT: usize = 7;
+const BUMP_HALF_HEIGHT: usize = 8;
+
+/// Where the wheel is relative to the bump.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum BumpZone {
+    Before,
+    Inside,
+    After,
+}
+
+#[derive(Debug, Clone)]
+struct ExternalDrive {
+    y: SVector<f64, EXTERNAL_STATES>,
+    cache: TransitionCache<EXTERNAL_STATES>,
+}
+
+#[derive(Debug, Clone)]
+struct GeneratedDrive {
+    profile: RoadProfile,
+    bump: BumpParameters,
+    walker: RoadWalker,
+    /// How far into the current cell the wheel is, m.
+    s_m: f64,
+    zone: BumpZone,
+    y: SVector<f64, GENERATED_STATES>,
+    cache: TransitionCache<GENERATED_STATES>,
+}
+
+#[derive(Debug, Clone)]
+enum Drive {
+    External(ExternalDrive),
+    Generated(Box<GeneratedDrive>),
+}
+
+/// A quarter car in motion.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    suspension: SuspensionParameters,
+    offset_m: f64,
+    distance_m: f64,
+    drive: Drive,
+}
+
+impl Simulation {
+    /// A quarter car on the external road, in static equilibrium on `zg0`.
+    pub fn external(suspension: SuspensionParameters, offset_m: f64, zg0_m: f64) -> Self {
+        let mut y = SVector::zeros();
+        y[BODY_DISPLACEMENT] = zg0_m;
+        y[WHEEL_DISPLACEMENT] = zg0_m;
+        y[EXTERNAL_ROAD] = zg0_m;
+        Self {
+            suspension,
+            offset_m,
+            distance_m: 0.0,
+            drive: Drive::External(ExternalDrive {
+                y,
+                cache: TransitionCache::default(),
+            }),
+        }
+    }
+
+    /// A quarter car on the generated road, in static equilibrium on the road under it.
+    pub fn generated(
+        suspension: SuspensionParameters,
+        road: RoadParameters,
+        bump: BumpParameters,
+    ) -> Self {
+        let profile = RoadProfile::new(road);
+        let dx = road.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        let (mut cell, mut s) = profile.locate(road.offset_m);
+        if s > dx - tolerance {
+            cell += 1;
+            s = 0.0;
+        }
+        let walker = RoadWalker::at_cell(&profile, cell);
+        let position = cell as f64 * dx + s;
+        let mut y = SVector::zeros();
+        y[ROAD_NOISE] = profile.value_in_cell(walker.z_start_m, walker.xi, s);
+        y[NOISE_INPUT] = walker.xi;
+        let zone = if !bump.is_active() || position >= bump.start_m + bump.length_m - tolerance {
+            BumpZone::After
+        } else if position >= bump.start_m - tolerance {
+            let half = 0.5 * bump.height_m;
+            let phase = TAU * (position - bump.start_m).max(0.0) / bump.length_m;
+            y[BUMP_HALF_HEIGHT] = half;
+            y[BUMP_COS] = half * phase.cos();
+            y[BUMP_SIN] = half * phase.sin();
+            BumpZone::Inside
+        } else {
+            BumpZone::Before
+        };
+        let zg0 = y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS];
+        y[BODY_DISPLACEMENT] = zg0;
+        y[WHEEL_DISPLACEMENT] = zg0;
+        Self {
+            suspension,
+            offset_m: road.offset_m,
+            distance_m: 0.0,
+            drive: Drive::Generated(Box::new(GeneratedDrive {
+                profile,
+                bump,
+                walker,
+                s_m: s,
+                zone,
+                y,
+                cache: TransitionCache::default(),
+            })),
+        }
+    }
+
+    /// Which road drives the tire.
+    pub fn road_source(&self) -> RoadSource {
+        match self.drive {
+            Drive::External(_) => RoadSource::External,
+            Drive::Generated(_) => RoadSource::Generated,
+        }
+    }
+
+    /// The suspension parameters in use.
+    pub fn suspension(&self) -> &SuspensionParameters {
+        &self.suspension
+    }
+
+    /// Changes the (validated) suspension parameters between steps; the state is kept.
+    pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
+        if suspension == self.suspension {
+            return;
+        }
+        self.suspension = suspension;
+        match &mut self.drive {
+            Drive::External(d) => d.cache.clear(),
+            Drive::Generated(d) => d.cache.clear(),
+        }
+    }
+
+    /// Advances by `step_s` with the speed held; for the external road `zg` starts the step at
+    /// `zg_m` and changes at `zg_rate_m_per_s` (0 holds it).
+    pub fn step(&mut self, step_s: f64, speed_m_per_s: f64, zg_m: f64, zg_rate_m_per_s: f64) {
+        let suspension = self.suspension;
+        match &mut self.drive {
+            Drive::External(d) => {
+                d.y[EXTERNAL_ROAD] = zg_m;
+                d.y[EXTERNAL_ROAD_RATE] = zg_rate_m_per_s;
+                d.cache.propagate(&mut d.y, step_s, 0.0, || {
+                    let mut m = SMatrix::zeros();
+                    suspension.write_augmented_rows(&mut m, &[(EXTERNAL_ROAD, 1.0)]);
+                    m[(EXTERNAL_ROAD, EXTERNAL_ROAD_RATE)] = 1.0;
+                    m
+                });
+            }
+            Drive::Generated(d) => d.advance(&suspension, speed_m_per_s, step_s),
+        }
+        self.distance_m += speed_m_per_s * step_s;
+    }
+
+    /// The suspension state `[z2', z2, z1', z1]`.
+    pub fn suspension_state(&self) -> [f64; 4] {
+        let y: &[f64] = match &self.drive {
+            Drive::External(d) => d.y.as_slice(),
+            Drive::Generated(d) => d.y.as_slice(),
+        };
+        [y[0], y[1], y[2], y[3]]
+    }
+
+    /// The road displacement in effect: `zg_input_m` for the external road, else the
+    /// generated road (with the bump) under the wheel.
+    pub fn road_displacement(&self, zg_input_m: f64) -> f64 {
+        match &self.drive {
+            Drive::External(_) => zg_input_m,
+            Drive::Generated(d) => d.y[ROAD_NOISE] + d.y[BUMP_HALF_HEIGHT] - d.y[BUMP_COS],
+        }
+    }
+
+    /// The outputs now; `zg_input_m` is the current input (used by the external road only).
+    pub fn outputs(&self, zg_input_m: f64) -> Outputs {
+        let x = self.suspension_state();
+        let p = &self.suspension;
+        let zg = self.road_displacement(zg_input_m);
+        Outputs {
+            body_acceleration: p.body_acceleration(&x),
+            suspension_deflection: p.suspension_deflection(&x),
+            tire_dynamic_load: p.tire_dynamic_load(&x, zg),
+            road_displacement: zg,
+            z1: x[WHEEL_DISPLACEMENT],
+            z2: x[BODY_DISPLACEMENT],
+            v1: x[WHEEL_VELOCITY],
+            v2: x[BODY_VELOCITY],
+            road_position: self.offset_m + self.distance_m,
+        }
+    }
+}
+
+/// Positions closer than this to a cell boundary or bump edge count as on it (rounding of the
+/// accumulated position is far smaller; a sliver step would only cost a matrix exponential).
+fn event_tolerance_m(cell_length_m: f64) -> f64 {
+    1e-9 * cell_length_m
+}
+
+impl GeneratedDrive {
+    fn position_m(&self) -> f64 {
+        self.walker.cell as f64 * self.profile.parameters.cell_length_m + self.s_m
+    }
+
+    /// The generator matrix of suspension, road filter and bump phase at `speed`.
+    fn generator(
+        profile: &RoadProfile,
+        bump: &BumpParameters,
+        suspension: &SuspensionParameters,
+        speed: f64,
+    ) -> SMatrix<f64, GENERATED_STATES, GENERATED_STATES> {
+        let mut m = SMatrix::zeros();
+        suspension.write_augmented_rows(
+            &mut m,
+            &[(ROAD_NOISE, 1.0), (BUMP_HALF_HEIGHT, 1.0), (BUMP_COS, -1.0)],
+        );
+        // Along the road at speed u: d/dt = u d/dx.
+        m[(ROAD_NOISE, ROAD_NOISE)] = -profile.decay_per_m * speed;
+        m[(ROAD_NOISE, NOISE_INPUT)] = profile.noise_gain * speed;
+        if bump.is_active() {
+            let angular_rate = TAU * speed / bump.length_m;
+            m[(BUMP_COS, BUMP_SIN)] = -angular_rate;
+            m[(BUMP_SIN, BUMP_COS)] = angular_rate;
+        }
+        m
+    }
+
+    fn propagate(&mut self, suspension: &SuspensionParameters, duration_s: f64, speed: f64) {
+        let (profile, bump) = (&self.profile, &self.bump);
+        self.cache.propagate(&mut self.y, duration_s, speed, || {
+            Self::generator(profile, bump, suspension, speed)
+        });
+    }
+
+    /// Steps `step_s` at `speed`, split at cell boundaries and bump edges.
+    fn advance(&mut self, suspension: &SuspensionParameters, speed: f64, step_s: f64) {
+        let dx = self.profile.parameters.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        let mut remaining = step_s;
+        loop {
+            let travel = speed * remaining;
+            let to_cell = dx - self.s_m;
+            let position = self.position_m();
+            let to_bump = match self.zone {
+                BumpZone::Before => (self.bump.start_m - position).max(0.0),
+                BumpZone::Inside => (self.bump.start_m + self.bump.length_m - position).max(0.0),
+                BumpZone::After => f64::INFINITY,
+            };
+            let to_event = to_cell.min(to_bump);
+            if travel < to_event - tolerance {
+                self.propagate(suspension, remaining, speed);
+                self.s_m += travel;
+                return;
+            }
+            let last = travel <= to_event + tolerance;
+            let duration = if last { remaining } else { to_event / speed };
+            self.propagate(suspension, duration, speed);
+            if to_cell <= to_event + tolerance {
+                self.walker.advance(&self.profile);
+                self.s_m = 0.0;
+                self.y[ROAD_NOISE] = self.walker.z_start_m;
+                self.y[NOISE_INPUT] = self.walker.xi;
+            } else {
+                self.s_m += to_event;
+            }
+            if to_bump <= to_event + tolerance {
+                self.cross_bump_edge();
+            }
+            if last {
+                return;
+            }
+            remaining -= duration;
+        }
+    }
+
+    fn cross_bump_edge(&mut self) {
+        match self.zone {
+            BumpZone::Before => {
+                let half = 0.5 * self.bump.height_m;
+                self.y[BUMP_HALF_HEIGHT] = half;
+                self.y[BUMP_COS] = half;
+                self.y[BUMP_SIN] = 0.0;
+                self.zone = BumpZone::Inside;
+            }
+            BumpZone::Inside => {
+                self.y[BUMP_HALF_HEIGHT] = 0.0;
+                self.y[BUMP_COS] = 0.0;
+                self.y[BUMP_SIN] = 0.0;
+                self.zone = BumpZone::After;
+            }
+            BumpZone::After => {}
+        }
+    }
+}

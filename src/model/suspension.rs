@@ -1,0 +1,111 @@
+//! The quarter-car equations of motion (DESIGN.md, "The model"), with the paper's typos
+//! corrected:
+//!
+//! ```text
+//! m1 z1'' = c (z2' - z1') + ks (z2 - z1) - kw (z1 - zg)
+//! m2 z2'' = -c (z2' - z1') - ks (z2 - z1)
+//! ```
+//!
+//! State `X = [z2', z2, z1', z1]` as in the paper, section 2.2.
+
+use super::parameters::SuspensionParameters;
+use nalgebra::{SMatrix, SVector};
+
+/// Index of the body velocity `z2'` in the state.
+pub const BODY_VELOCITY: usize = 0;
+/// Index of the body displacement `z2`.
+pub const BODY_DISPLACEMENT: usize = 1;
+/// Index of the wheel velocity `z1'`.
+pub const WHEEL_VELOCITY: usize = 2;
+/// Index of the wheel displacement `z1`.
+pub const WHEEL_DISPLACEMENT: usize = 3;
+/// Number of suspension states.
+pub const STATES: usize = 4;
+
+/// `X' = A X + B zg`, `Y = C X + D zg` with `Y = [z2'', z2 - z1, kw (z1 - zg)]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateSpace {
+    /// System matrix, 1/s and 1/s².
+    pub a: SMatrix<f64, 4, 4>,
+    /// Road input matrix.
+    pub b: SVector<f64, 4>,
+    /// Output matrix.
+    pub c: SMatrix<f64, 3, 4>,
+    /// Feedthrough of `zg` into the outputs.
+    pub d: SVector<f64, 3>,
+}
+
+impl SuspensionParameters {
+    /// The continuous-time state space of the quarter car.
+    pub fn state_space(&self) -> StateSpace {
+        let (m1, m2) = (self.unsprung_mass_kg, self.sprung_mass_kg);
+        let (kw, ks, c) = (
+            self.tire_stiffness_n_per_m,
+            self.suspension_stiffness_n_per_m,
+            self.damping_n_s_per_m,
+        );
+        #[rustfmt::skip]
+        let a = SMatrix::<f64, 4, 4>::new(
+            -c / m2, -ks / m2,  c / m2,         ks / m2,
+            1.0,      0.0,      0.0,            0.0,
+            c / m1,   ks / m1, -c / m1,        -(ks + kw) / m1,
+            0.0,      0.0,      1.0,            0.0,
+        );
+        let b = SVector::<f64, 4>::new(0.0, 0.0, kw / m1, 0.0);
+        #[rustfmt::skip]
+        let c_out = SMatrix::<f64, 3, 4>::new(
+            -c / m2, -ks / m2, c / m2, ks / m2,
+            0.0,      1.0,     0.0,   -1.0,
+            0.0,      0.0,     0.0,    kw,
+        );
+        let d = SVector::<f64, 3>::new(0.0, 0.0, -kw);
+        StateSpace { a, b, c: c_out, d }
+    }
+
+    /// Writes the suspension rows of an augmented generator matrix whose first four states
+    /// are `X`; the road displacement is `zg = Σ weight · y[index]` over `road_terms`.
+    pub fn write_augmented_rows<const N: usize>(
+        &self,
+        generator: &mut SMatrix<f64, N, N>,
+        road_terms: &[(usize, f64)],
+    ) {
+        let space = self.state_space();
+        for row in 0..STATES {
+            for col in 0..STATES {
+                generator[(row, col)] = space.a[(row, col)];
+            }
+        }
+        for &(index, weight) in road_terms {
+            generator[(WHEEL_VELOCITY, index)] += space.b[WHEEL_VELOCITY] * weight;
+        }
+    }
+
+    /// Body acceleration `z2''`, m/s², for state `x`.
+    pub fn body_acceleration(&self, x: &[f64]) -> f64 {
+        let relative_velocity = x[BODY_VELOCITY] - x[WHEEL_VELOCITY];
+        let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];
+        -(self.damping_n_s_per_m * relative_velocity
+            + self.suspension_stiffness_n_per_m * deflection)
+            / self.sprung_mass_kg
+    }
+
+    /// Wheel acceleration `z1''`, m/s², for state `x` on road displacement `zg`.
+    pub fn wheel_acceleration(&self, x: &[f64], road_displacement_m: f64) -> f64 {
+        let relative_velocity = x[BODY_VELOCITY] - x[WHEEL_VELOCITY];
+        let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];
+        (self.damping_n_s_per_m * relative_velocity
+            + self.suspension_stiffness_n_per_m * deflection
+            - self.tire_dynamic_load(x, road_displacement_m))
+            / self.unsprung_mass_kg
+    }
+
+    /// Suspension deflection `z2 - z1`, m.
+    pub fn suspension_deflection(&self, x: &[f64]) -> f64 {
+        x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT]
+    }
+
+    /// Tire dynamic load `kw (z1 - zg)`, N.
+    pub fn tire_dynamic_load(&self, x: &[f64], road_displacement_m: f64) -> f64 {
+        self.tire_stiffness_n_per_m * (x[WHEEL_DISPLACEMENT] - road_displacement_m)
+    }
+}
