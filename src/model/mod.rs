@@ -1,6 +1,7 @@
 //! The physics, in pure Rust with no FFI: validated parameters, the quarter-car state space,
 //! exact stepping by matrix exponential, and the ISO 8608 road generator.
 
+pub mod covariance;
 pub mod exact;
 pub mod parameters;
 pub mod road;

@@ -219,6 +219,15 @@ impl Simulation {
         [y[0], y[1], y[2], y[3]]
     }
 
+    /// Overwrites the suspension state `[z2', z2, z1', z1]` (to start from a displacement).
+    pub fn set_suspension_state(&mut self, x: [f64; 4]) {
+        let y: &mut [f64] = match &mut self.drive {
+            Drive::External(d) => d.y.as_mut_slice(),
+            Drive::Generated(d) => d.y.as_mut_slice(),
+        };
+        y[..4].copy_from_slice(&x);
+    }
+
     /// The road displacement in effect: `zg_input_m` for the external road, else the
     /// generated road (with the bump) under the wheel.
     pub fn road_displacement(&self, zg_input_m: f64) -> f64 {

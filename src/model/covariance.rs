@@ -1,0 +1,185 @@
+//! Stationary covariance of the quarter car on the generated road (bump off), from theory:
+//! the continuous Lyapunov equation for continuous white noise, and the exact discrete one for
+//! the noise held over cells (what the generator produces). Long simulations are checked
+//! against these; the continuous values are the textbook stationary RMS.
+//!
+//! State `q = [z2', z2, z1', z1, zn]`, `q' = F q + g ξ` with `zn' = -2π n1 u zn + β u ξ`.
+
+use super::parameters::{RoadParameters, SuspensionParameters};
+use super::road::RoadProfile;
+use super::suspension::{BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector};
+
+const ROAD: usize = 4;
+const STATES: usize = 5;
+
+/// Covariance of `q = [z2', z2, z1', z1, zn]`.
+pub type Covariance = SMatrix<f64, STATES, STATES>;
+
+/// The stationary RMS of the outputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StationaryRms {
+    /// Body acceleration, m/s².
+    pub body_acceleration: f64,
+    /// Suspension deflection, m.
+    pub suspension_deflection: f64,
+    /// Tire dynamic load, N.
+    pub tire_dynamic_load: f64,
+    /// Road displacement, m.
+    pub road_displacement: f64,
+}
+
+/// The linear system of suspension and road filter at one speed.
+#[derive(Debug, Clone)]
+pub struct RoadResponse {
+    suspension: SuspensionParameters,
+    profile: RoadProfile,
+    speed_m_per_s: f64,
+    /// `F`.
+    pub system: SMatrix<f64, STATES, STATES>,
+}
+
+impl RoadResponse {
+    /// The system for these parameters at `speed_m_per_s` > 0.
+    pub fn new(suspension: SuspensionParameters, road: RoadParameters, speed_m_per_s: f64) -> Self {
+        let profile = RoadProfile::new(road);
+        let mut system = SMatrix::<f64, STATES, STATES>::zeros();
+        suspension.write_augmented_rows(&mut system, &[(ROAD, 1.0)]);
+        system[(ROAD, ROAD)] = -profile.decay_per_m * speed_m_per_s;
+        Self {
+            suspension,
+            profile,
+            speed_m_per_s,
+            system,
+        }
+    }
+
+    /// Row vectors giving `[a, d, F, zg]` from `q`.
+    pub fn output_rows(&self) -> [SVector<f64, STATES>; 4] {
+        let p = &self.suspension;
+        let (m2, ks, c, kw) = (
+            p.sprung_mass_kg,
+            p.suspension_stiffness_n_per_m,
+            p.damping_n_s_per_m,
+            p.tire_stiffness_n_per_m,
+        );
+        let mut acceleration = SVector::zeros();
+        acceleration[BODY_VELOCITY] = -c / m2;
+        acceleration[WHEEL_VELOCITY] = c / m2;
+        acceleration[BODY_DISPLACEMENT] = -ks / m2;
+        acceleration[WHEEL_DISPLACEMENT] = ks / m2;
+        let mut deflection = SVector::zeros();
+        deflection[BODY_DISPLACEMENT] = 1.0;
+        deflection[WHEEL_DISPLACEMENT] = -1.0;
+        let mut load = SVector::zeros();
+        load[WHEEL_DISPLACEMENT] = kw;
+        load[ROAD] = -kw;
+        let mut road = SVector::zeros();
+        road[ROAD] = 1.0;
+        [acceleration, deflection, load, road]
+    }
+
+    /// RMS of the outputs for covariance `p`.
+    pub fn rms(&self, p: &Covariance) -> StationaryRms {
+        let [a, d, f, z] = self.output_rows();
+        let rms = |row: &SVector<f64, STATES>| (row.transpose() * p * row)[(0, 0)].max(0.0).sqrt();
+        StationaryRms {
+            body_acceleration: rms(&a),
+            suspension_deflection: rms(&d),
+            tire_dynamic_load: rms(&f),
+            road_displacement: rms(&z),
+        }
+    }
+
+    /// Stationary covariance for continuous white noise:
+    /// `F P + P Fᵀ + ½ (2π n0)² Gq u e eᵀ = 0`.
+    pub fn continuous_covariance(&self) -> Covariance {
+        let road = &self.profile.parameters;
+        let intensity = 0.5
+            * (std::f64::consts::TAU * road.reference_frequency_per_m).powi(2)
+            * road.gq_m3()
+            * self.speed_m_per_s;
+        let mut q = Covariance::zeros();
+        q[(ROAD, ROAD)] = intensity;
+        solve_continuous_lyapunov(&self.system, &q)
+    }
+
+    /// Transition over `duration_s` within one cell: `q(τ) = Φ q(0) + Γ ξ`.
+    fn cell_transition(&self, duration_s: f64) -> (Covariance, SVector<f64, STATES>) {
+        let mut m = SMatrix::<f64, 6, 6>::zeros();
+        for r in 0..STATES {
+            for c in 0..STATES {
+                m[(r, c)] = self.system[(r, c)];
+            }
+        }
+        m[(ROAD, STATES)] = self.profile.noise_gain * self.speed_m_per_s;
+        let e = (m * duration_s).exp();
+        let phi = e.fixed_view::<STATES, STATES>(0, 0).into_owned();
+        let gamma = e.fixed_view::<STATES, 1>(0, STATES).into_owned();
+        (phi, gamma)
+    }
+
+    /// Exact stationary covariance of the held-noise system at the start of a cell:
+    /// `P0 = Φ P0 Φᵀ + Γ Γᵀ` over one cell of duration `dx / u`.
+    pub fn held_covariance_at_cell_start(&self) -> Covariance {
+        let cell_s = self.profile.parameters.cell_length_m / self.speed_m_per_s;
+        let (phi, gamma) = self.cell_transition(cell_s);
+        solve_discrete_lyapunov(&phi, &(gamma * gamma.transpose()))
+    }
+
+    /// Held-noise covariance averaged over the phases (seconds into a cell) that the samples
+    /// visit.
+    pub fn held_covariance_over_phases(&self, phases_s: &[f64]) -> Covariance {
+        let p0 = self.held_covariance_at_cell_start();
+        let mut sum = Covariance::zeros();
+        for &phase in phases_s {
+            let (phi, gamma) = self.cell_transition(phase);
+            sum += phi * p0 * phi.transpose() + gamma * gamma.transpose();
+        }
+        sum / phases_s.len().max(1) as f64
+    }
+}
+
+/// Solves `A P + P Aᵀ + Q = 0` by vectorization (stable `A`).
+pub fn solve_continuous_lyapunov<const N: usize>(
+    a: &SMatrix<f64, N, N>,
+    q: &SMatrix<f64, N, N>,
+) -> SMatrix<f64, N, N> {
+    let n2 = N * N;
+    let mut kron = DMatrix::<f64>::zeros(n2, n2);
+    // vec(A P + P Aᵀ) = (I ⊗ A + A ⊗ I) vec(P), column-major vec.
+    for i in 0..N {
+        for j in 0..N {
+            for k in 0..N {
+                kron[(j * N + i, j * N + k)] += a[(i, k)];
+                kron[(j * N + i, k * N + i)] += a[(j, k)];
+            }
+        }
+    }
+    let rhs = DVector::<f64>::from_iterator(n2, q.iter().map(|x| -x));
+    let solution = kron
+        .lu()
+        .solve(&rhs)
+        .unwrap_or_else(|| DVector::from_element(n2, f64::NAN));
+    let p = SMatrix::<f64, N, N>::from_iterator(solution.iter().copied());
+    (p + p.transpose()) * 0.5
+}
+
+/// Solves `P = Φ P Φᵀ + Q` by doubling (spectral radius of `Φ` below 1).
+pub fn solve_discrete_lyapunov<const N: usize>(
+    phi: &SMatrix<f64, N, N>,
+    q: &SMatrix<f64, N, N>,
+) -> SMatrix<f64, N, N> {
+    let mut p = *q;
+    let mut power = *phi;
+    for _ in 0..64 {
+        let next = p + power * p * power.transpose();
+        power = power * power;
+        let change = (next - p).norm();
+        p = next;
+        if change <= 1e-16 * p.norm() {
+            break;
+        }
+    }
+    (p + p.transpose()) * 0.5
+}

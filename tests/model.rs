@@ -1,0 +1,218 @@
+//! The quarter car against closed-form results: static equilibrium, the free vibration of
+//! the undamped system (mode shapes and frequencies in closed form), the characteristic
+//! polynomial of the damped system, the undamped step response, and the theory values of
+//! DESIGN.md for the stationary covariance.
+
+use quartercar::model::covariance::RoadResponse;
+use quartercar::model::{RoadParameters, Simulation, SuspensionParameters};
+
+fn nondefault() -> SuspensionParameters {
+    SuspensionParameters {
+        unsprung_mass_kg: 41.0,
+        sprung_mass_kg: 380.0,
+        tire_stiffness_n_per_m: 210_000.0,
+        suspension_stiffness_n_per_m: 23_500.0,
+        damping_n_s_per_m: 1_750.0,
+    }
+}
+
+fn undamped(p: SuspensionParameters) -> SuspensionParameters {
+    SuspensionParameters {
+        damping_n_s_per_m: 0.0,
+        ..p
+    }
+}
+
+/// Natural frequencies (rad/s) of the undamped 2-DOF system, from
+/// `m1 m2 ω⁴ - (m2 (ks + kw) + m1 ks) ω² + ks kw = 0`, with mode shapes `z1 / z2`.
+fn undamped_modes(p: &SuspensionParameters) -> [(f64, f64); 2] {
+    let (m1, m2) = (p.unsprung_mass_kg, p.sprung_mass_kg);
+    let (ks, kw) = (p.suspension_stiffness_n_per_m, p.tire_stiffness_n_per_m);
+    let a = m1 * m2;
+    let b = -(m2 * (ks + kw) + m1 * ks);
+    let c = ks * kw;
+    let disc = (b * b - 4.0 * a * c).sqrt();
+    let w2 = [(-b - disc) / (2.0 * a), (-b + disc) / (2.0 * a)];
+    // Body row: (ks - m2 ω²) z2 - ks z1 = 0  →  z1 / z2 = (ks - m2 ω²) / ks.
+    w2.map(|w2| (w2.sqrt(), (ks - m2 * w2) / ks))
+}
+
+#[test]
+fn rests_in_static_equilibrium_under_a_constant_road() {
+    for p in [SuspensionParameters::PAPER, nondefault()] {
+        let mut sim = Simulation::external(p, 0.0, 0.0);
+        let zg = 0.037;
+        for _ in 0..4000 {
+            sim.step(0.01, 20.0, zg, 0.0);
+        }
+        let o = sim.outputs(zg);
+        assert!(
+            (o.z1 - zg).abs() < 1e-12 && (o.z2 - zg).abs() < 1e-12,
+            "{o:?}"
+        );
+        assert!(
+            o.body_acceleration.abs() < 1e-9 && o.tire_dynamic_load.abs() < 1e-6,
+            "{o:?}"
+        );
+        // Started on the road: nothing moves beyond rounding.
+        let mut at_rest = Simulation::external(p, 0.0, zg);
+        at_rest.step(0.3, 20.0, zg, 0.0);
+        let o = at_rest.outputs(zg);
+        for (value, expected) in [(o.z1, zg), (o.z2, zg), (o.v1, 0.0), (o.v2, 0.0)] {
+            assert!((value - expected).abs() < 1e-12 * zg, "{o:?}");
+        }
+    }
+}
+
+#[test]
+fn undamped_modes_oscillate_at_their_closed_form_frequencies() {
+    for p in [SuspensionParameters::PAPER, nondefault()].map(undamped) {
+        for (omega, shape) in undamped_modes(&p) {
+            // Start displaced along the mode on a flat road: z(t) = φ cos(ω t).
+            let mut sim = Simulation::external(p, 0.0, 0.0);
+            let amplitude = 0.01;
+            sim.set_suspension_state([0.0, amplitude, 0.0, amplitude * shape]);
+            let h = 1e-3;
+            let mut worst: f64 = 0.0;
+            for k in 1..=3000 {
+                sim.step(h, 0.0, 0.0, 0.0);
+                let t = k as f64 * h;
+                let o = sim.outputs(0.0);
+                worst = worst
+                    .max((o.z2 - amplitude * (omega * t).cos()).abs())
+                    .max((o.z1 - amplitude * shape * (omega * t).cos()).abs());
+            }
+            assert!(
+                worst < 1e-10 * amplitude.max(amplitude * shape.abs()),
+                "ω {omega}: {worst}"
+            );
+        }
+    }
+}
+
+#[test]
+fn eigenvalues_of_a_are_the_roots_of_the_characteristic_polynomial() {
+    for p in [SuspensionParameters::PAPER, nondefault()] {
+        let a = p.state_space().a;
+        let eigenvalues = a.complex_eigenvalues();
+        let (m1, m2) = (p.unsprung_mass_kg, p.sprung_mass_kg);
+        let (ks, kw, c) = (
+            p.suspension_stiffness_n_per_m,
+            p.tire_stiffness_n_per_m,
+            p.damping_n_s_per_m,
+        );
+        // det(λ² M + λ C + K) = m1 m2 λ⁴ + c (m1 + m2) λ³ + (m2 (ks + kw) + m1 ks) λ² + c kw λ + ks kw
+        let coefficients = [
+            m1 * m2,
+            c * (m1 + m2),
+            m2 * (ks + kw) + m1 * ks,
+            c * kw,
+            ks * kw,
+        ];
+        for lambda in eigenvalues.iter() {
+            let value = coefficients
+                .iter()
+                .fold(nalgebra::Complex::new(0.0, 0.0), |acc, &k| acc * lambda + k);
+            let scale = coefficients
+                .iter()
+                .enumerate()
+                .map(|(i, k)| k.abs() * lambda.norm().powi(4 - i as i32))
+                .fold(0.0, f64::max);
+            assert!(value.norm() < 1e-10 * scale, "λ {lambda}: {value}");
+            assert!(lambda.re < 0.0, "damped system must be stable: {lambda}");
+        }
+        // The free response decays at the rates and frequencies of the eigenvalues: a mode's
+        // damping ratio ζ = -Re λ / |λ| lies in (0, 1) for this underdamped suspension.
+        for lambda in eigenvalues.iter() {
+            let zeta = -lambda.re / lambda.norm();
+            assert!(zeta > 0.0 && zeta < 1.0, "ζ {zeta}");
+        }
+        // Body mode near the paper's 1 Hz design target (paper, Eq. 1) for its defaults.
+        if p == SuspensionParameters::PAPER {
+            let slowest = eigenvalues
+                .iter()
+                .map(|l| l.norm() / std::f64::consts::TAU)
+                .fold(f64::INFINITY, f64::min);
+            assert!((0.9..1.1).contains(&slowest), "body frequency {slowest} Hz");
+        }
+    }
+}
+
+#[test]
+fn undamped_step_in_zg_follows_the_modal_solution() {
+    for p in [SuspensionParameters::PAPER, nondefault()].map(undamped) {
+        let step = 0.02;
+        let [(w1, s1), (w2, s2)] = undamped_modes(&p);
+        // z(t) = step + a1 φ1 cos(ω1 t) + a2 φ2 cos(ω2 t) with z(0) = 0: solve for a1, a2.
+        // φ = [z2, z1] = [1, s].
+        let det = s2 - s1;
+        let a1 = (-step * s2 + step) / det;
+        let a2 = (step * s1 - step) / det;
+        let mut sim = Simulation::external(p, 0.0, 0.0);
+        let h = 7e-4;
+        for k in 1..=5000 {
+            sim.step(h, 0.0, step, 0.0);
+            let t = k as f64 * h;
+            let z2 = step + a1 * (w1 * t).cos() + a2 * (w2 * t).cos();
+            let z1 = step + a1 * s1 * (w1 * t).cos() + a2 * s2 * (w2 * t).cos();
+            let o = sim.outputs(step);
+            assert!(
+                (o.z2 - z2).abs() < 1e-10 * step,
+                "t {t}: z2 {} vs {z2}",
+                o.z2
+            );
+            assert!(
+                (o.z1 - z1).abs() < 1e-10 * step,
+                "t {t}: z1 {} vs {z1}",
+                o.z1
+            );
+        }
+    }
+}
+
+#[test]
+fn stepping_is_exact_for_any_step_size() {
+    let p = nondefault();
+    let zg = |k: usize| 0.01 * ((k * 7919) % 13) as f64 / 13.0;
+    // Reference: ten substeps of 1 ms per 10 ms interval; test: one 10 ms step.
+    let mut fine = Simulation::external(p, 0.0, 0.0);
+    let mut coarse = Simulation::external(p, 0.0, 0.0);
+    for k in 0..500 {
+        for _ in 0..10 {
+            fine.step(1e-3, 20.0, zg(k), 0.0);
+        }
+        coarse.step(1e-2, 20.0, zg(k), 0.0);
+        let (a, b) = (fine.outputs(zg(k)), coarse.outputs(zg(k)));
+        assert!((a.tire_dynamic_load - b.tire_dynamic_load).abs() < 1e-9 * 500.0);
+        assert!((a.z2 - b.z2).abs() < 1e-9 * 0.01);
+    }
+}
+
+#[test]
+fn stationary_rms_matches_design_values() {
+    // DESIGN.md: paper defaults, class B, 20 m/s, continuous white noise.
+    let r = RoadResponse::new(SuspensionParameters::PAPER, RoadParameters::PAPER, 20.0);
+    let rms = r.rms(&r.continuous_covariance());
+    assert!((rms.body_acceleration - 0.5635).abs() < 1e-4, "{rms:?}");
+    assert!(
+        (rms.suspension_deflection - 5.131e-3).abs() < 1e-6,
+        "{rms:?}"
+    );
+    assert!((rms.tire_dynamic_load - 354.8).abs() < 0.1, "{rms:?}");
+    assert!((rms.road_displacement - 10.03e-3).abs() < 1e-5, "{rms:?}");
+    // The road's own variance is n0² Gq π / (2 n1).
+    let sigma_z = (0.1f64.powi(2) * 64e-6 * std::f64::consts::PI / (2.0 * 0.01)).sqrt();
+    assert!((rms.road_displacement - sigma_z).abs() < 1e-12);
+    // Held noise lowers the RMS as DESIGN.md tabulates (dx = 0.1 m).
+    for (speed, a_drop, f_drop) in [(10.0, 1.9, 7.4), (20.0, 0.5, 3.4), (30.0, 0.2, 2.2)] {
+        let r = RoadResponse::new(SuspensionParameters::PAPER, RoadParameters::PAPER, speed);
+        let continuous = r.rms(&r.continuous_covariance());
+        let phases: Vec<f64> = (0..64)
+            .map(|i| (i as f64 + 0.5) / 64.0 * 0.1 / speed)
+            .collect();
+        let held = r.rms(&r.held_covariance_over_phases(&phases));
+        let drop = |h: f64, c: f64| 100.0 * (1.0 - h / c);
+        assert!((drop(held.body_acceleration, continuous.body_acceleration) - a_drop).abs() < 0.1);
+        assert!((drop(held.tire_dynamic_load, continuous.tire_dynamic_load) - f_drop).abs() < 0.1);
+    }
+}
