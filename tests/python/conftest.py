@@ -1,0 +1,152 @@
+"""Shared helpers: the packaged FMU, and an instance wrapper around fmpy's FMU2Slave that
+captures the log and sets and gets variables by name."""
+
+import ctypes
+import os
+import pathlib
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMU_PATH = pathlib.Path(os.environ.get("QUARTERCAR_FMU", ROOT / "target" / "fmu" / "QuarterCar.fmu"))
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    assert FMU_PATH.exists(), f"{FMU_PATH} is missing: run ./scripts/build-fmu"
+    return str(FMU_PATH)
+
+
+@pytest.fixture(scope="session")
+def model_description(fmu_path):
+    return fmpy.read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu_path, tmp_path_factory):
+    return fmpy.extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("QuarterCar")))
+
+
+class Instance:
+    """One FMU instance driven through fmpy's FMU2Slave, with its log captured."""
+
+    def __init__(self, model_description, unzipdir, name="car", logging_on=False):
+        self.md = model_description
+        self.variables = {v.name: v for v in model_description.modelVariables}
+        self.messages = []
+
+        def log(environment, instance, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self._callbacks = fmi2CallbackFunctions()
+        self._callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        self.slave = FMU2Slave(
+            guid=model_description.guid,
+            unzipDirectory=unzipdir,
+            modelIdentifier=model_description.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self.slave.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
+        self.time = 0.0
+
+    def vr(self, name):
+        return self.variables[name].valueReference
+
+    def set(self, **values):
+        """Sets variables by name (use road_class for road.class: dots become underscores)."""
+        for key, value in values.items():
+            name = key.replace("__", ".")
+            variable = self.variables[name]
+            if variable.type == "Integer":
+                self.slave.setInteger([variable.valueReference], [int(value)])
+            else:
+                self.slave.setReal([variable.valueReference], [float(value)])
+
+    def set_by_name(self, name, value):
+        self.set(**{name.replace(".", "__"): value})
+
+    def get(self, *names):
+        values = []
+        for name in names:
+            variable = self.variables[name]
+            if variable.type == "Integer":
+                values.append(self.slave.getInteger([variable.valueReference])[0])
+            else:
+                values.append(self.slave.getReal([variable.valueReference])[0])
+        return values[0] if len(values) == 1 else values
+
+    def initialize(self, start_values=None, stop_time=None):
+        self.slave.setupExperiment(startTime=0.0, stopTime=stop_time)
+        self.slave.enterInitializationMode()
+        for name, value in (start_values or {}).items():
+            self.set_by_name(name, value)
+        self.slave.exitInitializationMode()
+        self.time = 0.0
+        return self
+
+    def step(self, h):
+        self.slave.doStep(self.time, h)
+        self.time += h
+
+    def errors(self):
+        return [m for s, c, m in self.messages if s >= 3]
+
+    def free(self):
+        self.slave.terminate()
+        self.slave.fmi2FreeInstance(self.slave.component)
+
+
+@pytest.fixture
+def make_instance(model_description, unzipdir):
+    made = []
+
+    def make(start_values=None, name="car", initialize=True, logging_on=False):
+        instance = Instance(model_description, unzipdir, name=name, logging_on=logging_on)
+        made.append(instance)
+        if initialize:
+            instance.initialize(start_values)
+        return instance
+
+    yield make
+    for instance in made:
+        try:
+            instance.slave.fmi2FreeInstance(instance.slave.component)
+        except Exception:
+            pass
+
+
+def exact_solution(params, zg_values, steps, initial_zg=None):
+    """Independent exact solution of the quarter car with zg held over each step: scipy's
+    matrix exponential of the augmented system [[A, B], [0, 0]], from static equilibrium on
+    initial_zg (default zg_values[0]). Returns (a, d, F) after each step, with zg the value of the next step
+    (what the FMU reports once the importer has set the next input)."""
+    from scipy.linalg import expm
+
+    m1, m2, kw, ks, c = (params[k] for k in ("m1", "m2", "kw", "ks", "c"))
+    A = np.array(
+        [
+            [-c / m2, -ks / m2, c / m2, ks / m2],
+            [1, 0, 0, 0],
+            [c / m1, ks / m1, -c / m1, -(ks + kw) / m1],
+            [0, 0, 1, 0],
+        ]
+    )
+    B = np.array([0, 0, kw / m1, 0])
+    M = np.zeros((5, 5))
+    M[:4, :4] = A
+    M[:4, 4] = B
+    z0 = zg_values[0] if initial_zg is None else initial_zg
+    x = np.array([0.0, z0, 0.0, z0])
+    rows = []
+    for zg, h in zip(zg_values, steps):
+        E = expm(M * h)
+        x = E[:4, :4] @ x + E[:4, 4] * zg
+        rows.append(x.copy())
+    return np.array(rows), A
+
+
+PAPER = {"m1": 32.5, "m2": 435.0, "kw": 192000.0, "ks": 17155.7, "c": 2165.5}
+NONDEFAULT = {"m1": 41.0, "m2": 380.0, "kw": 210000.0, "ks": 23500.0, "c": 1750.0}
