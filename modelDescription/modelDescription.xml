@@ -36,6 +36,9 @@
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="m3"><BaseUnit m="3"/></Unit>
     <Unit name="1/m"><BaseUnit m="-1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <!-- The vibration dose value's unit has a fractional exponent, which BaseUnit cannot hold. -->
+    <Unit name="m/s1.75"/>
   </UnitDefinitions>
 
   <LogCategories>
@@ -103,6 +106,62 @@
       <Real unit="m/s"/></ScalarVariable>
     <!-- 28 --><ScalarVariable name="roadPosition" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Position of the wheel on the road: road.offset plus the distance travelled">
       <Real unit="m"/></ScalarVariable>
+    <!-- 29 --><ScalarVariable name="stats.interval" valueReference="50" causality="parameter" variability="fixed" description="Sampling interval of the running statistics and comfort measures, on the FMU's own time grid (the paper's 0.005 s)">
+      <Real unit="s" start="0.005" min="0"/></ScalarVariable>
+    <!-- 30 --><ScalarVariable name="stats.start" valueReference="51" causality="parameter" variability="fixed" description="Time of the first statistics sample">
+      <Real unit="s" start="0"/></ScalarVariable>
+    <!-- 31 --><ScalarVariable name="suspension.travelLimit" valueReference="52" causality="parameter" variability="fixed" description="Suspension travel limit for suspension.limitHits (0.08 m: our assumption)">
+      <Real unit="m" start="0.08" min="0"/></ScalarVariable>
+    <!-- 32 --><ScalarVariable name="tire.staticLoad" valueReference="53" causality="calculatedParameter" variability="fixed" initial="calculated" description="Static tire load (m1 + m2) g, g = 9.80665 m/s2">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 33 --><ScalarVariable name="stats.bodyAcceleration.mean" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Mean of |body acceleration| over the samples so far">
+      <Real unit="m/s2"/></ScalarVariable>
+    <!-- 34 --><ScalarVariable name="stats.bodyAcceleration.std" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Standard deviation (n - 1) of |body acceleration| over the samples so far">
+      <Real unit="m/s2"/></ScalarVariable>
+    <!-- 35 --><ScalarVariable name="stats.bodyAcceleration.max" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Maximum of |body acceleration| over the samples so far">
+      <Real unit="m/s2"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="stats.bodyAcceleration.rms" valueReference="63" causality="output" variability="continuous" initial="calculated" description="RMS of body acceleration over the samples so far">
+      <Real unit="m/s2"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="stats.suspensionDeflection.mean" valueReference="64" causality="output" variability="continuous" initial="calculated" description="Mean of |suspension deflection| over the samples so far">
+      <Real unit="m"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="stats.suspensionDeflection.std" valueReference="65" causality="output" variability="continuous" initial="calculated" description="Standard deviation (n - 1) of |suspension deflection| over the samples so far">
+      <Real unit="m"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="stats.suspensionDeflection.max" valueReference="66" causality="output" variability="continuous" initial="calculated" description="Maximum of |suspension deflection| over the samples so far">
+      <Real unit="m"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="stats.suspensionDeflection.rms" valueReference="67" causality="output" variability="continuous" initial="calculated" description="RMS of suspension deflection over the samples so far">
+      <Real unit="m"/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="stats.tireDynamicLoad.mean" valueReference="68" causality="output" variability="continuous" initial="calculated" description="Mean of |tire dynamic load| over the samples so far">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="stats.tireDynamicLoad.std" valueReference="69" causality="output" variability="continuous" initial="calculated" description="Standard deviation (n - 1) of |tire dynamic load| over the samples so far">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="stats.tireDynamicLoad.max" valueReference="70" causality="output" variability="continuous" initial="calculated" description="Maximum of |tire dynamic load| over the samples so far">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="stats.tireDynamicLoad.rms" valueReference="71" causality="output" variability="continuous" initial="calculated" description="RMS of tire dynamic load over the samples so far">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="stats.sampleCount" valueReference="72" causality="output" variability="discrete" initial="calculated" description="Number of statistics samples taken so far">
+      <Integer/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="comfort.weightedAcceleration" valueReference="73" causality="output" variability="continuous" initial="calculated" description="Body acceleration weighted by ISO 2631-1 Wk (vertical, seated)">
+      <Real unit="m/s2"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="comfort.weightedRms" valueReference="74" causality="output" variability="continuous" initial="calculated" description="ISO 2631-1 frequency-weighted RMS acceleration aw over the samples so far">
+      <Real unit="m/s2"/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="comfort.vdv" valueReference="75" causality="output" variability="continuous" initial="calculated" description="ISO 2631-1 vibration dose value (sum of aw^4 dt over the samples)^(1/4)">
+      <Real unit="m/s1.75"/></ScalarVariable>
+    <!-- 49 --><ScalarVariable name="comfort.class" valueReference="76" causality="output" variability="discrete" initial="calculated" description="ISO 2631-1 Annex C comfort band of comfort.weightedRms: 1 below 0.315 m/s2 (not uncomfortable), 2 below 0.63, 3 below 1.0, 4 below 1.6, 5 below 2.5, 6 at or above 2.5 (extremely uncomfortable)">
+      <Integer min="1" max="6"/></ScalarVariable>
+    <!-- 50 --><ScalarVariable name="analytic.bodyAccelerationRms" valueReference="80" causality="output" variability="continuous" initial="calculated" description="Stationary RMS body acceleration on the generated road (continuous white noise, no bump), from the Lyapunov equation">
+      <Real unit="m/s2"/></ScalarVariable>
+    <!-- 51 --><ScalarVariable name="analytic.suspensionDeflectionRms" valueReference="81" causality="output" variability="continuous" initial="calculated" description="Stationary RMS suspension deflection on the generated road">
+      <Real unit="m"/></ScalarVariable>
+    <!-- 52 --><ScalarVariable name="analytic.tireDynamicLoadRms" valueReference="82" causality="output" variability="continuous" initial="calculated" description="Stationary RMS tire dynamic load on the generated road">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 53 --><ScalarVariable name="analytic.roadRms" valueReference="83" causality="output" variability="continuous" initial="calculated" description="Stationary RMS of the generated road">
+      <Real unit="m"/></ScalarVariable>
+    <!-- 54 --><ScalarVariable name="analytic.weightedRms" valueReference="84" causality="output" variability="continuous" initial="calculated" description="Stationary ISO 2631-1 weighted RMS body acceleration on the generated road">
+      <Real unit="m/s2"/></ScalarVariable>
+    <!-- 55 --><ScalarVariable name="tire.liftOffCount" valueReference="85" causality="output" variability="discrete" initial="calculated" description="Number of times the tire left the road (tireDynamicLoad above tire.staticLoad) at a statistics sample">
+      <Integer/></ScalarVariable>
+    <!-- 56 --><ScalarVariable name="suspension.limitHits" valueReference="86" causality="output" variability="discrete" initial="calculated" description="Number of times |suspensionDeflection| went beyond suspension.travelLimit at a statistics sample">
+      <Integer/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -116,6 +175,30 @@
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies="19" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="19" dependenciesKind="dependent"/>
+      <Unknown index="52" dependencies="19" dependenciesKind="dependent"/>
+      <Unknown index="53" dependencies="19" dependenciesKind="dependent"/>
+      <Unknown index="54" dependencies="19" dependenciesKind="dependent"/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="9" dependencies="7 8"/>
@@ -128,6 +211,31 @@
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies="14"/>
+      <Unknown index="32" dependencies="1 2"/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

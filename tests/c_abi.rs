@@ -168,7 +168,12 @@ impl Fmu {
 
     fn new() -> Fmu {
         let (component, log, callbacks) = Fmu::try_new("car", contract::GUID, 1, false);
-        assert!(!component.is_null());
+        assert!(
+            !component.is_null(),
+            "{:?} refused this build's GUID: the library is stale, run ./scripts/build-fmu first ({:?})",
+            library_path(),
+            log.0.lock().unwrap()
+        );
         Fmu {
             component,
             log,

@@ -4,7 +4,7 @@
 //! DESIGN.md for the stationary covariance.
 
 use quartercar::model::covariance::RoadResponse;
-use quartercar::model::{RoadParameters, Simulation, SuspensionParameters};
+use quartercar::model::{RoadParameters, SamplingPlan, Simulation, SuspensionParameters};
 
 fn nondefault() -> SuspensionParameters {
     SuspensionParameters {
@@ -40,7 +40,7 @@ fn undamped_modes(p: &SuspensionParameters) -> [(f64, f64); 2] {
 #[test]
 fn rests_in_static_equilibrium_under_a_constant_road() {
     for p in [SuspensionParameters::PAPER, nondefault()] {
-        let mut sim = Simulation::external(p, 0.0, 0.0);
+        let mut sim = Simulation::external(p, 0.0, 0.0, 0.0, SamplingPlan::paper(&p));
         let zg = 0.037;
         for _ in 0..4000 {
             sim.step(0.01, 20.0, zg, 0.0);
@@ -55,7 +55,7 @@ fn rests_in_static_equilibrium_under_a_constant_road() {
             "{o:?}"
         );
         // Started on the road: nothing moves beyond rounding.
-        let mut at_rest = Simulation::external(p, 0.0, zg);
+        let mut at_rest = Simulation::external(p, 0.0, zg, 0.0, SamplingPlan::paper(&p));
         at_rest.step(0.3, 20.0, zg, 0.0);
         let o = at_rest.outputs(zg);
         for (value, expected) in [(o.z1, zg), (o.z2, zg), (o.v1, 0.0), (o.v2, 0.0)] {
@@ -69,7 +69,7 @@ fn undamped_modes_oscillate_at_their_closed_form_frequencies() {
     for p in [SuspensionParameters::PAPER, nondefault()].map(undamped) {
         for (omega, shape) in undamped_modes(&p) {
             // Start displaced along the mode on a flat road: z(t) = φ cos(ω t).
-            let mut sim = Simulation::external(p, 0.0, 0.0);
+            let mut sim = Simulation::external(p, 0.0, 0.0, 0.0, SamplingPlan::paper(&p));
             let amplitude = 0.01;
             sim.set_suspension_state([0.0, amplitude, 0.0, amplitude * shape]);
             let h = 1e-3;
@@ -148,7 +148,7 @@ fn undamped_step_in_zg_follows_the_modal_solution() {
         let det = s2 - s1;
         let a1 = (-step * s2 + step) / det;
         let a2 = (step * s1 - step) / det;
-        let mut sim = Simulation::external(p, 0.0, 0.0);
+        let mut sim = Simulation::external(p, 0.0, 0.0, 0.0, SamplingPlan::paper(&p));
         let h = 7e-4;
         for k in 1..=5000 {
             sim.step(h, 0.0, step, 0.0);
@@ -175,8 +175,8 @@ fn stepping_is_exact_for_any_step_size() {
     let p = nondefault();
     let zg = |k: usize| 0.01 * ((k * 7919) % 13) as f64 / 13.0;
     // Reference: ten substeps of 1 ms per 10 ms interval; test: one 10 ms step.
-    let mut fine = Simulation::external(p, 0.0, 0.0);
-    let mut coarse = Simulation::external(p, 0.0, 0.0);
+    let mut fine = Simulation::external(p, 0.0, 0.0, 0.0, SamplingPlan::paper(&p));
+    let mut coarse = Simulation::external(p, 0.0, 0.0, 0.0, SamplingPlan::paper(&p));
     for k in 0..500 {
         for _ in 0..10 {
             fine.step(1e-3, 20.0, zg(k), 0.0);
@@ -215,4 +215,71 @@ fn stationary_rms_matches_design_values() {
         assert!((drop(held.body_acceleration, continuous.body_acceleration) - a_drop).abs() < 0.1);
         assert!((drop(held.tire_dynamic_load, continuous.tire_dynamic_load) - f_drop).abs() < 0.1);
     }
+}
+
+#[test]
+fn wk_weighting_matches_the_tabulated_iso_2631_values() {
+    use quartercar::model::comfort::{comfort_class, WkFilter};
+    // ISO 2631-1:1997 Table 3, |Wk| × 1000 (rounded to three digits there).
+    let table = [
+        (0.5, 418.0),
+        (1.0, 482.0),
+        (2.0, 531.0),
+        (4.0, 967.0),
+        (6.3, 1054.0),
+        (8.0, 1036.0),
+        (12.5, 902.0),
+        (20.0, 636.0),
+        (31.5, 405.0),
+        (80.0, 132.0),
+    ];
+    let wk = WkFilter::iso_2631();
+    for (f, expected) in table {
+        let got = 1000.0 * wk.magnitude(f);
+        assert!(
+            (got - expected).abs() <= 0.01 * expected,
+            "{f} Hz: {got} vs {expected}"
+        );
+    }
+    assert!(wk.a.complex_eigenvalues().iter().all(|l| l.re < 0.0));
+    assert_eq!(comfort_class(0.0), 1);
+    assert_eq!(comfort_class(0.3149), 1);
+    assert_eq!(comfort_class(0.315), 2);
+    assert_eq!(comfort_class(0.9), 3);
+    assert_eq!(comfort_class(1.2), 4);
+    assert_eq!(comfort_class(2.0), 5);
+    assert_eq!(comfort_class(2.5), 6);
+}
+
+#[test]
+fn running_statistics_match_a_direct_computation() {
+    use quartercar::model::statistics::RunningStatistics;
+    let values: Vec<f64> = (0..1000)
+        .map(|k| ((k * 37 % 101) as f64 - 50.0) * 0.013)
+        .collect();
+    let mut running = RunningStatistics::default();
+    values.iter().for_each(|&v| running.push(v));
+    let n = values.len() as f64;
+    let mean = values.iter().map(|v| v.abs()).sum::<f64>() / n;
+    let std = (values.iter().map(|v| (v.abs() - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let rms = (values.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+    let max = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!((running.mean_abs() - mean).abs() < 1e-13);
+    assert!((running.std_abs() - std).abs() < 1e-13);
+    assert!((running.rms() - rms).abs() < 1e-13);
+    assert_eq!(running.max_abs(), max);
+}
+
+#[test]
+fn analytic_rms_is_the_design_value_and_zero_standing() {
+    use quartercar::model::covariance::analytic_rms;
+    let rms = analytic_rms(&SuspensionParameters::PAPER, &RoadParameters::PAPER, 20.0);
+    assert!((rms.body_acceleration - 0.5635).abs() < 1e-4, "{rms:?}");
+    assert!((rms.tire_dynamic_load - 354.8).abs() < 0.1, "{rms:?}");
+    // Weighting lowers the RMS: most body acceleration sits near the 1 Hz body mode, where
+    // |Wk| is about 0.5.
+    assert!(rms.weighted_acceleration > 0.2 * rms.body_acceleration);
+    assert!(rms.weighted_acceleration < rms.body_acceleration);
+    let standing = analytic_rms(&SuspensionParameters::PAPER, &RoadParameters::PAPER, 0.0);
+    assert_eq!(standing.body_acceleration, 0.0);
 }

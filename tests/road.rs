@@ -4,7 +4,7 @@
 
 use quartercar::model::covariance::RoadResponse;
 use quartercar::model::{
-    BumpParameters, RoadClass, RoadParameters, RoadProfile, RoadWalker, Simulation,
+    BumpParameters, RoadClass, RoadParameters, RoadProfile, RoadWalker, SamplingPlan, Simulation,
     SuspensionParameters,
 };
 use std::f64::consts::PI;
@@ -185,13 +185,20 @@ fn batch_mean_square(samples: &[f64], batches: usize) -> MeanSquare {
 #[test]
 fn long_runs_have_the_held_noise_stationary_covariance() {
     let suspension = SuspensionParameters::PAPER;
-    let sample_s = 0.005;
     let distance_m = 150_000.0;
     let settle_s = 20.0;
     for class in 1..=4u8 {
         for speed in [10.0, 20.0, 30.0] {
             let parameters = road(class, 100 + i32::from(class) * 10 + speed as i32);
-            let mut sim = Simulation::generated(suspension, parameters, BumpParameters::NONE);
+            // Two samples per noise cell, at phases 0 and half a cell: the held-noise theory
+            // must average over both. (Steps aligned with cells keep this long run fast.)
+            let sample_s = parameters.cell_length_m / speed / 2.0;
+            let plan = SamplingPlan {
+                interval_s: sample_s,
+                ..SamplingPlan::paper(&suspension)
+            };
+            let mut sim =
+                Simulation::generated(suspension, parameters, BumpParameters::NONE, 0.0, plan);
             let steps = (distance_m / speed / sample_s) as usize;
             let settle = (settle_s / sample_s) as usize;
             let mut series: [Vec<f64>; 4] = Default::default();

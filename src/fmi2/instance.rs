@@ -6,7 +6,11 @@ use super::settings::Settings;
 use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
-use crate::model::{Outputs, RoadSource, Simulation};
+use crate::model::covariance::{analytic_rms, AnalyticRms};
+use crate::model::{Outputs, RoadParameters, RoadSource, Simulation, SuspensionParameters};
+
+/// The analytic stationary RMS, with the inputs it was computed for.
+type AnalyticCache = Option<((SuspensionParameters, RoadParameters, u64), AnalyticRms)>;
 
 /// A refused or failed call: the status to return and the message to log.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,6 +56,8 @@ pub struct Instance {
     /// fmi2Get* and rebuilt when a value changes.
     simulation: Option<Simulation>,
     simulation_is_stale: bool,
+    /// Computed when first read after a parameter or the speed changed.
+    analytic: AnalyticCache,
     time_s: f64,
     start_time_s: f64,
     stop_time_s: Option<f64>,
@@ -68,6 +74,7 @@ impl Instance {
             settings: Settings::default(),
             simulation: None,
             simulation_is_stale: true,
+            analytic: None,
             time_s: 0.0,
             start_time_s: 0.0,
             stop_time_s: None,
@@ -140,7 +147,7 @@ impl Instance {
                 "fmi2ExitInitializationMode: {e}; still in initialization mode"
             ))
         })?;
-        self.simulation = Some(self.settings.build_simulation());
+        self.simulation = Some(self.settings.build_simulation(self.time_s));
         self.simulation_is_stale = false;
         self.state = FmiState::StepComplete;
         self.info(&format!(
@@ -290,12 +297,29 @@ impl Instance {
             self.settings.validate_all().map_err(|e| {
                 Failure::error(format!("the initial outputs cannot be computed: {e}"))
             })?;
-            self.simulation = Some(self.settings.build_simulation());
+            self.simulation = Some(self.settings.build_simulation(self.time_s));
             self.simulation_is_stale = false;
         }
         match &self.simulation {
             Some(simulation) => Ok(simulation.outputs(self.settings.zg_m)),
             None => Err(Failure::error("no outputs before initialization mode")),
+        }
+    }
+
+    /// The analytic stationary RMS for the current parameters and speed (cached).
+    fn analytic(&mut self) -> AnalyticRms {
+        let key = (
+            self.settings.suspension,
+            self.settings.road(),
+            self.settings.speed_m_per_s.to_bits(),
+        );
+        match &self.analytic {
+            Some((cached, rms)) if *cached == key => *rms,
+            _ => {
+                let rms = analytic_rms(&key.0, &key.1, self.settings.speed_m_per_s);
+                self.analytic = Some((key, rms));
+                rms
+            }
         }
     }
 
@@ -310,6 +334,24 @@ impl Instance {
                 })?;
                 continue;
             }
+            if matches!(
+                value_reference,
+                vr::ANALYTIC_BODY_ACCELERATION_RMS
+                    | vr::ANALYTIC_SUSPENSION_DEFLECTION_RMS
+                    | vr::ANALYTIC_TIRE_DYNAMIC_LOAD_RMS
+                    | vr::ANALYTIC_ROAD_RMS
+                    | vr::ANALYTIC_WEIGHTED_RMS
+            ) {
+                let rms = self.analytic();
+                *value = match value_reference {
+                    vr::ANALYTIC_BODY_ACCELERATION_RMS => rms.body_acceleration,
+                    vr::ANALYTIC_SUSPENSION_DEFLECTION_RMS => rms.suspension_deflection,
+                    vr::ANALYTIC_TIRE_DYNAMIC_LOAD_RMS => rms.tire_dynamic_load,
+                    vr::ANALYTIC_ROAD_RMS => rms.road_displacement,
+                    _ => rms.weighted_acceleration,
+                };
+                continue;
+            }
             let o = match outputs {
                 Some(o) => o,
                 None => {
@@ -318,6 +360,11 @@ impl Instance {
                     o
                 }
             };
+            let simulation = self
+                .simulation
+                .as_ref()
+                .ok_or_else(|| Failure::error("no outputs before initialization mode"))?;
+            let stats = simulation.statistics();
             *value = match value_reference {
                 vr::BODY_ACCELERATION => o.body_acceleration,
                 vr::SUSPENSION_DEFLECTION => o.suspension_deflection,
@@ -328,6 +375,21 @@ impl Instance {
                 vr::V1 => o.v1,
                 vr::V2 => o.v2,
                 vr::ROAD_POSITION => o.road_position,
+                vr::STATS_BODY_ACCELERATION_MEAN => stats.body_acceleration.mean_abs(),
+                vr::STATS_BODY_ACCELERATION_STD => stats.body_acceleration.std_abs(),
+                vr::STATS_BODY_ACCELERATION_MAX => stats.body_acceleration.max_abs(),
+                vr::STATS_BODY_ACCELERATION_RMS => stats.body_acceleration.rms(),
+                vr::STATS_SUSPENSION_DEFLECTION_MEAN => stats.suspension_deflection.mean_abs(),
+                vr::STATS_SUSPENSION_DEFLECTION_STD => stats.suspension_deflection.std_abs(),
+                vr::STATS_SUSPENSION_DEFLECTION_MAX => stats.suspension_deflection.max_abs(),
+                vr::STATS_SUSPENSION_DEFLECTION_RMS => stats.suspension_deflection.rms(),
+                vr::STATS_TIRE_DYNAMIC_LOAD_MEAN => stats.tire_dynamic_load.mean_abs(),
+                vr::STATS_TIRE_DYNAMIC_LOAD_STD => stats.tire_dynamic_load.std_abs(),
+                vr::STATS_TIRE_DYNAMIC_LOAD_MAX => stats.tire_dynamic_load.max_abs(),
+                vr::STATS_TIRE_DYNAMIC_LOAD_RMS => stats.tire_dynamic_load.rms(),
+                vr::COMFORT_WEIGHTED_ACCELERATION => simulation.weighted_acceleration(),
+                vr::COMFORT_WEIGHTED_RMS => stats.weighted_rms(),
+                vr::COMFORT_VDV => stats.vibration_dose_value(),
                 _ => {
                     return Err(Failure::error(format!(
                         "output {} is declared but not computed",
@@ -343,10 +405,30 @@ impl Instance {
     pub fn get_integer(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
             let variable = self.variable(value_reference, ValueType::Integer)?;
-            *value = self
-                .settings
-                .integer(value_reference)
-                .ok_or_else(|| Failure::error(format!("{} has no value here", variable.name)))?;
+            if variable.causality != Causality::Output {
+                *value = self.settings.integer(value_reference).ok_or_else(|| {
+                    Failure::error(format!("{} has no value here", variable.name))
+                })?;
+                continue;
+            }
+            self.current_outputs()?;
+            let stats = self
+                .simulation
+                .as_ref()
+                .ok_or_else(|| Failure::error("no outputs before initialization mode"))?
+                .statistics();
+            *value = match value_reference {
+                vr::STATS_SAMPLE_COUNT => i32::try_from(stats.sample_count()).unwrap_or(i32::MAX),
+                vr::COMFORT_CLASS => stats.comfort_class(),
+                vr::TIRE_LIFT_OFF_COUNT => stats.lift_off_count,
+                vr::SUSPENSION_LIMIT_HITS => stats.limit_hits,
+                _ => {
+                    return Err(Failure::error(format!(
+                        "output {} is declared but not computed",
+                        variable.name
+                    )))
+                }
+            };
         }
         Ok(fmi2Status::fmi2OK)
     }
@@ -379,8 +461,23 @@ impl Instance {
             .simulation
             .as_mut()
             .ok_or_else(|| Failure::error("fmi2DoStep: not initialized"))?;
-        simulation.step(step_s, settings.speed_m_per_s, settings.zg_m, 0.0);
+        let events = simulation.step(step_s, settings.speed_m_per_s, settings.zg_m, 0.0);
         self.time_s = end_s;
-        Ok(fmi2Status::fmi2OK)
+        let mut status = fmi2Status::fmi2OK;
+        if let Some(at) = events.first_lift_off_s {
+            status = fmi2Status::fmi2Warning;
+            self.logger.log(status, Category::Warning, &format!(
+                "at t = {at} s the tire left the road for the first time: tireDynamicLoad exceeded tire.staticLoad = {} N, so the contact force would be negative and the linear model (paper assumption 3) no longer holds; tire.liftOffCount counts such episodes",
+                settings.suspension.static_tire_load_n()
+            ));
+        }
+        if let Some(at) = events.first_limit_hit_s {
+            status = fmi2Status::fmi2Warning;
+            self.logger.log(status, Category::Warning, &format!(
+                "at t = {at} s |suspensionDeflection| exceeded suspension.travelLimit = {} m for the first time; suspension.limitHits counts such episodes",
+                settings.travel_limit_m
+            ));
+        }
+        Ok(status)
     }
 }

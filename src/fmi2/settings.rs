@@ -2,7 +2,8 @@
 //! model's parameter types, with the refusal rules of each variable.
 
 use crate::contract::{vr, Start, ValueType, VARIABLES};
-use crate::model::parameters::{require_finite, require_non_negative};
+use crate::model::parameters::{require_finite, require_non_negative, require_positive};
+use crate::model::SamplingPlan;
 use crate::model::{
     BumpParameters, ParameterError, RoadClass, RoadParameters, RoadSource, Simulation,
     SuspensionParameters,
@@ -23,6 +24,12 @@ pub struct Settings {
     pub road: RoadParameters,
     /// `bump.*`.
     pub bump: BumpParameters,
+    /// `stats.interval`, s.
+    pub stats_interval_s: f64,
+    /// `stats.start`, s.
+    pub stats_start_s: f64,
+    /// `suspension.travelLimit`, m.
+    pub travel_limit_m: f64,
     /// Input `zg`, m.
     pub zg_m: f64,
     /// Input `speed`, m/s.
@@ -39,6 +46,9 @@ impl Default for Settings {
             road_gq_custom_m3: 0.0,
             road: RoadParameters::PAPER,
             bump: BumpParameters::PAPER,
+            stats_interval_s: 0.0,
+            stats_start_s: 0.0,
+            travel_limit_m: 0.0,
             zg_m: 0.0,
             speed_m_per_s: 0.0,
         };
@@ -74,6 +84,9 @@ impl Settings {
             vr::BUMP_HEIGHT => &mut s.bump.height_m,
             vr::BUMP_START => &mut s.bump.start_m,
             vr::BUMP_LENGTH => &mut s.bump.length_m,
+            vr::STATS_INTERVAL => &mut s.stats_interval_s,
+            vr::STATS_START => &mut s.stats_start_s,
+            vr::SUSPENSION_TRAVEL_LIMIT => &mut s.travel_limit_m,
             vr::ZG => &mut s.zg_m,
             vr::SPEED => &mut s.speed_m_per_s,
             _ => return None,
@@ -91,8 +104,10 @@ impl Settings {
 
     /// The settable or calculated Real `value_reference`, if it is one.
     pub fn real(&self, value_reference: u32) -> Option<f64> {
-        if value_reference == vr::ROAD_GQ {
-            return Some(self.road().gq_m3());
+        match value_reference {
+            vr::ROAD_GQ => return Some(self.road().gq_m3()),
+            vr::TIRE_STATIC_LOAD => return Some(self.suspension.static_tire_load_n()),
+            _ => {}
         }
         let mut copy = *self;
         copy.real_slot(value_reference).map(|v| *v)
@@ -164,6 +179,9 @@ impl Settings {
         require_non_negative("road.GqCustom", self.road_gq_custom_m3)?;
         self.road().validate()?;
         self.bump.validate()?;
+        require_positive("stats.interval", self.stats_interval_s)?;
+        require_finite("stats.start", self.stats_start_s)?;
+        require_non_negative("suspension.travelLimit", self.travel_limit_m)?;
         require_finite("zg", self.zg_m)?;
         require_non_negative("speed", self.speed_m_per_s)
     }
@@ -177,13 +195,31 @@ impl Settings {
         Ok(())
     }
 
-    /// The simulation these settings describe, at its start (call after [`Self::validate_all`]).
-    pub fn build_simulation(&self) -> Simulation {
+    /// Where and how the statistics are sampled.
+    pub fn sampling_plan(&self) -> SamplingPlan {
+        SamplingPlan {
+            start_s: self.stats_start_s,
+            interval_s: self.stats_interval_s,
+            static_load_n: self.suspension.static_tire_load_n(),
+            travel_limit_m: self.travel_limit_m,
+        }
+    }
+
+    /// The simulation these settings describe, starting at `start_s` (call after
+    /// [`Self::validate_all`]).
+    pub fn build_simulation(&self, start_s: f64) -> Simulation {
+        let plan = self.sampling_plan();
         match self.road_source() {
-            RoadSource::External => {
-                Simulation::external(self.suspension, self.road.offset_m, self.zg_m)
+            RoadSource::External => Simulation::external(
+                self.suspension,
+                self.road.offset_m,
+                self.zg_m,
+                start_s,
+                plan,
+            ),
+            RoadSource::Generated => {
+                Simulation::generated(self.suspension, self.road(), self.bump, start_s, plan)
             }
-            RoadSource::Generated => Simulation::generated(self.suspension, self.road(), self.bump),
         }
     }
 }

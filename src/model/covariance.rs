@@ -5,6 +5,7 @@
 //!
 //! State `q = [z2', z2, z1', z1, zn]`, `q' = F q + g ξ` with `zn' = -2π n1 u zn + β u ξ`.
 
+use super::comfort::{WkFilter, WK_STATES};
 use super::parameters::{RoadParameters, SuspensionParameters};
 use super::road::RoadProfile;
 use super::suspension::{BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY};
@@ -182,4 +183,63 @@ pub fn solve_discrete_lyapunov<const N: usize>(
         }
     }
     (p + p.transpose()) * 0.5
+}
+
+/// Stationary RMS of every output, with the ISO 2631-1 weighted acceleration, for continuous
+/// white noise (what the `analytic.*` outputs report).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AnalyticRms {
+    /// Body acceleration, m/s².
+    pub body_acceleration: f64,
+    /// Suspension deflection, m.
+    pub suspension_deflection: f64,
+    /// Tire dynamic load, N.
+    pub tire_dynamic_load: f64,
+    /// Road displacement, m.
+    pub road_displacement: f64,
+    /// Wk-weighted body acceleration, m/s².
+    pub weighted_acceleration: f64,
+}
+
+const WITH_WK: usize = STATES + WK_STATES;
+
+/// The stationary RMS on the generated road (no bump) at `speed_m_per_s`; all zero at speed 0
+/// (a standing vehicle sees a constant road).
+pub fn analytic_rms(
+    suspension: &SuspensionParameters,
+    road: &RoadParameters,
+    speed_m_per_s: f64,
+) -> AnalyticRms {
+    if speed_m_per_s <= 0.0 {
+        return AnalyticRms::default();
+    }
+    let response = RoadResponse::new(*suspension, *road, speed_m_per_s);
+    let wk = WkFilter::iso_2631();
+    let mut system = SMatrix::<f64, WITH_WK, WITH_WK>::zeros();
+    for r in 0..STATES {
+        for c in 0..STATES {
+            system[(r, c)] = response.system[(r, c)];
+        }
+    }
+    wk.write_rows(&mut system, STATES, suspension);
+    let intensity = 0.5
+        * (std::f64::consts::TAU * road.reference_frequency_per_m).powi(2)
+        * road.gq_m3()
+        * speed_m_per_s;
+    let mut q = SMatrix::<f64, WITH_WK, WITH_WK>::zeros();
+    q[(ROAD, ROAD)] = intensity;
+    let p = solve_continuous_lyapunov(&system, &q);
+    let suspension_part = p.fixed_view::<STATES, STATES>(0, 0).into_owned();
+    let rms = response.rms(&suspension_part);
+    let wk_part = p
+        .fixed_view::<WK_STATES, WK_STATES>(STATES, STATES)
+        .into_owned();
+    let weighted = (wk.c.transpose() * wk_part * wk.c)[(0, 0)].max(0.0).sqrt();
+    AnalyticRms {
+        body_acceleration: rms.body_acceleration,
+        suspension_deflection: rms.suspension_deflection,
+        tire_dynamic_load: rms.tire_dynamic_load,
+        road_displacement: rms.road_displacement,
+        weighted_acceleration: weighted,
+    }
 }

@@ -1,11 +1,13 @@
 //! The physics, in pure Rust with no FFI: validated parameters, the quarter-car state space,
 //! exact stepping by matrix exponential, and the ISO 8608 road generator.
 
+pub mod comfort;
 pub mod covariance;
 pub mod exact;
 pub mod parameters;
 pub mod road;
 pub mod simulation;
+pub mod statistics;
 pub mod suspension;
 
 pub use parameters::{
@@ -13,3 +15,4 @@ pub use parameters::{
 };
 pub use road::{NoiseStream, RoadProfile, RoadWalker};
 pub use simulation::{Outputs, RoadSource, Simulation};
+pub use statistics::{Events, SamplingPlan, Statistics};

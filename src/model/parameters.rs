@@ -107,6 +107,14 @@ impl SuspensionParameters {
         damping_n_s_per_m: 2_165.5,
     };
 
+    /// Standard gravity, m/s² (for the static tire load).
+    pub const GRAVITY_M_PER_S2: f64 = 9.80665;
+
+    /// Static tire load `(m1 + m2) g`, N.
+    pub fn static_tire_load_n(&self) -> f64 {
+        (self.unsprung_mass_kg + self.sprung_mass_kg) * Self::GRAVITY_M_PER_S2
+    }
+
     /// Masses and stiffnesses > 0, damping >= 0, all finite.
     pub fn validate(&self) -> Result<(), ParameterError> {
         require_positive("m1", self.unsprung_mass_kg)?;

@@ -2,9 +2,11 @@
 //! external input `zg` (held, or ramped when its rate is given) or the generated ISO 8608 road
 //! with the bump.
 
+use super::comfort::{WkFilter, WK_STATES};
 use super::exact::TransitionCache;
 use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::road::{RoadProfile, RoadWalker};
+use super::statistics::{Events, Sample, SamplingPlan, Statistics};
 use super::suspension::{BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY};
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::TAU;
@@ -41,15 +43,18 @@ pub struct Outputs {
     pub road_position: f64,
 }
 
-/// External road: `y = [X, zg, zg']`, the input held (or ramped) over the step.
-const EXTERNAL_STATES: usize = 6;
+/// External road: `y = [X, zg, zg', w]`, the input held (or ramped) over the step, `w` the
+/// ISO 2631-1 Wk filter states.
+const EXTERNAL_STATES: usize = 6 + WK_STATES;
 const EXTERNAL_ROAD: usize = 4;
 const EXTERNAL_ROAD_RATE: usize = 5;
+const EXTERNAL_WK: usize = 6;
 
-/// Generated road: `y = [X, zn, bc, bs, ξ, hb]`; `zg = zn + hb - bc`, with `zn` the filtered
+/// Generated road: `y = [X, zn, bc, bs, ξ, hb, w]`; `zg = zn + hb - bc`, with `zn` the filtered
 /// noise, `(bc, bs) = hb (cos θ, sin θ)` the bump's phase `θ = 2π (x - start) / L`, `ξ` the
-/// held noise and `hb` half the bump height (0 outside the bump).
-const GENERATED_STATES: usize = 9;
+/// held noise, `hb` half the bump height (0 outside the bump) and `w` the Wk filter states.
+const GENERATED_STATES: usize = 9 + WK_STATES;
+const GENERATED_WK: usize = 9;
 const ROAD_NOISE: usize = 4;
 const BUMP_COS: usize = 5;
 const BUMP_SIN: usize = 6;
@@ -92,34 +97,49 @@ enum Drive {
 #[derive(Debug, Clone)]
 pub struct Simulation {
     suspension: SuspensionParameters,
+    wk: WkFilter,
     offset_m: f64,
     distance_m: f64,
+    time_s: f64,
+    /// Kahan compensation of `time_s`: a sum of millions of steps stays on the sample grid.
+    time_compensation_s: f64,
+    statistics: Statistics,
     drive: Drive,
 }
 
 impl Simulation {
-    /// A quarter car on the external road, in static equilibrium on `zg0`.
-    pub fn external(suspension: SuspensionParameters, offset_m: f64, zg0_m: f64) -> Self {
+    /// A quarter car on the external road, in static equilibrium on `zg0`, at `start_s`.
+    pub fn external(
+        suspension: SuspensionParameters,
+        offset_m: f64,
+        zg0_m: f64,
+        start_s: f64,
+        sampling: SamplingPlan,
+    ) -> Self {
         let mut y = SVector::zeros();
         y[BODY_DISPLACEMENT] = zg0_m;
         y[WHEEL_DISPLACEMENT] = zg0_m;
         y[EXTERNAL_ROAD] = zg0_m;
-        Self {
+        Self::start(
             suspension,
             offset_m,
-            distance_m: 0.0,
-            drive: Drive::External(ExternalDrive {
+            start_s,
+            sampling,
+            Drive::External(ExternalDrive {
                 y,
                 cache: TransitionCache::default(),
             }),
-        }
+        )
     }
 
-    /// A quarter car on the generated road, in static equilibrium on the road under it.
+    /// A quarter car on the generated road, in static equilibrium on the road under it, at
+    /// `start_s`.
     pub fn generated(
         suspension: SuspensionParameters,
         road: RoadParameters,
         bump: BumpParameters,
+        start_s: f64,
+        sampling: SamplingPlan,
     ) -> Self {
         let profile = RoadProfile::new(road);
         let dx = road.cell_length_m;
@@ -149,11 +169,12 @@ impl Simulation {
         let zg0 = y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS];
         y[BODY_DISPLACEMENT] = zg0;
         y[WHEEL_DISPLACEMENT] = zg0;
-        Self {
+        Self::start(
             suspension,
-            offset_m: road.offset_m,
-            distance_m: 0.0,
-            drive: Drive::Generated(Box::new(GeneratedDrive {
+            road.offset_m,
+            start_s,
+            sampling,
+            Drive::Generated(Box::new(GeneratedDrive {
                 profile,
                 bump,
                 walker,
@@ -162,7 +183,31 @@ impl Simulation {
                 y,
                 cache: TransitionCache::default(),
             })),
+        )
+    }
+
+    fn start(
+        suspension: SuspensionParameters,
+        offset_m: f64,
+        start_s: f64,
+        sampling: SamplingPlan,
+        drive: Drive,
+    ) -> Self {
+        let mut simulation = Self {
+            suspension,
+            wk: WkFilter::iso_2631(),
+            offset_m,
+            distance_m: 0.0,
+            time_s: start_s,
+            time_compensation_s: 0.0,
+            statistics: Statistics::new(sampling),
+            drive,
+        };
+        simulation.statistics.skip_before(start_s);
+        if simulation.statistics.next_time_s() <= start_s + simulation.statistics.tolerance_s() {
+            simulation.take_sample(&mut Events::default());
         }
+        simulation
     }
 
     /// Which road drives the tire.
@@ -178,12 +223,23 @@ impl Simulation {
         &self.suspension
     }
 
+    /// The simulation time, s.
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+
+    /// The running statistics.
+    pub fn statistics(&self) -> &Statistics {
+        &self.statistics
+    }
+
     /// Changes the (validated) suspension parameters between steps; the state is kept.
     pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
         if suspension == self.suspension {
             return;
         }
         self.suspension = suspension;
+        self.statistics.plan.static_load_n = suspension.static_tire_load_n();
         match &mut self.drive {
             Drive::External(d) => d.cache.clear(),
             Drive::Generated(d) => d.cache.clear(),
@@ -191,31 +247,103 @@ impl Simulation {
     }
 
     /// Advances by `step_s` with the speed held; for the external road `zg` starts the step at
-    /// `zg_m` and changes at `zg_rate_m_per_s` (0 holds it).
-    pub fn step(&mut self, step_s: f64, speed_m_per_s: f64, zg_m: f64, zg_rate_m_per_s: f64) {
+    /// `zg_m` and changes at `zg_rate_m_per_s` (0 holds it). The step is split at the
+    /// statistics grid, where samples are taken; returns first lift-off or limit hits.
+    pub fn step(
+        &mut self,
+        step_s: f64,
+        speed_m_per_s: f64,
+        zg_m: f64,
+        zg_rate_m_per_s: f64,
+    ) -> Events {
+        if let Drive::External(d) = &mut self.drive {
+            d.y[EXTERNAL_ROAD] = zg_m;
+            d.y[EXTERNAL_ROAD_RATE] = zg_rate_m_per_s;
+        }
+        let mut events = Events::default();
+        let start_s = self.time_s;
+        let corrected_step = step_s - self.time_compensation_s;
+        let end_s = start_s + corrected_step;
+        let compensation = (end_s - start_s) - corrected_step;
+        let tolerance = self
+            .statistics
+            .tolerance_s()
+            .max(4.0 * f64::EPSILON * end_s.abs());
+        // Durations are taken from `step_s` itself where possible, so that the common step
+        // reuses its cached transition matrix bit for bit.
+        let mut elapsed_s = 0.0;
+        loop {
+            let sample_s = self.statistics.next_time_s();
+            if sample_s > end_s + tolerance {
+                self.advance(step_s - elapsed_s, speed_m_per_s);
+                break;
+            }
+            // A sample due within rounding of the step's end is taken at the end: the whole
+            // step is integrated, no sliver of time is skipped or added.
+            let at_end = end_s - sample_s <= tolerance;
+            let piece_s = if at_end {
+                step_s - elapsed_s
+            } else {
+                (sample_s - start_s) - elapsed_s
+            };
+            self.advance(piece_s, speed_m_per_s);
+            elapsed_s += piece_s;
+            self.time_s = if at_end { end_s } else { sample_s };
+            self.take_sample(&mut events);
+            if at_end {
+                break;
+            }
+        }
+        self.time_s = end_s;
+        self.time_compensation_s = compensation;
+        self.distance_m += speed_m_per_s * step_s;
+        events
+    }
+
+    fn advance(&mut self, duration_s: f64, speed_m_per_s: f64) {
+        if duration_s <= 0.0 {
+            return;
+        }
         let suspension = self.suspension;
+        let wk = &self.wk;
         match &mut self.drive {
             Drive::External(d) => {
-                d.y[EXTERNAL_ROAD] = zg_m;
-                d.y[EXTERNAL_ROAD_RATE] = zg_rate_m_per_s;
-                d.cache.propagate(&mut d.y, step_s, 0.0, || {
-                    let mut m = SMatrix::zeros();
-                    suspension.write_augmented_rows(&mut m, &[(EXTERNAL_ROAD, 1.0)]);
-                    m[(EXTERNAL_ROAD, EXTERNAL_ROAD_RATE)] = 1.0;
-                    m
-                });
+                d.cache
+                    .propagate(&mut d.y, duration_s, 0.0, EXTERNAL_WK, || {
+                        let mut m = SMatrix::zeros();
+                        suspension.write_augmented_rows(&mut m, &[(EXTERNAL_ROAD, 1.0)]);
+                        m[(EXTERNAL_ROAD, EXTERNAL_ROAD_RATE)] = 1.0;
+                        wk.write_rows(&mut m, EXTERNAL_WK, &suspension);
+                        m
+                    });
             }
-            Drive::Generated(d) => d.advance(&suspension, speed_m_per_s, step_s),
+            Drive::Generated(d) => d.advance(&suspension, wk, speed_m_per_s, duration_s),
         }
-        self.distance_m += speed_m_per_s * step_s;
+    }
+
+    fn take_sample(&mut self, events: &mut Events) {
+        let x = self.suspension_state();
+        let p = &self.suspension;
+        let zg = self.road_in_effect();
+        let sample = Sample {
+            body_acceleration: p.body_acceleration(&x),
+            suspension_deflection: p.suspension_deflection(&x),
+            tire_dynamic_load: p.tire_dynamic_load(&x, zg),
+            weighted_acceleration: self.weighted_acceleration(),
+        };
+        self.statistics.take(sample, events);
+    }
+
+    fn state(&self) -> &[f64] {
+        match &self.drive {
+            Drive::External(d) => d.y.as_slice(),
+            Drive::Generated(d) => d.y.as_slice(),
+        }
     }
 
     /// The suspension state `[z2', z2, z1', z1]`.
     pub fn suspension_state(&self) -> [f64; 4] {
-        let y: &[f64] = match &self.drive {
-            Drive::External(d) => d.y.as_slice(),
-            Drive::Generated(d) => d.y.as_slice(),
-        };
+        let y = self.state();
         [y[0], y[1], y[2], y[3]]
     }
 
@@ -228,12 +356,30 @@ impl Simulation {
         y[..4].copy_from_slice(&x);
     }
 
+    /// The ISO 2631-1 Wk-weighted body acceleration now, m/s².
+    pub fn weighted_acceleration(&self) -> f64 {
+        let (y, first) = match &self.drive {
+            Drive::External(d) => (d.y.as_slice(), EXTERNAL_WK),
+            Drive::Generated(d) => (d.y.as_slice(), GENERATED_WK),
+        };
+        self.wk.output(&y[first..first + WK_STATES])
+    }
+
+    /// The road under the wheel as the model integrates it (for the external road the held
+    /// or ramped input).
+    fn road_in_effect(&self) -> f64 {
+        match &self.drive {
+            Drive::External(d) => d.y[EXTERNAL_ROAD],
+            Drive::Generated(d) => d.y[ROAD_NOISE] + d.y[BUMP_HALF_HEIGHT] - d.y[BUMP_COS],
+        }
+    }
+
     /// The road displacement in effect: `zg_input_m` for the external road, else the
     /// generated road (with the bump) under the wheel.
     pub fn road_displacement(&self, zg_input_m: f64) -> f64 {
         match &self.drive {
             Drive::External(_) => zg_input_m,
-            Drive::Generated(d) => d.y[ROAD_NOISE] + d.y[BUMP_HALF_HEIGHT] - d.y[BUMP_COS],
+            Drive::Generated(_) => self.road_in_effect(),
         }
     }
 
@@ -272,6 +418,7 @@ impl GeneratedDrive {
         profile: &RoadProfile,
         bump: &BumpParameters,
         suspension: &SuspensionParameters,
+        wk: &WkFilter,
         speed: f64,
     ) -> SMatrix<f64, GENERATED_STATES, GENERATED_STATES> {
         let mut m = SMatrix::zeros();
@@ -279,6 +426,7 @@ impl GeneratedDrive {
             &mut m,
             &[(ROAD_NOISE, 1.0), (BUMP_HALF_HEIGHT, 1.0), (BUMP_COS, -1.0)],
         );
+        wk.write_rows(&mut m, GENERATED_WK, suspension);
         // Along the road at speed u: d/dt = u d/dx.
         m[(ROAD_NOISE, ROAD_NOISE)] = -profile.decay_per_m * speed;
         m[(ROAD_NOISE, NOISE_INPUT)] = profile.noise_gain * speed;
@@ -290,15 +438,28 @@ impl GeneratedDrive {
         m
     }
 
-    fn propagate(&mut self, suspension: &SuspensionParameters, duration_s: f64, speed: f64) {
+    fn propagate(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        duration_s: f64,
+        speed: f64,
+    ) {
         let (profile, bump) = (&self.profile, &self.bump);
-        self.cache.propagate(&mut self.y, duration_s, speed, || {
-            Self::generator(profile, bump, suspension, speed)
-        });
+        self.cache
+            .propagate(&mut self.y, duration_s, speed, GENERATED_WK, || {
+                Self::generator(profile, bump, suspension, wk, speed)
+            });
     }
 
     /// Steps `step_s` at `speed`, split at cell boundaries and bump edges.
-    fn advance(&mut self, suspension: &SuspensionParameters, speed: f64, step_s: f64) {
+    fn advance(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        speed: f64,
+        step_s: f64,
+    ) {
         let dx = self.profile.parameters.cell_length_m;
         let tolerance = event_tolerance_m(dx);
         let mut remaining = step_s;
@@ -313,13 +474,13 @@ impl GeneratedDrive {
             };
             let to_event = to_cell.min(to_bump);
             if travel < to_event - tolerance {
-                self.propagate(suspension, remaining, speed);
+                self.propagate(suspension, wk, remaining, speed);
                 self.s_m += travel;
                 return;
             }
             let last = travel <= to_event + tolerance;
             let duration = if last { remaining } else { to_event / speed };
-            self.propagate(suspension, duration, speed);
+            self.propagate(suspension, wk, duration, speed);
             if to_cell <= to_event + tolerance {
                 self.walker.advance(&self.profile);
                 self.s_m = 0.0;

@@ -1,0 +1,218 @@
+//! Running statistics in constant memory, sampled on the FMU's own time grid: the paper's
+//! mean, standard deviation and maximum of absolute values, the RMS, the ISO 2631-1 weighted
+//! RMS and vibration dose value, and counts of tire lift-off and travel-limit hits.
+
+use super::comfort::comfort_class;
+
+/// Mean, standard deviation (n - 1) and maximum of `|x|`, and the RMS of `x` (Welford).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RunningStatistics {
+    count: u64,
+    mean_abs: f64,
+    sum_squared_deviation_abs: f64,
+    max_abs: f64,
+    mean_square: f64,
+}
+
+impl RunningStatistics {
+    /// Takes one sample.
+    pub fn push(&mut self, x: f64) {
+        self.count += 1;
+        let n = self.count as f64;
+        let magnitude = x.abs();
+        let delta = magnitude - self.mean_abs;
+        self.mean_abs += delta / n;
+        self.sum_squared_deviation_abs += delta * (magnitude - self.mean_abs);
+        self.max_abs = self.max_abs.max(magnitude);
+        self.mean_square += (x * x - self.mean_square) / n;
+    }
+
+    /// Number of samples.
+    pub fn count(&self) -> u64 {
+        self.count
+    }
+
+    /// Mean of `|x|` (0 before any sample).
+    pub fn mean_abs(&self) -> f64 {
+        self.mean_abs
+    }
+
+    /// Sample standard deviation of `|x|` with n - 1 (MATLAB's `std`; 0 below two samples).
+    pub fn std_abs(&self) -> f64 {
+        if self.count < 2 {
+            0.0
+        } else {
+            (self.sum_squared_deviation_abs / (self.count - 1) as f64)
+                .max(0.0)
+                .sqrt()
+        }
+    }
+
+    /// Maximum of `|x|`.
+    pub fn max_abs(&self) -> f64 {
+        self.max_abs
+    }
+
+    /// RMS of `x`.
+    pub fn rms(&self) -> f64 {
+        self.mean_square.max(0.0).sqrt()
+    }
+}
+
+/// Where the statistics are sampled and what counts as a limit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SamplingPlan {
+    /// Time of sample 0, s.
+    pub start_s: f64,
+    /// Time between samples, s (> 0).
+    pub interval_s: f64,
+    /// Static tire load, N: lift-off when the dynamic load exceeds it.
+    pub static_load_n: f64,
+    /// Suspension travel limit, m.
+    pub travel_limit_m: f64,
+}
+
+impl SamplingPlan {
+    /// The paper's sampling (every 0.005 s from 0) with our 0.08 m travel limit.
+    pub fn paper(suspension: &super::SuspensionParameters) -> Self {
+        Self {
+            start_s: 0.0,
+            interval_s: 0.005,
+            static_load_n: suspension.static_tire_load_n(),
+            travel_limit_m: 0.08,
+        }
+    }
+}
+
+/// What one sample saw.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Body acceleration, m/s².
+    pub body_acceleration: f64,
+    /// Suspension deflection, m.
+    pub suspension_deflection: f64,
+    /// Tire dynamic load, N.
+    pub tire_dynamic_load: f64,
+    /// Wk-weighted body acceleration, m/s².
+    pub weighted_acceleration: f64,
+}
+
+/// First occurrences worth a warning, with their times.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Events {
+    /// Time of the first tire lift-off, s.
+    pub first_lift_off_s: Option<f64>,
+    /// Time of the first travel-limit hit, s.
+    pub first_limit_hit_s: Option<f64>,
+}
+
+/// Everything the statistics outputs report.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Statistics {
+    /// The plan.
+    pub plan: SamplingPlan,
+    next_index: u64,
+    /// Body acceleration statistics.
+    pub body_acceleration: RunningStatistics,
+    /// Suspension deflection statistics.
+    pub suspension_deflection: RunningStatistics,
+    /// Tire dynamic load statistics.
+    pub tire_dynamic_load: RunningStatistics,
+    /// Weighted acceleration statistics (its RMS is aw).
+    pub weighted_acceleration: RunningStatistics,
+    /// `Σ aw⁴ Δt`, m⁴/s⁷.
+    pub fourth_power_dose: f64,
+    /// Lift-off episodes begun at a sample.
+    pub lift_off_count: i32,
+    /// Travel-limit episodes begun at a sample.
+    pub limit_hits: i32,
+    lifted: bool,
+    beyond_limit: bool,
+}
+
+impl Statistics {
+    /// No samples yet; sample 0 is due at `plan.start_s`.
+    pub fn new(plan: SamplingPlan) -> Self {
+        Self {
+            plan,
+            next_index: 0,
+            body_acceleration: RunningStatistics::default(),
+            suspension_deflection: RunningStatistics::default(),
+            tire_dynamic_load: RunningStatistics::default(),
+            weighted_acceleration: RunningStatistics::default(),
+            fourth_power_dose: 0.0,
+            lift_off_count: 0,
+            limit_hits: 0,
+            lifted: false,
+            beyond_limit: false,
+        }
+    }
+
+    /// Skips the samples due before `time_s` (a run that starts after `stats.start`).
+    pub fn skip_before(&mut self, time_s: f64) {
+        let tolerance = self.tolerance_s();
+        if self.next_time_s() < time_s - tolerance {
+            let behind = ((time_s - tolerance - self.plan.start_s) / self.plan.interval_s).ceil();
+            self.next_index = behind.max(0.0) as u64;
+        }
+    }
+
+    /// When the next sample is due, s.
+    pub fn next_time_s(&self) -> f64 {
+        self.plan.start_s + self.next_index as f64 * self.plan.interval_s
+    }
+
+    /// Times closer than this count as equal.
+    pub fn tolerance_s(&self) -> f64 {
+        1e-9 * self.plan.interval_s
+    }
+
+    /// Takes the sample due now.
+    pub fn take(&mut self, sample: Sample, events: &mut Events) {
+        let time = self.next_time_s();
+        self.next_index += 1;
+        self.body_acceleration.push(sample.body_acceleration);
+        self.suspension_deflection
+            .push(sample.suspension_deflection);
+        self.tire_dynamic_load.push(sample.tire_dynamic_load);
+        self.weighted_acceleration
+            .push(sample.weighted_acceleration);
+        self.fourth_power_dose += sample.weighted_acceleration.powi(4) * self.plan.interval_s;
+        let lifted = sample.tire_dynamic_load > self.plan.static_load_n;
+        if lifted && !self.lifted {
+            if self.lift_off_count == 0 {
+                events.first_lift_off_s = Some(time);
+            }
+            self.lift_off_count = self.lift_off_count.saturating_add(1);
+        }
+        self.lifted = lifted;
+        let beyond = sample.suspension_deflection.abs() > self.plan.travel_limit_m;
+        if beyond && !self.beyond_limit {
+            if self.limit_hits == 0 {
+                events.first_limit_hit_s = Some(time);
+            }
+            self.limit_hits = self.limit_hits.saturating_add(1);
+        }
+        self.beyond_limit = beyond;
+    }
+
+    /// Number of samples taken.
+    pub fn sample_count(&self) -> u64 {
+        self.body_acceleration.count()
+    }
+
+    /// ISO 2631-1 weighted RMS acceleration, m/s².
+    pub fn weighted_rms(&self) -> f64 {
+        self.weighted_acceleration.rms()
+    }
+
+    /// Vibration dose value `(Σ aw⁴ Δt)^(1/4)`, m/s^1.75.
+    pub fn vibration_dose_value(&self) -> f64 {
+        self.fourth_power_dose.powf(0.25)
+    }
+
+    /// ISO 2631-1 Annex C band of the weighted RMS (1..6).
+    pub fn comfort_class(&self) -> i32 {
+        comfort_class(self.weighted_rms())
+    }
+}
