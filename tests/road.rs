@@ -193,25 +193,28 @@ fn long_runs_have_the_held_noise_stationary_covariance() {
             // Two samples per noise cell, at phases 0 and half a cell: the held-noise theory
             // must average over both. (Steps aligned with cells keep this long run fast.)
             let sample_s = parameters.cell_length_m / speed / 2.0;
+            let steps = (distance_m / speed / sample_s) as usize;
+            let settle = (settle_s / sample_s) as usize;
+            // The FMU's own statistics sample the same instants as this test.
             let plan = SamplingPlan {
                 interval_s: sample_s,
+                start_s: settle as f64 * sample_s,
                 ..SamplingPlan::paper(&suspension)
             };
             let mut sim =
                 Simulation::generated(suspension, parameters, BumpParameters::NONE, 0.0, plan);
-            let steps = (distance_m / speed / sample_s) as usize;
-            let settle = (settle_s / sample_s) as usize;
-            let mut series: [Vec<f64>; 4] = Default::default();
+            let mut series: [Vec<f64>; 5] = Default::default();
             let mut phases = Vec::new();
             for k in 0..steps + settle {
                 sim.step(sample_s, speed, 0.0, 0.0);
-                if k >= settle {
+                if k + 1 >= settle {
                     let o = sim.outputs(0.0);
                     for (s, v) in series.iter_mut().zip([
                         o.body_acceleration,
                         o.suspension_deflection,
                         o.tire_dynamic_load,
                         o.road_displacement,
+                        sim.weighted_acceleration(),
                     ]) {
                         s.push(v);
                     }
@@ -228,15 +231,32 @@ fn long_runs_have_the_held_noise_stationary_covariance() {
                     }
                 }
             }
+            let stats = sim.statistics();
+            assert_eq!(stats.sample_count() as usize, series[0].len());
+            let direct_rms =
+                |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+            for (reported, samples) in [
+                (stats.body_acceleration.rms(), &series[0]),
+                (stats.suspension_deflection.rms(), &series[1]),
+                (stats.tire_dynamic_load.rms(), &series[2]),
+                (stats.weighted_rms(), &series[4]),
+            ] {
+                let direct = direct_rms(samples);
+                assert!(
+                    (reported - direct).abs() < 1e-9 * direct,
+                    "{reported} vs {direct}"
+                );
+            }
             let response = RoadResponse::new(suspension, parameters, speed);
             let held = response.held_covariance_over_phases(&phases);
-            let [a, d, f, z] = response.output_rows();
-            let theory = |row: &nalgebra::SVector<f64, 5>| (row.transpose() * held * row)[(0, 0)];
+            let [a, d, f, z, w] = response.output_rows();
+            let theory = |row: &nalgebra::SVector<f64, 13>| (row.transpose() * held * row)[(0, 0)];
             for (name, samples, row) in [
                 ("bodyAcceleration", &series[0], a),
                 ("suspensionDeflection", &series[1], d),
                 ("tireDynamicLoad", &series[2], f),
                 ("roadDisplacement", &series[3], z),
+                ("comfort.weightedAcceleration", &series[4], w),
             ] {
                 let measured = batch_mean_square(samples, 50);
                 let expected = theory(&row);

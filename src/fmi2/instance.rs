@@ -6,7 +6,7 @@ use super::settings::Settings;
 use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
-use crate::model::covariance::{analytic_rms, AnalyticRms};
+use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
 use crate::model::{Outputs, RoadParameters, RoadSource, Simulation, SuspensionParameters};
 
 /// The analytic stationary RMS, with the inputs it was computed for.

@@ -3,7 +3,8 @@
 //! the noise held over cells (what the generator produces). Long simulations are checked
 //! against these; the continuous values are the textbook stationary RMS.
 //!
-//! State `q = [z2', z2, z1', z1, zn]`, `q' = F q + g ξ` with `zn' = -2π n1 u zn + β u ξ`.
+//! State `q = [z2', z2, z1', z1, zn, w]`, `q' = F q + g ξ` with `zn' = -2π n1 u zn + β u ξ`
+//! and `w` the ISO 2631-1 Wk filter driven by the body acceleration.
 
 use super::comfort::{WkFilter, WK_STATES};
 use super::parameters::{RoadParameters, SuspensionParameters};
@@ -12,9 +13,11 @@ use super::suspension::{BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WH
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
 const ROAD: usize = 4;
-const STATES: usize = 5;
+const WK: usize = 5;
+const STATES: usize = 5 + WK_STATES;
+const WITH_NOISE: usize = STATES + 1;
 
-/// Covariance of `q = [z2', z2, z1', z1, zn]`.
+/// Covariance of `q = [z2', z2, z1', z1, zn, w]`.
 pub type Covariance = SMatrix<f64, STATES, STATES>;
 
 /// The stationary RMS of the outputs.
@@ -28,6 +31,8 @@ pub struct StationaryRms {
     pub tire_dynamic_load: f64,
     /// Road displacement, m.
     pub road_displacement: f64,
+    /// Wk-weighted body acceleration, m/s².
+    pub weighted_acceleration: f64,
 }
 
 /// The linear system of suspension and road filter at one speed.
@@ -47,6 +52,7 @@ impl RoadResponse {
         let mut system = SMatrix::<f64, STATES, STATES>::zeros();
         suspension.write_augmented_rows(&mut system, &[(ROAD, 1.0)]);
         system[(ROAD, ROAD)] = -profile.decay_per_m * speed_m_per_s;
+        WkFilter::iso_2631().write_rows(&mut system, WK, &suspension);
         Self {
             suspension,
             profile,
@@ -55,8 +61,8 @@ impl RoadResponse {
         }
     }
 
-    /// Row vectors giving `[a, d, F, zg]` from `q`.
-    pub fn output_rows(&self) -> [SVector<f64, STATES>; 4] {
+    /// Row vectors giving `[a, d, F, zg, aw]` from `q`.
+    pub fn output_rows(&self) -> [SVector<f64, STATES>; 5] {
         let p = &self.suspension;
         let (m2, ks, c, kw) = (
             p.sprung_mass_kg,
@@ -77,18 +83,24 @@ impl RoadResponse {
         load[ROAD] = -kw;
         let mut road = SVector::zeros();
         road[ROAD] = 1.0;
-        [acceleration, deflection, load, road]
+        let mut weighted = SVector::zeros();
+        let wk = WkFilter::iso_2631();
+        for i in 0..WK_STATES {
+            weighted[WK + i] = wk.c[i];
+        }
+        [acceleration, deflection, load, road, weighted]
     }
 
     /// RMS of the outputs for covariance `p`.
     pub fn rms(&self, p: &Covariance) -> StationaryRms {
-        let [a, d, f, z] = self.output_rows();
+        let [a, d, f, z, w] = self.output_rows();
         let rms = |row: &SVector<f64, STATES>| (row.transpose() * p * row)[(0, 0)].max(0.0).sqrt();
         StationaryRms {
             body_acceleration: rms(&a),
             suspension_deflection: rms(&d),
             tire_dynamic_load: rms(&f),
             road_displacement: rms(&z),
+            weighted_acceleration: rms(&w),
         }
     }
 
@@ -107,7 +119,7 @@ impl RoadResponse {
 
     /// Transition over `duration_s` within one cell: `q(τ) = Φ q(0) + Γ ξ`.
     fn cell_transition(&self, duration_s: f64) -> (Covariance, SVector<f64, STATES>) {
-        let mut m = SMatrix::<f64, 6, 6>::zeros();
+        let mut m = SMatrix::<f64, WITH_NOISE, WITH_NOISE>::zeros();
         for r in 0..STATES {
             for c in 0..STATES {
                 m[(r, c)] = self.system[(r, c)];
@@ -185,61 +197,23 @@ pub fn solve_discrete_lyapunov<const N: usize>(
     (p + p.transpose()) * 0.5
 }
 
-/// Stationary RMS of every output, with the ISO 2631-1 weighted acceleration, for continuous
-/// white noise (what the `analytic.*` outputs report).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct AnalyticRms {
-    /// Body acceleration, m/s².
-    pub body_acceleration: f64,
-    /// Suspension deflection, m.
-    pub suspension_deflection: f64,
-    /// Tire dynamic load, N.
-    pub tire_dynamic_load: f64,
-    /// Road displacement, m.
-    pub road_displacement: f64,
-    /// Wk-weighted body acceleration, m/s².
-    pub weighted_acceleration: f64,
-}
-
-const WITH_WK: usize = STATES + WK_STATES;
-
-/// The stationary RMS on the generated road (no bump) at `speed_m_per_s`; all zero at speed 0
-/// (a standing vehicle sees a constant road).
+/// The stationary RMS on the generated road (no bump) at `speed_m_per_s` for continuous
+/// white noise (what the `analytic.*` outputs report); all zero at speed 0 (a standing
+/// vehicle sees a constant road).
 pub fn analytic_rms(
     suspension: &SuspensionParameters,
     road: &RoadParameters,
     speed_m_per_s: f64,
-) -> AnalyticRms {
+) -> StationaryRms {
     if speed_m_per_s <= 0.0 {
-        return AnalyticRms::default();
+        return StationaryRms {
+            body_acceleration: 0.0,
+            suspension_deflection: 0.0,
+            tire_dynamic_load: 0.0,
+            road_displacement: 0.0,
+            weighted_acceleration: 0.0,
+        };
     }
     let response = RoadResponse::new(*suspension, *road, speed_m_per_s);
-    let wk = WkFilter::iso_2631();
-    let mut system = SMatrix::<f64, WITH_WK, WITH_WK>::zeros();
-    for r in 0..STATES {
-        for c in 0..STATES {
-            system[(r, c)] = response.system[(r, c)];
-        }
-    }
-    wk.write_rows(&mut system, STATES, suspension);
-    let intensity = 0.5
-        * (std::f64::consts::TAU * road.reference_frequency_per_m).powi(2)
-        * road.gq_m3()
-        * speed_m_per_s;
-    let mut q = SMatrix::<f64, WITH_WK, WITH_WK>::zeros();
-    q[(ROAD, ROAD)] = intensity;
-    let p = solve_continuous_lyapunov(&system, &q);
-    let suspension_part = p.fixed_view::<STATES, STATES>(0, 0).into_owned();
-    let rms = response.rms(&suspension_part);
-    let wk_part = p
-        .fixed_view::<WK_STATES, WK_STATES>(STATES, STATES)
-        .into_owned();
-    let weighted = (wk.c.transpose() * wk_part * wk.c)[(0, 0)].max(0.0).sqrt();
-    AnalyticRms {
-        body_acceleration: rms.body_acceleration,
-        suspension_deflection: rms.suspension_deflection,
-        tire_dynamic_load: rms.tire_dynamic_load,
-        road_displacement: rms.road_displacement,
-        weighted_acceleration: weighted,
-    }
+    response.rms(&response.continuous_covariance())
 }

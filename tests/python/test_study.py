@@ -140,7 +140,7 @@ def test_analytic_rms_agrees_with_scipys_lyapunov_solver(make_instance, speed):
     fmu = make_instance({**params, "speed": speed, "road.class": 3})
     expected = analytic_by_scipy(params, 256e-6, 0.1, 0.01, speed)
     for name, value in expected.items():
-        assert fmu.get(name) == pytest.approx(value, rel=1e-7), name
+        assert fmu.get(name) == pytest.approx(value, rel=1e-9), name
 
 
 def test_analytic_rms_follows_speed_and_is_zero_standing(make_instance):
