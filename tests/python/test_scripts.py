@@ -1,0 +1,31 @@
+"""The user-facing scripts run end to end on the packaged FMU."""
+
+import subprocess
+import sys
+
+from conftest import FMU_PATH, ROOT
+
+
+def test_baseline_prints_the_paper_tables_and_writes_plots(tmp_path):
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "baseline.py"), "--fmu", str(FMU_PATH), "--out", str(tmp_path)],
+        capture_output=True, text=True, check=True,
+    )
+    for needle in ["Table 3-style", "Table 5-style", "Table 9-style", "Average", "std", "max"]:
+        assert needle in result.stdout
+    for name in ["baseline.csv", "road_profile.png", "outputs.png"]:
+        assert (tmp_path / name).stat().st_size > 1000
+
+
+def test_paper_study_writes_the_report_and_plots(tmp_path):
+    subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "paper_study.py"), "--fmu", str(FMU_PATH), "--out", str(tmp_path), "--seeds", "3"],
+        capture_output=True, text=True, check=True,
+    )
+    report = (tmp_path / "report.md").read_text()
+    for table in [3, 4, 5, 6, 7, 8, 9, 10, 13, 14, 15]:
+        assert f"Table {table}-style" in report
+    for needle in ["Table 11", "30 km/h", "ISO 2631", "9 times", "stationary RMS (analytic)", "mean (paper)"]:
+        assert needle in report
+    pngs = list(tmp_path.glob("figure*.png"))
+    assert len(pngs) == 10 and all(p.stat().st_size > 1000 for p in pngs)
