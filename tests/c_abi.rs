@@ -559,33 +559,84 @@ fn debug_logging_categories_are_checked_and_messages_carry_no_percent() {
 }
 
 #[test]
-fn unsupported_capabilities_say_so() {
+fn fmu_state_round_trips_and_bad_state_pointers_are_refused() {
     let a = api();
     let fmu = Fmu::new();
     fmu.initialize(None);
     let c = fmu.component;
+    let step = |k: usize| (a.fmi2DoStep)(c, k as f64 * 0.004, 0.004, 0);
+    for k in 0..100 {
+        assert_eq!(step(k), OK);
+    }
     let mut state: *mut c_void = std::ptr::null_mut();
-    fmu.assert_refused(
-        (a.fmi2GetFMUstate)(c, &mut state),
-        &["canGetAndSetFMUstate"],
-    );
+    assert_eq!((a.fmi2GetFMUstate)(c, &mut state), OK);
+    assert!(!state.is_null());
     let mut size = 0usize;
-    fmu.assert_refused(
-        (a.fmi2SerializedFMUstateSize)(c, state, &mut size),
-        &["canSerializeFMUstate"],
-    );
-    let mut out = 0.0;
-    fmu.assert_refused(
-        (a.fmi2GetDirectionalDerivative)(c, &vr::TIRE_DYNAMIC_LOAD, 1, &vr::ZG, 1, &1.0, &mut out),
-        &["providesDirectionalDerivative"],
+    assert_eq!((a.fmi2SerializedFMUstateSize)(c, state, &mut size), OK);
+    let mut bytes = vec![0 as c_char; size];
+    assert_eq!(
+        (a.fmi2SerializeFMUstate)(c, state, bytes.as_mut_ptr(), size),
+        OK
     );
     fmu.assert_refused(
-        (a.fmi2SetRealInputDerivatives)(c, &vr::ZG, 1, &1, &1.0),
-        &["canInterpolateInputs"],
+        (a.fmi2SerializeFMUstate)(c, state, bytes.as_mut_ptr(), size - 1),
+        &["size"],
+    );
+    let trace = |from: usize| -> Vec<u64> {
+        (from..from + 300)
+            .map(|k| {
+                assert_eq!(step(k), OK);
+                fmu.get(vr::TIRE_DYNAMIC_LOAD).to_bits()
+            })
+            .collect()
+    };
+    let first = trace(100);
+    assert_eq!((a.fmi2SetFMUstate)(c, state), OK);
+    assert_eq!(trace(100), first, "rollback continues bit-identically");
+    // Through bytes, into a fresh state object.
+    let mut restored: *mut c_void = std::ptr::null_mut();
+    assert_eq!(
+        (a.fmi2DeSerializeFMUstate)(c, bytes.as_ptr(), size, &mut restored),
+        OK
+    );
+    assert_eq!((a.fmi2SetFMUstate)(c, restored), OK);
+    assert_eq!(
+        trace(100),
+        first,
+        "serialized round trip continues bit-identically"
+    );
+    // Corrupt, truncated and foreign bytes are refused and change nothing.
+    let mut corrupt = bytes.clone();
+    corrupt[size / 2] ^= 0x10;
+    let mut other: *mut c_void = std::ptr::null_mut();
+    fmu.assert_refused(
+        (a.fmi2DeSerializeFMUstate)(c, corrupt.as_ptr(), size, &mut other),
+        &["corrupted"],
     );
     fmu.assert_refused(
-        (a.fmi2GetRealOutputDerivatives)(c, &vr::Z1, 1, &1, &mut out),
-        &["maxOutputDerivativeOrder"],
+        (a.fmi2DeSerializeFMUstate)(c, bytes.as_ptr(), size - 9, &mut other),
+        &["bytes"],
+    );
+    let foreign = vec![7 as c_char; size];
+    fmu.assert_refused(
+        (a.fmi2DeSerializeFMUstate)(c, foreign.as_ptr(), size, &mut other),
+        &["not a serialized"],
+    );
+    assert!(other.is_null());
+    let mut not_a_state = [0u64; 64];
+    fmu.assert_refused(
+        (a.fmi2SetFMUstate)(c, not_a_state.as_mut_ptr() as *mut c_void),
+        &["not one made"],
+    );
+    fmu.assert_refused((a.fmi2SetFMUstate)(c, std::ptr::null_mut()), &["NULL"]);
+    fmu.assert_refused((a.fmi2GetFMUstate)(c, std::ptr::null_mut()), &["NULL"]);
+    assert_eq!((a.fmi2FreeFMUstate)(c, &mut state), OK);
+    assert!(state.is_null());
+    assert_eq!((a.fmi2FreeFMUstate)(c, &mut restored), OK);
+    assert_eq!(
+        (a.fmi2FreeFMUstate)(c, &mut state),
+        OK,
+        "freeing NULL is a no-op"
     );
     let mut status = 0;
     assert_eq!((a.fmi2GetStatus)(c, 0, &mut status), DISCARD);
@@ -593,6 +644,55 @@ fn unsupported_capabilities_say_so() {
     assert_eq!((a.fmi2GetBooleanStatus)(c, 3, &mut terminated), OK);
     assert_eq!(terminated, 0);
     fmu.take_messages();
+}
+
+#[test]
+fn derivatives_and_interpolation_refuse_what_they_cannot_do() {
+    let a = api();
+    let fmu = Fmu::new();
+    assert_eq!(fmu.set_integer(vr::ROAD_SOURCE, 1), OK);
+    fmu.initialize(None);
+    let c = fmu.component;
+    let mut out = 0.0;
+    assert_eq!(
+        (a.fmi2GetDirectionalDerivative)(c, &vr::TIRE_DYNAMIC_LOAD, 1, &vr::ZG, 1, &1.0, &mut out),
+        OK
+    );
+    assert_eq!(out, -192_000.0);
+    fmu.assert_refused(
+        (a.fmi2GetDirectionalDerivative)(c, &vr::TIRE_DYNAMIC_LOAD, 1, &vr::KS, 1, &1.0, &mut out),
+        &["ks", "not a known"],
+    );
+    fmu.assert_refused(
+        (a.fmi2GetDirectionalDerivative)(c, &vr::KS, 1, &vr::ZG, 1, &1.0, &mut out),
+        &["ks", "not an unknown"],
+    );
+    fmu.assert_refused(
+        (a.fmi2SetRealInputDerivatives)(c, &vr::SPEED, 1, &1, &1.0),
+        &["speed"],
+    );
+    fmu.assert_refused(
+        (a.fmi2SetRealInputDerivatives)(c, &vr::ZG, 1, &3, &1.0),
+        &["order 3"],
+    );
+    fmu.assert_refused(
+        (a.fmi2SetRealInputDerivatives)(c, &vr::M1, 1, &1, &1.0),
+        &["m1"],
+    );
+    assert_eq!((a.fmi2SetRealInputDerivatives)(c, &vr::ZG, 1, &1, &0.5), OK);
+    assert_eq!(
+        (a.fmi2GetRealOutputDerivatives)(c, &vr::ROAD_DISPLACEMENT, 1, &1, &mut out),
+        OK
+    );
+    assert_eq!(out, 0.5);
+    fmu.assert_refused(
+        (a.fmi2GetRealOutputDerivatives)(c, &vr::Z1, 1, &3, &mut out),
+        &["order 3"],
+    );
+    fmu.assert_refused(
+        (a.fmi2GetRealOutputDerivatives)(c, &vr::KS, 1, &1, &mut out),
+        &["not an output"],
+    );
 }
 
 #[test]

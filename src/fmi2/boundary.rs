@@ -3,6 +3,7 @@
 //! a logged message, and catches any panic (returning `fmi2Fatal`) so that none crosses into
 //! the importer. No panic hook is installed: that would be process-wide.
 
+use super::capabilities::{SavedState, STATE_MAGIC};
 use super::instance::{CallResult, Failure, Instance, MAGIC};
 use super::logging::Category;
 use super::state::{FmiState, Function};
@@ -37,6 +38,23 @@ pub unsafe fn live_instance(component: fmi2Component) -> Option<*mut Instance> {
     // SAFETY: non-NULL and aligned; the caller promises readable memory. The mark is read
     // before anything else is trusted.
     if unsafe { (*pointer).magic } != MAGIC {
+        return None;
+    }
+    Some(pointer)
+}
+
+/// The saved state behind `state`, or `None` for NULL, a misaligned pointer, or memory that
+/// does not carry a saved state's mark.
+///
+/// # Safety
+/// `state` must be NULL or point to readable memory of at least a `SavedState`'s size.
+pub unsafe fn live_saved_state(state: *mut std::ffi::c_void) -> Option<*mut SavedState> {
+    let pointer = state as *mut SavedState;
+    if pointer.is_null() || !pointer.is_aligned() {
+        return None;
+    }
+    // SAFETY: non-NULL and aligned; the mark is read before anything else is trusted.
+    if unsafe { (*pointer).magic } != STATE_MAGIC {
         return None;
     }
     Some(pointer)

@@ -1,7 +1,10 @@
 //! The 34 `fmi2*` functions of the FMI 2.0 common and Co-Simulation interfaces. Each one
 //! enters through `boundary.rs`; none lets a panic out.
 
-use super::boundary::{input_slice, live_instance, output_slice, output_value, with_instance};
+use super::boundary::{
+    input_slice, live_instance, live_saved_state, output_slice, output_value, with_instance,
+};
+use super::capabilities::SavedState;
 use super::instance::{Failure, Instance};
 use super::logging::{log_to, sanitize, Category, Logger};
 use super::state::Function;
@@ -23,12 +26,6 @@ unsafe fn string_argument(text: fmi2String, what: &str) -> Result<String, String
     Ok(unsafe { CStr::from_ptr(text) }
         .to_string_lossy()
         .into_owned())
-}
-
-fn not_supported(what: &str, flag: &str) -> Result<fmi2Status, Failure> {
-    Err(Failure::error(format!(
-        "{what} is not supported by this FMU ({flag}=\"false\" in modelDescription.xml)"
-    )))
 }
 
 /// `fmi2GetTypesPlatform`.
@@ -407,114 +404,244 @@ pub unsafe extern "C" fn fmi2SetString(
     })
 }
 
-/// `fmi2GetFMUstate`: not supported yet.
+/// Stores `saved` where `state` points: over a live saved state there, else in a new one.
+///
+/// # Safety
+/// `state` must be a valid pointer to an `fmi2FMUstate` (checked non-NULL by the caller).
+unsafe fn store_state(state: *mut fmi2FMUstate, saved: SavedState) {
+    // SAFETY: `state` is writable; a previous value is reused only if it carries the mark.
+    unsafe {
+        match live_saved_state(*state) {
+            Some(existing) => *existing = saved,
+            None => *state = Box::into_raw(Box::new(saved)) as fmi2FMUstate,
+        }
+    }
+}
+
+/// The live saved state behind `state`, or a refusal.
+///
+/// # Safety
+/// As for `live_saved_state`.
+unsafe fn saved_state<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, Failure> {
+    // SAFETY: forwarded contract; the mark is checked first.
+    match unsafe { live_saved_state(state) } {
+        Some(pointer) => Ok(unsafe { &*pointer }),
+        None => Err(Failure::error(
+            "the FMU state is NULL or not one made by this FMU (fmi2GetFMUstate or fmi2DeSerializeFMUstate)",
+        )),
+    }
+}
+
+/// `fmi2GetFMUstate`: saves everything that determines the future.
+///
+/// # Safety
+/// `state` must point to an `fmi2FMUstate` (NULL or a previous state).
 #[no_mangle]
-pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, _state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Function::FmuState, |_| {
-        not_supported("fmi2GetFMUstate", "canGetAndSetFMUstate")
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance(c, Function::FmuState, |instance| {
+        // SAFETY: the importer's writable pointer.
+        let _ = unsafe { output_value(state, "FMUstate")? };
+        // SAFETY: checked non-NULL above.
+        unsafe { store_state(state, instance.save()) };
+        Ok(fmi2Status::fmi2OK)
     })
 }
 
-/// `fmi2SetFMUstate`: not supported yet.
+/// `fmi2SetFMUstate`: restores a saved state, bit for bit.
+///
+/// # Safety
+/// `state` must be a state from `fmi2GetFMUstate` or `fmi2DeSerializeFMUstate`.
 #[no_mangle]
-pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, _state: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Function::FmuState, |_| {
-        not_supported("fmi2SetFMUstate", "canGetAndSetFMUstate")
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with_instance(c, Function::FmuState, |instance| {
+        // SAFETY: the importer's state pointer, mark-checked.
+        let saved = unsafe { saved_state(state)? }.clone();
+        instance.restore(&saved)
     })
 }
 
-/// `fmi2FreeFMUstate`: not supported yet.
+/// `fmi2FreeFMUstate`: frees a saved state and sets the pointer to NULL.
+///
+/// # Safety
+/// `state` must point to an `fmi2FMUstate`.
 #[no_mangle]
-pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, _state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Function::FmuState, |_| {
-        not_supported("fmi2FreeFMUstate", "canGetAndSetFMUstate")
-    })
-}
-
-/// `fmi2SerializedFMUstateSize`: not supported yet.
-#[no_mangle]
-pub extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
-    _state: fmi2FMUstate,
-    _size: *mut usize,
+    state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(c, Function::FmuState, |_| {
-        not_supported("fmi2SerializedFMUstateSize", "canSerializeFMUstate")
+        // SAFETY: the importer's writable pointer.
+        let slot = unsafe { output_value(state, "FMUstate")? };
+        if slot.is_null() {
+            return Ok(fmi2Status::fmi2OK);
+        }
+        // SAFETY: mark-checked; the mark is cleared before the box made by us is dropped.
+        match unsafe { live_saved_state(*slot) } {
+            Some(pointer) => unsafe {
+                (*pointer).magic = 0;
+                drop(Box::from_raw(pointer));
+            },
+            None => {
+                return Err(Failure::error(
+                    "the FMU state to free is not one made by this FMU",
+                ))
+            }
+        }
+        *slot = std::ptr::null_mut();
+        Ok(fmi2Status::fmi2OK)
     })
 }
 
-/// `fmi2SerializeFMUstate`: not supported yet.
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// `state` must be a saved state; `size` writable.
 #[no_mangle]
-pub extern "C" fn fmi2SerializeFMUstate(
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
-    _state: fmi2FMUstate,
-    _bytes: *mut fmi2Byte,
-    _size: usize,
+    state: fmi2FMUstate,
+    size: *mut usize,
 ) -> fmi2Status {
     with_instance(c, Function::FmuState, |_| {
-        not_supported("fmi2SerializeFMUstate", "canSerializeFMUstate")
+        // SAFETY: the importer's pointers, checked.
+        let (saved, size) = unsafe { (saved_state(state)?, output_value(size, "size")?) };
+        *size = saved.serialize().len();
+        Ok(fmi2Status::fmi2OK)
     })
 }
 
-/// `fmi2DeSerializeFMUstate`: not supported yet.
+/// `fmi2SerializeFMUstate`: the versioned, checksummed bytes of a saved state.
+///
+/// # Safety
+/// `state` must be a saved state; `bytes` must hold `size` bytes.
 #[no_mangle]
-pub extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
-    _bytes: *const fmi2Byte,
-    _size: usize,
-    _state: *mut fmi2FMUstate,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
 ) -> fmi2Status {
     with_instance(c, Function::FmuState, |_| {
-        not_supported("fmi2DeSerializeFMUstate", "canSerializeFMUstate")
+        // SAFETY: the importer's state pointer, mark-checked.
+        let serialized = unsafe { saved_state(state)? }.serialize();
+        if size < serialized.len() {
+            return Err(Failure::error(format!(
+                "fmi2SerializeFMUstate: size = {size} refused: the state needs {} bytes (fmi2SerializedFMUstateSize)",
+                serialized.len()
+            )));
+        }
+        // SAFETY: the importer's buffer of `size` bytes.
+        let out = unsafe { output_slice(bytes as *mut u8, serialized.len(), "serializedState")? };
+        out.copy_from_slice(&serialized);
+        Ok(fmi2Status::fmi2OK)
     })
 }
 
-/// `fmi2GetDirectionalDerivative`: not supported yet.
+/// `fmi2DeSerializeFMUstate`: checks the bytes (magic, version, GUID, length, checksum,
+/// every value) and makes a saved state of them; refused bytes change nothing.
+///
+/// # Safety
+/// `bytes` must hold `size` bytes; `state` must point to an `fmi2FMUstate`.
 #[no_mangle]
-pub extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
-    _unknowns: *const fmi2ValueReference,
-    _n_unknowns: usize,
-    _knowns: *const fmi2ValueReference,
-    _n_knowns: usize,
-    _seed: *const fmi2Real,
-    _sensitivity: *mut fmi2Real,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, Function::DirectionalDerivative, |_| {
-        not_supported(
-            "fmi2GetDirectionalDerivative",
-            "providesDirectionalDerivative",
-        )
+    with_instance(c, Function::FmuState, |_| {
+        // SAFETY: the importer's buffer and writable state pointer.
+        let (input, _) = unsafe {
+            (
+                input_slice(bytes as *const u8, size, "serializedState")?,
+                output_value(state, "FMUstate")?,
+            )
+        };
+        let saved = SavedState::deserialize(input).map_err(|e| {
+            Failure::error(format!("fmi2DeSerializeFMUstate: {e}; nothing changed"))
+        })?;
+        // SAFETY: checked non-NULL above.
+        unsafe { store_state(state, saved) };
+        Ok(fmi2Status::fmi2OK)
     })
 }
 
-/// `fmi2SetRealInputDerivatives`: not supported yet.
+/// `fmi2GetDirectionalDerivative`: exact partial derivatives of outputs with respect to the
+/// inputs `zg` and `speed`, times the seed.
+///
+/// # Safety
+/// The arrays must hold the given numbers of elements.
 #[no_mangle]
-pub extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    unknowns: *const fmi2ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi2ValueReference,
+    n_knowns: usize,
+    seed: *const fmi2Real,
+    sensitivity: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Function::SetInputDerivatives, |_| {
-        not_supported("fmi2SetRealInputDerivatives", "canInterpolateInputs")
+    with_instance(c, Function::DirectionalDerivative, |instance| {
+        // SAFETY: the importer's arrays.
+        let (unknowns, knowns, seed, sensitivity) = unsafe {
+            (
+                input_slice(unknowns, n_unknowns, "vUnknown_ref")?,
+                input_slice(knowns, n_knowns, "vKnown_ref")?,
+                input_slice(seed, n_knowns, "dvKnown")?,
+                output_slice(sensitivity, n_unknowns, "dvUnknown")?,
+            )
+        };
+        instance.directional_derivative(unknowns, knowns, seed, sensitivity)
     })
 }
 
-/// `fmi2GetRealOutputDerivatives`: not supported yet (`maxOutputDerivativeOrder` = 0).
+/// `fmi2SetRealInputDerivatives`: `zg'` (order 1) and `zg''` (order 2) for the next step.
+///
+/// # Safety
+/// The arrays must hold `nvr` elements.
 #[no_mangle]
-pub extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Function::GetOutputDerivatives, |_| {
-        Err(Failure::error(
-            "fmi2GetRealOutputDerivatives is not supported by this FMU (maxOutputDerivativeOrder=\"0\" in modelDescription.xml)",
-        ))
+    with_instance(c, Function::SetInputDerivatives, |instance| {
+        // SAFETY: the importer's arrays.
+        let (vr, order, value) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                input_slice(order, nvr, "order")?,
+                input_slice(value, nvr, "value")?,
+            )
+        };
+        instance.set_input_derivatives(vr, order, value)
+    })
+}
+
+/// `fmi2GetRealOutputDerivatives`: exact, right-sided time derivatives (orders 1 and 2).
+///
+/// # Safety
+/// The arrays must hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, Function::GetOutputDerivatives, |instance| {
+        // SAFETY: the importer's arrays.
+        let (vr, order, value) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                input_slice(order, nvr, "order")?,
+                output_slice(value, nvr, "value")?,
+            )
+        };
+        instance.output_derivatives(vr, order, value)
     })
 }
 

@@ -7,7 +7,9 @@ use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
-use crate::model::{Outputs, RoadParameters, RoadSource, Simulation, SuspensionParameters};
+use crate::model::{
+    Outputs, RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters,
+};
 
 /// The analytic stationary RMS, with the inputs it was computed for.
 type AnalyticCache = Option<((SuspensionParameters, RoadParameters, u64), AnalyticRms)>;
@@ -51,16 +53,18 @@ pub struct Instance {
     pub(crate) magic: u64,
     pub(crate) logger: Logger,
     pub(crate) state: FmiState,
-    settings: Settings,
+    pub(super) settings: Settings,
     /// Built at fmi2ExitInitializationMode; in initialization mode built on demand to answer
     /// fmi2Get* and rebuilt when a value changes.
-    simulation: Option<Simulation>,
-    simulation_is_stale: bool,
+    pub(super) simulation: Option<Simulation>,
+    pub(super) simulation_is_stale: bool,
     /// Computed when first read after a parameter or the speed changed.
     analytic: AnalyticCache,
-    time_s: f64,
-    start_time_s: f64,
-    stop_time_s: Option<f64>,
+    pub(super) time_s: f64,
+    pub(super) start_time_s: f64,
+    pub(super) stop_time_s: Option<f64>,
+    /// `zg'` and `zg''` for the next step (fmi2SetRealInputDerivatives); cleared by each step.
+    pub(super) input_derivatives: [f64; 2],
     resource_location: Option<String>,
 }
 
@@ -78,6 +82,7 @@ impl Instance {
             time_s: 0.0,
             start_time_s: 0.0,
             stop_time_s: None,
+            input_derivatives: [0.0; 2],
             resource_location,
         }
     }
@@ -107,6 +112,7 @@ impl Instance {
         self.time_s = 0.0;
         self.start_time_s = 0.0;
         self.stop_time_s = None;
+        self.input_derivatives = [0.0; 2];
         self.info("fmi2Reset: back to the instantiated state with the start values");
         Ok(fmi2Status::fmi2OK)
     }
@@ -167,7 +173,7 @@ impl Instance {
         Ok(fmi2Status::fmi2OK)
     }
 
-    fn variable(
+    pub(super) fn variable(
         &self,
         value_reference: u32,
         value_type: ValueType,
@@ -292,7 +298,7 @@ impl Instance {
         }
     }
 
-    fn current_outputs(&mut self) -> Result<Outputs, Failure> {
+    pub(super) fn current_outputs(&mut self) -> Result<Outputs, Failure> {
         if self.state == FmiState::InitializationMode && self.simulation_is_stale {
             self.settings.validate_all().map_err(|e| {
                 Failure::error(format!("the initial outputs cannot be computed: {e}"))
@@ -461,8 +467,15 @@ impl Instance {
             .simulation
             .as_mut()
             .ok_or_else(|| Failure::error("fmi2DoStep: not initialized"))?;
-        let events = simulation.step(step_s, settings.speed_m_per_s, settings.zg_m, 0.0);
+        let input = RoadInput {
+            displacement_m: settings.zg_m,
+            rate_m_per_s: self.input_derivatives[0],
+            acceleration_m_per_s2: self.input_derivatives[1],
+        };
+        let events = simulation.step(step_s, settings.speed_m_per_s, input);
         self.time_s = end_s;
+        // Input derivatives hold for one step: without new ones the next step holds zg.
+        self.input_derivatives = [0.0; 2];
         let mut status = fmi2Status::fmi2OK;
         if let Some(at) = events.first_lift_off_s {
             status = fmi2Status::fmi2Warning;

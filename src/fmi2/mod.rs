@@ -3,6 +3,7 @@
 //! that checks pointers and catches panics. All `unsafe` code of the crate lives here.
 
 pub mod boundary;
+pub mod capabilities;
 pub mod exports;
 pub mod instance;
 pub mod logging;

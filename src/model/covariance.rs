@@ -217,3 +217,42 @@ pub fn analytic_rms(
     let response = RoadResponse::new(*suspension, *road, speed_m_per_s);
     response.rms(&response.continuous_covariance())
 }
+
+/// The derivative of [`analytic_rms`] with respect to the speed, per (m/s), from the
+/// sensitivity of the Lyapunov equation: `F dP + dP Fᵀ + (dF P + P dFᵀ + dQ) = 0`; `None` at
+/// speed 0, where the RMS grows like the square root of the speed and has no derivative.
+pub fn analytic_rms_speed_derivative(
+    suspension: &SuspensionParameters,
+    road: &RoadParameters,
+    speed_m_per_s: f64,
+) -> Option<StationaryRms> {
+    if speed_m_per_s <= 0.0 {
+        return None;
+    }
+    let response = RoadResponse::new(*suspension, *road, speed_m_per_s);
+    let p = response.continuous_covariance();
+    let mut d_system = Covariance::zeros();
+    d_system[(ROAD, ROAD)] = -response.profile.decay_per_m;
+    let intensity =
+        0.5 * (std::f64::consts::TAU * road.reference_frequency_per_m).powi(2) * road.gq_m3();
+    let mut d_q = Covariance::zeros();
+    d_q[(ROAD, ROAD)] = intensity;
+    let forcing = d_system * p + p * d_system.transpose() + d_q;
+    let dp = solve_continuous_lyapunov(&response.system, &forcing);
+    let rows = response.output_rows();
+    let derivative = |row: &SVector<f64, STATES>| {
+        let variance = (row.transpose() * p * row)[(0, 0)];
+        if variance <= 0.0 {
+            0.0
+        } else {
+            (row.transpose() * dp * row)[(0, 0)] / (2.0 * variance.sqrt())
+        }
+    };
+    Some(StationaryRms {
+        body_acceleration: derivative(&rows[0]),
+        suspension_deflection: derivative(&rows[1]),
+        tire_dynamic_load: derivative(&rows[2]),
+        road_displacement: derivative(&rows[3]),
+        weighted_acceleration: derivative(&rows[4]),
+    })
+}

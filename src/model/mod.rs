@@ -1,6 +1,7 @@
 //! The physics, in pure Rust with no FFI: validated parameters, the quarter-car state space,
 //! exact stepping by matrix exponential, and the ISO 8608 road generator.
 
+pub mod codec;
 pub mod comfort;
 pub mod covariance;
 pub mod exact;
@@ -14,5 +15,5 @@ pub use parameters::{
     BumpParameters, ParameterError, RoadClass, RoadParameters, SuspensionParameters,
 };
 pub use road::{NoiseStream, RoadProfile, RoadWalker};
-pub use simulation::{Outputs, RoadSource, Simulation};
+pub use simulation::{LinearOutputs, Outputs, RoadInput, RoadSource, Simulation};
 pub use statistics::{Events, SamplingPlan, Statistics};

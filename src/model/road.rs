@@ -157,6 +157,28 @@ impl RoadWalker {
         }
     }
 
+    /// The filter run from zero since the start of the current block (saved with a state).
+    pub fn shadow_m(&self) -> f64 {
+        self.shadow_m
+    }
+
+    /// A walker restored from saved values at `cell` (the noise stream seeks to it).
+    pub fn restore(
+        profile: &RoadProfile,
+        cell: i64,
+        z_start_m: f64,
+        xi: f64,
+        shadow_m: f64,
+    ) -> Self {
+        Self {
+            cell,
+            z_start_m,
+            xi,
+            shadow_m,
+            noise: NoiseStream::new(profile.parameters.seed),
+        }
+    }
+
     /// Moves to the next cell.
     pub fn advance(&mut self, profile: &RoadProfile) {
         let (decay, gain) = (profile.cell_decay, profile.cell_gain_m);

@@ -2,6 +2,7 @@
 //! external input `zg` (held, or ramped when its rate is given) or the generated ISO 8608 road
 //! with the bump.
 
+use super::codec::{Reader, Writer};
 use super::comfort::{WkFilter, WK_STATES};
 use super::exact::TransitionCache;
 use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
@@ -43,12 +44,57 @@ pub struct Outputs {
     pub road_position: f64,
 }
 
-/// External road: `y = [X, zg, zg', w]`, the input held (or ramped) over the step, `w` the
-/// ISO 2631-1 Wk filter states.
-const EXTERNAL_STATES: usize = 6 + WK_STATES;
+/// External road: `y = [X, zg, zg', zg'', w]`, the input held, ramped or quadratic over the
+/// step, `w` the ISO 2631-1 Wk filter states.
+const EXTERNAL_STATES: usize = 7 + WK_STATES;
 const EXTERNAL_ROAD: usize = 4;
 const EXTERNAL_ROAD_RATE: usize = 5;
-const EXTERNAL_WK: usize = 6;
+const EXTERNAL_ROAD_ACCELERATION: usize = 6;
+const EXTERNAL_WK: usize = 7;
+
+/// The external road input over one step: `zg(t) = zg + zg' t + zg'' t² / 2`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RoadInput {
+    /// `zg` at the start of the step, m.
+    pub displacement_m: f64,
+    /// `zg'`, m/s (0: held).
+    pub rate_m_per_s: f64,
+    /// `zg''`, m/s².
+    pub acceleration_m_per_s2: f64,
+}
+
+impl RoadInput {
+    /// `zg` held over the step.
+    pub fn held(displacement_m: f64) -> Self {
+        Self {
+            displacement_m,
+            ..Self::default()
+        }
+    }
+}
+
+/// The outputs that are linear in the augmented state, and so have exact time derivatives.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LinearOutputs {
+    /// `z2''`, m/s².
+    pub body_acceleration: f64,
+    /// `z2 - z1`, m.
+    pub suspension_deflection: f64,
+    /// `kw (z1 - zg)`, N.
+    pub tire_dynamic_load: f64,
+    /// `zg`, m.
+    pub road_displacement: f64,
+    /// `z1`, m.
+    pub z1: f64,
+    /// `z2`, m.
+    pub z2: f64,
+    /// `z1'`, m/s.
+    pub v1: f64,
+    /// `z2'`, m/s.
+    pub v2: f64,
+    /// Wk-weighted body acceleration, m/s².
+    pub weighted_acceleration: f64,
+}
 
 /// Generated road: `y = [X, zn, bc, bs, ξ, hb, w]`; `zg = zn + hb - bc`, with `zn` the filtered
 /// noise, `(bc, bs) = hb (cos θ, sin θ)` the bump's phase `θ = 2π (x - start) / L`, `ξ` the
@@ -246,19 +292,13 @@ impl Simulation {
         }
     }
 
-    /// Advances by `step_s` with the speed held; for the external road `zg` starts the step at
-    /// `zg_m` and changes at `zg_rate_m_per_s` (0 holds it). The step is split at the
+    /// Advances by `step_s` with the speed held; for the external road `zg` follows `input`. The step is split at the
     /// statistics grid, where samples are taken; returns first lift-off or limit hits.
-    pub fn step(
-        &mut self,
-        step_s: f64,
-        speed_m_per_s: f64,
-        zg_m: f64,
-        zg_rate_m_per_s: f64,
-    ) -> Events {
+    pub fn step(&mut self, step_s: f64, speed_m_per_s: f64, input: RoadInput) -> Events {
         if let Drive::External(d) = &mut self.drive {
-            d.y[EXTERNAL_ROAD] = zg_m;
-            d.y[EXTERNAL_ROAD_RATE] = zg_rate_m_per_s;
+            d.y[EXTERNAL_ROAD] = input.displacement_m;
+            d.y[EXTERNAL_ROAD_RATE] = input.rate_m_per_s;
+            d.y[EXTERNAL_ROAD_ACCELERATION] = input.acceleration_m_per_s2;
         }
         let mut events = Events::default();
         let start_s = self.time_s;
@@ -307,29 +347,22 @@ impl Simulation {
         let suspension = self.suspension;
         let wk = &self.wk;
         match &mut self.drive {
-            Drive::External(d) => {
-                d.cache
-                    .propagate(&mut d.y, duration_s, 0.0, EXTERNAL_WK, || {
-                        let mut m = SMatrix::zeros();
-                        suspension.write_augmented_rows(&mut m, &[(EXTERNAL_ROAD, 1.0)]);
-                        m[(EXTERNAL_ROAD, EXTERNAL_ROAD_RATE)] = 1.0;
-                        wk.write_rows(&mut m, EXTERNAL_WK, &suspension);
-                        m
-                    });
-            }
+            Drive::External(d) => d
+                .cache
+                .propagate(&mut d.y, duration_s, 0.0, EXTERNAL_WK, || {
+                    external_generator(&suspension, wk)
+                }),
             Drive::Generated(d) => d.advance(&suspension, wk, speed_m_per_s, duration_s),
         }
     }
 
     fn take_sample(&mut self, events: &mut Events) {
-        let x = self.suspension_state();
-        let p = &self.suspension;
-        let zg = self.road_in_effect();
+        let o = self.observe(self.state());
         let sample = Sample {
-            body_acceleration: p.body_acceleration(&x),
-            suspension_deflection: p.suspension_deflection(&x),
-            tire_dynamic_load: p.tire_dynamic_load(&x, zg),
-            weighted_acceleration: self.weighted_acceleration(),
+            body_acceleration: o.body_acceleration,
+            suspension_deflection: o.suspension_deflection,
+            tire_dynamic_load: o.tire_dynamic_load,
+            weighted_acceleration: o.weighted_acceleration,
         };
         self.statistics.take(sample, events);
     }
@@ -338,6 +371,29 @@ impl Simulation {
         match &self.drive {
             Drive::External(d) => d.y.as_slice(),
             Drive::Generated(d) => d.y.as_slice(),
+        }
+    }
+
+    /// The linear outputs of an augmented state `y` (or of its time derivative).
+    fn observe(&self, y: &[f64]) -> LinearOutputs {
+        let p = &self.suspension;
+        let (zg, wk_first) = match &self.drive {
+            Drive::External(_) => (y[EXTERNAL_ROAD], EXTERNAL_WK),
+            Drive::Generated(_) => (
+                y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS],
+                GENERATED_WK,
+            ),
+        };
+        LinearOutputs {
+            body_acceleration: p.body_acceleration(y),
+            suspension_deflection: p.suspension_deflection(y),
+            tire_dynamic_load: p.tire_dynamic_load(y, zg),
+            road_displacement: zg,
+            z1: y[WHEEL_DISPLACEMENT],
+            z2: y[BODY_DISPLACEMENT],
+            v1: y[WHEEL_VELOCITY],
+            v2: y[BODY_VELOCITY],
+            weighted_acceleration: self.wk.output(&y[wk_first..wk_first + WK_STATES]),
         }
     }
 
@@ -358,48 +414,168 @@ impl Simulation {
 
     /// The ISO 2631-1 Wk-weighted body acceleration now, m/s².
     pub fn weighted_acceleration(&self) -> f64 {
-        let (y, first) = match &self.drive {
-            Drive::External(d) => (d.y.as_slice(), EXTERNAL_WK),
-            Drive::Generated(d) => (d.y.as_slice(), GENERATED_WK),
-        };
-        self.wk.output(&y[first..first + WK_STATES])
-    }
-
-    /// The road under the wheel as the model integrates it (for the external road the held
-    /// or ramped input).
-    fn road_in_effect(&self) -> f64 {
-        match &self.drive {
-            Drive::External(d) => d.y[EXTERNAL_ROAD],
-            Drive::Generated(d) => d.y[ROAD_NOISE] + d.y[BUMP_HALF_HEIGHT] - d.y[BUMP_COS],
-        }
+        self.observe(self.state()).weighted_acceleration
     }
 
     /// The road displacement in effect: `zg_input_m` for the external road, else the
     /// generated road (with the bump) under the wheel.
     pub fn road_displacement(&self, zg_input_m: f64) -> f64 {
+        self.linear_outputs(zg_input_m).road_displacement
+    }
+
+    /// The linear outputs now; for the external road `zg_input_m` is the current input.
+    pub fn linear_outputs(&self, zg_input_m: f64) -> LinearOutputs {
         match &self.drive {
-            Drive::External(_) => zg_input_m,
-            Drive::Generated(_) => self.road_in_effect(),
+            Drive::External(d) => {
+                let mut y = d.y;
+                y[EXTERNAL_ROAD] = zg_input_m;
+                self.observe(y.as_slice())
+            }
+            Drive::Generated(d) => self.observe(d.y.as_slice()),
         }
     }
 
     /// The outputs now; `zg_input_m` is the current input (used by the external road only).
     pub fn outputs(&self, zg_input_m: f64) -> Outputs {
-        let x = self.suspension_state();
-        let p = &self.suspension;
-        let zg = self.road_displacement(zg_input_m);
+        let o = self.linear_outputs(zg_input_m);
         Outputs {
-            body_acceleration: p.body_acceleration(&x),
-            suspension_deflection: p.suspension_deflection(&x),
-            tire_dynamic_load: p.tire_dynamic_load(&x, zg),
-            road_displacement: zg,
-            z1: x[WHEEL_DISPLACEMENT],
-            z2: x[BODY_DISPLACEMENT],
-            v1: x[WHEEL_VELOCITY],
-            v2: x[BODY_VELOCITY],
+            body_acceleration: o.body_acceleration,
+            suspension_deflection: o.suspension_deflection,
+            tire_dynamic_load: o.tire_dynamic_load,
+            road_displacement: o.road_displacement,
+            z1: o.z1,
+            z2: o.z2,
+            v1: o.v1,
+            v2: o.v2,
             road_position: self.offset_m + self.distance_m,
         }
     }
+
+    /// Exact first and second time derivatives of the linear outputs now, for the interval
+    /// ahead (right-sided): at `speed_m_per_s`, with the external road following `input`
+    /// and the generated road in its current cell.
+    pub fn output_derivatives(
+        &self,
+        speed_m_per_s: f64,
+        input: RoadInput,
+    ) -> (LinearOutputs, LinearOutputs) {
+        match &self.drive {
+            Drive::External(d) => {
+                let mut y = d.y;
+                y[EXTERNAL_ROAD] = input.displacement_m;
+                y[EXTERNAL_ROAD_RATE] = input.rate_m_per_s;
+                y[EXTERNAL_ROAD_ACCELERATION] = input.acceleration_m_per_s2;
+                let m = external_generator(&self.suspension, &self.wk);
+                let first = m * y;
+                let second = m * first;
+                (
+                    self.observe(first.as_slice()),
+                    self.observe(second.as_slice()),
+                )
+            }
+            Drive::Generated(d) => {
+                let m = GeneratedDrive::generator(
+                    &d.profile,
+                    &d.bump,
+                    &self.suspension,
+                    &self.wk,
+                    speed_m_per_s,
+                );
+                let first = m * d.y;
+                let second = m * first;
+                (
+                    self.observe(first.as_slice()),
+                    self.observe(second.as_slice()),
+                )
+            }
+        }
+    }
+
+    /// Writes the whole dynamic state (the parameters are the caller's to save).
+    pub fn encode(&self, w: &mut Writer) {
+        w.f64s(&[self.distance_m, self.time_s, self.time_compensation_s]);
+        self.statistics.encode(w);
+        match &self.drive {
+            Drive::External(d) => {
+                w.u8(1);
+                w.f64s(d.y.as_slice());
+            }
+            Drive::Generated(d) => {
+                w.u8(2);
+                w.f64s(d.y.as_slice());
+                w.i64(d.walker.cell);
+                w.f64s(&[d.walker.z_start_m, d.walker.xi, d.walker.shadow_m(), d.s_m]);
+                w.u8(match d.zone {
+                    BumpZone::Before => 0,
+                    BumpZone::Inside => 1,
+                    BumpZone::After => 2,
+                });
+            }
+        }
+    }
+
+    /// Reads what [`Self::encode`] wrote into a simulation built from the same parameters
+    /// (`self` supplies them and is overwritten only if every field reads back).
+    pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
+        let distance = r.finite("the distance travelled")?;
+        let time = r.finite("the time")?;
+        let compensation = r.finite("the time compensation")?;
+        let statistics = Statistics::decode(self.statistics.plan, r)?;
+        let tag = r.u8("the road source")?;
+        let mut drive = self.drive.clone();
+        match (&mut drive, tag) {
+            (Drive::External(d), 1) => r.finite_into(d.y.as_mut_slice(), "a state")?,
+            (Drive::Generated(d), 2) => {
+                r.finite_into(d.y.as_mut_slice(), "a state")?;
+                let cell = r.i64("the road cell")?;
+                let mut values = [0.0; 4];
+                r.finite_into(&mut values, "the road state")?;
+                let [z_start, xi, shadow, s] = values;
+                if !(0.0..=d.profile.parameters.cell_length_m).contains(&s) {
+                    return Err(format!(
+                        "the position in the cell, {s} m, is outside the cell"
+                    ));
+                }
+                d.walker = RoadWalker::restore(&d.profile, cell, z_start, xi, shadow);
+                d.s_m = s;
+                d.zone = match r.u8("the bump zone")? {
+                    0 => BumpZone::Before,
+                    1 => BumpZone::Inside,
+                    2 => BumpZone::After,
+                    other => return Err(format!("bump zone {other} is unknown")),
+                };
+                d.cache.clear();
+            }
+            (_, other) => {
+                return Err(format!(
+                    "the state is for road source {other}, this instance's is {}",
+                    match self.road_source() {
+                        RoadSource::External => 1,
+                        RoadSource::Generated => 2,
+                    }
+                ))
+            }
+        }
+        self.distance_m = distance;
+        self.time_s = time;
+        self.time_compensation_s = compensation;
+        self.statistics = statistics;
+        self.drive = drive;
+        Ok(())
+    }
+}
+
+/// The generator of the external-road system `[X, zg, zg', zg'', w]`.
+fn external_generator(
+    suspension: &SuspensionParameters,
+    wk: &WkFilter,
+) -> SMatrix<f64, EXTERNAL_STATES, EXTERNAL_STATES> {
+    let mut m = SMatrix::zeros();
+    suspension.write_augmented_rows(&mut m, &[(EXTERNAL_ROAD, 1.0)]);
+    m[(EXTERNAL_ROAD, EXTERNAL_ROAD_RATE)] = 1.0;
+    m[(EXTERNAL_ROAD_RATE, EXTERNAL_ROAD_ACCELERATION)] = 1.0;
+    wk.write_rows(&mut m, EXTERNAL_WK, suspension);
+    m
 }
 
 /// Positions closer than this to a cell boundary or bump edge count as on it (rounding of the

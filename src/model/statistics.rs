@@ -2,6 +2,7 @@
 //! mean, standard deviation and maximum of absolute values, the RMS, the ISO 2631-1 weighted
 //! RMS and vibration dose value, and counts of tire lift-off and travel-limit hits.
 
+use super::codec::{Reader, Writer};
 use super::comfort::comfort_class;
 
 /// Mean, standard deviation (n - 1) and maximum of `|x|`, and the RMS of `x` (Welford).
@@ -25,6 +26,26 @@ impl RunningStatistics {
         self.sum_squared_deviation_abs += delta * (magnitude - self.mean_abs);
         self.max_abs = self.max_abs.max(magnitude);
         self.mean_square += (x * x - self.mean_square) / n;
+    }
+
+    fn encode(&self, w: &mut Writer) {
+        w.u64(self.count);
+        w.f64s(&[
+            self.mean_abs,
+            self.sum_squared_deviation_abs,
+            self.max_abs,
+            self.mean_square,
+        ]);
+    }
+
+    fn decode(r: &mut Reader) -> Result<Self, String> {
+        Ok(Self {
+            count: r.u64("a sample count")?,
+            mean_abs: r.finite("a mean")?,
+            sum_squared_deviation_abs: r.finite("a sum of squares")?,
+            max_abs: r.finite("a maximum")?,
+            mean_square: r.finite("a mean square")?,
+        })
     }
 
     /// Number of samples.
@@ -194,6 +215,41 @@ impl Statistics {
             self.limit_hits = self.limit_hits.saturating_add(1);
         }
         self.beyond_limit = beyond;
+    }
+
+    /// Writes everything but the plan (which follows from the parameters).
+    pub fn encode(&self, w: &mut Writer) {
+        w.u64(self.next_index);
+        for s in [
+            &self.body_acceleration,
+            &self.suspension_deflection,
+            &self.tire_dynamic_load,
+            &self.weighted_acceleration,
+        ] {
+            s.encode(w);
+        }
+        w.f64(self.fourth_power_dose);
+        w.i32(self.lift_off_count);
+        w.i32(self.limit_hits);
+        w.u8(u8::from(self.lifted));
+        w.u8(u8::from(self.beyond_limit));
+    }
+
+    /// Reads what [`Self::encode`] wrote, for `plan`.
+    pub fn decode(plan: SamplingPlan, r: &mut Reader) -> Result<Self, String> {
+        Ok(Self {
+            plan,
+            next_index: r.u64("the next sample index")?,
+            body_acceleration: RunningStatistics::decode(r)?,
+            suspension_deflection: RunningStatistics::decode(r)?,
+            tire_dynamic_load: RunningStatistics::decode(r)?,
+            weighted_acceleration: RunningStatistics::decode(r)?,
+            fourth_power_dose: r.finite("the dose")?,
+            lift_off_count: r.i32("the lift-off count")?,
+            limit_hits: r.i32("the limit hits")?,
+            lifted: r.bool("the lift-off flag")?,
+            beyond_limit: r.bool("the limit flag")?,
+        })
     }
 
     /// Number of samples taken.

@@ -1,0 +1,460 @@
+//! The optional FMI 2.0 Co-Simulation capabilities of an instance: FMU state (get, set,
+//! serialize with a checked byte format), directional derivatives of the outputs with respect
+//! to the inputs, exact output derivatives, and interpolated inputs. Safe Rust; the pointer
+//! handling is in `exports.rs`.
+
+use super::instance::{CallResult, Failure, Instance};
+use super::settings::Settings;
+use super::state::FmiState;
+use super::types::fmi2Status;
+use crate::contract::{self, vr, Causality, ValueType};
+use crate::model::codec::{Reader, Writer};
+use crate::model::covariance::analytic_rms_speed_derivative;
+use crate::model::{LinearOutputs, RoadInput, RoadSource, Simulation};
+
+/// Marks a live saved state.
+pub const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
+/// First bytes of a serialized state.
+const SERIAL_MAGIC: &[u8; 8] = b"QCARSTAT";
+/// Version of the serialized layout; bumped whenever the payload changes.
+pub const SERIAL_FORMAT_VERSION: u32 = 1;
+
+/// Everything that determines an instance's future.
+#[derive(Debug, Clone)]
+pub struct SavedState {
+    pub(crate) magic: u64,
+    state: FmiState,
+    settings: Settings,
+    simulation: Option<Simulation>,
+    simulation_is_stale: bool,
+    time_s: f64,
+    start_time_s: f64,
+    stop_time_s: Option<f64>,
+    input_derivatives: [f64; 2],
+}
+
+fn state_code(state: FmiState) -> u8 {
+    match state {
+        FmiState::Instantiated => 0,
+        FmiState::InitializationMode => 1,
+        FmiState::StepComplete => 2,
+        FmiState::StepFailed => 3,
+        FmiState::Terminated => 4,
+        FmiState::Fatal => 5,
+    }
+}
+
+fn state_from_code(code: u8) -> Result<FmiState, String> {
+    Ok(match code {
+        0 => FmiState::Instantiated,
+        1 => FmiState::InitializationMode,
+        2 => FmiState::StepComplete,
+        3 => FmiState::StepFailed,
+        4 => FmiState::Terminated,
+        other => return Err(format!("instance state {other} cannot be restored")),
+    })
+}
+
+fn encode_settings(w: &mut Writer, s: &Settings) {
+    let p = &s.suspension;
+    w.f64s(&[
+        p.unsprung_mass_kg,
+        p.sprung_mass_kg,
+        p.tire_stiffness_n_per_m,
+        p.suspension_stiffness_n_per_m,
+        p.damping_n_s_per_m,
+    ]);
+    w.i32(s.road_source);
+    w.i32(s.road_class);
+    w.i32(s.road.seed);
+    w.f64s(&[
+        s.road_gq_custom_m3,
+        s.road.reference_frequency_per_m,
+        s.road.cutoff_frequency_per_m,
+        s.road.cell_length_m,
+        s.road.offset_m,
+        s.bump.height_m,
+        s.bump.start_m,
+        s.bump.length_m,
+        s.stats_interval_s,
+        s.stats_start_s,
+        s.travel_limit_m,
+        s.zg_m,
+        s.speed_m_per_s,
+    ]);
+}
+
+fn decode_settings(r: &mut Reader) -> Result<Settings, String> {
+    let mut s = Settings::default();
+    let p = &mut s.suspension;
+    p.unsprung_mass_kg = r.finite("m1")?;
+    p.sprung_mass_kg = r.finite("m2")?;
+    p.tire_stiffness_n_per_m = r.finite("kw")?;
+    p.suspension_stiffness_n_per_m = r.finite("ks")?;
+    p.damping_n_s_per_m = r.finite("c")?;
+    s.road_source = r.i32("roadSource")?;
+    s.road_class = r.i32("road.class")?;
+    s.road.seed = r.i32("road.seed")?;
+    s.road_gq_custom_m3 = r.finite("road.GqCustom")?;
+    s.road.reference_frequency_per_m = r.finite("road.n0")?;
+    s.road.cutoff_frequency_per_m = r.finite("road.n1")?;
+    s.road.cell_length_m = r.finite("road.dx")?;
+    s.road.offset_m = r.finite("road.offset")?;
+    s.bump.height_m = r.finite("bump.height")?;
+    s.bump.start_m = r.finite("bump.start")?;
+    s.bump.length_m = r.finite("bump.length")?;
+    s.stats_interval_s = r.finite("stats.interval")?;
+    s.stats_start_s = r.finite("stats.start")?;
+    s.travel_limit_m = r.finite("suspension.travelLimit")?;
+    s.zg_m = r.finite("zg")?;
+    s.speed_m_per_s = r.finite("speed")?;
+    s.validate_values().map_err(|e| e.to_string())?;
+    Ok(s)
+}
+
+impl SavedState {
+    /// The serialized bytes: magic, format version, the GUID, the payload length, the
+    /// payload, and a CRC-32 of everything before it.
+    pub fn serialize(&self) -> Vec<u8> {
+        let mut payload = Writer::default();
+        payload.u8(state_code(self.state));
+        payload.f64s(&[self.time_s, self.start_time_s]);
+        payload.u8(u8::from(self.stop_time_s.is_some()));
+        payload.f64(self.stop_time_s.unwrap_or(0.0));
+        encode_settings(&mut payload, &self.settings);
+        payload.f64s(&self.input_derivatives);
+        payload.u8(u8::from(self.simulation_is_stale));
+        match &self.simulation {
+            Some(simulation) => {
+                payload.u8(1);
+                simulation.encode(&mut payload);
+            }
+            None => payload.u8(0),
+        }
+        let mut bytes = Vec::with_capacity(payload.bytes.len() + 80);
+        bytes.extend_from_slice(SERIAL_MAGIC);
+        bytes.extend_from_slice(&SERIAL_FORMAT_VERSION.to_le_bytes());
+        let guid = contract::GUID.as_bytes();
+        bytes.extend_from_slice(&(guid.len() as u16).to_le_bytes());
+        bytes.extend_from_slice(guid);
+        bytes.extend_from_slice(&(payload.bytes.len() as u64).to_le_bytes());
+        bytes.extend_from_slice(&payload.bytes);
+        let checksum = crc32fast::hash(&bytes);
+        bytes.extend_from_slice(&checksum.to_le_bytes());
+        bytes
+    }
+
+    /// Reads and checks serialized bytes; any mismatch is refused with the reason.
+    pub fn deserialize(bytes: &[u8]) -> Result<SavedState, String> {
+        let header = SERIAL_MAGIC.len() + 4 + 2;
+        if bytes.len() < header + 4 || &bytes[..8] != SERIAL_MAGIC {
+            return Err(format!(
+                "these {} bytes are not a serialized QuarterCar state (wrong magic or too short)",
+                bytes.len()
+            ));
+        }
+        let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+        if version != SERIAL_FORMAT_VERSION {
+            return Err(format!(
+                "the state has format version {version}; this FMU reads version {SERIAL_FORMAT_VERSION}"
+            ));
+        }
+        let guid_length = usize::from(u16::from_le_bytes(
+            bytes[12..14].try_into().expect("2 bytes"),
+        ));
+        let after_guid = header + guid_length;
+        if bytes.len() < after_guid + 8 + 4 {
+            return Err(format!("the state is truncated ({} bytes)", bytes.len()));
+        }
+        let guid = String::from_utf8_lossy(&bytes[header..after_guid]);
+        if guid != contract::GUID {
+            return Err(format!(
+                "the state comes from another FMU or build (GUID {guid}, this one is {})",
+                contract::GUID
+            ));
+        }
+        let payload_length = u64::from_le_bytes(
+            bytes[after_guid..after_guid + 8]
+                .try_into()
+                .expect("8 bytes"),
+        );
+        let payload_start = after_guid + 8;
+        let expected_total = (payload_start as u64)
+            .checked_add(payload_length)
+            .and_then(|n| n.checked_add(4));
+        if expected_total != Some(bytes.len() as u64) {
+            return Err(format!(
+                "the state is {} bytes but its header announces {} (truncated or padded)",
+                bytes.len(),
+                expected_total.map_or("too many".to_string(), |n| n.to_string())
+            ));
+        }
+        let checksum_at = bytes.len() - 4;
+        let stored = u32::from_le_bytes(bytes[checksum_at..].try_into().expect("4 bytes"));
+        let computed = crc32fast::hash(&bytes[..checksum_at]);
+        if stored != computed {
+            return Err(format!(
+                "the state is corrupted: checksum {stored:08x} does not match its contents ({computed:08x})"
+            ));
+        }
+        let mut r = Reader::new(&bytes[payload_start..checksum_at]);
+        let state = state_from_code(r.u8("the instance state")?)?;
+        let time_s = r.finite("the time")?;
+        let start_time_s = r.finite("the start time")?;
+        let has_stop = r.bool("the stop-time flag")?;
+        let stop = r.finite("the stop time")?;
+        let settings = decode_settings(&mut r)?;
+        let mut input_derivatives = [0.0; 2];
+        r.finite_into(&mut input_derivatives, "an input derivative")?;
+        let simulation_is_stale = r.bool("the stale flag")?;
+        let simulation = if r.bool("the simulation flag")? {
+            settings.validate_all().map_err(|e| e.to_string())?;
+            let mut simulation = settings.build_simulation(start_time_s);
+            simulation.decode(&mut r)?;
+            Some(simulation)
+        } else {
+            None
+        };
+        if r.remaining() != 0 {
+            return Err(format!(
+                "{} unexpected bytes at the end of the state",
+                r.remaining()
+            ));
+        }
+        Ok(SavedState {
+            magic: STATE_MAGIC,
+            state,
+            settings,
+            simulation,
+            simulation_is_stale,
+            time_s,
+            start_time_s,
+            stop_time_s: has_stop.then_some(stop),
+            input_derivatives,
+        })
+    }
+}
+
+/// The value of one linear output, selected by value reference.
+fn pick(o: &LinearOutputs, value_reference: u32) -> Option<f64> {
+    Some(match value_reference {
+        vr::BODY_ACCELERATION => o.body_acceleration,
+        vr::SUSPENSION_DEFLECTION => o.suspension_deflection,
+        vr::TIRE_DYNAMIC_LOAD => o.tire_dynamic_load,
+        vr::ROAD_DISPLACEMENT => o.road_displacement,
+        vr::Z1 => o.z1,
+        vr::Z2 => o.z2,
+        vr::V1 => o.v1,
+        vr::V2 => o.v2,
+        vr::COMFORT_WEIGHTED_ACCELERATION => o.weighted_acceleration,
+        _ => return None,
+    })
+}
+
+impl Instance {
+    /// `fmi2GetFMUstate`: a copy of everything that determines the future.
+    pub fn save(&self) -> SavedState {
+        SavedState {
+            magic: STATE_MAGIC,
+            state: self.state,
+            settings: self.settings,
+            simulation: self.simulation.clone(),
+            simulation_is_stale: self.simulation_is_stale,
+            time_s: self.time_s,
+            start_time_s: self.start_time_s,
+            stop_time_s: self.stop_time_s,
+            input_derivatives: self.input_derivatives,
+        }
+    }
+
+    /// `fmi2SetFMUstate`: back to a saved state, bit for bit.
+    pub fn restore(&mut self, saved: &SavedState) -> CallResult {
+        self.state = saved.state;
+        self.settings = saved.settings;
+        self.simulation = saved.simulation.clone();
+        self.simulation_is_stale = saved.simulation_is_stale;
+        self.time_s = saved.time_s;
+        self.start_time_s = saved.start_time_s;
+        self.stop_time_s = saved.stop_time_s;
+        self.input_derivatives = saved.input_derivatives;
+        self.info(&format!(
+            "fmi2SetFMUstate: restored the state at t = {} s",
+            self.time_s
+        ));
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetRealInputDerivatives`: `zg'` (order 1) and `zg''` (order 2) for the next step.
+    pub fn set_input_derivatives(
+        &mut self,
+        value_references: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        let mut derivatives = self.input_derivatives;
+        for ((&value_reference, &order), &value) in value_references.iter().zip(orders).zip(values)
+        {
+            let variable = self.variable(value_reference, ValueType::Real)?;
+            if value_reference == vr::SPEED {
+                return Err(Failure::error(
+                    "a derivative of speed is refused: the speed is held over each step (a ramp in speed has no closed-form exact step)",
+                ));
+            }
+            if value_reference != vr::ZG {
+                return Err(Failure::error(format!(
+                    "{} is not an input that can be interpolated (only zg is)",
+                    variable.name
+                )));
+            }
+            if !(1..=2).contains(&order) {
+                return Err(Failure::error(format!(
+                    "order {order} of the derivative of zg is refused: orders 1 and 2 are supported"
+                )));
+            }
+            if !value.is_finite() {
+                return Err(Failure::error(format!(
+                    "derivative of order {order} of zg = {value} refused: must be finite"
+                )));
+            }
+            derivatives[(order - 1) as usize] = value;
+        }
+        self.input_derivatives = derivatives;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetRealOutputDerivatives`: exact, right-sided (for the interval ahead).
+    pub fn output_derivatives(
+        &mut self,
+        value_references: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> CallResult {
+        let speed = self.settings.speed_m_per_s;
+        let input = RoadInput {
+            displacement_m: self.settings.zg_m,
+            rate_m_per_s: self.input_derivatives[0],
+            acceleration_m_per_s2: self.input_derivatives[1],
+        };
+        let simulation = self
+            .simulation
+            .as_ref()
+            .ok_or_else(|| Failure::error("no outputs before initialization"))?;
+        let (first, second) = simulation.output_derivatives(speed, input);
+        for ((&value_reference, &order), value) in
+            value_references.iter().zip(orders).zip(values.iter_mut())
+        {
+            let variable = self.variable(value_reference, ValueType::Real)?;
+            if variable.causality != Causality::Output {
+                return Err(Failure::error(format!(
+                    "{} is not an output",
+                    variable.name
+                )));
+            }
+            if !(1..=2).contains(&order) {
+                return Err(Failure::error(format!(
+                    "order {order} of the derivative of {} is refused: maxOutputDerivativeOrder is 2",
+                    variable.name
+                )));
+            }
+            let derivatives = if order == 1 { &first } else { &second };
+            *value = match pick(derivatives, value_reference) {
+                Some(d) => d,
+                None if value_reference == vr::ROAD_POSITION && order == 1 => speed,
+                // Statistics change only at samples and the analytic values only with the
+                // parameters and the speed: zero between them.
+                None => 0.0,
+            };
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `dv_unknown = J dv_known` with `J` the exact partial
+    /// derivatives of the outputs (in initialization mode: the initial unknowns) with respect
+    /// to the inputs `zg` and `speed`.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> CallResult {
+        let mut zg_seed = 0.0;
+        let mut speed_seed = 0.0;
+        for (&known, &direction) in knowns.iter().zip(seed) {
+            match known {
+                vr::ZG => zg_seed += direction,
+                vr::SPEED => speed_seed += direction,
+                other => {
+                    let name = contract::VARIABLES
+                        .iter()
+                        .find(|v| v.value_reference == other)
+                        .map_or(format!("value reference {other}"), |v| v.name.to_string());
+                    return Err(Failure::error(format!(
+                        "{name} is not a known here: directional derivatives are with respect to the inputs zg and speed"
+                    )));
+                }
+            }
+        }
+        let initializing = self.state == FmiState::InitializationMode;
+        let external = self.settings.road_source() == RoadSource::External;
+        let kw = self.settings.suspension.tire_stiffness_n_per_m;
+        let speed_derivative = if speed_seed != 0.0 {
+            analytic_rms_speed_derivative(
+                &self.settings.suspension,
+                &self.settings.road(),
+                self.settings.speed_m_per_s,
+            )
+        } else {
+            None
+        };
+        for (&unknown, out) in unknowns.iter().zip(sensitivity.iter_mut()) {
+            let variable = self.variable(unknown, ValueType::Real)?;
+            let allowed = variable.causality == Causality::Output
+                || (initializing && variable.causality == Causality::CalculatedParameter);
+            if !allowed {
+                return Err(Failure::error(format!(
+                    "{} is not an unknown here (an output, or in initialization mode a calculatedParameter)",
+                    variable.name
+                )));
+            }
+            // d/d zg: the external road feeds the tire load and the road output directly;
+            // in initialization mode the equilibrium start follows zg too.
+            let d_zg = if !external {
+                0.0
+            } else {
+                match unknown {
+                    vr::ROAD_DISPLACEMENT => 1.0,
+                    vr::TIRE_DYNAMIC_LOAD if !initializing => -kw,
+                    vr::Z1 | vr::Z2 if initializing => 1.0,
+                    _ => 0.0,
+                }
+            };
+            let d_speed = match unknown {
+                vr::ANALYTIC_BODY_ACCELERATION_RMS
+                | vr::ANALYTIC_SUSPENSION_DEFLECTION_RMS
+                | vr::ANALYTIC_TIRE_DYNAMIC_LOAD_RMS
+                | vr::ANALYTIC_ROAD_RMS
+                | vr::ANALYTIC_WEIGHTED_RMS
+                    if speed_seed != 0.0 =>
+                {
+                    let d = speed_derivative.ok_or_else(|| {
+                        Failure::error(format!(
+                            "d {}/d speed does not exist at speed 0 (the RMS grows like the square root of the speed)",
+                            variable.name
+                        ))
+                    })?;
+                    match unknown {
+                        vr::ANALYTIC_BODY_ACCELERATION_RMS => d.body_acceleration,
+                        vr::ANALYTIC_SUSPENSION_DEFLECTION_RMS => d.suspension_deflection,
+                        vr::ANALYTIC_TIRE_DYNAMIC_LOAD_RMS => d.tire_dynamic_load,
+                        vr::ANALYTIC_ROAD_RMS => d.road_displacement,
+                        _ => d.weighted_acceleration,
+                    }
+                }
+                _ => 0.0,
+            };
+            *out = d_zg * zg_seed + d_speed * speed_seed;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+}
