@@ -78,3 +78,68 @@ where
         *y = self.entries[slot].2 * *y;
     }
 }
+
+/// How many Taylor terms a [`ColumnTable`] keeps: with `‖M‖ r ≤ 1/4` the next term is below
+/// 1e-21 of the leading one.
+const TAYLOR_TERMS: usize = 15;
+/// Most knots a [`ColumnTable`] may have (beyond that the caller integrates piece by piece).
+pub const MAX_KNOTS: usize = 512;
+
+/// One column of the transition matrix as a function of time, `c(σ) = e^{M σ} e_col` for
+/// `0 ≤ σ ≤ h`, evaluated exactly to rounding at any `σ` without a matrix exponential: a
+/// Taylor expansion about knots `j δ`, `c(j δ + r) = Σ_k r^k M^k c(j δ) / k!`, with
+/// `‖M‖ δ ≤ 1/4`. This is the response to a jump of the held input `col` at `h - σ`.
+#[derive(Debug, Clone)]
+pub struct ColumnTable<const N: usize> {
+    knot_spacing_s: f64,
+    /// `coefficients[j][k] = M^k c(j δ) / k!`.
+    coefficients: Vec<[SVector<f64, N>; TAYLOR_TERMS]>,
+}
+
+impl<const N: usize> ColumnTable<N>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    /// The table of column `col` of `e^{M σ}` over `[0, span_s]`, or `None` if that would
+    /// take more than [`MAX_KNOTS`] knots.
+    pub fn new(generator: &SMatrix<f64, N, N>, col: usize, span_s: f64) -> Option<Self> {
+        let norm = (0..N)
+            .map(|r| (0..N).map(|c| generator[(r, c)].abs()).sum::<f64>())
+            .fold(0.0, f64::max);
+        let knots = ((norm * span_s / 0.25).ceil() as usize).max(1);
+        if knots > MAX_KNOTS {
+            return None;
+        }
+        let knot_spacing_s = span_s / knots as f64;
+        let step = (generator * knot_spacing_s).exp();
+        let mut column = SVector::<f64, N>::zeros();
+        column[col] = 1.0;
+        let mut coefficients = Vec::with_capacity(knots + 1);
+        for _ in 0..=knots {
+            let mut terms = [SVector::<f64, N>::zeros(); TAYLOR_TERMS];
+            terms[0] = column;
+            for k in 1..TAYLOR_TERMS {
+                terms[k] = generator * terms[k - 1] / k as f64;
+            }
+            coefficients.push(terms);
+            column = step * column;
+        }
+        Some(Self {
+            knot_spacing_s,
+            coefficients,
+        })
+    }
+
+    /// `c(σ)` for `0 ≤ σ ≤ span`.
+    pub fn column(&self, sigma_s: f64) -> SVector<f64, N> {
+        let last = self.coefficients.len() - 1;
+        let knot = ((sigma_s / self.knot_spacing_s).floor().max(0.0) as usize).min(last);
+        let r = sigma_s - knot as f64 * self.knot_spacing_s;
+        let terms = &self.coefficients[knot];
+        let mut value = terms[TAYLOR_TERMS - 1];
+        for term in terms[..TAYLOR_TERMS - 1].iter().rev() {
+            value = value * r + term;
+        }
+        value
+    }
+}

@@ -4,7 +4,7 @@
 
 use super::codec::{Reader, Writer};
 use super::comfort::{WkFilter, WK_STATES};
-use super::exact::TransitionCache;
+use super::exact::{ColumnTable, TransitionCache};
 use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::road::{RoadProfile, RoadWalker};
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
@@ -131,6 +131,8 @@ struct GeneratedDrive {
     zone: BumpZone,
     y: SVector<f64, GENERATED_STATES>,
     cache: TransitionCache<GENERATED_STATES>,
+    /// The response to a noise jump within a step, for the last (step, speed) that split.
+    noise_response: Option<(u64, u64, ColumnTable<GENERATED_STATES>)>,
 }
 
 #[derive(Debug, Clone)]
@@ -228,6 +230,7 @@ impl Simulation {
                 zone,
                 y,
                 cache: TransitionCache::default(),
+                noise_response: None,
             })),
         )
     }
@@ -288,7 +291,10 @@ impl Simulation {
         self.statistics.plan.static_load_n = suspension.static_tire_load_n();
         match &mut self.drive {
             Drive::External(d) => d.cache.clear(),
-            Drive::Generated(d) => d.cache.clear(),
+            Drive::Generated(d) => {
+                d.cache.clear();
+                d.noise_response = None;
+            }
         }
     }
 
@@ -545,6 +551,7 @@ impl Simulation {
                     other => return Err(format!("bump zone {other} is unknown")),
                 };
                 d.cache.clear();
+                d.noise_response = None;
             }
             (_, other) => {
                 return Err(format!(
@@ -636,6 +643,9 @@ impl GeneratedDrive {
         speed: f64,
         step_s: f64,
     ) {
+        if self.advance_by_superposition(suspension, wk, speed, step_s) {
+            return;
+        }
         let dx = self.profile.parameters.cell_length_m;
         let tolerance = event_tolerance_m(dx);
         let mut remaining = step_s;
@@ -673,6 +683,69 @@ impl GeneratedDrive {
             }
             remaining -= duration;
         }
+    }
+
+    /// A step that crosses cell boundaries (but no bump edge) in one go: the system is linear,
+    /// so `y(h) = e^{M h} y(0) + Σ_j e^{M (h - τ_j)} e_ξ Δξ_j` over the noise jumps `Δξ_j` at
+    /// `τ_j`, with the jump response read from a [`ColumnTable`] instead of a matrix
+    /// exponential per split. False (nothing done) where that does not apply.
+    fn advance_by_superposition(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        speed: f64,
+        step_s: f64,
+    ) -> bool {
+        let dx = self.profile.parameters.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        let travel = speed * step_s;
+        let to_cell = dx - self.s_m;
+        if !(speed > 0.0 && travel > to_cell + tolerance) {
+            return false;
+        }
+        let position = self.position_m();
+        let bump_edge_ahead = match self.zone {
+            BumpZone::Before => self.bump.start_m - position,
+            BumpZone::Inside => self.bump.start_m + self.bump.length_m - position,
+            BumpZone::After => f64::INFINITY,
+        };
+        if bump_edge_ahead <= travel + tolerance {
+            return false;
+        }
+        let key = (step_s.to_bits(), speed.to_bits());
+        if !matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key) {
+            let generator = Self::generator(&self.profile, &self.bump, suspension, wk, speed);
+            match ColumnTable::new(&generator, NOISE_INPUT, step_s) {
+                Some(table) => self.noise_response = Some((key.0, key.1, table)),
+                None => return false,
+            }
+        }
+        self.propagate(suspension, wk, step_s, speed);
+        let Some((_, _, table)) = &self.noise_response else {
+            return false;
+        };
+        let mut crossing = to_cell;
+        let mut crossings = 0u64;
+        let ends_on_boundary = loop {
+            if crossing > travel - tolerance {
+                break crossing <= travel + tolerance;
+            }
+            let old_xi = self.walker.xi;
+            self.walker.advance(&self.profile);
+            crossings += 1;
+            let remaining_s = (step_s - crossing / speed).max(0.0);
+            self.y += table.column(remaining_s) * (self.walker.xi - old_xi);
+            crossing += dx;
+        };
+        if ends_on_boundary {
+            self.walker.advance(&self.profile);
+            self.s_m = 0.0;
+            self.y[ROAD_NOISE] = self.walker.z_start_m;
+        } else {
+            self.s_m = (self.s_m + travel - crossings as f64 * dx).clamp(0.0, dx);
+        }
+        self.y[NOISE_INPUT] = self.walker.xi;
+        true
     }
 
     fn cross_bump_edge(&mut self) {

@@ -1,0 +1,183 @@
+/* scripts/bench's harness: times QuarterCar.so through its C ABI exactly as an importer calls
+ * it (set input, fmi2DoStep, get outputs), beside the floor stepper of floor.c with the same
+ * call pattern and number of states, in the same run. Prints medians of several runs. */
+#define _GNU_SOURCE
+#include <dlfcn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+typedef void *(*instantiate_t)(const char *, int, const char *, const char *, const void *, int, int);
+typedef int (*component_t)(void *);
+typedef void (*free_t)(void *);
+typedef int (*setup_t)(void *, int, double, double, int, double);
+typedef int (*set_real_t)(void *, const unsigned *, size_t, const double *);
+typedef int (*set_integer_t)(void *, const unsigned *, size_t, const int *);
+typedef int (*get_real_t)(void *, const unsigned *, size_t, double *);
+typedef int (*do_step_t)(void *, double, double, int);
+typedef void *(*floor_new_t)(int, double);
+
+static void logger(void *env, const char *name, int status, const char *category, const char *message) {
+    (void)env; (void)name; (void)category;
+    if (status >= 3) fprintf(stderr, "FMU: %s\n", message);
+}
+
+typedef struct {
+    const void *logger, *allocate, *free, *step_finished;
+    void *environment;
+} Callbacks;
+
+static Callbacks callbacks = {(const void *)logger, NULL, NULL, NULL, NULL};
+
+static void *load(const char *path) {
+    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!h) { fprintf(stderr, "cannot load %s: %s\n", path, dlerror()); exit(2); }
+    return h;
+}
+
+static void *sym(void *h, const char *name) {
+    void *p = dlsym(h, name);
+    if (!p) { fprintf(stderr, "missing %s\n", name); exit(2); }
+    return p;
+}
+
+static double now(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int compare(const void *a, const void *b) {
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n) {
+    qsort(v, n, sizeof(double), compare);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static long rss_kib(void) {
+    FILE *f = fopen("/proc/self/statm", "r");
+    long pages = 0, resident = 0;
+    if (f) { if (fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0; fclose(f); }
+    return resident * 4;
+}
+
+struct api {
+    instantiate_t instantiate; free_t free_instance; setup_t setup; component_t enter, exit_init;
+    set_real_t set_real; set_integer_t set_integer; get_real_t get_real; do_step_t do_step;
+};
+
+static const unsigned VR_ZG = 30, VR_SPEED = 31, VR_ROAD_SOURCE = 20;
+static const unsigned OUTPUTS[3] = {40, 41, 42};
+
+static void *make(struct api *a, const char *guid, int road_source, double speed) {
+    void *c = a->instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
+    if (!c) { fprintf(stderr, "instantiate failed\n"); exit(2); }
+    a->setup(c, 0, 0.0, 0.0, 0, 0.0);
+    a->set_integer(c, &VR_ROAD_SOURCE, 1, &road_source);
+    a->set_real(c, &VR_SPEED, 1, &speed);
+    a->enter(c);
+    a->exit_init(c);
+    return c;
+}
+
+/* Seconds for `steps` steps of h with the importer's pattern. */
+static double drive_from(set_real_t set_real, do_step_t do_step, get_real_t get_real, void *c,
+                         unsigned input_vr, double input, long first, long steps, double h,
+                         double *sink) {
+    double out[3];
+    double t0 = now();
+    /* zg varies from step to step; the speed is held (a new speed costs a new exponential). */
+    double wobble = input_vr == VR_ZG ? 1e-6 : 0.0;
+    for (long k = first; k < first + steps; k++) {
+        double value = input + wobble * (double)(k & 7);
+        set_real(c, &input_vr, 1, &value);
+        if (do_step(c, (double)k * h, h, 1) != 0) { fprintf(stderr, "step failed\n"); exit(2); }
+        get_real(c, OUTPUTS, 3, out);
+        *sink += out[0] + out[1] + out[2];
+    }
+    return now() - t0;
+}
+
+static double drive(set_real_t set_real, do_step_t do_step, get_real_t get_real, void *c,
+                    unsigned input_vr, double input, long steps, double h, double *sink) {
+    return drive_from(set_real, do_step, get_real, c, input_vr, input, 0, steps, h, sink);
+}
+
+int main(int argc, char **argv) {
+    if (argc < 4) { fprintf(stderr, "usage: bench QuarterCar.so floor.so GUID [steps] [runs]\n"); return 2; }
+    void *lib = load(argv[1]), *floor_lib = load(argv[2]);
+    const char *guid = argv[3];
+    long steps = argc > 4 ? atol(argv[4]) : 1000000;
+    int runs = argc > 5 ? atoi(argv[5]) : 5;
+    struct api a = {
+        sym(lib, "fmi2Instantiate"), sym(lib, "fmi2FreeInstance"), sym(lib, "fmi2SetupExperiment"),
+        sym(lib, "fmi2EnterInitializationMode"), sym(lib, "fmi2ExitInitializationMode"),
+        sym(lib, "fmi2SetReal"), sym(lib, "fmi2SetInteger"), sym(lib, "fmi2GetReal"), sym(lib, "fmi2DoStep"),
+    };
+    floor_new_t floor_new = sym(floor_lib, "floor_new");
+    free_t floor_free = sym(floor_lib, "floor_free");
+    set_real_t floor_set = sym(floor_lib, "fmi2SetReal");
+    do_step_t floor_step = sym(floor_lib, "fmi2DoStep");
+    get_real_t floor_get = sym(floor_lib, "fmi2GetReal");
+    const double h = 1e-3;
+    double sink = 0;
+    struct { const char *name; int road_source; double speed; unsigned input; double value; int states; } cases[] = {
+        {"external road, h = 1 ms", 1, 20.0, VR_ZG, 0.01, 15},
+        {"generated road, 20 m/s (cells aligned)", 2, 20.0, VR_SPEED, 20.0, 17},
+        {"generated road, 17 m/s (cells split)", 2, 17.0, VR_SPEED, 17.0, 17},
+    };
+    printf("%-42s %12s %12s %8s\n", "per step (median of runs)", "QuarterCar", "floor", "ratio");
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        double ours[64], floors[64];
+        for (int r = 0; r < runs; r++) {
+            void *c = make(&a, guid, cases[i].road_source, cases[i].speed);
+            ours[r] = drive(a.set_real, a.do_step, a.get_real, c, cases[i].input, cases[i].value, steps, h, &sink) / steps;
+            a.free_instance(c);
+            void *f = floor_new(cases[i].states, h);
+            floors[r] = drive(floor_set, floor_step, floor_get, f, 0, cases[i].value, steps, h, &sink) / steps;
+            floor_free(f);
+        }
+        double m = median(ours, runs), fm = median(floors, runs);
+        printf("%-42s %9.1f ns %9.1f ns %7.2fx\n", cases[i].name, 1e9 * m, 1e9 * fm, m / fm);
+    }
+    /* An hour of driving at 1 ms on the generated road at 17 m/s. */
+    {
+        double times[64];
+        for (int r = 0; r < runs; r++) {
+            void *c = make(&a, guid, 2, 17.0);
+            times[r] = drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, 3600000, h, &sink);
+            a.free_instance(c);
+        }
+        printf("%-42s %9.3f s  (target < 0.5 s)\n", "one hour of driving at 1 ms, 17 m/s", median(times, runs));
+    }
+    /* Instantiate to initialized. */
+    {
+        double times[64];
+        for (int r = 0; r < runs; r++) {
+            const int n = 200;
+            double t0 = now();
+            for (int k = 0; k < n; k++) {
+                void *c = make(&a, guid, 2, 20.0);
+                a.free_instance(c);
+            }
+            times[r] = (now() - t0) / n;
+        }
+        printf("%-42s %9.1f us  (target < 1 ms)\n", "instantiate to initialized (generated road)", 1e6 * median(times, runs));
+    }
+    /* Memory over 10 million steps. */
+    {
+        void *c = make(&a, guid, 2, 17.0);
+        drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, 100000, h, &sink);
+        long before = rss_kib();
+        drive_from(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, 100000, 10000000, h, &sink);
+        long after = rss_kib();
+        a.free_instance(c);
+        printf("%-42s %+ld KiB over 10 million steps (RSS %ld -> %ld KiB)\n", "memory growth", after - before, before, after);
+    }
+    fprintf(stderr, "(checksum %g)\n", sink);
+    return 0;
+}
