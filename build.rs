@@ -538,6 +538,14 @@ fn generate(contract: &Contract, guid: &str, filled: &str) -> String {
     let _ = writeln!(code, "];\n");
     let _ = writeln!(
         code,
+        "/// The position in [`VARIABLES`] of value reference `value_reference` (all are unique).\npub fn variable_index(value_reference: u32) -> Option<usize> {{\n    match value_reference {{"
+    );
+    for (position, v) in contract.variables.iter().enumerate() {
+        let _ = writeln!(code, "        {} => Some({position}),", v.value_reference);
+    }
+    let _ = writeln!(code, "        _ => None,\n    }}\n}}\n");
+    let _ = writeln!(
+        code,
         "/// Output dependencies on inputs (ModelStructure/Outputs), as 1-based variable indices.\npub static OUTPUT_DEPENDENCIES: &[(usize, &[usize])] = &["
     );
     for u in &contract.outputs {

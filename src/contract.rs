@@ -89,9 +89,9 @@ include!(concat!(env!("OUT_DIR"), "/contract.rs"));
 
 /// The variable with this value reference and base type, if the contract has one.
 pub fn find(value_reference: u32, value_type: ValueType) -> Option<&'static Variable> {
-    VARIABLES
-        .iter()
-        .find(|v| v.value_reference == value_reference && v.value_type == value_type)
+    variable_index(value_reference)
+        .map(|i| &VARIABLES[i])
+        .filter(|v| v.value_type == value_type)
 }
 
 /// The variable with this name, if the contract has one.

@@ -6,6 +6,7 @@ use super::settings::Settings;
 use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
+use crate::model::parameters::{require_finite, require_non_negative};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
 use crate::model::{
     Outputs, RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters,
@@ -228,23 +229,15 @@ impl Instance {
         }
     }
 
-    /// Accepts `candidate` as the new settings, keeping the simulation in step.
-    fn commit(&mut self, candidate: Settings) {
-        if candidate == self.settings {
-            return;
-        }
+    /// Accepts `candidate` as the new settings, keeping the simulation in step; parameters
+    /// and inputs set before initialization ends change the initial outputs.
+    fn commit(&mut self, candidate: Settings, parameters_changed: bool) {
         let suspension_changed = candidate.suspension != self.settings.suspension;
-        let initial_changed = Settings {
-            speed_m_per_s: 0.0,
-            ..candidate
-        } != Settings {
-            speed_m_per_s: 0.0,
-            ..self.settings
-        };
+        let zg_changed = candidate.zg_m != self.settings.zg_m;
         self.settings = candidate;
         match self.state {
             FmiState::Instantiated | FmiState::InitializationMode => {
-                if initial_changed {
+                if parameters_changed || zg_changed {
                     self.simulation_is_stale = true;
                 }
             }
@@ -261,15 +254,32 @@ impl Instance {
     /// `fmi2SetReal`: all values are checked before any is taken.
     pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
         let mut candidate = self.settings;
+        let mut parameters_changed = false;
         for (&value_reference, &value) in value_references.iter().zip(values) {
             let variable = self.variable(value_reference, ValueType::Real)?;
             self.check_settable(variable)?;
+            if variable.causality == Causality::Input {
+                // The inputs' own rules; checked here so that the common per-step call does
+                // not re-check every parameter.
+                let checked = if value_reference == vr::SPEED {
+                    require_non_negative(variable.name, value)
+                } else {
+                    require_finite(variable.name, value)
+                };
+                checked.map_err(|e| {
+                    Failure::error(format!("fmi2SetReal: {e}; the previous value is kept"))
+                })?;
+            } else {
+                parameters_changed = true;
+            }
             candidate.set_real(value_reference, value);
         }
-        candidate
-            .validate_values()
-            .map_err(|e| Failure::error(format!("fmi2SetReal: {e}; the previous value is kept")))?;
-        self.commit(candidate);
+        if parameters_changed {
+            candidate.validate_values().map_err(|e| {
+                Failure::error(format!("fmi2SetReal: {e}; the previous value is kept"))
+            })?;
+        }
+        self.commit(candidate, parameters_changed);
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -284,7 +294,7 @@ impl Instance {
         candidate.validate_values().map_err(|e| {
             Failure::error(format!("fmi2SetInteger: {e}; the previous value is kept"))
         })?;
-        self.commit(candidate);
+        self.commit(candidate, !value_references.is_empty());
         Ok(fmi2Status::fmi2OK)
     }
 
