@@ -311,7 +311,8 @@ fn instantiate_refuses_a_wrong_guid_type_or_missing_arguments() {
         0,
     );
     assert!(c.is_null(), "NULL callbacks must be refused");
-    let (_, log, callbacks) = Fmu::try_new("x", contract::GUID, 1, false);
+    let (valid, log, callbacks) = Fmu::try_new("x", contract::GUID, 1, false);
+    (a.fmi2FreeInstance)(valid);
     let c = (a.fmi2Instantiate)(
         std::ptr::null(),
         1,

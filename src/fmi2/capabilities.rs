@@ -19,8 +19,9 @@ const SERIAL_MAGIC: &[u8; 8] = b"QCARSTAT";
 /// Version of the serialized layout; bumped whenever the payload changes.
 pub const SERIAL_FORMAT_VERSION: u32 = 1;
 
-/// Everything that determines an instance's future.
+/// Everything that determines an instance's future. `repr(C)` keeps the mark first.
 #[derive(Debug, Clone)]
+#[repr(C)]
 pub struct SavedState {
     pub(crate) magic: u64,
     state: FmiState,

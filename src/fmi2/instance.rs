@@ -6,8 +6,8 @@ use super::settings::Settings;
 use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
-use crate::model::parameters::{require_finite, require_non_negative};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
+use crate::model::parameters::{require_finite, require_non_negative};
 use crate::model::{
     Outputs, RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters,
 };
@@ -48,8 +48,10 @@ pub type CallResult = Result<fmi2Status, Failure>;
 /// Marks a live instance, so that a stray pointer is refused rather than used.
 pub const MAGIC: u64 = 0x5143_4152_464d_5532;
 
-/// One instance of QuarterCar.
+/// One instance of QuarterCar. `repr(C)` keeps the mark first, where a check of a stray
+/// pointer reads it.
 #[derive(Debug)]
+#[repr(C)]
 pub struct Instance {
     pub(crate) magic: u64,
     pub(crate) logger: Logger,
