@@ -1,0 +1,306 @@
+//! Model-checked call sequences: proptest drives the C ABI with long random sequences of FMI
+//! calls and values, legal and illegal, in every state, and checks each result against a
+//! small reference model of the FMI 2.0 Co-Simulation state machine and of our refusal rules.
+//! Legal calls succeed and agree with a plain run of the model; illegal ones return
+//! fmi2Error, log, and change nothing; nothing crashes.
+
+mod common;
+
+use common::*;
+use proptest::prelude::*;
+use quartercar::contract::vr;
+use quartercar::model::{
+    BumpParameters, RoadInput, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
+};
+use std::ffi::c_void;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum State {
+    Instantiated,
+    Initialization,
+    StepComplete,
+    Terminated,
+}
+
+#[derive(Debug, Clone)]
+enum Op {
+    Setup,
+    Enter,
+    Exit,
+    Terminate,
+    Reset,
+    Step { h: f64, wrong_time: bool },
+    SetReal { which: usize, valid: bool },
+    SetSource { source: i32 },
+    Get,
+    SaveRestore,
+    NullValue,
+}
+
+/// Settable Reals: (value reference, tunable or input, a valid value, an invalid value).
+const REALS: [(u32, bool, f64, f64); 5] = [
+    (vr::KS, true, 19_000.0, -1.0),
+    (vr::C, true, 1_800.0, f64::NAN),
+    (vr::M1, false, 36.0, 0.0),
+    (vr::SPEED, true, 13.0, -5.0),
+    (vr::ZG, true, 0.004, f64::INFINITY),
+];
+
+fn op() -> impl Strategy<Value = Op> {
+    prop_oneof![
+        2 => Just(Op::Setup),
+        2 => Just(Op::Enter),
+        2 => Just(Op::Exit),
+        1 => Just(Op::Terminate),
+        1 => Just(Op::Reset),
+        6 => (prop::sample::select(vec![0.001, 0.0025, 0.007]), prop::bool::weighted(0.1))
+            .prop_map(|(h, wrong_time)| Op::Step { h, wrong_time }),
+        4 => (0..REALS.len(), prop::bool::weighted(0.7)).prop_map(|(which, valid)| Op::SetReal { which, valid }),
+        1 => (0..4i32).prop_map(|source| Op::SetSource { source }),
+        3 => Just(Op::Get),
+        1 => Just(Op::SaveRestore),
+        1 => Just(Op::NullValue),
+    ]
+}
+
+/// The reference: what the standard and our rules say, and a plain run of the model.
+struct Reference {
+    state: State,
+    suspension: SuspensionParameters,
+    road_source: i32,
+    speed: f64,
+    zg: f64,
+    time: f64,
+    run: Option<Simulation>,
+}
+
+impl Reference {
+    fn new() -> Self {
+        Self {
+            state: State::Instantiated,
+            suspension: SuspensionParameters::PAPER,
+            road_source: 2,
+            speed: 20.0,
+            zg: 0.0,
+            time: 0.0,
+            run: None,
+        }
+    }
+
+    fn start(&mut self) {
+        let plan = SamplingPlan::paper(&self.suspension);
+        self.run = Some(if self.road_source == 1 {
+            Simulation::external(self.suspension, 0.0, self.zg, 0.0, plan)
+        } else {
+            Simulation::generated(
+                self.suspension,
+                RoadParameters::PAPER,
+                BumpParameters::PAPER,
+                0.0,
+                plan,
+            )
+        });
+    }
+
+    fn slot(&mut self, reference: u32) -> &mut f64 {
+        match reference {
+            vr::KS => &mut self.suspension.suspension_stiffness_n_per_m,
+            vr::C => &mut self.suspension.damping_n_s_per_m,
+            vr::M1 => &mut self.suspension.unsprung_mass_kg,
+            vr::SPEED => &mut self.speed,
+            _ => &mut self.zg,
+        }
+    }
+}
+
+/// What can be observed without changing anything, where the state allows reading.
+fn observe(fmu: &Fmu) -> Vec<u64> {
+    [
+        vr::KS,
+        vr::C,
+        vr::M1,
+        vr::SPEED,
+        vr::ZG,
+        vr::Z1,
+        vr::TIRE_DYNAMIC_LOAD,
+        vr::ROAD_POSITION,
+    ]
+    .iter()
+    .map(|&r| fmu.real(r).1.to_bits())
+    .collect()
+}
+
+fn check(ops: &[Op]) -> Result<(), TestCaseError> {
+    let a = api();
+    let fmu = Fmu::new();
+    let c = fmu.component;
+    let mut model = Reference::new();
+    for (index, op) in ops.iter().enumerate() {
+        let readable = matches!(
+            model.state,
+            State::Initialization | State::StepComplete | State::Terminated
+        );
+        let before = readable.then(|| observe(&fmu));
+        let errors_before = fmu.messages().iter().filter(|m| m.status >= ERROR).count();
+        let (status, expected_ok) = match *op {
+            Op::Setup => (
+                (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
+                model.state == State::Instantiated,
+            ),
+            Op::Enter => {
+                let ok = model.state == State::Instantiated;
+                let status = (a.fmi2EnterInitializationMode)(c);
+                if ok {
+                    model.state = State::Initialization;
+                }
+                (status, ok)
+            }
+            Op::Exit => {
+                let ok = model.state == State::Initialization;
+                let status = (a.fmi2ExitInitializationMode)(c);
+                if ok {
+                    model.state = State::StepComplete;
+                    model.start();
+                }
+                (status, ok)
+            }
+            Op::Terminate => {
+                let ok = model.state == State::StepComplete;
+                let status = (a.fmi2Terminate)(c);
+                if ok {
+                    model.state = State::Terminated;
+                }
+                (status, ok)
+            }
+            Op::Reset => {
+                let status = (a.fmi2Reset)(c);
+                model = Reference::new();
+                (status, true)
+            }
+            Op::Step { h, wrong_time } => {
+                let ok = model.state == State::StepComplete && !wrong_time;
+                let point = if wrong_time {
+                    model.time + 0.5
+                } else {
+                    model.time
+                };
+                let status = (a.fmi2DoStep)(c, point, h, 1);
+                if ok {
+                    let run = model.run.as_mut().expect("initialized");
+                    run.step(h, model.speed, RoadInput::held(model.zg));
+                    model.time += h;
+                }
+                (status, ok)
+            }
+            Op::SetReal { which, valid } => {
+                let (reference, between_steps, good, bad) = REALS[which];
+                let value = if valid { good } else { bad };
+                let settable = match model.state {
+                    State::Instantiated | State::Initialization => true,
+                    State::StepComplete => between_steps,
+                    State::Terminated => false,
+                };
+                let ok = settable && valid;
+                let status = fmu.set_real(reference, value);
+                if ok {
+                    *model.slot(reference) = value;
+                    if let Some(run) = model.run.as_mut() {
+                        run.set_suspension(model.suspension);
+                    }
+                }
+                (status, ok)
+            }
+            Op::SetSource { source } => {
+                let ok = matches!(model.state, State::Instantiated | State::Initialization)
+                    && (1..=2).contains(&source);
+                let status = fmu.set_integer(vr::ROAD_SOURCE, source);
+                if ok {
+                    model.road_source = source;
+                }
+                (status, ok)
+            }
+            Op::Get => {
+                let (status, z1) = fmu.real(vr::Z1);
+                if readable && status == OK {
+                    if let (Some(run), State::StepComplete | State::Terminated) =
+                        (&model.run, model.state)
+                    {
+                        let plain = run.outputs(model.zg);
+                        prop_assert_eq!(
+                            z1.to_bits(),
+                            plain.z1.to_bits(),
+                            "op {}: z1 differs from a plain run",
+                            index
+                        );
+                        let (_, load) = fmu.real(vr::TIRE_DYNAMIC_LOAD);
+                        prop_assert_eq!(load.to_bits(), plain.tire_dynamic_load.to_bits());
+                    }
+                }
+                (status, readable)
+            }
+            Op::SaveRestore => {
+                let mut state: *mut c_void = std::ptr::null_mut();
+                let status = (a.fmi2GetFMUstate)(c, &mut state);
+                if status == OK {
+                    prop_assert_eq!((a.fmi2SetFMUstate)(c, state), OK);
+                    prop_assert_eq!((a.fmi2FreeFMUstate)(c, &mut state), OK);
+                }
+                (status, true)
+            }
+            Op::NullValue => {
+                let reference = vr::KS;
+                (
+                    (a.fmi2GetReal)(c, &reference, 1, std::ptr::null_mut()),
+                    false,
+                )
+            }
+        };
+        if expected_ok {
+            prop_assert_eq!(
+                status,
+                OK,
+                "op {} {:?} in {:?}: {}",
+                index,
+                op,
+                model.state,
+                fmu.last_error()
+            );
+        } else {
+            prop_assert_eq!(
+                status,
+                ERROR,
+                "op {} {:?} in {:?} should be refused",
+                index,
+                op,
+                model.state
+            );
+            let errors_after = fmu.messages().iter().filter(|m| m.status >= ERROR).count();
+            prop_assert!(
+                errors_after > errors_before,
+                "op {} {:?}: refused without a message",
+                index,
+                op
+            );
+            if let Some(before) = before {
+                prop_assert_eq!(
+                    observe(&fmu),
+                    before,
+                    "op {} {:?}: a refused call changed something",
+                    index,
+                    op
+                );
+            }
+        }
+        prop_assert!(fmu.messages().iter().all(|m| !m.text.contains('%')));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_call_sequences_follow_the_reference_model(ops in prop::collection::vec(op(), 1..120)) {
+        check(&ops)?;
+    }
+}
