@@ -217,3 +217,16 @@ def test_tunable_stiffness_changes_between_steps(make_instance):
     E = expm(M * 0.2)
     x = E[:4, :4] @ x + E[:4, 4] * 0.01
     assert abs(fmu.get("z2") - x[1]) < 1e-12 and abs(fmu.get("z1") - x[3]) < 1e-12
+
+
+def test_binary_is_portable_to_glibc_2_17(unzipdir):
+    library = f"{unzipdir}/binaries/linux64/QuarterCar.so"
+    symbols = subprocess.run(["objdump", "-T", library], capture_output=True, text=True, check=True).stdout
+    import re
+
+    versions = {tuple(int(p) for p in v.split(".")) for v in re.findall(r"GLIBC_([0-9.]+)", symbols)}
+    assert versions and max(versions) <= (2, 17), sorted(versions)
+    dynamic = subprocess.run(["readelf", "-d", library], capture_output=True, text=True, check=True).stdout
+    needed = set(re.findall(r"Shared library: \[([^\]]+)\]", dynamic))
+    glibc = {"libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2", "ld-linux-x86-64.so.2", "librt.so.1"}
+    assert needed <= glibc, needed - glibc
