@@ -255,6 +255,33 @@ impl Instance {
 
     /// `fmi2SetReal`: all values are checked before any is taken.
     pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
+        // The call a master makes every step: one input between steps.
+        if let ([reference @ (vr::ZG | vr::SPEED)], [value], FmiState::StepComplete) =
+            (value_references, values, self.state)
+        {
+            let (name, valid) = if *reference == vr::SPEED {
+                ("speed", *value >= 0.0 && value.is_finite())
+            } else {
+                ("zg", value.is_finite())
+            };
+            if valid {
+                if *reference == vr::SPEED {
+                    self.settings.speed_m_per_s = *value;
+                } else {
+                    self.settings.zg_m = *value;
+                }
+                return Ok(fmi2Status::fmi2OK);
+            }
+            let checked = if *reference == vr::SPEED {
+                require_non_negative(name, *value)
+            } else {
+                require_finite(name, *value)
+            };
+            return Err(Failure::error(format!(
+                "fmi2SetReal: {}; the previous value is kept",
+                checked.err().map(|e| e.to_string()).unwrap_or_default()
+            )));
+        }
         let mut candidate = self.settings;
         let mut parameters_changed = false;
         for (&value_reference, &value) in value_references.iter().zip(values) {

@@ -75,8 +75,24 @@ where
                 }
             }
         };
-        *y = self.entries[slot].2 * *y;
+        *y = multiply(&self.entries[slot].2, y);
     }
+}
+
+/// `m y` as a sum of columns (column-major storage: each term is a contiguous axpy that
+/// the compiler vectorizes; measurably faster than the generic product for these sizes).
+#[inline]
+pub fn multiply<const N: usize>(m: &SMatrix<f64, N, N>, y: &SVector<f64, N>) -> SVector<f64, N> {
+    let mut out = [0.0f64; N];
+    let data = m.as_slice();
+    for (column, &weight) in data.chunks_exact(N).zip(y.iter()) {
+        if weight != 0.0 {
+            for (o, &entry) in out.iter_mut().zip(column) {
+                *o += entry * weight;
+            }
+        }
+    }
+    SVector::from(out)
 }
 
 /// How many Taylor terms a [`ColumnTable`] keeps: with `‖M‖ r ≤ 1/4` the next term is below
