@@ -4,13 +4,13 @@
 //! handling is in `exports.rs`.
 
 use super::instance::{CallResult, Failure, Instance};
-use super::settings::Settings;
+use super::settings::{instantaneous_output, Settings};
 use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType};
 use crate::model::codec::{Reader, Writer};
 use crate::model::covariance::analytic_rms_speed_derivative;
-use crate::model::{LinearOutputs, RoadInput, RoadSource, Simulation};
+use crate::model::{RoadSource, Simulation};
 
 /// Marks a live saved state.
 pub const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
@@ -236,22 +236,6 @@ impl SavedState {
     }
 }
 
-/// The value of one linear output, selected by value reference.
-fn pick(o: &LinearOutputs, value_reference: u32) -> Option<f64> {
-    Some(match value_reference {
-        vr::BODY_ACCELERATION => o.body_acceleration,
-        vr::SUSPENSION_DEFLECTION => o.suspension_deflection,
-        vr::TIRE_DYNAMIC_LOAD => o.tire_dynamic_load,
-        vr::ROAD_DISPLACEMENT => o.road_displacement,
-        vr::Z1 => o.z1,
-        vr::Z2 => o.z2,
-        vr::V1 => o.v1,
-        vr::V2 => o.v2,
-        vr::COMFORT_WEIGHTED_ACCELERATION => o.weighted_acceleration,
-        _ => return None,
-    })
-}
-
 impl Instance {
     /// `fmi2GetFMUstate`: a copy of everything that determines the future.
     pub fn save(&self) -> SavedState {
@@ -331,11 +315,7 @@ impl Instance {
         values: &mut [f64],
     ) -> CallResult {
         let speed = self.settings.speed_m_per_s;
-        let input = RoadInput {
-            displacement_m: self.settings.zg_m,
-            rate_m_per_s: self.input_derivatives[0],
-            acceleration_m_per_s2: self.input_derivatives[1],
-        };
+        let input = self.road_input();
         let simulation = self
             .simulation
             .as_ref()
@@ -358,13 +338,9 @@ impl Instance {
                 )));
             }
             let derivatives = if order == 1 { &first } else { &second };
-            *value = match pick(derivatives, value_reference) {
-                Some(d) => d,
-                None if value_reference == vr::ROAD_POSITION && order == 1 => speed,
-                // Statistics change only at samples and the analytic values only with the
-                // parameters and the speed: zero between them.
-                None => 0.0,
-            };
+            // Statistics change only at samples and the analytic values only with the
+            // parameters and the speed: zero between them.
+            *value = instantaneous_output(derivatives, value_reference).unwrap_or(0.0);
         }
         Ok(fmi2Status::fmi2OK)
     }

@@ -2,7 +2,7 @@
 //! Rust; the C ABI in `exports.rs` reaches it only through `boundary.rs`.
 
 use super::logging::{Category, Logger};
-use super::settings::Settings;
+use super::settings::{instantaneous_output, Settings};
 use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
@@ -410,16 +410,11 @@ impl Instance {
                 .as_ref()
                 .ok_or_else(|| Failure::error("no outputs before initialization mode"))?;
             let stats = simulation.statistics();
+            if let Some(instantaneous) = instantaneous_output(&o, value_reference) {
+                *value = instantaneous;
+                continue;
+            }
             *value = match value_reference {
-                vr::BODY_ACCELERATION => o.body_acceleration,
-                vr::SUSPENSION_DEFLECTION => o.suspension_deflection,
-                vr::TIRE_DYNAMIC_LOAD => o.tire_dynamic_load,
-                vr::ROAD_DISPLACEMENT => o.road_displacement,
-                vr::Z1 => o.z1,
-                vr::Z2 => o.z2,
-                vr::V1 => o.v1,
-                vr::V2 => o.v2,
-                vr::ROAD_POSITION => o.road_position,
                 vr::STATS_BODY_ACCELERATION_MEAN => stats.body_acceleration.mean_abs(),
                 vr::STATS_BODY_ACCELERATION_STD => stats.body_acceleration.std_abs(),
                 vr::STATS_BODY_ACCELERATION_MAX => stats.body_acceleration.max_abs(),
@@ -432,7 +427,6 @@ impl Instance {
                 vr::STATS_TIRE_DYNAMIC_LOAD_STD => stats.tire_dynamic_load.std_abs(),
                 vr::STATS_TIRE_DYNAMIC_LOAD_MAX => stats.tire_dynamic_load.max_abs(),
                 vr::STATS_TIRE_DYNAMIC_LOAD_RMS => stats.tire_dynamic_load.rms(),
-                vr::COMFORT_WEIGHTED_ACCELERATION => simulation.weighted_acceleration(),
                 vr::COMFORT_WEIGHTED_RMS => stats.weighted_rms(),
                 vr::COMFORT_VDV => stats.vibration_dose_value(),
                 _ => {
@@ -478,6 +472,15 @@ impl Instance {
         Ok(fmi2Status::fmi2OK)
     }
 
+    /// The external road over the next step: `zg` with the derivatives set for it.
+    pub(super) fn road_input(&self) -> RoadInput {
+        RoadInput {
+            displacement_m: self.settings.zg_m,
+            rate_m_per_s: self.input_derivatives[0],
+            acceleration_m_per_s2: self.input_derivatives[1],
+        }
+    }
+
     /// `fmi2DoStep`: one exact step with the inputs held.
     pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> CallResult {
         if !(step_s.is_finite() && step_s > 0.0) {
@@ -502,15 +505,11 @@ impl Instance {
             }
         }
         let settings = self.settings;
+        let input = self.road_input();
         let simulation = self
             .simulation
             .as_mut()
             .ok_or_else(|| Failure::error("fmi2DoStep: not initialized"))?;
-        let input = RoadInput {
-            displacement_m: settings.zg_m,
-            rate_m_per_s: self.input_derivatives[0],
-            acceleration_m_per_s2: self.input_derivatives[1],
-        };
         let events = simulation.step(step_s, settings.speed_m_per_s, input);
         self.time_s = end_s;
         // Input derivatives hold for one step: without new ones the next step holds zg.

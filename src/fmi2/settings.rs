@@ -5,7 +5,7 @@ use crate::contract::{vr, Start, ValueType, VARIABLES};
 use crate::model::parameters::{require_finite, require_non_negative, require_positive};
 use crate::model::SamplingPlan;
 use crate::model::{
-    BumpParameters, ParameterError, RoadClass, RoadParameters, RoadSource, Simulation,
+    BumpParameters, Outputs, ParameterError, RoadClass, RoadParameters, RoadSource, Simulation,
     SuspensionParameters,
 };
 
@@ -230,6 +230,24 @@ fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> Paramet
         value: f64::from(value),
         requirement: requirement.to_string(),
     }
+}
+
+/// The value of one of the model's instantaneous outputs (or of its derivative), by value
+/// reference; `None` for the outputs that are not instantaneous (statistics, analytic).
+pub fn instantaneous_output(o: &Outputs, value_reference: u32) -> Option<f64> {
+    Some(match value_reference {
+        vr::BODY_ACCELERATION => o.body_acceleration,
+        vr::SUSPENSION_DEFLECTION => o.suspension_deflection,
+        vr::TIRE_DYNAMIC_LOAD => o.tire_dynamic_load,
+        vr::ROAD_DISPLACEMENT => o.road_displacement,
+        vr::Z1 => o.z1,
+        vr::Z2 => o.z2,
+        vr::V1 => o.v1,
+        vr::V2 => o.v2,
+        vr::ROAD_POSITION => o.road_position,
+        vr::COMFORT_WEIGHTED_ACCELERATION => o.weighted_acceleration,
+        _ => return None,
+    })
 }
 
 /// Whether the contract's variable `value_reference` of `value_type` exists.

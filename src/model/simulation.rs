@@ -21,7 +21,8 @@ pub enum RoadSource {
     Generated,
 }
 
-/// The model's outputs at one instant.
+/// The model's outputs at one instant (all linear in the augmented state, so they have exact
+/// time derivatives).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Outputs {
     /// `z2''`, m/s².
@@ -42,6 +43,8 @@ pub struct Outputs {
     pub v2: f64,
     /// `road.offset` plus the distance travelled, m.
     pub road_position: f64,
+    /// Wk-weighted body acceleration, m/s².
+    pub weighted_acceleration: f64,
 }
 
 /// External road: `y = [X, zg, zg', zg'', w]`, the input held, ramped or quadratic over the
@@ -71,29 +74,6 @@ impl RoadInput {
             ..Self::default()
         }
     }
-}
-
-/// The outputs that are linear in the augmented state, and so have exact time derivatives.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct LinearOutputs {
-    /// `z2''`, m/s².
-    pub body_acceleration: f64,
-    /// `z2 - z1`, m.
-    pub suspension_deflection: f64,
-    /// `kw (z1 - zg)`, N.
-    pub tire_dynamic_load: f64,
-    /// `zg`, m.
-    pub road_displacement: f64,
-    /// `z1`, m.
-    pub z1: f64,
-    /// `z2`, m.
-    pub z2: f64,
-    /// `z1'`, m/s.
-    pub v1: f64,
-    /// `z2'`, m/s.
-    pub v2: f64,
-    /// Wk-weighted body acceleration, m/s².
-    pub weighted_acceleration: f64,
 }
 
 /// Generated road: `y = [X, zn, bc, bs, ξ, hb, w]`; `zg = zn + hb - bc`, with `zn` the filtered
@@ -381,7 +361,7 @@ impl Simulation {
     }
 
     /// The linear outputs of an augmented state `y` (or of its time derivative).
-    fn observe(&self, y: &[f64]) -> LinearOutputs {
+    fn observe(&self, y: &[f64]) -> Outputs {
         let p = &self.suspension;
         let (zg, wk_first) = match &self.drive {
             Drive::External(_) => (y[EXTERNAL_ROAD], EXTERNAL_WK),
@@ -390,7 +370,7 @@ impl Simulation {
                 GENERATED_WK,
             ),
         };
-        LinearOutputs {
+        Outputs {
             body_acceleration: p.body_acceleration(y),
             suspension_deflection: p.suspension_deflection(y),
             tire_dynamic_load: p.tire_dynamic_load(y, zg),
@@ -400,6 +380,7 @@ impl Simulation {
             v1: y[WHEEL_VELOCITY],
             v2: y[BODY_VELOCITY],
             weighted_acceleration: self.wk.output(&y[wk_first..wk_first + WK_STATES]),
+            road_position: 0.0,
         }
     }
 
@@ -430,7 +411,7 @@ impl Simulation {
     }
 
     /// The linear outputs now; for the external road `zg_input_m` is the current input.
-    pub fn linear_outputs(&self, zg_input_m: f64) -> LinearOutputs {
+    pub fn linear_outputs(&self, zg_input_m: f64) -> Outputs {
         match &self.drive {
             Drive::External(d) => {
                 let mut y = d.y;
@@ -443,28 +424,16 @@ impl Simulation {
 
     /// The outputs now; `zg_input_m` is the current input (used by the external road only).
     pub fn outputs(&self, zg_input_m: f64) -> Outputs {
-        let o = self.linear_outputs(zg_input_m);
         Outputs {
-            body_acceleration: o.body_acceleration,
-            suspension_deflection: o.suspension_deflection,
-            tire_dynamic_load: o.tire_dynamic_load,
-            road_displacement: o.road_displacement,
-            z1: o.z1,
-            z2: o.z2,
-            v1: o.v1,
-            v2: o.v2,
             road_position: self.offset_m + self.distance_m,
+            ..self.linear_outputs(zg_input_m)
         }
     }
 
     /// Exact first and second time derivatives of the linear outputs now, for the interval
     /// ahead (right-sided): at `speed_m_per_s`, with the external road following `input`
     /// and the generated road in its current cell.
-    pub fn output_derivatives(
-        &self,
-        speed_m_per_s: f64,
-        input: RoadInput,
-    ) -> (LinearOutputs, LinearOutputs) {
+    pub fn output_derivatives(&self, speed_m_per_s: f64, input: RoadInput) -> (Outputs, Outputs) {
         match &self.drive {
             Drive::External(d) => {
                 let mut y = d.y;
@@ -489,10 +458,11 @@ impl Simulation {
                 );
                 let first = m * d.y;
                 let second = m * first;
-                (
-                    self.observe(first.as_slice()),
-                    self.observe(second.as_slice()),
-                )
+                let rate = Outputs {
+                    road_position: speed_m_per_s,
+                    ..self.observe(first.as_slice())
+                };
+                (rate, self.observe(second.as_slice()))
             }
         }
     }
