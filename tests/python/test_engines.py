@@ -1,0 +1,77 @@
+"""The packaged FMU in a real co-simulation engine: Open Simulation Platform's libcosim
+(PyPI libcosimpy) runs the paper's baseline and gets fmpy's outputs at the same step."""
+
+import subprocess
+import sys
+import textwrap
+
+import fmpy
+import numpy as np
+
+from conftest import FMU_PATH
+
+NAMES = ["bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "roadDisplacement", "roadPosition"]
+SCALE = np.array([1.0, 0.01, 1000.0, 0.01, 100.0])
+
+
+def run_in_libcosim(h, steps, start_values=None):
+    """libcosim in a child process (it logs to the console, which we keep for the warnings
+    check); the values come back through a file."""
+    import json
+    import tempfile
+
+    out = tempfile.NamedTemporaryFile(suffix=".json", delete=False).name
+    script = textwrap.dedent(
+        f"""
+        import json, sys
+        import fmpy
+        from libcosimpy.CosimExecution import CosimExecution
+        from libcosimpy.CosimSlave import CosimLocalSlave
+        from libcosimpy.CosimObserver import CosimObserver
+        md = fmpy.read_model_description({str(FMU_PATH)!r})
+        refs = {{v.name: (v.valueReference, v.type) for v in md.modelVariables}}
+        execution = CosimExecution.from_step_size(step_size=int(round({h} * 1e9)))
+        index = execution.add_local_slave(local_slave=CosimLocalSlave(fmu_path={str(FMU_PATH)!r}, instance_name="car"))
+        for name, value in {start_values or {}!r}.items():
+            ref, kind = refs[name]
+            if kind == "Integer":
+                execution.integer_initial_value(slave_index=index, variable_reference=ref, value=int(value))
+            else:
+                execution.real_initial_value(slave_index=index, variable_reference=ref, value=float(value))
+        observer = CosimObserver.create_last_value()
+        execution.add_observer(observer=observer)
+        rows = []
+        for _ in range({steps}):
+            assert execution.step()
+            rows.append(observer.last_real_values(slave_index=index, variable_references=[refs[n][0] for n in {NAMES!r}]))
+        with open({out!r}, "w") as handle:
+            json.dump(rows, handle)
+        """
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    with open(out) as handle:
+        return np.array(json.load(handle)), done.stdout + done.stderr
+
+
+def run_in_fmpy(h, steps, start_values=None):
+    result = fmpy.simulate_fmu(str(FMU_PATH), step_size=h, output_interval=h, stop_time=h * steps, start_values=start_values or {}, output=NAMES)
+    return np.array([[row[n] for n in NAMES] for row in result])[1:]
+
+
+def test_libcosim_runs_the_baseline_like_fmpy():
+    h, steps = 0.005, 1000
+    cosim, log = run_in_libcosim(h, steps)
+    reference = run_in_fmpy(h, steps)
+    assert cosim.shape == reference.shape
+    assert np.max(np.abs(cosim - reference) / SCALE) < 1e-12
+    # libcosim reads the model description without complaint.
+    assert "[warning]" not in log and "[error]" not in log
+
+
+def test_libcosim_sets_parameters_like_fmpy():
+    values = {"ks": 21000.0, "c": 1900.0, "road.seed": 2, "speed": 8.33}
+    h, steps = 0.01, 400
+    cosim, _ = run_in_libcosim(h, steps, values)
+    reference = run_in_fmpy(h, steps, values)
+    assert np.max(np.abs(cosim - reference) / SCALE) < 1e-12
