@@ -75,3 +75,36 @@ def test_libcosim_sets_parameters_like_fmpy():
     cosim, _ = run_in_libcosim(h, steps, values)
     reference = run_in_fmpy(h, steps, values)
     assert np.max(np.abs(cosim - reference) / SCALE) < 1e-12
+
+
+def ecos_available():
+    try:
+        import ecospy  # noqa: F401  (loads its native library, which needs Debian's libtbb12)
+
+        return True, ""
+    except Exception as error:  # pragma: no cover - depends on the machine
+        return False, f"Ecos cannot load: {error}"
+
+
+def test_ecos_runs_the_baseline_like_fmpy():
+    import pytest
+
+    available, why = ecos_available()
+    if not available:
+        pytest.skip(why + " (./scripts/test installs libtbb12 with apt-get where it can)")
+    from ecospy import EcosSimulation, EcosSimulationStructure
+
+    h, steps = 0.005, 1000
+    structure = EcosSimulationStructure()
+    structure.add_model("car", str(FMU_PATH))
+    simulation = EcosSimulation(structure=structure, step_size=h)
+    simulation.init()
+    rows = []
+    for _ in range(steps):
+        simulation.step()
+        rows.append([simulation.get_real(f"car::{name}") for name in NAMES])
+    simulation.terminate()
+    reference = run_in_fmpy(h, steps)
+    # Ecos advances its clock by adding the step, so the step sizes it passes differ from
+    # fmpy's in the last bits; each step is exact for the size it is given.
+    assert np.max(np.abs(np.array(rows) - reference) / SCALE) < 1e-11
