@@ -29,3 +29,18 @@ def test_paper_study_writes_the_report_and_plots(tmp_path):
         assert needle in report
     pngs = list(tmp_path.glob("figure*.png"))
     assert len(pngs) == 10 and all(p.stat().st_size > 1000 for p in pngs)
+
+
+def test_sweep_on_dask_equals_the_serial_sweep(tmp_path):
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import sweep
+
+    common = ["--fmu", str(FMU_PATH), "--ks", "12000", "24000", "2", "--c", "1500", "3000", "2", "--duration", "2"]
+    distributed = sweep.main(common + ["--out", str(tmp_path / "dask")])
+    serial = sweep.main(common + ["--out", str(tmp_path / "serial"), "--serial"])
+    assert distributed == serial
+    assert len(serial) == 4 and {r["ks"] for r in serial} == {12000.0, 24000.0}
+    assert (tmp_path / "dask" / "sweep.csv").read_text() == (tmp_path / "serial" / "sweep.csv").read_text()
+    assert (tmp_path / "dask" / "sweep.png").stat().st_size > 1000
+    # Analytic values sit beside the simulated ones.
+    assert all(r["analytic.weightedRms"] > 0 for r in serial)

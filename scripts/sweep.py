@@ -1,0 +1,171 @@
+"""Maps the design plane the paper sampled at three points: suspension stiffness ks against
+damping c, each point a run of QuarterCar.fmu through fmpy on the paper's road (class B,
+20 m/s, one seed), scheduled on dask.distributed (a LocalCluster of two single-threaded
+workers by default, or an existing cluster with --scheduler). Writes a CSV, heat maps of the
+weighted RMS acceleration, suspension deflection RMS and tire load RMS, and marks the Pareto
+set of comfort (ISO 2631 weighted RMS) against tire load RMS among the designs whose
+deflection RMS stays under a third of suspension.travelLimit. --serial runs the same grid
+without dask (the numbers are identical)."""
+
+import argparse
+import csv
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+OUTPUTS = [
+    "comfort.weightedRms",
+    "stats.bodyAcceleration.rms",
+    "stats.suspensionDeflection.rms",
+    "stats.tireDynamicLoad.rms",
+    "analytic.weightedRms",
+    "analytic.bodyAccelerationRms",
+    "analytic.suspensionDeflectionRms",
+    "analytic.tireDynamicLoadRms",
+    "suspension.travelLimit",
+]
+
+_RUNNERS = {}
+
+
+def run_point(fmu_path, ks, c, duration, step, seed, speed):
+    """One design point: a fresh run on a per-process FMU instance (reset between runs)."""
+    import fmpy
+    from fmpy.fmi2 import FMU2Slave
+
+    runner = _RUNNERS.get(fmu_path)
+    if runner is None:
+        md = fmpy.read_model_description(fmu_path)
+        slave = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=fmpy.extract(fmu_path),
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName="sweep",
+        )
+        slave.instantiate()
+        refs = {v.name: v.valueReference for v in md.modelVariables}
+        runner = _RUNNERS[fmu_path] = (slave, refs)
+    slave, refs = runner
+    slave.reset()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.setReal([refs["ks"], refs["c"], refs["speed"]], [ks, c, speed])
+    slave.setInteger([refs["road.seed"], refs["road.class"]], [seed, 2])
+    slave.setReal([refs["bump.height"]], [0.0])
+    slave.exitInitializationMode()
+    n = int(round(duration / step))
+    for k in range(n):
+        slave.doStep(k * step, step)
+    values = slave.getReal([refs[name] for name in OUTPUTS])
+    return {"ks": ks, "c": c, **dict(zip(OUTPUTS, values))}
+
+
+def pareto(points):
+    """Indices of the points not dominated in (weighted RMS, tire load RMS), both minimized."""
+    keep = []
+    for i, p in enumerate(points):
+        dominated = any(
+            q[0] <= p[0] and q[1] <= p[1] and (q[0] < p[0] or q[1] < p[1]) for j, q in enumerate(points) if j != i
+        )
+        if not dominated:
+            keep.append(i)
+    return keep
+
+
+def run_grid(args, tasks):
+    if args.serial:
+        results = []
+        for i, task in enumerate(tasks, 1):
+            results.append(run_point(*task))
+            print(f"\r{i}/{len(tasks)} designs", end="", flush=True)
+        print()
+        return results
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    try:
+        if args.scheduler:
+            client = Client(args.scheduler)
+        else:
+            cluster = LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None, processes=True)
+            client = Client(cluster)
+        try:
+            futures = [client.submit(run_point, *task, pure=False) for task in tasks]
+            order = {f.key: i for i, f in enumerate(futures)}
+            results = [None] * len(tasks)
+            for done, future in enumerate(as_completed(futures), 1):
+                results[order[future.key]] = future.result()
+                print(f"\r{done}/{len(tasks)} designs", end="", flush=True)
+            print()
+            return results
+        finally:
+            client.close()
+    finally:
+        if cluster is not None:
+            cluster.close()
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--fmu", default="target/fmu/QuarterCar.fmu")
+    parser.add_argument("--out", default="out/sweep")
+    parser.add_argument("--ks", nargs=3, type=float, default=[10000, 30000, 21], metavar=("MIN", "MAX", "POINTS"))
+    parser.add_argument("--c", nargs=3, type=float, default=[1000, 4000, 21], metavar=("MIN", "MAX", "POINTS"))
+    parser.add_argument("--duration", type=float, default=60.0, help="seconds of driving per design")
+    parser.add_argument("--step", type=float, default=0.005, help="communication step, s")
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--speed", type=float, default=20.0)
+    parser.add_argument("--scheduler", help="an existing dask scheduler, tcp://host:port")
+    parser.add_argument("--serial", action="store_true", help="run without dask")
+    args = parser.parse_args(argv)
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    ks_values = np.linspace(args.ks[0], args.ks[1], int(args.ks[2]))
+    c_values = np.linspace(args.c[0], args.c[1], int(args.c[2]))
+    tasks = [(str(pathlib.Path(args.fmu).resolve()), float(ks), float(c), args.duration, args.step, args.seed, args.speed) for c in c_values for ks in ks_values]
+    started = time.time()
+    print(f"{len(tasks)} designs of {args.duration:g} s each, {'serially' if args.serial else 'on dask.distributed'}")
+    results = run_grid(args, tasks)
+    limit = results[0]["suspension.travelLimit"] / 3.0
+    feasible = [i for i, r in enumerate(results) if r["stats.suspensionDeflection.rms"] < limit]
+    front = [feasible[i] for i in pareto([(results[j]["comfort.weightedRms"], results[j]["stats.tireDynamicLoad.rms"]) for j in feasible])]
+    with open(out / "sweep.csv", "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["ks", "c"] + OUTPUTS[:-1] + ["feasible", "pareto"])
+        for i, r in enumerate(results):
+            writer.writerow([repr(r["ks"]), repr(r["c"])] + [repr(r[n]) for n in OUTPUTS[:-1]] + [int(i in feasible), int(i in front)])
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    shape = (len(c_values), len(ks_values))
+    panels = [("comfort.weightedRms", "ISO 2631 weighted RMS (m/s2)"), ("stats.suspensionDeflection.rms", "suspension deflection RMS (m)"), ("stats.tireDynamicLoad.rms", "tire dynamic load RMS (N)")]
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    for ax, (name, title) in zip(axes, panels):
+        grid = np.array([r[name] for r in results]).reshape(shape)
+        image = ax.pcolormesh(ks_values, c_values, grid, shading="nearest")
+        fig.colorbar(image, ax=ax)
+        ax.plot([results[i]["ks"] for i in front], [results[i]["c"] for i in front], "w*", ms=9, label="Pareto set")
+        ax.plot([17155.7], [2165.5], "rx", ms=9, label="paper's design")
+        ax.set_xlabel("ks (N/m)")
+        ax.set_ylabel("c (N.s/m)")
+        ax.set_title(title)
+    axes[0].legend(fontsize=8, loc="upper right")
+    fig.suptitle(f"{args.duration:g} s runs, class B road, {args.speed:g} m/s, seed {args.seed}; Pareto set among designs with deflection RMS < {limit:.4f} m")
+    fig.tight_layout()
+    fig.savefig(out / "sweep.png", dpi=110)
+    plt.close(fig)
+    print(f"{len(feasible)} designs keep the deflection RMS under {limit:.4f} m; {len(front)} form the Pareto set")
+    for i in front:
+        r = results[i]
+        print(f"  ks {r['ks']:8.1f} N/m  c {r['c']:7.1f} N.s/m  aw {r['comfort.weightedRms']:.4f} m/s2  F rms {r['stats.tireDynamicLoad.rms']:.1f} N")
+    print(f"wrote {out / 'sweep.csv'} and {out / 'sweep.png'} in {time.time() - started:.1f} s")
+    return results
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
