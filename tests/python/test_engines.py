@@ -108,3 +108,31 @@ def test_ecos_runs_the_baseline_like_fmpy():
     # Ecos advances its clock by adding the step, so the step sizes it passes differ from
     # fmpy's in the last bits; each step is exact for the size it is given.
     assert np.max(np.abs(np.array(rows) - reference) / SCALE) < 1e-11
+
+
+def test_the_four_corner_vehicle_in_libcosim_and_ecos(tmp_path):
+    import pytest
+
+    sys.path.insert(0, str(FMU_PATH.parents[2] / "scripts"))
+    import vehicle
+
+    engines = ["libcosim"] + (["ecos"] if ecos_available()[0] else [])
+    step = 0.0025
+    results = vehicle.main(["--fmu", str(FMU_PATH), "--out", str(tmp_path), "--stop", "3", "--step", str(step), "--engines", *engines])
+    for engine, rows in results.items():
+        # The rear wheels run in the front tracks: the same road one wheelbase later.
+        assert vehicle.rear_sees_front(rows, step) < 1e-9 * 0.01, engine
+        # Left and right tracks are different roads.
+        left, right = vehicle.column(rows, "frontLeft", "roadDisplacement"), vehicle.column(rows, "frontRight", "roadDisplacement")
+        assert np.max(np.abs(left - right)) > 1e-3
+        # The rear corner took its own parameters: it equals a lone fmpy run of them.
+        rear = {"m2": 290.0, "ks": 11449.0, "c": 1458.0, "road.offset": -2.25, "road.seed": 1, "speed": 20.0}
+        expected = fmpy.simulate_fmu(str(FMU_PATH), step_size=step, output_interval=step, stop_time=3.0, start_values=rear, output=["tireDynamicLoad"])["tireDynamicLoad"][1:]
+        assert np.max(np.abs(vehicle.column(rows, "rearLeft", "tireDynamicLoad") - expected)) < 1e-12 * 1000 * 10, engine
+        assert (tmp_path / f"vehicle_{engine}.csv").stat().st_size > 1000
+    assert (tmp_path / "vehicle.png").stat().st_size > 1000
+    if len(results) == 2:
+        a, b = results.values()
+        assert np.max(np.abs(a[:, 1:] - b[:, 1:]) / np.tile(np.array([0.01, 1.0, 0.01, 1000.0, 100.0]), 4)) < 1e-11
+    else:
+        pytest.skip("Ecos could not load here: " + ecos_available()[1])
