@@ -25,39 +25,36 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> String {
     }
 }
 
+/// Whether `pointer` is non-NULL, aligned, and starts with `mark`: instances and saved states
+/// are `repr(C)` with their mark as the first field, so a stray pointer is refused before
+/// anything else in it is trusted.
+///
+/// # Safety
+/// `pointer` must be NULL or point to at least 8 readable bytes.
+unsafe fn carries_mark(pointer: *mut std::ffi::c_void, mark: u64) -> bool {
+    let first = pointer as *const u64;
+    // SAFETY: non-NULL and aligned are checked first; the caller promises readable memory.
+    !first.is_null() && first.is_aligned() && unsafe { *first } == mark
+}
+
 /// The live instance behind `component`, or `None` for NULL, a misaligned pointer, or memory
 /// that does not carry an instance's mark.
 ///
 /// # Safety
-/// `component` must be NULL or point to readable memory of at least an `Instance`'s size.
+/// `component` must be NULL or point to readable memory of at least 8 bytes.
 pub unsafe fn live_instance(component: fmi2Component) -> Option<*mut Instance> {
-    let pointer = component as *mut Instance;
-    if pointer.is_null() || !pointer.is_aligned() {
-        return None;
-    }
-    // SAFETY: non-NULL and aligned; the caller promises readable memory. The mark is read
-    // before anything else is trusted.
-    if unsafe { (*pointer).magic } != MAGIC {
-        return None;
-    }
-    Some(pointer)
+    // SAFETY: forwarded contract.
+    unsafe { carries_mark(component, MAGIC) }.then_some(component as *mut Instance)
 }
 
 /// The saved state behind `state`, or `None` for NULL, a misaligned pointer, or memory that
 /// does not carry a saved state's mark.
 ///
 /// # Safety
-/// `state` must be NULL or point to readable memory of at least a `SavedState`'s size.
+/// `state` must be NULL or point to readable memory of at least 8 bytes.
 pub unsafe fn live_saved_state(state: *mut std::ffi::c_void) -> Option<*mut SavedState> {
-    let pointer = state as *mut SavedState;
-    if pointer.is_null() || !pointer.is_aligned() {
-        return None;
-    }
-    // SAFETY: non-NULL and aligned; the mark is read before anything else is trusted.
-    if unsafe { (*pointer).magic } != STATE_MAGIC {
-        return None;
-    }
-    Some(pointer)
+    // SAFETY: forwarded contract.
+    unsafe { carries_mark(state, STATE_MAGIC) }.then_some(state as *mut SavedState)
 }
 
 /// Runs `body` on the instance behind `component` if `function` is allowed in its state;
