@@ -54,15 +54,40 @@ def run_in_libcosim(h, steps, start_values=None):
         return np.array(json.load(handle)), done.stdout + done.stderr
 
 
-def run_in_fmpy(h, steps, start_values=None):
-    result = fmpy.simulate_fmu(str(FMU_PATH), step_size=h, output_interval=h, stop_time=h * steps, start_values=start_values or {}, output=NAMES)
-    return np.array([[row[n] for n in NAMES] for row in result])[1:]
+def run_in_fmpy(h, steps, start_values=None, differences=False):
+    """fmpy's FMU2Slave at communication points k h. Masters differ in the step size they pass:
+    Ecos passes h itself; libcosim (like fmpy's simulate_fmu) passes the difference of two
+    time points, which differs from h in the last bits. Each step is exact for the size it is
+    given, so the two conventions differ by about 1e-12 of scale; `differences` picks the
+    second."""
+    from fmpy.fmi2 import FMU2Slave
+
+    md = fmpy.read_model_description(str(FMU_PATH))
+    refs = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(FMU_PATH)), modelIdentifier="QuarterCar", instanceName="reference")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    for name, value in (start_values or {}).items():
+        ref, kind = refs[name]
+        if kind == "Integer":
+            slave.setInteger([ref], [int(value)])
+        else:
+            slave.setReal([ref], [float(value)])
+    slave.exitInitializationMode()
+    rows = []
+    for k in range(steps):
+        slave.doStep(k * h, ((k + 1) * h - k * h) if differences else h)
+        rows.append(slave.getReal([refs[n][0] for n in NAMES]))
+    slave.terminate()
+    slave.freeInstance()
+    return np.array(rows)
 
 
 def test_libcosim_runs_the_baseline_like_fmpy():
     h, steps = 0.005, 1000
     cosim, log = run_in_libcosim(h, steps)
-    reference = run_in_fmpy(h, steps)
+    reference = run_in_fmpy(h, steps, differences=True)
     assert cosim.shape == reference.shape
     assert np.max(np.abs(cosim - reference) / SCALE) < 1e-12
     # libcosim reads the model description without complaint.
@@ -73,7 +98,7 @@ def test_libcosim_sets_parameters_like_fmpy():
     values = {"ks": 21000.0, "c": 1900.0, "road.seed": 2, "speed": 8.33}
     h, steps = 0.01, 400
     cosim, _ = run_in_libcosim(h, steps, values)
-    reference = run_in_fmpy(h, steps, values)
+    reference = run_in_fmpy(h, steps, values, differences=True)
     assert np.max(np.abs(cosim - reference) / SCALE) < 1e-12
 
 
@@ -105,9 +130,7 @@ def test_ecos_runs_the_baseline_like_fmpy():
         rows.append([simulation.get_real(f"car::{name}") for name in NAMES])
     simulation.terminate()
     reference = run_in_fmpy(h, steps)
-    # Ecos advances its clock by adding the step, so the step sizes it passes differ from
-    # fmpy's in the last bits; each step is exact for the size it is given.
-    assert np.max(np.abs(np.array(rows) - reference) / SCALE) < 1e-11
+    assert np.max(np.abs(np.array(rows) - reference) / SCALE) < 1e-12
 
 
 def test_the_four_corner_vehicle_in_libcosim_and_ecos(tmp_path):
