@@ -7,7 +7,7 @@ use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
-use crate::model::parameters::{require_finite, require_non_negative};
+use crate::model::parameters::{require_finite, require_non_negative, ParameterError};
 use crate::model::{
     Outputs, RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters,
 };
@@ -44,6 +44,15 @@ impl Failure {
 
 /// What an instance call returns.
 pub type CallResult = Result<fmi2Status, Failure>;
+
+/// The rules of the inputs: `speed` at least 0, everything finite.
+fn check_input(value_reference: u32, value: f64) -> Result<(), ParameterError> {
+    if value_reference == vr::SPEED {
+        require_non_negative("speed", value)
+    } else {
+        require_finite("zg", value)
+    }
+}
 
 /// Marks a live instance, so that a stray pointer is refused rather than used.
 pub const MAGIC: u64 = 0x5143_4152_464d_5532;
@@ -259,28 +268,11 @@ impl Instance {
         if let ([reference @ (vr::ZG | vr::SPEED)], [value], FmiState::StepComplete) =
             (value_references, values, self.state)
         {
-            let (name, valid) = if *reference == vr::SPEED {
-                ("speed", *value >= 0.0 && value.is_finite())
-            } else {
-                ("zg", value.is_finite())
-            };
-            if valid {
-                if *reference == vr::SPEED {
-                    self.settings.speed_m_per_s = *value;
-                } else {
-                    self.settings.zg_m = *value;
-                }
-                return Ok(fmi2Status::fmi2OK);
-            }
-            let checked = if *reference == vr::SPEED {
-                require_non_negative(name, *value)
-            } else {
-                require_finite(name, *value)
-            };
-            return Err(Failure::error(format!(
-                "fmi2SetReal: {}; the previous value is kept",
-                checked.err().map(|e| e.to_string()).unwrap_or_default()
-            )));
+            check_input(*reference, *value).map_err(|e| {
+                Failure::error(format!("fmi2SetReal: {e}; the previous value is kept"))
+            })?;
+            self.settings.set_real(*reference, *value);
+            return Ok(fmi2Status::fmi2OK);
         }
         let mut candidate = self.settings;
         let mut parameters_changed = false;
@@ -290,12 +282,7 @@ impl Instance {
             if variable.causality == Causality::Input {
                 // The inputs' own rules; checked here so that the common per-step call does
                 // not re-check every parameter.
-                let checked = if value_reference == vr::SPEED {
-                    require_non_negative(variable.name, value)
-                } else {
-                    require_finite(variable.name, value)
-                };
-                checked.map_err(|e| {
+                check_input(value_reference, value).map_err(|e| {
                     Failure::error(format!("fmi2SetReal: {e}; the previous value is kept"))
                 })?;
             } else {
