@@ -544,14 +544,5 @@ fn generate(contract: &Contract, guid: &str, filled: &str) -> String {
         let _ = writeln!(code, "        {} => Some({position}),", v.value_reference);
     }
     let _ = writeln!(code, "        _ => None,\n    }}\n}}\n");
-    let _ = writeln!(
-        code,
-        "/// Output dependencies on inputs (ModelStructure/Outputs), as 1-based variable indices.\npub static OUTPUT_DEPENDENCIES: &[(usize, &[usize])] = &["
-    );
-    for u in &contract.outputs {
-        let deps = u.dependencies.clone().unwrap_or_default();
-        let _ = writeln!(code, "    ({}, &{:?}),", u.index, deps);
-    }
-    let _ = writeln!(code, "];");
     code
 }

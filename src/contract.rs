@@ -93,8 +93,3 @@ pub fn find(value_reference: u32, value_type: ValueType) -> Option<&'static Vari
         .map(|i| &VARIABLES[i])
         .filter(|v| v.value_type == value_type)
 }
-
-/// The variable with this name, if the contract has one.
-pub fn by_name(name: &str) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.name == name)
-}

@@ -1,7 +1,7 @@
 //! The values an importer sets (parameters and inputs), mapped from value references onto the
 //! model's parameter types, with the refusal rules of each variable.
 
-use crate::contract::{vr, Start, ValueType, VARIABLES};
+use crate::contract::{vr, Start, VARIABLES};
 use crate::model::parameters::{require_finite, require_non_negative, require_positive};
 use crate::model::SamplingPlan;
 use crate::model::{
@@ -248,12 +248,4 @@ pub fn instantaneous_output(o: &Outputs, value_reference: u32) -> Option<f64> {
         vr::COMFORT_WEIGHTED_ACCELERATION => o.weighted_acceleration,
         _ => return None,
     })
-}
-
-/// Whether the contract's variable `value_reference` of `value_type` exists.
-pub fn value_type_of(value_reference: u32) -> Option<ValueType> {
-    VARIABLES
-        .iter()
-        .find(|v| v.value_reference == value_reference)
-        .map(|v| v.value_type)
 }

@@ -106,13 +106,6 @@ impl RoadProfile {
         let walker = RoadWalker::at_cell(self, cell);
         self.value_in_cell(walker.z_start_m, walker.xi, s)
     }
-
-    /// Stationary variance of the continuous-noise road, `n0² Gq π / (2 n1)`, m².
-    pub fn stationary_variance_m2(&self) -> f64 {
-        let p = &self.parameters;
-        p.reference_frequency_per_m.powi(2) * p.gq_m3() * std::f64::consts::PI
-            / (2.0 * p.cutoff_frequency_per_m)
-    }
 }
 
 /// Walks the road cell by cell: the filter state at the start of the current cell, its noise,

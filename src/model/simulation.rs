@@ -384,12 +384,6 @@ impl Simulation {
         }
     }
 
-    /// The suspension state `[z2', z2, z1', z1]`.
-    pub fn suspension_state(&self) -> [f64; 4] {
-        let y = self.state();
-        [y[0], y[1], y[2], y[3]]
-    }
-
     /// Overwrites the suspension state `[z2', z2, z1', z1]` (to start from a displacement).
     pub fn set_suspension_state(&mut self, x: [f64; 4]) {
         let y: &mut [f64] = match &mut self.drive {
