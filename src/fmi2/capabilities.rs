@@ -340,7 +340,8 @@ impl Instance {
             let derivatives = if order == 1 { &first } else { &second };
             // Statistics change only at samples and the analytic values only with the
             // parameters and the speed: zero between them.
-            *value = instantaneous_output(derivatives, value_reference).unwrap_or(0.0);
+            *value =
+                instantaneous_output(value_reference).map_or(0.0, |signal| derivatives.get(signal));
         }
         Ok(fmi2Status::fmi2OK)
     }

@@ -8,9 +8,7 @@ use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
 use crate::model::parameters::{require_finite, require_non_negative, ParameterError};
-use crate::model::{
-    Outputs, RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters,
-};
+use crate::model::{RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters};
 
 /// The analytic stationary RMS, with the inputs it was computed for.
 type AnalyticCache = Option<((SuspensionParameters, RoadParameters, u64), AnalyticRms)>;
@@ -324,7 +322,9 @@ impl Instance {
         }
     }
 
-    pub(super) fn current_outputs(&mut self) -> Result<Outputs, Failure> {
+    /// The simulation whose outputs are current: in initialization mode it is rebuilt when a
+    /// value changed since it was built.
+    pub(super) fn current_simulation(&mut self) -> Result<&Simulation, Failure> {
         if self.state == FmiState::InitializationMode && self.simulation_is_stale {
             self.settings.validate_all().map_err(|e| {
                 Failure::error(format!("the initial outputs cannot be computed: {e}"))
@@ -332,10 +332,9 @@ impl Instance {
             self.simulation = Some(self.settings.build_simulation(self.time_s));
             self.simulation_is_stale = false;
         }
-        match &self.simulation {
-            Some(simulation) => Ok(simulation.outputs(self.settings.zg_m)),
-            None => Err(Failure::error("no outputs before initialization mode")),
-        }
+        self.simulation
+            .as_ref()
+            .ok_or_else(|| Failure::error("no outputs before initialization mode"))
     }
 
     /// The analytic stationary RMS for the current parameters and speed (cached).
@@ -357,8 +356,13 @@ impl Instance {
 
     /// `fmi2GetReal`.
     pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
-        let mut outputs = None;
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
+            // The outputs a master reads every step: each computes only itself.
+            if let Some(signal) = instantaneous_output(value_reference) {
+                let zg = self.settings.zg_m;
+                *value = self.current_simulation()?.signal(signal, zg);
+                continue;
+            }
             let variable = self.variable(value_reference, ValueType::Real)?;
             if variable.causality != Causality::Output {
                 *value = self.settings.real(value_reference).ok_or_else(|| {
@@ -384,23 +388,7 @@ impl Instance {
                 };
                 continue;
             }
-            let o = match outputs {
-                Some(o) => o,
-                None => {
-                    let o = self.current_outputs()?;
-                    outputs = Some(o);
-                    o
-                }
-            };
-            let simulation = self
-                .simulation
-                .as_ref()
-                .ok_or_else(|| Failure::error("no outputs before initialization mode"))?;
-            let stats = simulation.statistics();
-            if let Some(instantaneous) = instantaneous_output(&o, value_reference) {
-                *value = instantaneous;
-                continue;
-            }
+            let stats = self.current_simulation()?.statistics();
             *value = match value_reference {
                 vr::STATS_BODY_ACCELERATION_MEAN => stats.body_acceleration.mean_abs(),
                 vr::STATS_BODY_ACCELERATION_STD => stats.body_acceleration.std_abs(),
@@ -437,12 +425,7 @@ impl Instance {
                 })?;
                 continue;
             }
-            self.current_outputs()?;
-            let stats = self
-                .simulation
-                .as_ref()
-                .ok_or_else(|| Failure::error("no outputs before initialization mode"))?
-                .statistics();
+            let stats = self.current_simulation()?.statistics();
             *value = match value_reference {
                 vr::STATS_SAMPLE_COUNT => i32::try_from(stats.sample_count()).unwrap_or(i32::MAX),
                 vr::COMFORT_CLASS => stats.comfort_class(),

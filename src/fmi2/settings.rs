@@ -5,7 +5,7 @@ use crate::contract::{vr, Start, VARIABLES};
 use crate::model::parameters::{require_finite, require_non_negative, require_positive};
 use crate::model::SamplingPlan;
 use crate::model::{
-    BumpParameters, Outputs, ParameterError, RoadClass, RoadParameters, RoadSource, Simulation,
+    BumpParameters, ParameterError, RoadClass, RoadParameters, RoadSource, Signal, Simulation,
     SuspensionParameters,
 };
 
@@ -232,20 +232,21 @@ fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> Paramet
     }
 }
 
-/// The value of one of the model's instantaneous outputs (or of its derivative), by value
-/// reference; `None` for the outputs that are not instantaneous (statistics, analytic).
-pub fn instantaneous_output(o: &Outputs, value_reference: u32) -> Option<f64> {
+/// Which of the model's instantaneous outputs (or of their derivatives) a value reference
+/// names; `None` for the outputs that are not instantaneous (statistics, analytic) and for
+/// everything else.
+pub fn instantaneous_output(value_reference: u32) -> Option<Signal> {
     Some(match value_reference {
-        vr::BODY_ACCELERATION => o.body_acceleration,
-        vr::SUSPENSION_DEFLECTION => o.suspension_deflection,
-        vr::TIRE_DYNAMIC_LOAD => o.tire_dynamic_load,
-        vr::ROAD_DISPLACEMENT => o.road_displacement,
-        vr::Z1 => o.z1,
-        vr::Z2 => o.z2,
-        vr::V1 => o.v1,
-        vr::V2 => o.v2,
-        vr::ROAD_POSITION => o.road_position,
-        vr::COMFORT_WEIGHTED_ACCELERATION => o.weighted_acceleration,
+        vr::BODY_ACCELERATION => Signal::BodyAcceleration,
+        vr::SUSPENSION_DEFLECTION => Signal::SuspensionDeflection,
+        vr::TIRE_DYNAMIC_LOAD => Signal::TireDynamicLoad,
+        vr::ROAD_DISPLACEMENT => Signal::RoadDisplacement,
+        vr::Z1 => Signal::WheelDisplacement,
+        vr::Z2 => Signal::BodyDisplacement,
+        vr::V1 => Signal::WheelVelocity,
+        vr::V2 => Signal::BodyVelocity,
+        vr::ROAD_POSITION => Signal::RoadPosition,
+        vr::COMFORT_WEIGHTED_ACCELERATION => Signal::WeightedAcceleration,
         _ => return None,
     })
 }

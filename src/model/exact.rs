@@ -18,6 +18,8 @@ const CAPACITY: usize = 4;
 pub struct TransitionCache<const N: usize> {
     entries: Vec<(u64, u64, SMatrix<f64, N, N>)>,
     next_slot: usize,
+    /// The slot used by the last propagation.
+    last_slot: usize,
 }
 
 impl<const N: usize> Default for TransitionCache<N> {
@@ -25,6 +27,7 @@ impl<const N: usize> Default for TransitionCache<N> {
         Self {
             entries: Vec::with_capacity(CAPACITY),
             next_slot: 0,
+            last_slot: 0,
         }
     }
 }
@@ -37,62 +40,100 @@ where
     pub fn clear(&mut self) {
         self.entries.clear();
         self.next_slot = 0;
+        self.last_slot = 0;
     }
 
     /// `y ← e^{M τ} y`, with `M = generator()` built only when `(τ, speed)` is not cached;
-    /// the first `leading` states must not depend on the others.
-    pub fn propagate(
+    /// the first `L` states must not depend on the others.
+    #[inline]
+    pub fn propagate<const L: usize>(
         &mut self,
         y: &mut SVector<f64, N>,
         duration_s: f64,
         speed_m_per_s: f64,
-        leading: usize,
         generator: impl FnOnce() -> SMatrix<f64, N, N>,
     ) {
         if duration_s <= 0.0 {
             return;
         }
         let key = (duration_s.to_bits(), speed_m_per_s.to_bits());
-        let slot = match self.entries.iter().position(|(t, s, _)| (*t, *s) == key) {
-            Some(slot) => slot,
-            None => {
-                let scaled = generator() * duration_s;
-                let mut transition = scaled.exp();
-                let block = DMatrix::from_fn(leading, leading, |r, c| scaled[(r, c)]).exp();
-                for r in 0..leading {
-                    for c in 0..leading {
-                        transition[(r, c)] = block[(r, c)];
-                    }
-                }
-                if self.entries.len() < CAPACITY {
-                    self.entries.push((key.0, key.1, transition));
-                    self.entries.len() - 1
-                } else {
-                    let slot = self.next_slot;
-                    self.entries[slot] = (key.0, key.1, transition);
-                    self.next_slot = (slot + 1) % CAPACITY;
-                    slot
-                }
-            }
+        // A run steps with one (τ, speed) most of the time: try the last one first.
+        let slot = match self.entries.get(self.last_slot) {
+            Some(&(t, s, _)) if (t, s) == key => self.last_slot,
+            _ => match self.entries.iter().position(|(t, s, _)| (*t, *s) == key) {
+                Some(slot) => slot,
+                None => self.insert(key, duration_s, L, generator),
+            },
         };
-        *y = multiply(&self.entries[slot].2, y);
+        self.last_slot = slot;
+        multiply_block_lower::<N, L>(&self.entries[slot].2, y);
+    }
+
+    /// Computes and caches `e^{M τ}` (kept out of line: its workspace would otherwise
+    /// enlarge the stack frame of every step).
+    #[cold]
+    #[inline(never)]
+    fn insert(
+        &mut self,
+        key: (u64, u64),
+        duration_s: f64,
+        leading: usize,
+        generator: impl FnOnce() -> SMatrix<f64, N, N>,
+    ) -> usize {
+        let scaled = generator() * duration_s;
+        let mut transition = scaled.exp();
+        let block = DMatrix::from_fn(leading, leading, |r, c| scaled[(r, c)]).exp();
+        for r in 0..leading {
+            for c in 0..leading {
+                transition[(r, c)] = block[(r, c)];
+            }
+        }
+        // Exactly zero where the structure says so (rounding in exp() may leave dust).
+        for r in 0..leading {
+            for c in leading..N {
+                transition[(r, c)] = 0.0;
+            }
+        }
+        if self.entries.len() < CAPACITY {
+            self.entries.push((key.0, key.1, transition));
+            self.entries.len() - 1
+        } else {
+            let slot = self.next_slot;
+            self.entries[slot] = (key.0, key.1, transition);
+            self.next_slot = (slot + 1) % CAPACITY;
+            slot
+        }
     }
 }
 
-/// `m y` as a sum of columns (column-major storage: each term is a contiguous axpy that
-/// the compiler vectorizes; measurably faster than the generic product for these sizes).
+/// `y ← m y` for a block lower-triangular `m` whose first `L` states do not depend on the
+/// others, as a sum of columns (column-major storage: each term is a contiguous axpy that
+/// the compiler vectorizes). The trailing columns touch only the trailing rows, and columns
+/// whose weight is zero (an inactive bump, a held input) are skipped.
 #[inline]
-pub fn multiply<const N: usize>(m: &SMatrix<f64, N, N>, y: &SVector<f64, N>) -> SVector<f64, N> {
+pub fn multiply_block_lower<const N: usize, const L: usize>(
+    m: &SMatrix<f64, N, N>,
+    y: &mut SVector<f64, N>,
+) {
     let mut out = [0.0f64; N];
     let data = m.as_slice();
-    for (column, &weight) in data.chunks_exact(N).zip(y.iter()) {
+    for c in 0..L {
+        let weight = y[c];
         if weight != 0.0 {
-            for (o, &entry) in out.iter_mut().zip(column) {
-                *o += entry * weight;
+            let column = &data[c * N..(c + 1) * N];
+            for r in 0..N {
+                out[r] += column[r] * weight;
             }
         }
     }
-    SVector::from(out)
+    for c in L..N {
+        let weight = y[c];
+        let column = &data[c * N + L..(c + 1) * N];
+        for r in 0..N - L {
+            out[L + r] += column[r] * weight;
+        }
+    }
+    *y = SVector::from(out);
 }
 
 /// How many Taylor terms a [`ColumnTable`] keeps: with `‖M‖ r ≤ 1/4` the next term is below

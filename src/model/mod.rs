@@ -15,5 +15,5 @@ pub use parameters::{
     BumpParameters, ParameterError, RoadClass, RoadParameters, SuspensionParameters,
 };
 pub use road::{NoiseStream, RoadProfile, RoadWalker};
-pub use simulation::{Outputs, RoadInput, RoadSource, Simulation};
+pub use simulation::{Outputs, RoadInput, RoadSource, Signal, Simulation};
 pub use statistics::{Events, SamplingPlan, Statistics};

@@ -47,6 +47,49 @@ pub struct Outputs {
     pub weighted_acceleration: f64,
 }
 
+/// One of the instantaneous [`Outputs`], to read just that one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Signal {
+    /// [`Outputs::body_acceleration`].
+    BodyAcceleration,
+    /// [`Outputs::suspension_deflection`].
+    SuspensionDeflection,
+    /// [`Outputs::tire_dynamic_load`].
+    TireDynamicLoad,
+    /// [`Outputs::road_displacement`].
+    RoadDisplacement,
+    /// [`Outputs::z1`].
+    WheelDisplacement,
+    /// [`Outputs::z2`].
+    BodyDisplacement,
+    /// [`Outputs::v1`].
+    WheelVelocity,
+    /// [`Outputs::v2`].
+    BodyVelocity,
+    /// [`Outputs::road_position`].
+    RoadPosition,
+    /// [`Outputs::weighted_acceleration`].
+    WeightedAcceleration,
+}
+
+impl Outputs {
+    /// The value of one signal.
+    pub fn get(&self, signal: Signal) -> f64 {
+        match signal {
+            Signal::BodyAcceleration => self.body_acceleration,
+            Signal::SuspensionDeflection => self.suspension_deflection,
+            Signal::TireDynamicLoad => self.tire_dynamic_load,
+            Signal::RoadDisplacement => self.road_displacement,
+            Signal::WheelDisplacement => self.z1,
+            Signal::BodyDisplacement => self.z2,
+            Signal::WheelVelocity => self.v1,
+            Signal::BodyVelocity => self.v2,
+            Signal::RoadPosition => self.road_position,
+            Signal::WeightedAcceleration => self.weighted_acceleration,
+        }
+    }
+}
+
 /// External road: `y = [X, zg, zg', zg'', w]`, the input held, ramped or quadratic over the
 /// step, `w` the ISO 2631-1 Wk filter states.
 const EXTERNAL_STATES: usize = 7 + WK_STATES;
@@ -333,17 +376,18 @@ impl Simulation {
         let suspension = self.suspension;
         let wk = &self.wk;
         match &mut self.drive {
-            Drive::External(d) => d
-                .cache
-                .propagate(&mut d.y, duration_s, 0.0, EXTERNAL_WK, || {
-                    external_generator(&suspension, wk)
-                }),
+            Drive::External(d) => {
+                d.cache
+                    .propagate::<EXTERNAL_WK>(&mut d.y, duration_s, 0.0, || {
+                        external_generator(&suspension, wk)
+                    })
+            }
             Drive::Generated(d) => d.advance(&suspension, wk, speed_m_per_s, duration_s),
         }
     }
 
     fn take_sample(&mut self, events: &mut Events) {
-        let o = self.observe(self.state());
+        let o = self.observe_state();
         let sample = Sample {
             body_acceleration: o.body_acceleration,
             suspension_deflection: o.suspension_deflection,
@@ -360,15 +404,22 @@ impl Simulation {
         }
     }
 
-    /// The linear outputs of an augmented state `y` (or of its time derivative).
-    fn observe(&self, y: &[f64]) -> Outputs {
+    /// The road displacement `zg` of an augmented state `y` (or of its time derivative).
+    fn road_of(&self, y: &[f64]) -> f64 {
+        match &self.drive {
+            Drive::External(_) => y[EXTERNAL_ROAD],
+            Drive::Generated(_) => y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS],
+        }
+    }
+
+    /// The linear outputs of an augmented state `y` (or of its time derivative) on the road
+    /// displacement `zg` (or its derivative).
+    #[inline]
+    fn observe(&self, y: &[f64], zg: f64) -> Outputs {
         let p = &self.suspension;
-        let (zg, wk_first) = match &self.drive {
-            Drive::External(_) => (y[EXTERNAL_ROAD], EXTERNAL_WK),
-            Drive::Generated(_) => (
-                y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS],
-                GENERATED_WK,
-            ),
+        let wk_first = match &self.drive {
+            Drive::External(_) => EXTERNAL_WK,
+            Drive::Generated(_) => GENERATED_WK,
         };
         Outputs {
             body_acceleration: p.body_acceleration(y),
@@ -384,6 +435,12 @@ impl Simulation {
         }
     }
 
+    /// The linear outputs of the current state.
+    fn observe_state(&self) -> Outputs {
+        let y = self.state();
+        self.observe(y, self.road_of(y))
+    }
+
     /// Overwrites the suspension state `[z2', z2, z1', z1]` (to start from a displacement).
     pub fn set_suspension_state(&mut self, x: [f64; 4]) {
         let y: &mut [f64] = match &mut self.drive {
@@ -395,7 +452,7 @@ impl Simulation {
 
     /// The ISO 2631-1 Wk-weighted body acceleration now, m/s².
     pub fn weighted_acceleration(&self) -> f64 {
-        self.observe(self.state()).weighted_acceleration
+        self.observe_state().weighted_acceleration
     }
 
     /// The road displacement in effect: `zg_input_m` for the external road, else the
@@ -407,12 +464,33 @@ impl Simulation {
     /// The linear outputs now; for the external road `zg_input_m` is the current input.
     pub fn linear_outputs(&self, zg_input_m: f64) -> Outputs {
         match &self.drive {
-            Drive::External(d) => {
-                let mut y = d.y;
-                y[EXTERNAL_ROAD] = zg_input_m;
-                self.observe(y.as_slice())
-            }
-            Drive::Generated(d) => self.observe(d.y.as_slice()),
+            Drive::External(d) => self.observe(d.y.as_slice(), zg_input_m),
+            Drive::Generated(_) => self.observe_state(),
+        }
+    }
+
+    /// One output now, computing only it; `zg_input_m` as for [`Self::outputs`].
+    pub fn signal(&self, signal: Signal, zg_input_m: f64) -> f64 {
+        let (y, wk_first) = match &self.drive {
+            Drive::External(d) => (d.y.as_slice(), EXTERNAL_WK),
+            Drive::Generated(d) => (d.y.as_slice(), GENERATED_WK),
+        };
+        let road = || match &self.drive {
+            Drive::External(_) => zg_input_m,
+            Drive::Generated(_) => self.road_of(y),
+        };
+        let p = &self.suspension;
+        match signal {
+            Signal::BodyAcceleration => p.body_acceleration(y),
+            Signal::SuspensionDeflection => p.suspension_deflection(y),
+            Signal::TireDynamicLoad => p.tire_dynamic_load(y, road()),
+            Signal::RoadDisplacement => road(),
+            Signal::WheelDisplacement => y[WHEEL_DISPLACEMENT],
+            Signal::BodyDisplacement => y[BODY_DISPLACEMENT],
+            Signal::WheelVelocity => y[WHEEL_VELOCITY],
+            Signal::BodyVelocity => y[BODY_VELOCITY],
+            Signal::RoadPosition => self.offset_m + self.distance_m,
+            Signal::WeightedAcceleration => self.wk.output(&y[wk_first..wk_first + WK_STATES]),
         }
     }
 
@@ -438,8 +516,8 @@ impl Simulation {
                 let first = m * y;
                 let second = m * first;
                 (
-                    self.observe(first.as_slice()),
-                    self.observe(second.as_slice()),
+                    self.observe(first.as_slice(), first[EXTERNAL_ROAD]),
+                    self.observe(second.as_slice(), second[EXTERNAL_ROAD]),
                 )
             }
             Drive::Generated(d) => {
@@ -454,9 +532,12 @@ impl Simulation {
                 let second = m * first;
                 let rate = Outputs {
                     road_position: speed_m_per_s,
-                    ..self.observe(first.as_slice())
+                    ..self.observe(first.as_slice(), self.road_of(first.as_slice()))
                 };
-                (rate, self.observe(second.as_slice()))
+                (
+                    rate,
+                    self.observe(second.as_slice(), self.road_of(second.as_slice())),
+                )
             }
         }
     }
@@ -594,7 +675,7 @@ impl GeneratedDrive {
     ) {
         let (profile, bump) = (&self.profile, &self.bump);
         self.cache
-            .propagate(&mut self.y, duration_s, speed, GENERATED_WK, || {
+            .propagate::<GENERATED_WK>(&mut self.y, duration_s, speed, || {
                 Self::generator(profile, bump, suspension, wk, speed)
             });
     }
@@ -677,12 +758,10 @@ impl GeneratedDrive {
             return false;
         }
         let key = (step_s.to_bits(), speed.to_bits());
-        if !matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key) {
-            let generator = Self::generator(&self.profile, &self.bump, suspension, wk, speed);
-            match ColumnTable::new(&generator, NOISE_INPUT, step_s) {
-                Some(table) => self.noise_response = Some((key.0, key.1, table)),
-                None => return false,
-            }
+        if !matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key)
+            && !self.tabulate_noise_response(suspension, wk, speed, step_s)
+        {
+            return false;
         }
         self.propagate(suspension, wk, step_s, speed);
         let Some((_, _, table)) = &self.noise_response else {
@@ -710,6 +789,27 @@ impl GeneratedDrive {
         }
         self.y[NOISE_INPUT] = self.walker.xi;
         true
+    }
+
+    /// Tabulates the response to a noise jump within a step of `step_s` at `speed`; false if
+    /// that would take too many knots. Out of line: its workspace stays off the step's stack.
+    #[cold]
+    #[inline(never)]
+    fn tabulate_noise_response(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        speed: f64,
+        step_s: f64,
+    ) -> bool {
+        let generator = Self::generator(&self.profile, &self.bump, suspension, wk, speed);
+        match ColumnTable::new(&generator, NOISE_INPUT, step_s) {
+            Some(table) => {
+                self.noise_response = Some((step_s.to_bits(), speed.to_bits(), table));
+                true
+            }
+            None => false,
+        }
     }
 
     fn cross_bump_edge(&mut self) {
