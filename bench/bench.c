@@ -58,11 +58,13 @@ static double median(double *v, int n) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+/* Resident anonymous memory (heap and stacks), KiB: resident minus file-backed pages, so that
+ * code pages faulted in late (a path first taken after the warm-up) do not count as growth. */
 static long rss_kib(void) {
     FILE *f = fopen("/proc/self/statm", "r");
-    long pages = 0, resident = 0;
-    if (f) { if (fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0; fclose(f); }
-    return resident * 4;
+    long pages = 0, resident = 0, shared = 0;
+    if (f) { if (fscanf(f, "%ld %ld %ld", &pages, &resident, &shared) != 3) resident = shared = 0; fclose(f); }
+    return (resident - shared) * 4;
 }
 
 struct api {
@@ -176,7 +178,7 @@ int main(int argc, char **argv) {
         drive_from(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, 100000, 10000000, h, &sink);
         long after = rss_kib();
         a.free_instance(c);
-        printf("%-42s %+ld KiB over 10 million steps (RSS %ld -> %ld KiB)\n", "memory growth", after - before, before, after);
+        printf("%-42s %+ld KiB over 10 million steps (anonymous RSS %ld -> %ld KiB)\n", "memory growth", after - before, before, after);
     }
     fprintf(stderr, "(checksum %g)\n", sink);
     return 0;

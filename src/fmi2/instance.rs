@@ -8,7 +8,9 @@ use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
 use crate::model::parameters::{require_finite, require_non_negative, ParameterError};
-use crate::model::{RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters};
+use crate::model::{
+    Events, RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters,
+};
 
 /// The analytic stationary RMS, with the inputs it was computed for.
 type AnalyticCache = Option<((SuspensionParameters, RoadParameters, u64), AnalyticRms)>;
@@ -261,17 +263,32 @@ impl Instance {
     }
 
     /// `fmi2SetReal`: all values are checked before any is taken.
+    #[inline]
     pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
-        // The call a master makes every step: one input between steps.
+        // The call a master makes every step: one valid input between steps.
         if let ([reference @ (vr::ZG | vr::SPEED)], [value], FmiState::StepComplete) =
             (value_references, values, self.state)
         {
-            check_input(*reference, *value).map_err(|e| {
-                Failure::error(format!("fmi2SetReal: {e}; the previous value is kept"))
-            })?;
-            self.settings.set_real(*reference, *value);
-            return Ok(fmi2Status::fmi2OK);
+            let valid = if *reference == vr::SPEED {
+                *value >= 0.0 && value.is_finite()
+            } else {
+                value.is_finite()
+            };
+            if valid {
+                if *reference == vr::SPEED {
+                    self.settings.speed_m_per_s = *value;
+                } else {
+                    self.settings.zg_m = *value;
+                }
+                return Ok(fmi2Status::fmi2OK);
+            }
         }
+        self.set_real_checked(value_references, values)
+    }
+
+    /// `fmi2SetReal` in general, with every rule checked and explained.
+    #[inline(never)]
+    fn set_real_checked(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
         let mut candidate = self.settings;
         let mut parameters_changed = false;
         for (&value_reference, &value) in value_references.iter().zip(values) {
@@ -355,7 +372,31 @@ impl Instance {
     }
 
     /// `fmi2GetReal`.
+    #[inline]
     pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
+        // The call a master makes every step: instantaneous outputs after a step.
+        if let (FmiState::StepComplete, Some(simulation)) = (self.state, &self.simulation) {
+            let zg = self.settings.zg_m;
+            let mut all = true;
+            for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
+                match instantaneous_output(value_reference) {
+                    Some(signal) => *value = simulation.signal(signal, zg),
+                    None => {
+                        all = false;
+                        break;
+                    }
+                }
+            }
+            if all {
+                return Ok(fmi2Status::fmi2OK);
+            }
+        }
+        self.get_real_checked(value_references, values)
+    }
+
+    /// `fmi2GetReal` in general.
+    #[inline(never)]
+    fn get_real_checked(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
             // The outputs a master reads every step: each computes only itself.
             if let Some(signal) = instantaneous_output(value_reference) {
@@ -474,31 +515,41 @@ impl Instance {
                 )));
             }
         }
-        let settings = self.settings;
         let input = self.road_input();
         let simulation = self
             .simulation
             .as_mut()
             .ok_or_else(|| Failure::error("fmi2DoStep: not initialized"))?;
-        let events = simulation.step(step_s, settings.speed_m_per_s, input);
+        let events = simulation.step(step_s, self.settings.speed_m_per_s, input);
+        if events != Events::default() {
+            self.warn_about(events);
+        }
         self.time_s = end_s;
         // Input derivatives hold for one step: without new ones the next step holds zg.
         self.input_derivatives = [0.0; 2];
-        let mut status = fmi2Status::fmi2OK;
+        Ok(if events == Events::default() {
+            fmi2Status::fmi2OK
+        } else {
+            fmi2Status::fmi2Warning
+        })
+    }
+
+    /// Logs the first lift-off and the first limit hit.
+    #[cold]
+    fn warn_about(&self, events: Events) {
+        let settings = &self.settings;
+        let status = fmi2Status::fmi2Warning;
         if let Some(at) = events.first_lift_off_s {
-            status = fmi2Status::fmi2Warning;
             self.logger.log(status, Category::Warning, &format!(
                 "at t = {at} s the tire left the road for the first time: tireDynamicLoad exceeded tire.staticLoad = {} N, so the contact force would be negative and the linear model (paper assumption 3) no longer holds; tire.liftOffCount counts such episodes",
                 settings.suspension.static_tire_load_n()
             ));
         }
         if let Some(at) = events.first_limit_hit_s {
-            status = fmi2Status::fmi2Warning;
             self.logger.log(status, Category::Warning, &format!(
                 "at t = {at} s |suspensionDeflection| exceeded suspension.travelLimit = {} m for the first time; suspension.limitHits counts such episodes",
                 settings.travel_limit_m
             ));
         }
-        Ok(status)
     }
 }

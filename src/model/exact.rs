@@ -110,7 +110,7 @@ where
 /// others, as a sum of columns (column-major storage: each term is a contiguous axpy that
 /// the compiler vectorizes). The trailing columns touch only the trailing rows, and columns
 /// whose weight is zero (an inactive bump, a held input) are skipped.
-#[inline]
+#[multiversion::multiversion(targets("x86_64+avx"))]
 pub fn multiply_block_lower<const N: usize, const L: usize>(
     m: &SMatrix<f64, N, N>,
     y: &mut SVector<f64, N>,
@@ -136,16 +136,18 @@ pub fn multiply_block_lower<const N: usize, const L: usize>(
     *y = SVector::from(out);
 }
 
-/// How many Taylor terms a [`ColumnTable`] keeps: with `‖M‖ r ≤ 1/4` the next term is below
-/// 1e-21 of the leading one.
+/// How many Taylor terms a [`ColumnTable`] keeps: with `‖M‖ r ≤ 1/2` the terms left out sum
+/// to less than `2.4e-17 ‖c‖` (`(1/2)^15 / 15!` and a geometric tail), below rounding.
 const TAYLOR_TERMS: usize = 15;
+/// The largest `‖M‖ δ` between knots.
+const KNOT_NORM_SPAN: f64 = 0.5;
 /// Most knots a [`ColumnTable`] may have (beyond that the caller integrates piece by piece).
 pub const MAX_KNOTS: usize = 512;
 
 /// One column of the transition matrix as a function of time, `c(σ) = e^{M σ} e_col` for
 /// `0 ≤ σ ≤ h`, evaluated exactly to rounding at any `σ` without a matrix exponential: a
 /// Taylor expansion about knots `j δ`, `c(j δ + r) = Σ_k r^k M^k c(j δ) / k!`, with
-/// `‖M‖ δ ≤ 1/4`. This is the response to a jump of the held input `col` at `h - σ`.
+/// `‖M‖ δ ≤ 1/2`. This is the response to a jump of the held input `col` at `h - σ`.
 #[derive(Debug, Clone)]
 pub struct ColumnTable<const N: usize> {
     knot_spacing_s: f64,
@@ -163,7 +165,7 @@ where
         let norm = (0..N)
             .map(|r| (0..N).map(|c| generator[(r, c)].abs()).sum::<f64>())
             .fold(0.0, f64::max);
-        let knots = ((norm * span_s / 0.25).ceil() as usize).max(1);
+        let knots = ((norm * span_s / KNOT_NORM_SPAN).ceil() as usize).max(1);
         if knots > MAX_KNOTS {
             return None;
         }
@@ -187,16 +189,40 @@ where
         })
     }
 
-    /// `c(σ)` for `0 ≤ σ ≤ span`.
-    pub fn column(&self, sigma_s: f64) -> SVector<f64, N> {
+    /// `y ← y + c(σ) weight` for `0 ≤ σ ≤ span`.
+    pub fn add_column(&self, sigma_s: f64, weight: f64, y: &mut SVector<f64, N>) {
         let last = self.coefficients.len() - 1;
         let knot = ((sigma_s / self.knot_spacing_s).floor().max(0.0) as usize).min(last);
         let r = sigma_s - knot as f64 * self.knot_spacing_s;
-        let terms = &self.coefficients[knot];
-        let mut value = terms[TAYLOR_TERMS - 1];
-        for term in terms[..TAYLOR_TERMS - 1].iter().rev() {
-            value = value * r + term;
+        add_taylor_series(&self.coefficients[knot], r, weight, y);
+    }
+}
+
+/// `y ← y + weight Σ_k terms[k] r^k` by Horner's rule.
+#[multiversion::multiversion(targets("x86_64+avx"))]
+fn add_taylor_series<const N: usize>(
+    terms: &[SVector<f64, N>; TAYLOR_TERMS],
+    r: f64,
+    weight: f64,
+    y: &mut SVector<f64, N>,
+) {
+    // Even and odd terms as two interleaved Horner chains in r² (half the latency of one
+    // chain): with an odd number of terms, the even chain has one more.
+    const { assert!(TAYLOR_TERMS % 2 == 1) };
+    let r2 = r * r;
+    let mut even = terms[TAYLOR_TERMS - 1];
+    let mut odd = terms[TAYLOR_TERMS - 2];
+    for j in (0..(TAYLOR_TERMS - 3) / 2).rev() {
+        let (even_term, odd_term) = (&terms[2 * j + 2], &terms[2 * j + 1]);
+        for i in 0..N {
+            even[i] = even[i] * r2 + even_term[i];
+            odd[i] = odd[i] * r2 + odd_term[i];
         }
-        value
+    }
+    for i in 0..N {
+        even[i] = even[i] * r2 + terms[0][i];
+    }
+    for ((out, e), o) in y.iter_mut().zip(&even).zip(&odd) {
+        *out += (e + o * r) * weight;
     }
 }

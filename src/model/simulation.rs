@@ -470,21 +470,22 @@ impl Simulation {
     }
 
     /// One output now, computing only it; `zg_input_m` as for [`Self::outputs`].
+    #[inline]
     pub fn signal(&self, signal: Signal, zg_input_m: f64) -> f64 {
-        let (y, wk_first) = match &self.drive {
-            Drive::External(d) => (d.y.as_slice(), EXTERNAL_WK),
-            Drive::Generated(d) => (d.y.as_slice(), GENERATED_WK),
-        };
-        let road = || match &self.drive {
-            Drive::External(_) => zg_input_m,
-            Drive::Generated(_) => self.road_of(y),
+        let (y, wk_first, road) = match &self.drive {
+            Drive::External(d) => (d.y.as_slice(), EXTERNAL_WK, zg_input_m),
+            Drive::Generated(d) => (
+                d.y.as_slice(),
+                GENERATED_WK,
+                d.y[ROAD_NOISE] + d.y[BUMP_HALF_HEIGHT] - d.y[BUMP_COS],
+            ),
         };
         let p = &self.suspension;
         match signal {
             Signal::BodyAcceleration => p.body_acceleration(y),
             Signal::SuspensionDeflection => p.suspension_deflection(y),
-            Signal::TireDynamicLoad => p.tire_dynamic_load(y, road()),
-            Signal::RoadDisplacement => road(),
+            Signal::TireDynamicLoad => p.tire_dynamic_load(y, road),
+            Signal::RoadDisplacement => road,
             Signal::WheelDisplacement => y[WHEEL_DISPLACEMENT],
             Signal::BodyDisplacement => y[BODY_DISPLACEMENT],
             Signal::WheelVelocity => y[WHEEL_VELOCITY],
@@ -777,7 +778,7 @@ impl GeneratedDrive {
             self.walker.advance(&self.profile);
             crossings += 1;
             let remaining_s = (step_s - crossing / speed).max(0.0);
-            self.y += table.column(remaining_s) * (self.walker.xi - old_xi);
+            table.add_column(remaining_s, self.walker.xi - old_xi, &mut self.y);
             crossing += dx;
         };
         if ends_on_boundary {

@@ -18,14 +18,19 @@ pub struct RunningStatistics {
 impl RunningStatistics {
     /// Takes one sample.
     pub fn push(&mut self, x: f64) {
+        self.push_counted(x, 1.0 / (self.count + 1) as f64);
+    }
+
+    /// Takes one sample, given `1 / n` for the count `n` it makes (one division shared by
+    /// statistics that count together).
+    fn push_counted(&mut self, x: f64, reciprocal_count: f64) {
         self.count += 1;
-        let n = self.count as f64;
         let magnitude = x.abs();
         let delta = magnitude - self.mean_abs;
-        self.mean_abs += delta / n;
+        self.mean_abs += delta * reciprocal_count;
         self.sum_squared_deviation_abs += delta * (magnitude - self.mean_abs);
         self.max_abs = self.max_abs.max(magnitude);
-        self.mean_square += (x * x - self.mean_square) / n;
+        self.mean_square += (x * x - self.mean_square) * reciprocal_count;
     }
 
     fn encode(&self, w: &mut Writer) {
@@ -192,12 +197,16 @@ impl Statistics {
     pub fn take(&mut self, sample: Sample, events: &mut Events) {
         let time = self.next_time_s();
         self.next_index += 1;
-        self.body_acceleration.push(sample.body_acceleration);
+        // The four statistics always hold the same number of samples.
+        let reciprocal_count = 1.0 / (self.body_acceleration.count + 1) as f64;
+        self.body_acceleration
+            .push_counted(sample.body_acceleration, reciprocal_count);
         self.suspension_deflection
-            .push(sample.suspension_deflection);
-        self.tire_dynamic_load.push(sample.tire_dynamic_load);
+            .push_counted(sample.suspension_deflection, reciprocal_count);
+        self.tire_dynamic_load
+            .push_counted(sample.tire_dynamic_load, reciprocal_count);
         self.weighted_acceleration
-            .push(sample.weighted_acceleration);
+            .push_counted(sample.weighted_acceleration, reciprocal_count);
         self.fourth_power_dose += sample.weighted_acceleration.powi(4) * self.plan.interval_s;
         let lifted = sample.tire_dynamic_load > self.plan.static_load_n;
         if lifted && !self.lifted {
