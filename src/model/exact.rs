@@ -43,10 +43,12 @@ where
         self.last_slot = 0;
     }
 
-    /// `y ← e^{M τ} y`, with `M = generator()` built only when `(τ, speed)` is not cached;
-    /// the first `L` states must not depend on the others.
+    /// `y ← e^{M τ} y`, with `M = generator()` built only when `(τ, speed)` is not cached.
+    /// The states come in three blocks: the first `A` (the suspension) may depend on every
+    /// state up to `L`; states `A..L` (the road, its inputs) only on one another; states
+    /// `L..N` (the comfort filter) on everything, and nothing depends on them.
     #[inline]
-    pub fn propagate<const L: usize>(
+    pub fn propagate<const A: usize, const L: usize>(
         &mut self,
         y: &mut SVector<f64, N>,
         duration_s: f64,
@@ -62,11 +64,11 @@ where
             Some(&(t, s, _)) if (t, s) == key => self.last_slot,
             _ => match self.entries.iter().position(|(t, s, _)| (*t, *s) == key) {
                 Some(slot) => slot,
-                None => self.insert(key, duration_s, L, generator),
+                None => self.insert(key, duration_s, A, L, generator),
             },
         };
         self.last_slot = slot;
-        multiply_block_lower::<N, L>(&self.entries[slot].2, y);
+        multiply_block_lower::<N, A, L>(&self.entries[slot].2, y);
     }
 
     /// Computes and caches `e^{M τ}` (kept out of line: its workspace would otherwise
@@ -77,6 +79,7 @@ where
         &mut self,
         key: (u64, u64),
         duration_s: f64,
+        driven: usize,
         leading: usize,
         generator: impl FnOnce() -> SMatrix<f64, N, N>,
     ) -> usize {
@@ -94,6 +97,11 @@ where
                 transition[(r, c)] = 0.0;
             }
         }
+        for r in driven..leading {
+            for c in 0..driven {
+                transition[(r, c)] = 0.0;
+            }
+        }
         if self.entries.len() < CAPACITY {
             self.entries.push((key.0, key.1, transition));
             self.entries.len() - 1
@@ -106,18 +114,32 @@ where
     }
 }
 
-/// `y ← m y` for a block lower-triangular `m` whose first `L` states do not depend on the
-/// others, as a sum of columns (column-major storage: each term is a contiguous axpy that
-/// the compiler vectorizes). The trailing columns touch only the trailing rows, and columns
-/// whose weight is zero (an inactive bump, a held input) are skipped.
+/// `y ← m y` for a transition matrix with the block structure of
+/// [`TransitionCache::propagate`], as a sum of columns (column-major storage: each term is a
+/// contiguous axpy that the compiler vectorizes). Each column touches only the rows it can
+/// reach, and columns whose weight is zero (an inactive bump, a held input) are skipped.
 #[multiversion::multiversion(targets("x86_64+avx"))]
-pub fn multiply_block_lower<const N: usize, const L: usize>(
+pub fn multiply_block_lower<const N: usize, const A: usize, const L: usize>(
     m: &SMatrix<f64, N, N>,
     y: &mut SVector<f64, N>,
 ) {
     let mut out = [0.0f64; N];
     let data = m.as_slice();
-    for c in 0..L {
+    // Suspension columns: the suspension and comfort rows.
+    for c in 0..A {
+        let weight = y[c];
+        if weight != 0.0 {
+            let column = &data[c * N..(c + 1) * N];
+            for r in 0..A {
+                out[r] += column[r] * weight;
+            }
+            for r in L..N {
+                out[r] += column[r] * weight;
+            }
+        }
+    }
+    // Road columns: every row.
+    for c in A..L {
         let weight = y[c];
         if weight != 0.0 {
             let column = &data[c * N..(c + 1) * N];
@@ -126,6 +148,7 @@ pub fn multiply_block_lower<const N: usize, const L: usize>(
             }
         }
     }
+    // Comfort columns: the comfort rows.
     for c in L..N {
         let weight = y[c];
         let column = &data[c * N + L..(c + 1) * N];
@@ -151,6 +174,9 @@ pub const MAX_KNOTS: usize = 512;
 #[derive(Debug, Clone)]
 pub struct ColumnTable<const N: usize> {
     knot_spacing_s: f64,
+    /// `1 / knot_spacing_s` (a knot is found by a product; a knot off by one at a boundary
+    /// still leaves `|r| ≤ δ` to rounding, where the series is as accurate).
+    knots_per_s: f64,
     /// `coefficients[j][k] = M^k c(j δ) / k!`.
     coefficients: Vec<[SVector<f64, N>; TAYLOR_TERMS]>,
 }
@@ -185,6 +211,7 @@ where
         }
         Some(Self {
             knot_spacing_s,
+            knots_per_s: 1.0 / knot_spacing_s,
             coefficients,
         })
     }
@@ -192,7 +219,7 @@ where
     /// `y ← y + c(σ) weight` for `0 ≤ σ ≤ span`.
     pub fn add_column(&self, sigma_s: f64, weight: f64, y: &mut SVector<f64, N>) {
         let last = self.coefficients.len() - 1;
-        let knot = ((sigma_s / self.knot_spacing_s).floor().max(0.0) as usize).min(last);
+        let knot = ((sigma_s * self.knots_per_s).floor().max(0.0) as usize).min(last);
         let r = sigma_s - knot as f64 * self.knot_spacing_s;
         add_taylor_series(&self.coefficients[knot], r, weight, y);
     }
@@ -206,23 +233,22 @@ fn add_taylor_series<const N: usize>(
     weight: f64,
     y: &mut SVector<f64, N>,
 ) {
-    // Even and odd terms as two interleaved Horner chains in r² (half the latency of one
-    // chain): with an odd number of terms, the even chain has one more.
-    const { assert!(TAYLOR_TERMS % 2 == 1) };
-    let r2 = r * r;
-    let mut even = terms[TAYLOR_TERMS - 1];
-    let mut odd = terms[TAYLOR_TERMS - 2];
-    for j in (0..(TAYLOR_TERMS - 3) / 2).rev() {
-        let (even_term, odd_term) = (&terms[2 * j + 2], &terms[2 * j + 1]);
-        for i in 0..N {
-            even[i] = even[i] * r2 + even_term[i];
-            odd[i] = odd[i] * r2 + odd_term[i];
+    // Four interleaved Horner chains in r⁴ (terms k ≡ j mod 4), a quarter of the latency of
+    // one chain: c = p0 + r (p1 + r (p2 + r p3)).
+    let r4 = (r * r) * (r * r);
+    let mut chains = [[0.0f64; N]; 4];
+    for quad in (0..TAYLOR_TERMS.div_ceil(4)).rev() {
+        for (j, chain) in chains.iter_mut().enumerate() {
+            let k = 4 * quad + j;
+            if k < TAYLOR_TERMS {
+                for (v, t) in chain.iter_mut().zip(terms[k].iter()) {
+                    *v = *v * r4 + t;
+                }
+            }
         }
     }
+    let [p0, p1, p2, p3] = chains;
     for i in 0..N {
-        even[i] = even[i] * r2 + terms[0][i];
-    }
-    for ((out, e), o) in y.iter_mut().zip(&even).zip(&odd) {
-        *out += (e + o * r) * weight;
+        y[i] += (p0[i] + r * (p1[i] + r * (p2[i] + r * p3[i]))) * weight;
     }
 }

@@ -8,7 +8,9 @@ use super::exact::{ColumnTable, TransitionCache};
 use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::road::{RoadProfile, RoadWalker};
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
-use super::suspension::{BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY};
+use super::suspension::{
+    BODY_DISPLACEMENT, BODY_VELOCITY, STATES, WHEEL_DISPLACEMENT, WHEEL_VELOCITY,
+};
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::TAU;
 
@@ -378,7 +380,7 @@ impl Simulation {
         match &mut self.drive {
             Drive::External(d) => {
                 d.cache
-                    .propagate::<EXTERNAL_WK>(&mut d.y, duration_s, 0.0, || {
+                    .propagate::<STATES, EXTERNAL_WK>(&mut d.y, duration_s, 0.0, || {
                         external_generator(&suspension, wk)
                     })
             }
@@ -676,9 +678,20 @@ impl GeneratedDrive {
     ) {
         let (profile, bump) = (&self.profile, &self.bump);
         self.cache
-            .propagate::<GENERATED_WK>(&mut self.y, duration_s, speed, || {
+            .propagate::<STATES, GENERATED_WK>(&mut self.y, duration_s, speed, || {
                 Self::generator(profile, bump, suspension, wk, speed)
             });
+    }
+
+    /// How far the next bump edge is, m (0 if it is due, infinite after the bump).
+    fn to_bump_edge_m(&self) -> f64 {
+        match self.zone {
+            BumpZone::Before => (self.bump.start_m - self.position_m()).max(0.0),
+            BumpZone::Inside => {
+                (self.bump.start_m + self.bump.length_m - self.position_m()).max(0.0)
+            }
+            BumpZone::After => f64::INFINITY,
+        }
     }
 
     /// Steps `step_s` at `speed`, split at cell boundaries and bump edges.
@@ -689,21 +702,23 @@ impl GeneratedDrive {
         speed: f64,
         step_s: f64,
     ) {
+        let dx = self.profile.parameters.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        // Most steps stay inside one cell, away from the bump's edges.
+        let travel = speed * step_s;
+        if travel < dx - self.s_m - tolerance && travel < self.to_bump_edge_m() - tolerance {
+            self.propagate(suspension, wk, step_s, speed);
+            self.s_m += travel;
+            return;
+        }
         if self.advance_by_superposition(suspension, wk, speed, step_s) {
             return;
         }
-        let dx = self.profile.parameters.cell_length_m;
-        let tolerance = event_tolerance_m(dx);
         let mut remaining = step_s;
         loop {
             let travel = speed * remaining;
             let to_cell = dx - self.s_m;
-            let position = self.position_m();
-            let to_bump = match self.zone {
-                BumpZone::Before => (self.bump.start_m - position).max(0.0),
-                BumpZone::Inside => (self.bump.start_m + self.bump.length_m - position).max(0.0),
-                BumpZone::After => f64::INFINITY,
-            };
+            let to_bump = self.to_bump_edge_m();
             let to_event = to_cell.min(to_bump);
             if travel < to_event - tolerance {
                 self.propagate(suspension, wk, remaining, speed);
@@ -749,13 +764,7 @@ impl GeneratedDrive {
         if !(speed > 0.0 && travel > to_cell + tolerance) {
             return false;
         }
-        let position = self.position_m();
-        let bump_edge_ahead = match self.zone {
-            BumpZone::Before => self.bump.start_m - position,
-            BumpZone::Inside => self.bump.start_m + self.bump.length_m - position,
-            BumpZone::After => f64::INFINITY,
-        };
-        if bump_edge_ahead <= travel + tolerance {
+        if self.to_bump_edge_m() <= travel + tolerance {
             return false;
         }
         let key = (step_s.to_bits(), speed.to_bits());

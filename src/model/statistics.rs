@@ -138,6 +138,8 @@ pub struct Statistics {
     /// The plan.
     pub plan: SamplingPlan,
     next_index: u64,
+    /// `plan.start_s + next_index · plan.interval_s`, kept with the index.
+    next_time_s: f64,
     /// Body acceleration statistics.
     pub body_acceleration: RunningStatistics,
     /// Suspension deflection statistics.
@@ -162,6 +164,7 @@ impl Statistics {
         Self {
             plan,
             next_index: 0,
+            next_time_s: plan.start_s,
             body_acceleration: RunningStatistics::default(),
             suspension_deflection: RunningStatistics::default(),
             tire_dynamic_load: RunningStatistics::default(),
@@ -179,13 +182,19 @@ impl Statistics {
         let tolerance = self.tolerance_s();
         if self.next_time_s() < time_s - tolerance {
             let behind = ((time_s - tolerance - self.plan.start_s) / self.plan.interval_s).ceil();
-            self.next_index = behind.max(0.0) as u64;
+            self.set_next_index(behind.max(0.0) as u64);
         }
     }
 
     /// When the next sample is due, s.
+    #[inline]
     pub fn next_time_s(&self) -> f64 {
-        self.plan.start_s + self.next_index as f64 * self.plan.interval_s
+        self.next_time_s
+    }
+
+    fn set_next_index(&mut self, index: u64) {
+        self.next_index = index;
+        self.next_time_s = self.plan.start_s + index as f64 * self.plan.interval_s;
     }
 
     /// Times closer than this count as equal.
@@ -196,7 +205,7 @@ impl Statistics {
     /// Takes the sample due now.
     pub fn take(&mut self, sample: Sample, events: &mut Events) {
         let time = self.next_time_s();
-        self.next_index += 1;
+        self.set_next_index(self.next_index + 1);
         // The four statistics always hold the same number of samples.
         let reciprocal_count = 1.0 / (self.body_acceleration.count + 1) as f64;
         self.body_acceleration
@@ -246,9 +255,11 @@ impl Statistics {
 
     /// Reads what [`Self::encode`] wrote, for `plan`.
     pub fn decode(plan: SamplingPlan, r: &mut Reader) -> Result<Self, String> {
+        let next_index = r.u64("the next sample index")?;
         Ok(Self {
             plan,
-            next_index: r.u64("the next sample index")?,
+            next_index,
+            next_time_s: plan.start_s + next_index as f64 * plan.interval_s,
             body_acceleration: RunningStatistics::decode(r)?,
             suspension_deflection: RunningStatistics::decode(r)?,
             tire_dynamic_load: RunningStatistics::decode(r)?,
