@@ -285,3 +285,59 @@ fn analytic_rms_is_the_design_value_and_zero_standing() {
     let standing = analytic_rms(&SuspensionParameters::PAPER, &RoadParameters::PAPER, 0.0);
     assert_eq!(standing.body_acceleration, 0.0);
 }
+
+/// The step's product (vectorized with AVX where the CPU has it, chosen at run time) gives
+/// exactly the numbers of the plain column-by-column sum, so results do not depend on the
+/// machine: same operations in the same order, no fused multiply-add.
+#[test]
+fn block_product_equals_plain_column_sums() {
+    use nalgebra::{SMatrix, SVector};
+    use quartercar::model::exact::multiply_block_lower;
+    const N: usize = 17;
+    const A: usize = 4;
+    const L: usize = 9;
+    let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        // Magnitudes over many decades, both signs.
+        let unit = (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        unit * 10f64.powi((seed % 13) as i32 - 6)
+    };
+    for case in 0..200 {
+        let mut m = SMatrix::<f64, N, N>::zeros();
+        for c in 0..N {
+            for r in 0..N {
+                let reachable = match c {
+                    c if c < A => !(A..L).contains(&r),
+                    c if c < L => true,
+                    _ => r >= L,
+                };
+                if reachable {
+                    m[(r, c)] = next();
+                }
+            }
+        }
+        let mut y = SVector::<f64, N>::from_fn(|_, _| next());
+        // Zero weights (an inactive bump) are skipped by the product: cover them too.
+        y[case % N] = 0.0;
+        let mut expected = [0.0f64; N];
+        for c in 0..N {
+            if y[c] != 0.0 {
+                for (r, e) in expected.iter_mut().enumerate() {
+                    *e += m[(r, c)] * y[c];
+                }
+            }
+        }
+        multiply_block_lower::<N, A, L>(&m, &mut y);
+        for r in 0..N {
+            assert!(
+                y[r] == expected[r],
+                "case {case}, row {r}: {} != {}",
+                y[r],
+                expected[r]
+            );
+        }
+    }
+}
