@@ -87,13 +87,13 @@ static void *make(struct api *a, const char *guid, int road_source, double speed
 }
 
 /* Seconds for `steps` steps of h with the importer's pattern. */
-static double drive_from(set_real_t set_real, do_step_t do_step, get_real_t get_real, void *c,
-                         unsigned input_vr, double input, long first, long steps, double h,
-                         double *sink) {
+/* Seconds for `steps` steps of h with the importer's pattern; the input is set to
+ * `input + wobble * (k mod 8)` before step k. */
+static double drive_varying(set_real_t set_real, do_step_t do_step, get_real_t get_real, void *c,
+                            unsigned input_vr, double input, double wobble, long first,
+                            long steps, double h, double *sink) {
     double out[3];
     double t0 = now();
-    /* zg varies from step to step; the speed is held (a new speed costs a new exponential). */
-    double wobble = input_vr == VR_ZG ? 1e-6 : 0.0;
     for (long k = first; k < first + steps; k++) {
         double value = input + wobble * (double)(k & 7);
         set_real(c, &input_vr, 1, &value);
@@ -102,6 +102,15 @@ static double drive_from(set_real_t set_real, do_step_t do_step, get_real_t get_
         *sink += out[0] + out[1] + out[2];
     }
     return now() - t0;
+}
+
+/* As drive_varying, from step `first`: zg varies from step to step; the speed is held (a new
+ * speed costs new matrix exponentials, measured on its own below). */
+static double drive_from(set_real_t set_real, do_step_t do_step, get_real_t get_real, void *c,
+                         unsigned input_vr, double input, long first, long steps, double h,
+                         double *sink) {
+    double wobble = input_vr == VR_ZG ? 1e-6 : 0.0;
+    return drive_varying(set_real, do_step, get_real, c, input_vr, input, wobble, first, steps, h, sink);
 }
 
 static double drive(set_real_t set_real, do_step_t do_step, get_real_t get_real, void *c,
@@ -155,6 +164,18 @@ int main(int argc, char **argv) {
             a.free_instance(c);
         }
         printf("%-42s %9.3f s  (target < 0.5 s)\n", "one hour of driving at 1 ms, 17 m/s", median(times, runs));
+    }
+    /* A master that changes the speed at every step (a drive cycle): each new speed needs
+     * new transition matrices. Not a target; shown so that the cost is known. */
+    {
+        double times[64];
+        const long n = 2000;
+        for (int r = 0; r < runs; r++) {
+            void *c = make(&a, guid, 2, 17.0);
+            times[r] = drive_varying(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, 1e-6, 0, n, h, &sink) / n;
+            a.free_instance(c);
+        }
+        printf("%-42s %9.1f us  (per step; no target)\n", "generated road, speed changed every step", 1e6 * median(times, runs));
     }
     /* Instantiate to initialized. */
     {
