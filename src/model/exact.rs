@@ -83,25 +83,7 @@ where
         leading: usize,
         generator: impl FnOnce() -> SMatrix<f64, N, N>,
     ) -> usize {
-        let scaled = generator() * duration_s;
-        let mut transition = scaled.exp();
-        let block = DMatrix::from_fn(leading, leading, |r, c| scaled[(r, c)]).exp();
-        for r in 0..leading {
-            for c in 0..leading {
-                transition[(r, c)] = block[(r, c)];
-            }
-        }
-        // Exactly zero where the structure says so (rounding in exp() may leave dust).
-        for r in 0..leading {
-            for c in leading..N {
-                transition[(r, c)] = 0.0;
-            }
-        }
-        for r in driven..leading {
-            for c in 0..driven {
-                transition[(r, c)] = 0.0;
-            }
-        }
+        let transition = structured_exp(&(generator() * duration_s), driven, leading);
         if self.entries.len() < CAPACITY {
             self.entries.push((key.0, key.1, transition));
             self.entries.len() - 1
@@ -112,6 +94,105 @@ where
             slot
         }
     }
+}
+
+/// `e^{S}` for a scaled generator `S = M τ` with the block structure of
+/// [`TransitionCache::propagate`] (`A = driven` suspension states, `L = leading`): the leading
+/// block is exponentiated on its own, and the entries the structure makes zero are exactly 0.
+fn structured_exp<const N: usize>(
+    scaled: &SMatrix<f64, N, N>,
+    driven: usize,
+    leading: usize,
+) -> SMatrix<f64, N, N>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let mut transition = scaled.exp();
+    let block = DMatrix::from_fn(leading, leading, |r, c| scaled[(r, c)]).exp();
+    for r in 0..leading {
+        for c in 0..leading {
+            transition[(r, c)] = block[(r, c)];
+        }
+    }
+    // Exactly zero where the structure says so (rounding in exp() may leave dust).
+    for r in 0..leading {
+        for c in leading..N {
+            transition[(r, c)] = 0.0;
+        }
+    }
+    for r in driven..leading {
+        for c in 0..driven {
+            transition[(r, c)] = 0.0;
+        }
+    }
+    transition
+}
+
+/// `e^{M σ} y` at any `0 ≤ σ ≤ span`, for the statistics samples that fall inside a step,
+/// without a matrix exponential per sample: `σ = j δ + r`, `e^{M j δ}` from the binary powers
+/// `e^{M 2^i δ}` (repeated squaring, as in the scaling and squaring of `exp()`), then
+/// `e^{M r}` as a Taylor series with `‖M‖ r ≤ 1/2` ([`TAYLOR_TERMS`] terms, below rounding).
+/// `M` has the block structure of [`TransitionCache::propagate`] with `A` and `L`.
+#[derive(Debug, Clone)]
+pub struct TransitionTable<const N: usize, const A: usize, const L: usize> {
+    generator: SMatrix<f64, N, N>,
+    knot_spacing_s: f64,
+    knots: usize,
+    /// `powers[i] = e^{M 2^i δ}`.
+    powers: Vec<SMatrix<f64, N, N>>,
+}
+
+impl<const N: usize, const A: usize, const L: usize> TransitionTable<N, A, L>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    /// The table of `e^{M σ}` over `[0, span_s]`.
+    pub fn new(generator: &SMatrix<f64, N, N>, span_s: f64) -> Self {
+        let mut knots = 1usize;
+        while infinity_norm(generator) * span_s / knots as f64 > KNOT_NORM_SPAN && knots < 1 << 40 {
+            knots *= 2;
+        }
+        let knot_spacing_s = span_s / knots as f64;
+        let mut powers = vec![structured_exp(&(generator * knot_spacing_s), A, L)];
+        while 1usize << (powers.len() - 1) < knots {
+            let last = powers[powers.len() - 1];
+            powers.push(last * last);
+        }
+        Self {
+            generator: *generator,
+            knot_spacing_s,
+            knots,
+            powers,
+        }
+    }
+
+    /// `e^{M σ} y` for `0 ≤ σ ≤ span`.
+    pub fn apply(&self, sigma_s: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
+        let knot = ((sigma_s / self.knot_spacing_s).floor().max(0.0) as usize).min(self.knots);
+        let r = sigma_s - knot as f64 * self.knot_spacing_s;
+        let mut v = *y;
+        for (i, power) in self.powers.iter().enumerate() {
+            if knot & (1 << i) != 0 {
+                multiply_block_lower::<N, A, L>(power, &mut v);
+            }
+        }
+        // e^{M r} v, the terms (M r)^k v / k! summed from the first.
+        let mut term = v;
+        let mut sum = v;
+        for k in 1..TAYLOR_TERMS {
+            multiply_block_lower::<N, A, L>(&self.generator, &mut term);
+            term *= r / k as f64;
+            sum += term;
+        }
+        sum
+    }
+}
+
+/// The largest absolute row sum.
+fn infinity_norm<const N: usize>(m: &SMatrix<f64, N, N>) -> f64 {
+    (0..N)
+        .map(|r| (0..N).map(|c| m[(r, c)].abs()).sum::<f64>())
+        .fold(0.0, f64::max)
 }
 
 /// `y ← m y` for a transition matrix with the block structure of
@@ -188,9 +269,7 @@ where
     /// The table of column `col` of `e^{M σ}` over `[0, span_s]`, or `None` if that would
     /// take more than [`MAX_KNOTS`] knots.
     pub fn new(generator: &SMatrix<f64, N, N>, col: usize, span_s: f64) -> Option<Self> {
-        let norm = (0..N)
-            .map(|r| (0..N).map(|c| generator[(r, c)].abs()).sum::<f64>())
-            .fold(0.0, f64::max);
+        let norm = infinity_norm(generator);
         let knots = ((norm * span_s / KNOT_NORM_SPAN).ceil() as usize).max(1);
         if knots > MAX_KNOTS {
             return None;

@@ -4,7 +4,7 @@
 
 use super::codec::{Reader, Writer};
 use super::comfort::{WkFilter, WK_STATES};
-use super::exact::{ColumnTable, TransitionCache};
+use super::exact::{ColumnTable, TransitionCache, TransitionTable};
 use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::road::{RoadProfile, RoadWalker};
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
@@ -144,7 +144,14 @@ enum BumpZone {
 struct ExternalDrive {
     y: SVector<f64, EXTERNAL_STATES>,
     cache: TransitionCache<EXTERNAL_STATES>,
+    /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
+    sample_table: Option<Box<(u64, u64, ExternalTable)>>,
 }
+
+/// [`TransitionTable`] of the external-road system.
+type ExternalTable = TransitionTable<EXTERNAL_STATES, STATES, EXTERNAL_WK>;
+/// [`TransitionTable`] of the generated-road system.
+type GeneratedTable = TransitionTable<GENERATED_STATES, STATES, GENERATED_WK>;
 
 #[derive(Debug, Clone)]
 struct GeneratedDrive {
@@ -158,6 +165,26 @@ struct GeneratedDrive {
     cache: TransitionCache<GENERATED_STATES>,
     /// The response to a noise jump within a step, for the last (step, speed) that split.
     noise_response: Option<(u64, u64, ColumnTable<GENERATED_STATES>)>,
+    /// The noise jumps of the last step that crossed cells by superposition: (time into the
+    /// step, s; Δξ).
+    jumps: Vec<(f64, f64)>,
+    /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
+    sample_table: Option<Box<(u64, u64, GeneratedTable)>>,
+}
+
+/// The augmented state of a [`Drive`].
+enum DriveState {
+    External(SVector<f64, EXTERNAL_STATES>),
+    Generated(SVector<f64, GENERATED_STATES>),
+}
+
+impl Drive {
+    fn clone_state(&self) -> DriveState {
+        match self {
+            Drive::External(d) => DriveState::External(d.y),
+            Drive::Generated(d) => DriveState::Generated(d.y),
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -201,6 +228,7 @@ impl Simulation {
             Drive::External(ExternalDrive {
                 y,
                 cache: TransitionCache::default(),
+                sample_table: None,
             }),
         )
     }
@@ -256,6 +284,8 @@ impl Simulation {
                 y,
                 cache: TransitionCache::default(),
                 noise_response: None,
+                jumps: Vec::with_capacity(8),
+                sample_table: None,
             })),
         )
     }
@@ -315,10 +345,14 @@ impl Simulation {
         self.suspension = suspension;
         self.statistics.plan.static_load_n = suspension.static_tire_load_n();
         match &mut self.drive {
-            Drive::External(d) => d.cache.clear(),
+            Drive::External(d) => {
+                d.cache.clear();
+                d.sample_table = None;
+            }
             Drive::Generated(d) => {
                 d.cache.clear();
                 d.noise_response = None;
+                d.sample_table = None;
             }
         }
     }
@@ -336,10 +370,122 @@ impl Simulation {
         let corrected_step = step_s - self.time_compensation_s;
         let end_s = start_s + corrected_step;
         let compensation = (end_s - start_s) - corrected_step;
-        let tolerance = self
-            .statistics
-            .tolerance_s()
-            .max(4.0 * f64::EPSILON * end_s.abs());
+        let tolerance = self.sample_tolerance_s(end_s);
+        let sample_s = self.statistics.next_time_s();
+        if end_s - sample_s <= tolerance {
+            // No sample inside the step. One due within rounding of its end is taken at the
+            // end: the whole step is integrated, no sliver of time is skipped or added.
+            self.advance(step_s, speed_m_per_s);
+            if sample_s <= end_s + tolerance {
+                self.time_s = end_s;
+                self.take_sample(&mut events);
+            }
+        } else if !self.step_sampling_within(step_s, speed_m_per_s, start_s, end_s, &mut events) {
+            self.step_in_pieces(step_s, speed_m_per_s, start_s, end_s, &mut events);
+        }
+        self.time_s = end_s;
+        self.time_compensation_s = compensation;
+        self.distance_m += speed_m_per_s * step_s;
+        events
+    }
+
+    /// A step with samples inside it, in one propagation: each sample reads `e^{M σ} y(0)`
+    /// (plus the responses to the noise jumps before it) from a [`TransitionTable`]. False,
+    /// with nothing done, where the step needs pieces (a bump edge inside it).
+    #[inline(never)]
+    fn step_sampling_within(
+        &mut self,
+        step_s: f64,
+        speed_m_per_s: f64,
+        start_s: f64,
+        end_s: f64,
+        events: &mut Events,
+    ) -> bool {
+        let tolerance = self.sample_tolerance_s(end_s);
+        let key = (step_s.to_bits(), speed_m_per_s.to_bits());
+        let (suspension, wk) = (&self.suspension, &self.wk);
+        // The state at the step's start, and the table that carries it to the samples.
+        match &mut self.drive {
+            Drive::External(d) => {
+                if !matches!(d.sample_table.as_deref(), Some((s, u, _)) if (*s, *u) == key) {
+                    let table = TransitionTable::new(&external_generator(suspension, wk), step_s);
+                    d.sample_table = Some(Box::new((key.0, key.1, table)));
+                }
+            }
+            Drive::Generated(d) => {
+                if !d.steps_in_one_piece(suspension, wk, speed_m_per_s, step_s) {
+                    return false;
+                }
+                if !matches!(d.sample_table.as_deref(), Some((s, u, _)) if (*s, *u) == key) {
+                    let generator = GeneratedDrive::generator(
+                        &d.profile,
+                        &d.bump,
+                        suspension,
+                        wk,
+                        speed_m_per_s,
+                    );
+                    let table = TransitionTable::new(&generator, step_s);
+                    d.sample_table = Some(Box::new((key.0, key.1, table)));
+                }
+            }
+        }
+        let start_state = self.drive.clone_state();
+        self.advance(step_s, speed_m_per_s);
+        let Self {
+            suspension,
+            wk,
+            statistics,
+            drive,
+            ..
+        } = self;
+        match (drive, start_state) {
+            (Drive::External(d), DriveState::External(y0)) => {
+                let Some((_, _, table)) = d.sample_table.as_deref() else {
+                    return false;
+                };
+                take_samples_within(statistics, events, start_s, end_s, tolerance, |sigma| {
+                    let y = table.apply(sigma, &y0);
+                    observe_in(suspension, wk, y.as_slice(), EXTERNAL_WK, y[EXTERNAL_ROAD])
+                });
+            }
+            (Drive::Generated(d), DriveState::Generated(y0)) => {
+                let Some((_, _, table)) = d.sample_table.as_deref() else {
+                    return false;
+                };
+                let noise_response = d.noise_response.as_ref().map(|(_, _, t)| t);
+                let jumps = &d.jumps;
+                take_samples_within(statistics, events, start_s, end_s, tolerance, |sigma| {
+                    let mut y = table.apply(sigma, &y0);
+                    for &(at_s, jump) in jumps.iter().filter(|(at_s, _)| *at_s < sigma) {
+                        if let Some(response) = noise_response {
+                            response.add_column(sigma - at_s, jump, &mut y);
+                        }
+                    }
+                    let zg = y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS];
+                    observe_in(suspension, wk, y.as_slice(), GENERATED_WK, zg)
+                });
+            }
+            _ => return false,
+        }
+        // A sample due at the step's end (within rounding) is read from the end state.
+        self.time_s = end_s;
+        if self.statistics.next_time_s() <= end_s + tolerance {
+            self.take_sample(events);
+        }
+        true
+    }
+
+    /// A step split at the samples inside it, each piece propagated on its own.
+    #[inline(never)]
+    fn step_in_pieces(
+        &mut self,
+        step_s: f64,
+        speed_m_per_s: f64,
+        start_s: f64,
+        end_s: f64,
+        events: &mut Events,
+    ) {
+        let tolerance = self.sample_tolerance_s(end_s);
         // Durations are taken from `step_s` itself where possible, so that the common step
         // reuses its cached transition matrix bit for bit.
         let mut elapsed_s = 0.0;
@@ -349,8 +495,6 @@ impl Simulation {
                 self.advance(step_s - elapsed_s, speed_m_per_s);
                 break;
             }
-            // A sample due within rounding of the step's end is taken at the end: the whole
-            // step is integrated, no sliver of time is skipped or added.
             let at_end = end_s - sample_s <= tolerance;
             let piece_s = if at_end {
                 step_s - elapsed_s
@@ -360,15 +504,18 @@ impl Simulation {
             self.advance(piece_s, speed_m_per_s);
             elapsed_s += piece_s;
             self.time_s = if at_end { end_s } else { sample_s };
-            self.take_sample(&mut events);
+            self.take_sample(events);
             if at_end {
                 break;
             }
         }
-        self.time_s = end_s;
-        self.time_compensation_s = compensation;
-        self.distance_m += speed_m_per_s * step_s;
-        events
+    }
+
+    /// Sample times closer than this to a step's end (at `end_s`) count as at its end.
+    fn sample_tolerance_s(&self, end_s: f64) -> f64 {
+        self.statistics
+            .tolerance_s()
+            .max(4.0 * f64::EPSILON * end_s.abs())
     }
 
     fn advance(&mut self, duration_s: f64, speed_m_per_s: f64) {
@@ -390,13 +537,7 @@ impl Simulation {
 
     fn take_sample(&mut self, events: &mut Events) {
         let o = self.observe_state();
-        let sample = Sample {
-            body_acceleration: o.body_acceleration,
-            suspension_deflection: o.suspension_deflection,
-            tire_dynamic_load: o.tire_dynamic_load,
-            weighted_acceleration: o.weighted_acceleration,
-        };
-        self.statistics.take(sample, events);
+        self.statistics.take(sample_of(&o), events);
     }
 
     fn state(&self) -> &[f64] {
@@ -418,23 +559,11 @@ impl Simulation {
     /// displacement `zg` (or its derivative).
     #[inline]
     fn observe(&self, y: &[f64], zg: f64) -> Outputs {
-        let p = &self.suspension;
         let wk_first = match &self.drive {
             Drive::External(_) => EXTERNAL_WK,
             Drive::Generated(_) => GENERATED_WK,
         };
-        Outputs {
-            body_acceleration: p.body_acceleration(y),
-            suspension_deflection: p.suspension_deflection(y),
-            tire_dynamic_load: p.tire_dynamic_load(y, zg),
-            road_displacement: zg,
-            z1: y[WHEEL_DISPLACEMENT],
-            z2: y[BODY_DISPLACEMENT],
-            v1: y[WHEEL_VELOCITY],
-            v2: y[BODY_VELOCITY],
-            weighted_acceleration: self.wk.output(&y[wk_first..wk_first + WK_STATES]),
-            road_position: 0.0,
-        }
+        observe_in(&self.suspension, &self.wk, y, wk_first, zg)
     }
 
     /// The linear outputs of the current state.
@@ -600,6 +729,7 @@ impl Simulation {
                 };
                 d.cache.clear();
                 d.noise_response = None;
+                d.sample_table = None;
             }
             (_, other) => {
                 return Err(format!(
@@ -617,6 +747,59 @@ impl Simulation {
         self.statistics = statistics;
         self.drive = drive;
         Ok(())
+    }
+}
+
+/// The linear outputs of an augmented state `y` (or of its time derivative) on the road
+/// displacement `zg`, with the comfort filter's states from `wk_first`.
+#[inline]
+fn observe_in(
+    p: &SuspensionParameters,
+    wk: &WkFilter,
+    y: &[f64],
+    wk_first: usize,
+    zg: f64,
+) -> Outputs {
+    Outputs {
+        body_acceleration: p.body_acceleration(y),
+        suspension_deflection: p.suspension_deflection(y),
+        tire_dynamic_load: p.tire_dynamic_load(y, zg),
+        road_displacement: zg,
+        z1: y[WHEEL_DISPLACEMENT],
+        z2: y[BODY_DISPLACEMENT],
+        v1: y[WHEEL_VELOCITY],
+        v2: y[BODY_VELOCITY],
+        weighted_acceleration: wk.output(&y[wk_first..wk_first + WK_STATES]),
+        road_position: 0.0,
+    }
+}
+
+/// What the statistics take of the outputs.
+fn sample_of(o: &Outputs) -> Sample {
+    Sample {
+        body_acceleration: o.body_acceleration,
+        suspension_deflection: o.suspension_deflection,
+        tire_dynamic_load: o.tire_dynamic_load,
+        weighted_acceleration: o.weighted_acceleration,
+    }
+}
+
+/// Takes the samples due strictly inside the step from `start_s` to `end_s` (one due within
+/// `tolerance` of the end is left for the end), with `outputs_at(σ)` the outputs `σ` into it.
+fn take_samples_within(
+    statistics: &mut Statistics,
+    events: &mut Events,
+    start_s: f64,
+    end_s: f64,
+    tolerance: f64,
+    outputs_at: impl Fn(f64) -> Outputs,
+) {
+    loop {
+        let sample_s = statistics.next_time_s();
+        if end_s - sample_s <= tolerance {
+            return;
+        }
+        statistics.take(sample_of(&outputs_at(sample_s - start_s)), events);
     }
 }
 
@@ -681,6 +864,31 @@ impl GeneratedDrive {
             .propagate::<STATES, GENERATED_WK>(&mut self.y, duration_s, speed, || {
                 Self::generator(profile, bump, suspension, wk, speed)
             });
+    }
+
+    /// Whether [`Self::advance`] takes `step_s` in one propagation (with the noise jumps
+    /// superposed and recorded in `jumps`): true unless a bump edge is within reach or the
+    /// jump response cannot be tabulated. Tabulates it where the step needs it.
+    fn steps_in_one_piece(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        speed: f64,
+        step_s: f64,
+    ) -> bool {
+        // Filled again if the step crosses a cell boundary inside.
+        self.jumps.clear();
+        let dx = self.profile.parameters.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        let travel = speed * step_s;
+        if self.to_bump_edge_m() <= travel + tolerance {
+            return false;
+        }
+        let crosses_inside = speed > 0.0 && travel > dx - self.s_m + tolerance;
+        let key = (step_s.to_bits(), speed.to_bits());
+        !crosses_inside
+            || matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key)
+            || self.tabulate_noise_response(suspension, wk, speed, step_s)
     }
 
     /// How far the next bump edge is, m (0 if it is due, infinite after the bump).
@@ -777,6 +985,7 @@ impl GeneratedDrive {
         let Some((_, _, table)) = &self.noise_response else {
             return false;
         };
+        self.jumps.clear();
         let mut crossing = to_cell;
         let mut crossings = 0u64;
         let ends_on_boundary = loop {
@@ -786,8 +995,10 @@ impl GeneratedDrive {
             let old_xi = self.walker.xi;
             self.walker.advance(&self.profile);
             crossings += 1;
-            let remaining_s = (step_s - crossing / speed).max(0.0);
-            table.add_column(remaining_s, self.walker.xi - old_xi, &mut self.y);
+            let at_s = crossing / speed;
+            let jump = self.walker.xi - old_xi;
+            table.add_column((step_s - at_s).max(0.0), jump, &mut self.y);
+            self.jumps.push((at_s, jump));
             crossing += dx;
         };
         if ends_on_boundary {

@@ -52,6 +52,30 @@ def test_statistics_do_not_depend_on_the_communication_step(make_instance):
     assert np.max(np.abs(a - c) / np.abs(a)) < 1e-9
 
 
+@pytest.mark.parametrize("road_source", [1, 2])
+def test_samples_inside_steps_match_samples_at_step_ends(make_instance, road_source):
+    """Steps that do not divide stats.interval read each sample from within the step (one
+    propagation per step): the statistics equal those of 1 ms steps, which end on every
+    sample. The external road holds zg = 2 cm from t = 0; the generated one crosses cells
+    inside steps at 17 m/s."""
+
+    def final(h, n):
+        fmu = make_instance({"speed": 17.0, "stats.start": 0.5, "roadSource": road_source})
+        if road_source == 1:
+            fmu.set(zg=0.02)
+        for _ in range(n):
+            fmu.step(h)
+        names = STATS + ["comfort.weightedRms", "comfort.vdv"]
+        return np.array([fmu.get(name) for name in names]), fmu.get("stats.sampleCount")
+
+    aligned, count = final(0.001, 3000)
+    assert count == 501
+    for h, n in [(0.002, 1500), (0.0015, 2000), (0.0006, 5000)]:
+        inside, n_inside = final(h, n)
+        assert n_inside == count, h
+        assert np.max(np.abs(inside - aligned) / np.abs(aligned)) < 1e-9, h
+
+
 def wk_transfer_function():
     """Wk of ISO 2631-1 as one scipy transfer function, from the standard's formulas."""
     w = lambda f: 2 * np.pi * f  # noqa: E731
