@@ -341,3 +341,50 @@ fn block_product_equals_plain_column_sums() {
         }
     }
 }
+
+/// The tables that carry a state to a time inside a step (samples there, noise jumps) agree
+/// with a matrix exponential at that time: binary powers with a Taylor remainder, and the
+/// Taylor-tabulated column, on a stiff block-structured system (rates from 1 to 3000 /s)
+/// over spans that need from one knot to thousands.
+#[test]
+fn transition_tables_agree_with_the_matrix_exponential() {
+    use nalgebra::{SMatrix, SVector};
+    use quartercar::model::exact::{JumpResponse, TransitionTable};
+    // Blocks: state 0 (driven), 1..3 (road: driven by nothing else), 3..5 (filter).
+    #[rustfmt::skip]
+    let m = SMatrix::<f64, 5, 5>::from_row_slice(&[
+        -1.0,    2.0,   0.5,     0.0,    0.0,
+         0.0,   -3.0,   7.0,     0.0,    0.0,
+         0.0,  -40.0,  -0.2,     0.0,    0.0,
+       900.0,    0.0,   0.0, -3000.0,  800.0,
+       -50.0,    0.0,   0.0,  -800.0, -100.0,
+    ]);
+    let y = SVector::<f64, 5>::new(1.0, -2.0, 0.5, 3.0, -1.0);
+    for span in [1e-4, 1e-3, 0.1, 2.0] {
+        let table = TransitionTable::<5, 1, 3>::new(&m, span);
+        let jump = JumpResponse::<5, 1, 3>::new(&m, 1, span);
+        for fraction in [0.0, 0.123, 0.5, 0.77, 0.999, 1.0] {
+            let sigma = fraction * span;
+            // The reference, by blocks as the model computes it: the filter's large rates
+            // would otherwise cost the leading block its accuracy in the full exponential.
+            let mut exact = (m * sigma).exp();
+            let lead = (m.fixed_view::<3, 3>(0, 0) * sigma).exp();
+            exact.fixed_view_mut::<3, 3>(0, 0).copy_from(&lead);
+            exact.fixed_view_mut::<3, 2>(0, 3).fill(0.0);
+            let expected = exact * y;
+            let got = table.apply(sigma, &y);
+            let scale = expected.amax().max(1e-300);
+            assert!(
+                (got - expected).amax() <= 1e-12 * scale,
+                "span {span}, sigma {sigma}: {got} vs {expected}"
+            );
+            let mut column = SVector::<f64, 5>::zeros();
+            jump.add_column(sigma, 2.0, &mut column);
+            let expected_column = exact.column(1) * 2.0;
+            assert!(
+                (column - expected_column).amax() <= 1e-12 * expected_column.amax().max(1e-300),
+                "span {span}, sigma {sigma}: {column} vs {expected_column}"
+            );
+        }
+    }
+}

@@ -130,7 +130,7 @@ where
 
 /// `e^{M σ} y` at any `0 ≤ σ ≤ span`, for the statistics samples that fall inside a step,
 /// without a matrix exponential per sample: `σ = j δ + r`, `e^{M j δ}` from the binary powers
-/// `e^{M 2^i δ}` (repeated squaring, as in the scaling and squaring of `exp()`), then
+/// `e^{M 2^i δ}` (each computed once, when the table is built), then
 /// `e^{M r}` as a Taylor series with `‖M‖ r ≤ 1/2` ([`TAYLOR_TERMS`] terms, below rounding).
 /// `M` has the block structure of [`TransitionCache::propagate`] with `A` and `L`.
 #[derive(Debug, Clone)]
@@ -153,10 +153,13 @@ where
             knots *= 2;
         }
         let knot_spacing_s = span_s / knots as f64;
-        let mut powers = vec![structured_exp(&(generator * knot_spacing_s), A, L)];
-        while 1usize << (powers.len() - 1) < knots {
-            let last = powers[powers.len() - 1];
-            powers.push(last * last);
+        // Each power is its own exponential: repeated squaring from the small knot spacing
+        // would double the relative error at every square (`knots` times rounding in all).
+        let mut powers = Vec::new();
+        let mut power_s = knot_spacing_s;
+        while 1usize << powers.len() <= knots {
+            powers.push(structured_exp(&(generator * power_s), A, L));
+            power_s *= 2.0;
         }
         Self {
             generator: *generator,
@@ -185,6 +188,50 @@ where
             sum += term;
         }
         sum
+    }
+}
+
+/// The response `e^{M σ} e_col` to a jump of the held input `col`, `0 ≤ σ ≤ span`: from a
+/// [`ColumnTable`] where one fits in [`MAX_KNOTS`] (tens of nanoseconds a jump), else from a
+/// [`TransitionTable`] (a microsecond; long steps of a stiff system).
+#[derive(Debug, Clone)]
+pub enum JumpResponse<const N: usize, const A: usize, const L: usize> {
+    /// Taylor-tabulated at knots.
+    Tabulated(ColumnTable<N>),
+    /// From binary powers of the transition matrix.
+    Powers {
+        /// The table over the span.
+        table: Box<TransitionTable<N, A, L>>,
+        /// The input's index.
+        col: usize,
+    },
+}
+
+impl<const N: usize, const A: usize, const L: usize> JumpResponse<N, A, L>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    /// The response to a jump of input `col` of `M` over `[0, span_s]`.
+    pub fn new(generator: &SMatrix<f64, N, N>, col: usize, span_s: f64) -> Self {
+        match ColumnTable::new(generator, col, span_s) {
+            Some(table) => Self::Tabulated(table),
+            None => Self::Powers {
+                table: Box::new(TransitionTable::new(generator, span_s)),
+                col,
+            },
+        }
+    }
+
+    /// `y ← y + e^{M σ} e_col weight`.
+    pub fn add_column(&self, sigma_s: f64, weight: f64, y: &mut SVector<f64, N>) {
+        match self {
+            Self::Tabulated(table) => table.add_column(sigma_s, weight, y),
+            Self::Powers { table, col } => {
+                let mut unit = SVector::<f64, N>::zeros();
+                unit[*col] = 1.0;
+                *y += table.apply(sigma_s, &unit) * weight;
+            }
+        }
     }
 }
 

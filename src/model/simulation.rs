@@ -4,7 +4,7 @@
 
 use super::codec::{Reader, Writer};
 use super::comfort::{WkFilter, WK_STATES};
-use super::exact::{ColumnTable, TransitionCache, TransitionTable};
+use super::exact::{JumpResponse, TransitionCache, TransitionTable};
 use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::road::{RoadProfile, RoadWalker};
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
@@ -150,6 +150,8 @@ struct ExternalDrive {
 
 /// [`TransitionTable`] of the external-road system.
 type ExternalTable = TransitionTable<EXTERNAL_STATES, STATES, EXTERNAL_WK>;
+/// [`JumpResponse`] of the generated-road system.
+type GeneratedJumpResponse = JumpResponse<GENERATED_STATES, STATES, GENERATED_WK>;
 /// [`TransitionTable`] of the generated-road system.
 type GeneratedTable = TransitionTable<GENERATED_STATES, STATES, GENERATED_WK>;
 
@@ -164,7 +166,7 @@ struct GeneratedDrive {
     y: SVector<f64, GENERATED_STATES>,
     cache: TransitionCache<GENERATED_STATES>,
     /// The response to a noise jump within a step, for the last (step, speed) that split.
-    noise_response: Option<(u64, u64, ColumnTable<GENERATED_STATES>)>,
+    noise_response: Option<(u64, u64, GeneratedJumpResponse)>,
     /// The noise jumps of the last step that crossed cells by superposition: (time into the
     /// step, s; Δξ).
     jumps: Vec<(f64, f64)>,
@@ -867,8 +869,8 @@ impl GeneratedDrive {
     }
 
     /// Whether [`Self::advance`] takes `step_s` in one propagation (with the noise jumps
-    /// superposed and recorded in `jumps`): true unless a bump edge is within reach or the
-    /// jump response cannot be tabulated. Tabulates it where the step needs it.
+    /// superposed and recorded in `jumps`): true unless a bump edge is within reach.
+    /// Tabulates the jump response where the step needs it.
     fn steps_in_one_piece(
         &mut self,
         suspension: &SuspensionParameters,
@@ -886,9 +888,10 @@ impl GeneratedDrive {
         }
         let crosses_inside = speed > 0.0 && travel > dx - self.s_m + tolerance;
         let key = (step_s.to_bits(), speed.to_bits());
-        !crosses_inside
-            || matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key)
-            || self.tabulate_noise_response(suspension, wk, speed, step_s)
+        if crosses_inside && !matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key) {
+            self.tabulate_noise_response(suspension, wk, speed, step_s);
+        }
+        true
     }
 
     /// How far the next bump edge is, m (0 if it is due, infinite after the bump).
@@ -956,7 +959,7 @@ impl GeneratedDrive {
 
     /// A step that crosses cell boundaries (but no bump edge) in one go: the system is linear,
     /// so `y(h) = e^{M h} y(0) + Σ_j e^{M (h - τ_j)} e_ξ Δξ_j` over the noise jumps `Δξ_j` at
-    /// `τ_j`, with the jump response read from a [`ColumnTable`] instead of a matrix
+    /// `τ_j`, with the jump response read from a [`JumpResponse`] instead of a matrix
     /// exponential per split. False (nothing done) where that does not apply.
     fn advance_by_superposition(
         &mut self,
@@ -976,10 +979,8 @@ impl GeneratedDrive {
             return false;
         }
         let key = (step_s.to_bits(), speed.to_bits());
-        if !matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key)
-            && !self.tabulate_noise_response(suspension, wk, speed, step_s)
-        {
-            return false;
+        if !matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key) {
+            self.tabulate_noise_response(suspension, wk, speed, step_s);
         }
         self.propagate(suspension, wk, step_s, speed);
         let Some((_, _, table)) = &self.noise_response else {
@@ -1012,8 +1013,8 @@ impl GeneratedDrive {
         true
     }
 
-    /// Tabulates the response to a noise jump within a step of `step_s` at `speed`; false if
-    /// that would take too many knots. Out of line: its workspace stays off the step's stack.
+    /// Tabulates the response to a noise jump within a step of `step_s` at `speed`. Out of
+    /// line: its workspace stays off the step's stack.
     #[cold]
     #[inline(never)]
     fn tabulate_noise_response(
@@ -1022,15 +1023,10 @@ impl GeneratedDrive {
         wk: &WkFilter,
         speed: f64,
         step_s: f64,
-    ) -> bool {
+    ) {
         let generator = Self::generator(&self.profile, &self.bump, suspension, wk, speed);
-        match ColumnTable::new(&generator, NOISE_INPUT, step_s) {
-            Some(table) => {
-                self.noise_response = Some((step_s.to_bits(), speed.to_bits(), table));
-                true
-            }
-            None => false,
-        }
+        let response = JumpResponse::new(&generator, NOISE_INPUT, step_s);
+        self.noise_response = Some((step_s.to_bits(), speed.to_bits(), response));
     }
 
     fn cross_bump_edge(&mut self) {
