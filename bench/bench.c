@@ -165,6 +165,23 @@ int main(int argc, char **argv) {
         }
         printf("%-42s %9.3f s  (target < 0.5 s)\n", "one hour of driving at 1 ms, 17 m/s", median(times, runs));
     }
+    /* Steps that do not divide stats.interval (5 ms): samples fall inside steps. */
+    {
+        double times[64];
+        const double steps_s[2] = {2e-3, 5e-3};
+        for (int k = 0; k < 2; k++) {
+            const long n = 200000;
+            for (int r = 0; r < runs; r++) {
+                void *c = make(&a, guid, 2, 17.0);
+                drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, 1000, steps_s[k], &sink);
+                times[r] = drive_from(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, 1000, n, steps_s[k], &sink) / n;
+                a.free_instance(c);
+            }
+            char name[64];
+            snprintf(name, sizeof name, "generated road, 17 m/s, h = %g ms", 1e3 * steps_s[k]);
+            printf("%-42s %9.1f ns  (per step; no target)\n", name, 1e9 * median(times, runs));
+        }
+    }
     /* A master that changes the speed at every step (a drive cycle): each new speed needs
      * new transition matrices. Not a target; shown so that the cost is known. */
     {
