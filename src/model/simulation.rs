@@ -13,6 +13,7 @@ use super::suspension::{
 };
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
 /// Where the road displacement under the tire comes from (`roadSource`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -145,7 +146,7 @@ struct ExternalDrive {
     y: SVector<f64, EXTERNAL_STATES>,
     cache: TransitionCache<EXTERNAL_STATES>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
-    sample_table: Option<Box<(u64, u64, ExternalTable)>>,
+    sample_table: Option<Arc<(u64, u64, ExternalTable)>>,
 }
 
 /// [`TransitionTable`] of the external-road system.
@@ -166,12 +167,13 @@ struct GeneratedDrive {
     y: SVector<f64, GENERATED_STATES>,
     cache: TransitionCache<GENERATED_STATES>,
     /// The response to a noise jump within a step, for the last (step, speed) that split.
-    noise_response: Option<(u64, u64, GeneratedJumpResponse)>,
+    /// Shared, not copied, by saved states (it follows from the parameters).
+    noise_response: Option<(u64, u64, Arc<GeneratedJumpResponse>)>,
     /// The noise jumps of the last step that crossed cells by superposition: (time into the
     /// step, s; Δξ).
     jumps: Vec<(f64, f64)>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
-    sample_table: Option<Box<(u64, u64, GeneratedTable)>>,
+    sample_table: Option<Arc<(u64, u64, GeneratedTable)>>,
 }
 
 /// The augmented state of a [`Drive`].
@@ -411,7 +413,7 @@ impl Simulation {
             Drive::External(d) => {
                 if !matches!(d.sample_table.as_deref(), Some((s, u, _)) if (*s, *u) == key) {
                     let table = TransitionTable::new(&external_generator(suspension, wk), step_s);
-                    d.sample_table = Some(Box::new((key.0, key.1, table)));
+                    d.sample_table = Some(Arc::new((key.0, key.1, table)));
                 }
             }
             Drive::Generated(d) => {
@@ -427,7 +429,7 @@ impl Simulation {
                         speed_m_per_s,
                     );
                     let table = TransitionTable::new(&generator, step_s);
-                    d.sample_table = Some(Box::new((key.0, key.1, table)));
+                    d.sample_table = Some(Arc::new((key.0, key.1, table)));
                 }
             }
         }
@@ -1026,7 +1028,7 @@ impl GeneratedDrive {
     ) {
         let generator = Self::generator(&self.profile, &self.bump, suspension, wk, speed);
         let response = JumpResponse::new(&generator, NOISE_INPUT, step_s);
-        self.noise_response = Some((step_s.to_bits(), speed.to_bits(), response));
+        self.noise_response = Some((step_s.to_bits(), speed.to_bits(), Arc::new(response)));
     }
 
     fn cross_bump_edge(&mut self) {
