@@ -330,10 +330,12 @@ where
             let mut terms = [SVector::<f64, N>::zeros(); TAYLOR_TERMS];
             terms[0] = column;
             for k in 1..TAYLOR_TERMS {
-                terms[k] = generator * terms[k - 1] / k as f64;
+                let mut term = terms[k - 1];
+                multiply_block_lower::<N, 0, N>(generator, &mut term);
+                terms[k] = term / k as f64;
             }
             coefficients.push(terms);
-            column = step * column;
+            multiply_block_lower::<N, 0, N>(&step, &mut column);
         }
         Some(Self {
             knot_spacing_s,
