@@ -73,63 +73,96 @@ pub(crate) fn with_instance(
         // two threads at once (FMI 2.0, section 2.1.5).
         let instance = unsafe { &mut *pointer };
         if !function.allowed_in().contains(&instance.state) {
-            return Err(Failure::error(format!(
-                "{} is not allowed in the {} state; nothing changed",
-                function.name(),
-                instance.state.name()
-            )));
+            return Err(refuse_state(function, instance.state));
         }
         body(instance)
     }));
-    // SAFETY: as above; the closure's borrow has ended.
-    let instance = unsafe { &mut *pointer };
     match outcome {
         Ok(Ok(status)) => status,
         Ok(Err(failure)) => {
-            let category = if failure.status >= fmi2Status::fmi2Error {
-                Category::Error
-            } else {
-                Category::Warning
-            };
-            let message = if failure.message.starts_with("fmi2") {
-                failure.message
-            } else {
-                format!("{}: {}", function.name(), failure.message)
-            };
-            instance.logger.log(failure.status, category, &message);
-            failure.status
+            // SAFETY: as above; the closure's borrow has ended.
+            report_failure(unsafe { &mut *pointer }, function, failure)
         }
         Err(payload) => {
-            instance.state = FmiState::Fatal;
-            instance.logger.log(
-                fmi2Status::fmi2Fatal,
-                Category::Error,
-                &format!(
-                    "{}: internal error ({}); the instance can only be reset or freed",
-                    function.name(),
-                    panic_message(payload.as_ref())
-                ),
-            );
-            fmi2Status::fmi2Fatal
+            // SAFETY: as above; the closure's borrow has ended.
+            report_panic(unsafe { &mut *pointer }, function, payload)
         }
     }
 }
 
+/// A call made in a state that does not allow it.
+#[cold]
+#[inline(never)]
+fn refuse_state(function: Function, state: FmiState) -> Failure {
+    Failure::error(format!(
+        "{} is not allowed in the {} state; nothing changed",
+        function.name(),
+        state.name()
+    ))
+}
+
+/// Logs a refused call and returns its status (out of line: the calls that succeed stay
+/// small).
+#[cold]
+#[inline(never)]
+fn report_failure(instance: &mut Instance, function: Function, failure: Failure) -> fmi2Status {
+    let category = if failure.status >= fmi2Status::fmi2Error {
+        Category::Error
+    } else {
+        Category::Warning
+    };
+    let message = if failure.message.starts_with("fmi2") {
+        failure.message
+    } else {
+        format!("{}: {}", function.name(), failure.message)
+    };
+    instance.logger.log(failure.status, category, &message);
+    failure.status
+}
+
+/// Logs a caught panic, leaves the instance in the fatal state and returns `fmi2Fatal`.
+#[cold]
+#[inline(never)]
+fn report_panic(
+    instance: &mut Instance,
+    function: Function,
+    payload: Box<dyn Any + Send>,
+) -> fmi2Status {
+    instance.state = FmiState::Fatal;
+    instance.logger.log(
+        fmi2Status::fmi2Fatal,
+        Category::Error,
+        &format!(
+            "{}: internal error ({}); the instance can only be reset or freed",
+            function.name(),
+            panic_message(payload.as_ref())
+        ),
+    );
+    fmi2Status::fmi2Fatal
+}
+
 fn check_array<T>(pointer: *const T, length: usize, what: &str) -> Result<(), Failure> {
-    if length > MAX_ARRAY_LENGTH {
-        return Err(Failure::error(format!(
-            "{what}: a length of {length} is not believable; nothing changed"
-        )));
-    }
-    if pointer.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is a NULL pointer with {length} elements; nothing changed"
-        )));
-    }
-    if !pointer.is_aligned() {
-        return Err(Failure::error(format!("{what} is a misaligned pointer")));
+    if length > MAX_ARRAY_LENGTH || pointer.is_null() || !pointer.is_aligned() {
+        return Err(refuse_array(pointer, length, what));
     }
     Ok(())
+}
+
+/// Why an array argument is refused (out of line, like every failure).
+#[cold]
+#[inline(never)]
+fn refuse_array<T>(pointer: *const T, length: usize, what: &str) -> Failure {
+    if length > MAX_ARRAY_LENGTH {
+        Failure::error(format!(
+            "{what}: a length of {length} is not believable; nothing changed"
+        ))
+    } else if pointer.is_null() {
+        Failure::error(format!(
+            "{what} is a NULL pointer with {length} elements; nothing changed"
+        ))
+    } else {
+        Failure::error(format!("{what} is a misaligned pointer"))
+    }
 }
 
 /// The importer's array `pointer[0..length]` (empty when `length` is 0, whatever `pointer`).

@@ -494,26 +494,17 @@ impl Instance {
 
     /// `fmi2DoStep`: one exact step with the inputs held.
     pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> CallResult {
-        if !(step_s.is_finite() && step_s > 0.0) {
-            return Err(Failure::error(format!(
-                "fmi2DoStep: communicationStepSize = {step_s} refused: must be a finite number greater than 0"
-            )));
-        }
         // Masters accumulate their time in floating point: allow for that drift, refuse more.
         let tolerance = 1e-9 * (self.time_s.abs() + 1.0) + 1e-6 * step_s;
-        if !(communication_point_s - self.time_s).abs().le(&tolerance) {
-            return Err(Failure::error(format!(
-                "fmi2DoStep: currentCommunicationPoint = {communication_point_s} s does not match the FMU's time {} s",
-                self.time_s
-            )));
-        }
         let end_s = communication_point_s + step_s;
-        if let Some(stop_s) = self.stop_time_s {
-            if end_s > stop_s + tolerance {
-                return Err(Failure::error(format!(
-                    "fmi2DoStep: a step of {step_s} s from {communication_point_s} s would pass stopTime = {stop_s} s"
-                )));
-            }
+        let valid = step_s.is_finite()
+            && step_s > 0.0
+            && (communication_point_s - self.time_s).abs().le(&tolerance)
+            && self
+                .stop_time_s
+                .is_none_or(|stop_s| end_s <= stop_s + tolerance);
+        if !valid {
+            return Err(self.refuse_step(communication_point_s, step_s, tolerance));
         }
         let input = self.road_input();
         let simulation = self
@@ -531,6 +522,28 @@ impl Instance {
             fmi2Status::fmi2OK
         } else {
             fmi2Status::fmi2Warning
+        })
+    }
+
+    /// Why `fmi2DoStep(communication_point_s, step_s)` is refused (out of line: the steps
+    /// that go ahead stay small).
+    #[cold]
+    #[inline(never)]
+    fn refuse_step(&self, communication_point_s: f64, step_s: f64, tolerance: f64) -> Failure {
+        Failure::error(if !(step_s.is_finite() && step_s > 0.0) {
+            format!(
+                "fmi2DoStep: communicationStepSize = {step_s} refused: must be a finite number greater than 0"
+            )
+        } else if !(communication_point_s - self.time_s).abs().le(&tolerance) {
+            format!(
+                "fmi2DoStep: currentCommunicationPoint = {communication_point_s} s does not match the FMU's time {} s",
+                self.time_s
+            )
+        } else {
+            format!(
+                "fmi2DoStep: a step of {step_s} s from {communication_point_s} s would pass stopTime = {} s",
+                self.stop_time_s.unwrap_or(f64::NAN)
+            )
         })
     }
 
