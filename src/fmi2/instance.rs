@@ -269,17 +269,8 @@ impl Instance {
         if let ([reference @ (vr::ZG | vr::SPEED)], [value], FmiState::StepComplete) =
             (value_references, values, self.state)
         {
-            let valid = if *reference == vr::SPEED {
-                *value >= 0.0 && value.is_finite()
-            } else {
-                value.is_finite()
-            };
-            if valid {
-                if *reference == vr::SPEED {
-                    self.settings.speed_m_per_s = *value;
-                } else {
-                    self.settings.zg_m = *value;
-                }
+            if check_input(*reference, *value).is_ok() {
+                self.settings.set_real(*reference, *value);
                 return Ok(fmi2Status::fmi2OK);
             }
         }

@@ -148,8 +148,9 @@ where
 {
     /// The table of `e^{M σ}` over `[0, span_s]`.
     pub fn new(generator: &SMatrix<f64, N, N>, span_s: f64) -> Self {
+        let norm = infinity_norm(generator);
         let mut knots = 1usize;
-        while infinity_norm(generator) * span_s / knots as f64 > KNOT_NORM_SPAN && knots < 1 << 40 {
+        while norm * span_s / knots as f64 > KNOT_NORM_SPAN && knots < 1 << 40 {
             knots *= 2;
         }
         let knot_spacing_s = span_s / knots as f64;
@@ -171,8 +172,7 @@ where
 
     /// `e^{M σ} y` for `0 ≤ σ ≤ span`.
     pub fn apply(&self, sigma_s: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
-        let knot = ((sigma_s / self.knot_spacing_s).floor().max(0.0) as usize).min(self.knots);
-        let r = sigma_s - knot as f64 * self.knot_spacing_s;
+        let (knot, r) = knot_and_rest(sigma_s, self.knot_spacing_s, self.knots);
         let mut v = *y;
         for (i, power) in self.powers.iter().enumerate() {
             if knot & (1 << i) != 0 {
@@ -233,6 +233,12 @@ where
             }
         }
     }
+}
+
+/// The knot `j ≤ last` at or below `σ` on a grid of spacing `δ`, and the rest `σ - j δ`.
+fn knot_and_rest(sigma_s: f64, knot_spacing_s: f64, last: usize) -> (usize, f64) {
+    let knot = ((sigma_s / knot_spacing_s).floor().max(0.0) as usize).min(last);
+    (knot, sigma_s - knot as f64 * knot_spacing_s)
 }
 
 /// The largest absolute row sum.
@@ -302,9 +308,6 @@ pub const MAX_KNOTS: usize = 512;
 #[derive(Debug, Clone)]
 pub struct ColumnTable<const N: usize> {
     knot_spacing_s: f64,
-    /// `1 / knot_spacing_s` (a knot is found by a product; a knot off by one at a boundary
-    /// still leaves `|r| ≤ δ` to rounding, where the series is as accurate).
-    knots_per_s: f64,
     /// `coefficients[j][k] = M^k c(j δ) / k!`.
     coefficients: Vec<[SVector<f64, N>; TAYLOR_TERMS]>,
 }
@@ -339,7 +342,6 @@ where
         }
         Some(Self {
             knot_spacing_s,
-            knots_per_s: 1.0 / knot_spacing_s,
             coefficients,
         })
     }
@@ -347,8 +349,7 @@ where
     /// `y ← y + c(σ) weight` for `0 ≤ σ ≤ span`.
     pub fn add_column(&self, sigma_s: f64, weight: f64, y: &mut SVector<f64, N>) {
         let last = self.coefficients.len() - 1;
-        let knot = ((sigma_s * self.knots_per_s).floor().max(0.0) as usize).min(last);
-        let r = sigma_s - knot as f64 * self.knot_spacing_s;
+        let (knot, r) = knot_and_rest(sigma_s, self.knot_spacing_s, last);
         add_taylor_series(&self.coefficients[knot], r, weight, y);
     }
 }

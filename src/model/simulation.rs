@@ -146,7 +146,7 @@ struct ExternalDrive {
     y: SVector<f64, EXTERNAL_STATES>,
     cache: TransitionCache<EXTERNAL_STATES>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
-    sample_table: Option<Arc<(u64, u64, ExternalTable)>>,
+    sample_table: Keyed<ExternalTable>,
 }
 
 /// [`TransitionTable`] of the external-road system.
@@ -167,28 +167,17 @@ struct GeneratedDrive {
     y: SVector<f64, GENERATED_STATES>,
     cache: TransitionCache<GENERATED_STATES>,
     /// The response to a noise jump within a step, for the last (step, speed) that split.
-    /// Shared, not copied, by saved states (it follows from the parameters).
-    noise_response: Option<(u64, u64, Arc<GeneratedJumpResponse>)>,
-    /// The noise jumps of the last step that crossed cells by superposition: (time into the
-    /// step, s; Δξ).
+    noise_response: Keyed<GeneratedJumpResponse>,
+    /// The noise jumps inside the last step: (time into the step, s; Δξ).
     jumps: Vec<(f64, f64)>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
-    sample_table: Option<Arc<(u64, u64, GeneratedTable)>>,
+    sample_table: Keyed<GeneratedTable>,
 }
 
-/// The augmented state of a [`Drive`].
-enum DriveState {
-    External(SVector<f64, EXTERNAL_STATES>),
-    Generated(SVector<f64, GENERATED_STATES>),
-}
-
-impl Drive {
-    fn clone_state(&self) -> DriveState {
-        match self {
-            Drive::External(d) => DriveState::External(d.y),
-            Drive::Generated(d) => DriveState::Generated(d.y),
-        }
-    }
+/// A step's start state, with the table that carries it to times inside the step.
+enum StepStart {
+    External(SVector<f64, EXTERNAL_STATES>, Arc<ExternalTable>),
+    Generated(SVector<f64, GENERATED_STATES>, Arc<GeneratedTable>),
 }
 
 #[derive(Debug, Clone)]
@@ -256,7 +245,7 @@ impl Simulation {
         }
         let walker = RoadWalker::at_cell(&profile, cell);
         let position = cell as f64 * dx + s;
-        let mut y = SVector::zeros();
+        let mut y = SVector::<f64, GENERATED_STATES>::zeros();
         y[ROAD_NOISE] = profile.value_in_cell(walker.z_start_m, walker.xi, s);
         y[NOISE_INPUT] = walker.xi;
         let zone = if !bump.is_active() || position >= bump.start_m + bump.length_m - tolerance {
@@ -271,7 +260,7 @@ impl Simulation {
         } else {
             BumpZone::Before
         };
-        let zg0 = y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS];
+        let zg0 = generated_road(y.as_slice());
         y[BODY_DISPLACEMENT] = zg0;
         y[WHEEL_DISPLACEMENT] = zg0;
         Self::start(
@@ -384,8 +373,22 @@ impl Simulation {
                 self.time_s = end_s;
                 self.take_sample(&mut events);
             }
-        } else if !self.step_sampling_within(step_s, speed_m_per_s, start_s, end_s, &mut events) {
-            self.step_in_pieces(step_s, speed_m_per_s, start_s, end_s, &mut events);
+        } else if !self.step_sampling_within(
+            step_s,
+            speed_m_per_s,
+            start_s,
+            end_s,
+            tolerance,
+            &mut events,
+        ) {
+            self.step_in_pieces(
+                step_s,
+                speed_m_per_s,
+                start_s,
+                end_s,
+                tolerance,
+                &mut events,
+            );
         }
         self.time_s = end_s;
         self.time_compensation_s = compensation;
@@ -403,37 +406,34 @@ impl Simulation {
         speed_m_per_s: f64,
         start_s: f64,
         end_s: f64,
+        tolerance: f64,
         events: &mut Events,
     ) -> bool {
-        let tolerance = self.sample_tolerance_s(end_s);
         let key = (step_s.to_bits(), speed_m_per_s.to_bits());
         let (suspension, wk) = (&self.suspension, &self.wk);
         // The state at the step's start, and the table that carries it to the samples.
-        match &mut self.drive {
-            Drive::External(d) => {
-                if !matches!(d.sample_table.as_deref(), Some((s, u, _)) if (*s, *u) == key) {
-                    let table = TransitionTable::new(&external_generator(suspension, wk), step_s);
-                    d.sample_table = Some(Arc::new((key.0, key.1, table)));
-                }
-            }
+        let start = match &mut self.drive {
+            Drive::External(d) => StepStart::External(
+                d.y,
+                Arc::clone(keyed(&mut d.sample_table, key, || {
+                    TransitionTable::new(&external_generator(suspension, wk), step_s)
+                })),
+            ),
             Drive::Generated(d) => {
-                if !d.steps_in_one_piece(suspension, wk, speed_m_per_s, step_s) {
+                if d.shape(speed_m_per_s, step_s) == StepShape::MeetsBumpEdge {
                     return false;
                 }
-                if !matches!(d.sample_table.as_deref(), Some((s, u, _)) if (*s, *u) == key) {
-                    let generator = GeneratedDrive::generator(
-                        &d.profile,
-                        &d.bump,
-                        suspension,
-                        wk,
-                        speed_m_per_s,
-                    );
-                    let table = TransitionTable::new(&generator, step_s);
-                    d.sample_table = Some(Arc::new((key.0, key.1, table)));
-                }
+                let (profile, bump) = (&d.profile, &d.bump);
+                StepStart::Generated(
+                    d.y,
+                    Arc::clone(keyed(&mut d.sample_table, key, || {
+                        let generator =
+                            GeneratedDrive::generator(profile, bump, suspension, wk, speed_m_per_s);
+                        TransitionTable::new(&generator, step_s)
+                    })),
+                )
             }
-        }
-        let start_state = self.drive.clone_state();
+        };
         self.advance(step_s, speed_m_per_s);
         let Self {
             suspension,
@@ -442,34 +442,38 @@ impl Simulation {
             drive,
             ..
         } = self;
-        match (drive, start_state) {
-            (Drive::External(d), DriveState::External(y0)) => {
-                let Some((_, _, table)) = d.sample_table.as_deref() else {
-                    return false;
-                };
+        match start {
+            StepStart::External(y0, table) => {
                 take_samples_within(statistics, events, start_s, end_s, tolerance, |sigma| {
                     let y = table.apply(sigma, &y0);
                     observe_in(suspension, wk, y.as_slice(), EXTERNAL_WK, y[EXTERNAL_ROAD])
                 });
             }
-            (Drive::Generated(d), DriveState::Generated(y0)) => {
-                let Some((_, _, table)) = d.sample_table.as_deref() else {
-                    return false;
+            StepStart::Generated(y0, table) => {
+                // The jumps of this step, with the response they were superposed with.
+                let jumps = match drive {
+                    Drive::Generated(d) => d
+                        .noise_response
+                        .as_ref()
+                        .map(|(_, response)| (d.jumps.as_slice(), &**response)),
+                    Drive::External(_) => None,
                 };
-                let noise_response = d.noise_response.as_ref().map(|(_, _, t)| t);
-                let jumps = &d.jumps;
                 take_samples_within(statistics, events, start_s, end_s, tolerance, |sigma| {
                     let mut y = table.apply(sigma, &y0);
-                    for &(at_s, jump) in jumps.iter().filter(|(at_s, _)| *at_s < sigma) {
-                        if let Some(response) = noise_response {
+                    if let Some((jumps, response)) = jumps {
+                        for &(at_s, jump) in jumps.iter().filter(|(at_s, _)| *at_s < sigma) {
                             response.add_column(sigma - at_s, jump, &mut y);
                         }
                     }
-                    let zg = y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS];
-                    observe_in(suspension, wk, y.as_slice(), GENERATED_WK, zg)
+                    observe_in(
+                        suspension,
+                        wk,
+                        y.as_slice(),
+                        GENERATED_WK,
+                        generated_road(y.as_slice()),
+                    )
                 });
             }
-            _ => return false,
         }
         // A sample due at the step's end (within rounding) is read from the end state.
         self.time_s = end_s;
@@ -487,9 +491,9 @@ impl Simulation {
         speed_m_per_s: f64,
         start_s: f64,
         end_s: f64,
+        tolerance: f64,
         events: &mut Events,
     ) {
-        let tolerance = self.sample_tolerance_s(end_s);
         // Durations are taken from `step_s` itself where possible, so that the common step
         // reuses its cached transition matrix bit for bit.
         let mut elapsed_s = 0.0;
@@ -555,7 +559,7 @@ impl Simulation {
     fn road_of(&self, y: &[f64]) -> f64 {
         match &self.drive {
             Drive::External(_) => y[EXTERNAL_ROAD],
-            Drive::Generated(_) => y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS],
+            Drive::Generated(_) => generated_road(y),
         }
     }
 
@@ -609,11 +613,7 @@ impl Simulation {
     pub fn signal(&self, signal: Signal, zg_input_m: f64) -> f64 {
         let (y, wk_first, road) = match &self.drive {
             Drive::External(d) => (d.y.as_slice(), EXTERNAL_WK, zg_input_m),
-            Drive::Generated(d) => (
-                d.y.as_slice(),
-                GENERATED_WK,
-                d.y[ROAD_NOISE] + d.y[BUMP_HALF_HEIGHT] - d.y[BUMP_COS],
-            ),
+            Drive::Generated(d) => (d.y.as_slice(), GENERATED_WK, generated_road(d.y.as_slice())),
         };
         let p = &self.suspension;
         match signal {
@@ -754,6 +754,47 @@ impl Simulation {
     }
 }
 
+/// A table derived from the bits of (step length, speed), kept for the last key asked for;
+/// shared, not copied, by saved states (it follows from the parameters).
+type Keyed<T> = Option<((u64, u64), Arc<T>)>;
+
+/// The table of `slot` for `key`, built by `build` (out of line) if the slot holds another.
+#[inline]
+fn keyed<T>(slot: &mut Keyed<T>, key: (u64, u64), build: impl FnOnce() -> T) -> &Arc<T> {
+    if slot.as_ref().is_some_and(|(held, _)| *held != key) {
+        *slot = None;
+    }
+    &slot
+        .get_or_insert_with(|| (key, Arc::new(out_of_line(build))))
+        .1
+}
+
+/// Runs `build` in a frame of its own, so that its workspace (matrix exponentials) does not
+/// enlarge the stack frame of every step.
+#[cold]
+#[inline(never)]
+fn out_of_line<T>(build: impl FnOnce() -> T) -> T {
+    build()
+}
+
+/// The generated road `zg = zn + hb - bc` of a generated-road state (or its derivative).
+fn generated_road(y: &[f64]) -> f64 {
+    y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS]
+}
+
+/// How a step meets the road's events.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum StepShape {
+    /// It stays inside the current cell, away from the bump's edges.
+    InsideCell,
+    /// It crosses cell boundaries inside it, and no bump edge.
+    CrossesCells,
+    /// It ends on a cell boundary (within rounding), and meets no bump edge.
+    EndsOnBoundary,
+    /// A bump edge is inside it or at its end.
+    MeetsBumpEdge,
+}
+
 /// The linear outputs of an augmented state `y` (or of its time derivative) on the road
 /// displacement `zg`, with the comfort filter's states from `wk_first`.
 #[inline]
@@ -870,30 +911,21 @@ impl GeneratedDrive {
             });
     }
 
-    /// Whether [`Self::advance`] takes `step_s` in one propagation (with the noise jumps
-    /// superposed and recorded in `jumps`): true unless a bump edge is within reach.
-    /// Tabulates the jump response where the step needs it.
-    fn steps_in_one_piece(
-        &mut self,
-        suspension: &SuspensionParameters,
-        wk: &WkFilter,
-        speed: f64,
-        step_s: f64,
-    ) -> bool {
-        // Filled again if the step crosses a cell boundary inside.
-        self.jumps.clear();
+    /// How a step of `step_s` at `speed` meets the cell boundaries and the bump's edges.
+    fn shape(&self, speed: f64, step_s: f64) -> StepShape {
         let dx = self.profile.parameters.cell_length_m;
         let tolerance = event_tolerance_m(dx);
         let travel = speed * step_s;
+        let to_cell = dx - self.s_m;
         if self.to_bump_edge_m() <= travel + tolerance {
-            return false;
+            StepShape::MeetsBumpEdge
+        } else if travel < to_cell - tolerance {
+            StepShape::InsideCell
+        } else if speed > 0.0 && travel > to_cell + tolerance {
+            StepShape::CrossesCells
+        } else {
+            StepShape::EndsOnBoundary
         }
-        let crosses_inside = speed > 0.0 && travel > dx - self.s_m + tolerance;
-        let key = (step_s.to_bits(), speed.to_bits());
-        if crosses_inside && !matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key) {
-            self.tabulate_noise_response(suspension, wk, speed, step_s);
-        }
-        true
     }
 
     /// How far the next bump edge is, m (0 if it is due, infinite after the bump).
@@ -915,18 +947,21 @@ impl GeneratedDrive {
         speed: f64,
         step_s: f64,
     ) {
+        self.jumps.clear();
+        match self.shape(speed, step_s) {
+            StepShape::InsideCell => {
+                self.propagate(suspension, wk, step_s, speed);
+                self.s_m += speed * step_s;
+                return;
+            }
+            StepShape::CrossesCells => {
+                self.advance_by_superposition(suspension, wk, speed, step_s);
+                return;
+            }
+            StepShape::EndsOnBoundary | StepShape::MeetsBumpEdge => {}
+        }
         let dx = self.profile.parameters.cell_length_m;
         let tolerance = event_tolerance_m(dx);
-        // Most steps stay inside one cell, away from the bump's edges.
-        let travel = speed * step_s;
-        if travel < dx - self.s_m - tolerance && travel < self.to_bump_edge_m() - tolerance {
-            self.propagate(suspension, wk, step_s, speed);
-            self.s_m += travel;
-            return;
-        }
-        if self.advance_by_superposition(suspension, wk, speed, step_s) {
-            return;
-        }
         let mut remaining = step_s;
         loop {
             let travel = speed * remaining;
@@ -962,33 +997,28 @@ impl GeneratedDrive {
     /// A step that crosses cell boundaries (but no bump edge) in one go: the system is linear,
     /// so `y(h) = e^{M h} y(0) + Σ_j e^{M (h - τ_j)} e_ξ Δξ_j` over the noise jumps `Δξ_j` at
     /// `τ_j`, with the jump response read from a [`JumpResponse`] instead of a matrix
-    /// exponential per split. False (nothing done) where that does not apply.
+    /// exponential per split. For steps of [`StepShape::CrossesCells`].
     fn advance_by_superposition(
         &mut self,
         suspension: &SuspensionParameters,
         wk: &WkFilter,
         speed: f64,
         step_s: f64,
-    ) -> bool {
+    ) {
         let dx = self.profile.parameters.cell_length_m;
         let tolerance = event_tolerance_m(dx);
         let travel = speed * step_s;
         let to_cell = dx - self.s_m;
-        if !(speed > 0.0 && travel > to_cell + tolerance) {
-            return false;
-        }
-        if self.to_bump_edge_m() <= travel + tolerance {
-            return false;
-        }
-        let key = (step_s.to_bits(), speed.to_bits());
-        if !matches!(&self.noise_response, Some((s, u, _)) if (*s, *u) == key) {
-            self.tabulate_noise_response(suspension, wk, speed, step_s);
-        }
         self.propagate(suspension, wk, step_s, speed);
-        let Some((_, _, table)) = &self.noise_response else {
-            return false;
-        };
-        self.jumps.clear();
+        let (profile, bump) = (&self.profile, &self.bump);
+        let response = keyed(
+            &mut self.noise_response,
+            (step_s.to_bits(), speed.to_bits()),
+            || {
+                let generator = Self::generator(profile, bump, suspension, wk, speed);
+                JumpResponse::new(&generator, NOISE_INPUT, step_s)
+            },
+        );
         let mut crossing = to_cell;
         let mut crossings = 0u64;
         let ends_on_boundary = loop {
@@ -1000,7 +1030,7 @@ impl GeneratedDrive {
             crossings += 1;
             let at_s = crossing / speed;
             let jump = self.walker.xi - old_xi;
-            table.add_column((step_s - at_s).max(0.0), jump, &mut self.y);
+            response.add_column((step_s - at_s).max(0.0), jump, &mut self.y);
             self.jumps.push((at_s, jump));
             crossing += dx;
         };
@@ -1012,23 +1042,6 @@ impl GeneratedDrive {
             self.s_m = (self.s_m + travel - crossings as f64 * dx).clamp(0.0, dx);
         }
         self.y[NOISE_INPUT] = self.walker.xi;
-        true
-    }
-
-    /// Tabulates the response to a noise jump within a step of `step_s` at `speed`. Out of
-    /// line: its workspace stays off the step's stack.
-    #[cold]
-    #[inline(never)]
-    fn tabulate_noise_response(
-        &mut self,
-        suspension: &SuspensionParameters,
-        wk: &WkFilter,
-        speed: f64,
-        step_s: f64,
-    ) {
-        let generator = Self::generator(&self.profile, &self.bump, suspension, wk, speed);
-        let response = JumpResponse::new(&generator, NOISE_INPUT, step_s);
-        self.noise_response = Some((step_s.to_bits(), speed.to_bits(), Arc::new(response)));
     }
 
     fn cross_bump_edge(&mut self) {
