@@ -133,6 +133,10 @@ const BUMP_SIN: usize = 6;
 const NOISE_INPUT: usize = 7;
 const BUMP_HALF_HEIGHT: usize = 8;
 
+/// The most (noise jump, sample) pairs one piece of a step superposes; see
+/// `Simulation::sub_steps`.
+const MAX_JUMP_SAMPLE_PAIRS: f64 = 1024.0;
+
 /// Where the wheel is relative to the bump.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum BumpZone {
@@ -350,9 +354,48 @@ impl Simulation {
         }
     }
 
-    /// Advances by `step_s` with the speed held; for the external road `zg` follows `input`. The step is split at the
-    /// statistics grid, where samples are taken; returns first lift-off or limit hits.
+    /// Advances by `step_s` with the speed held; for the external road `zg` follows `input`. Samples
+    /// on the statistics grid inside the step are taken at their times; returns first lift-off
+    /// or limit hits.
     pub fn step(&mut self, step_s: f64, speed_m_per_s: f64, input: RoadInput) -> Events {
+        let pieces = self.sub_steps(step_s, speed_m_per_s);
+        if pieces <= 1 {
+            return self.step_whole(step_s, speed_m_per_s, input);
+        }
+        // Equal pieces share one cached transition; the generated road needs no input.
+        let piece_s = step_s / pieces as f64;
+        let mut events = Events::default();
+        for _ in 0..pieces {
+            let piece = self.step_whole(piece_s, speed_m_per_s, input);
+            events.first_lift_off_s = events.first_lift_off_s.or(piece.first_lift_off_s);
+            events.first_limit_hit_s = events.first_limit_hit_s.or(piece.first_limit_hit_s);
+        }
+        events
+    }
+
+    /// How many equal pieces a step on the generated road is taken in. Each sample inside a
+    /// step adds the response to every noise jump before it, so one step's work grows with
+    /// (cells crossed) x (samples inside): a 60 s step at 20 m/s would cost 12,000 x 12,000
+    /// responses. Past [`MAX_JUMP_SAMPLE_PAIRS`] the step is taken in one piece per sample
+    /// interval: a step that starts and ends on the sampling grid then reads every sample at
+    /// the end of a piece, as a run in steps of `stats.interval` does.
+    fn sub_steps(&self, step_s: f64, speed_m_per_s: f64) -> u64 {
+        let Drive::Generated(d) = &self.drive else {
+            return 1;
+        };
+        let cells = speed_m_per_s * step_s / d.profile.parameters.cell_length_m;
+        let interval_s = self.statistics.plan.interval_s;
+        let ahead_s = self.time_s + step_s - self.statistics.next_time_s();
+        let samples = (ahead_s / interval_s + 1e-9).floor() + 1.0;
+        if !(ahead_s > 0.0 && cells * samples > MAX_JUMP_SAMPLE_PAIRS) {
+            return 1;
+        }
+        // The work stays linear in the step; the cap only keeps the count an integer.
+        samples.min(1e12) as u64
+    }
+
+    /// [`Self::step`] in one piece.
+    fn step_whole(&mut self, step_s: f64, speed_m_per_s: f64, input: RoadInput) -> Events {
         if let Drive::External(d) = &mut self.drive {
             d.y[EXTERNAL_ROAD] = input.displacement_m;
             d.y[EXTERNAL_ROAD_RATE] = input.rate_m_per_s;

@@ -196,3 +196,22 @@ def test_static_load_and_lift_off_and_travel_limit(make_instance):
     for _ in range(400):
         calm.step(0.005)
     assert calm.get("tire.liftOffCount") == 0 and calm.get("suspension.limitHits") == 0
+
+
+@pytest.mark.parametrize("stats_start", [0.0, 0.50123])
+def test_one_long_step_equals_steps_of_the_sampling_interval(make_instance, stats_start):
+    """A 30 s run in one fmi2DoStep (what ./scripts/sweep does) samples the same statistics as
+    6000 steps of 5 ms, with the grid on the step ends (stats.start 0) or inside the pieces
+    it is taken in (stats.start off the grid)."""
+
+    def final(h, n):
+        fmu = make_instance({"speed": 17.0, "stats.start": stats_start})
+        for _ in range(n):
+            fmu.step(h)
+        names = STATS + ["comfort.weightedRms", "comfort.vdv"]
+        return np.array([fmu.get(name) for name in names]), fmu.get("stats.sampleCount")
+
+    stepped, count = final(0.005, 6000)
+    one_step, one_count = final(30.0, 1)
+    assert one_count == count == int(np.floor((30.0 - stats_start) / 0.005 + 1e-9)) + 1
+    assert np.max(np.abs(one_step - stepped) / np.abs(stepped)) < 1e-9
