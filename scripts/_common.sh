@@ -30,22 +30,50 @@ ensure_python() {
   fi
 }
 
-# The .venv is rebuilt when scripts/requirements.txt changes (its hash is kept beside it).
-ensure_venv() {
+# ensure_packages SET...: the .venv holds the pinned packages of scripts/requirements/SET.txt
+# (build, run, sweep, engines, test: disjoint parts of one complete pinned set, installed with
+# --no-deps so that a script installs only what it uses). Each set's hash is kept in the .venv,
+# so a changed pin is installed again. Different sets may be installed concurrently.
+ensure_packages() {
   ensure_python
-  local stamp=.venv/.requirements.sha256
-  local want
-  want="$(sha256sum scripts/requirements.txt | cut -d' ' -f1)"
-  if [ -x .venv/bin/python ] && [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
+  if [ ! -x .venv/bin/python ]; then
+    say "creating the Python environment .venv"
+    python3 -m venv .venv
+  fi
+  local set file stamp want count
+  for set in "$@"; do
+    file="scripts/requirements/$set.txt"
+    stamp=".venv/.installed-$set.sha256"
+    want="$(sha256sum "$file" | cut -d' ' -f1)"
+    if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
+      continue
+    fi
+    count="$(grep -c '^[^#]' "$file")"
+    say "installing $count pinned Python packages ($set: $file) into .venv"
+    .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-deps -r "$file"
+    echo "$want" > "$stamp"
+  done
+}
+
+# Ecos (ecospy) needs Debian's libtbb12 at run time.
+ensure_libtbb() {
+  if ldconfig -p 2>/dev/null | grep -q libtbb.so.12; then
     return
   fi
-  say "setting up .venv with the pinned packages of scripts/requirements.txt"
-  rm -rf .venv
-  python3 -m venv .venv
-  .venv/bin/python -m pip install --quiet --disable-pip-version-check -r scripts/requirements.txt
-  echo "$want" > "$stamp"
+  if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+    say "installing libtbb12 (Debian) for Ecos"
+    (apt-get install -y -qq libtbb12 >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq libtbb12 >/dev/null)) \
+      || say "warning: libtbb12 could not be installed: Ecos will not run (its test is skipped and says why)"
+  else
+    say "warning: libtbb12 is missing and cannot be installed here: Ecos will not run (its test is skipped and says why)"
+  fi
 }
 
 PYTHON="$ROOT/.venv/bin/python"
 FMU="$ROOT/target/fmu/QuarterCar.fmu"
+# The packaged binary: built by cargo-zigbuild against glibc 2.17 (see scripts/build-fmu). The
+# Rust C-ABI tests and the bench load this very file.
+ZIG_TARGET=x86_64-unknown-linux-gnu.2.17
+BUILD_DIR="$ROOT/target/x86_64-unknown-linux-gnu/release"
+LIBRARY="$BUILD_DIR/libquartercar.so"
 export MPLBACKEND=Agg

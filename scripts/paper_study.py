@@ -17,6 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
+from tqdm import tqdm  # noqa: E402
 
 PAPER_SPEED = 20.0
 TOP_SPEED = 30.0 / 3.6
@@ -59,8 +60,12 @@ class Runner:
         )
         self.slave.instantiate()
         self.runs = 0
+        self.progress = None
 
     def run(self, values, stop=5.0, h=0.005, record=True):
+        """One run. With record, steps of h and the outputs after each (for the plots);
+        without, the whole run in one fmi2DoStep: the FMU is exact for any step and samples
+        its statistics on its own 0.005 s grid inside it, so the statistics are the same."""
         s = self.slave
         s.reset()
         s.setupExperiment(startTime=0.0, stopTime=stop)
@@ -76,15 +81,19 @@ class Runner:
         series = np.zeros((n + 1, 3)) if record else None
         if record:
             series[0] = s.getReal(out_vrs)
-        for k in range(n):
-            s.doStep(k * h, h)
-            if record:
+        if record:
+            for k in range(n):
+                s.doStep(k * h, h)
                 series[k + 1] = s.getReal(out_vrs)
+        else:
+            s.doStep(0.0, stop)
         names = [f"stats.{SIGNALS[k][0]}.{q}" for k in SIGNALS for q in ("mean", "std", "max", "rms")]
         names += list(ANALYTIC.values()) + ["comfort.weightedRms", "analytic.weightedRms"]
         result = dict(zip(names, s.getReal([self.vr[x] for x in names])))
         result["series"] = series
         self.runs += 1
+        if self.progress is not None:
+            self.progress.update()
         return result
 
     def close(self):
@@ -148,24 +157,28 @@ def main():
     parser.add_argument("--fmu", default="target/fmu/QuarterCar.fmu")
     parser.add_argument("--out", default="out/paper-study")
     parser.add_argument("--seeds", type=int, default=20, help="road realizations for the flip count")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
     args = parser.parse_args()
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     started = time.time()
     runner = Runner(args.fmu)
+    # 4 stiffness/damping sweeps of 6 runs, 2 of control groups of 3, 2 ends of 2 sweeps per seed.
+    runner.progress = tqdm(total=4 * 6 + 2 * 3 + 4 * args.seeds, unit="run", desc="paper study", disable=args.quiet)
 
-    def sweep(speed, seed=1, **fixed):
+    def sweep(speed, seed=1, record=True, **fixed):
         base = {"speed": speed, "road.seed": seed, **bump_for(speed), **fixed}
-        stiff = [runner.run({**base, "ks": ks}) for ks in STIFFNESS]
-        damp = [runner.run({**base, "c": c}) for c in DAMPING]
+        stiff = [runner.run({**base, "ks": ks}, record=record) for ks in STIFFNESS]
+        damp = [runner.run({**base, "c": c}, record=record) for c in DAMPING]
         return stiff, damp
 
+    # Only the runs that are plotted record their outputs step by step.
     stiff, damp = sweep(PAPER_SPEED)
     second_road, _ = sweep(PAPER_SPEED, seed=2)
-    light, _ = sweep(PAPER_SPEED, m2=35.0)
+    light, _ = sweep(PAPER_SPEED, m2=35.0, record=False)
     control = [runner.run({"speed": PAPER_SPEED, "road.seed": 1, **bump_for(PAPER_SPEED), "ks": ks, "c": c}) for _, ks, c in CONTROL]
-    top_stiff, top_damp = sweep(TOP_SPEED)
-    top_control = [runner.run({"speed": TOP_SPEED, "road.seed": 1, **bump_for(TOP_SPEED), "ks": ks, "c": c}) for _, ks, c in CONTROL]
+    top_stiff, top_damp = sweep(TOP_SPEED, record=False)
+    top_control = [runner.run({"speed": TOP_SPEED, "road.seed": 1, **bump_for(TOP_SPEED), "ks": ks, "c": c}, record=False) for _, ks, c in CONTROL]
 
     # How often does each 5 s trend (mean of |x| from the lowest to the highest value) agree
     # with the stationary (analytic RMS) trend, over road realizations?
@@ -284,6 +297,7 @@ def main():
         plot(out / filename, title, signal, labels, results)
         lines.append(f"![{title}]({filename})")
         lines.append("")
+    runner.progress.close()
     runner.close()
     lines.append(f"{runner.runs} FMU runs in {time.time() - started:.1f} s.")
     (out / "report.md").write_text("\n".join(lines) + "\n")

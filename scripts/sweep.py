@@ -14,6 +14,7 @@ import sys
 import time
 
 import numpy as np
+from tqdm import tqdm
 
 OUTPUTS = [
     "comfort.weightedRms",
@@ -31,7 +32,11 @@ _RUNNERS = {}
 
 
 def run_point(fmu_path, ks, c, duration, step, seed, speed):
-    """One design point: a fresh run on a per-process FMU instance (reset between runs)."""
+    """One design point: a fresh run on a per-process FMU instance (reset between runs).
+
+    With step None the whole run is one fmi2DoStep: the FMU is exact for any step and samples
+    its statistics on its own stats.interval grid inside the step, so this gives the numbers
+    of a step-by-step run (to rounding) at a fraction of the cost of the Python calls."""
     import fmpy
     from fmpy.fmi2 import FMU2Slave
 
@@ -55,11 +60,23 @@ def run_point(fmu_path, ks, c, duration, step, seed, speed):
     slave.setInteger([refs["road.seed"], refs["road.class"]], [seed, 2])
     slave.setReal([refs["bump.height"]], [0.0])
     slave.exitInitializationMode()
-    n = int(round(duration / step))
-    for k in range(n):
-        slave.doStep(k * step, step)
+    if step is None:
+        slave.doStep(0.0, duration)
+    else:
+        n = int(round(duration / step))
+        for k in range(n):
+            slave.doStep(k * step, step)
     values = slave.getReal([refs[name] for name in OUTPUTS])
     return {"ks": ks, "c": c, **dict(zip(OUTPUTS, values))}
+
+
+def run_row(tasks):
+    """A batch of design points in one worker call (a design takes milliseconds, so one task
+    per design would spend more on scheduling than on simulation). Returns the results and the
+    seconds of compute."""
+    started = time.perf_counter()
+    results = [run_point(*task) for task in tasks]
+    return results, time.perf_counter() - started
 
 
 def pareto(points):
@@ -74,14 +91,20 @@ def pareto(points):
     return keep
 
 
-def run_grid(args, tasks):
+def run_grid(args, rows):
+    """Runs the rows of design points serially or on dask; returns the results in grid order
+    and the seconds of compute summed over the workers."""
+    total = sum(len(row) for row in rows)
+    progress = tqdm(total=total, unit="design", desc="sweep", disable=args.quiet)
     if args.serial:
-        results = []
-        for i, task in enumerate(tasks, 1):
-            results.append(run_point(*task))
-            print(f"\r{i}/{len(tasks)} designs", end="", flush=True)
-        print()
-        return results
+        results, compute = [], 0.0
+        for row in rows:
+            row_results, seconds = run_row(row)
+            results += row_results
+            compute += seconds
+            progress.update(len(row))
+        progress.close()
+        return results, compute
     from dask.distributed import Client, LocalCluster, as_completed
 
     cluster = None
@@ -92,14 +115,17 @@ def run_grid(args, tasks):
             cluster = LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None, processes=True)
             client = Client(cluster)
         try:
-            futures = [client.submit(run_point, *task, pure=False) for task in tasks]
+            futures = [client.submit(run_row, row, pure=False) for row in rows]
             order = {f.key: i for i, f in enumerate(futures)}
-            results = [None] * len(tasks)
-            for done, future in enumerate(as_completed(futures), 1):
-                results[order[future.key]] = future.result()
-                print(f"\r{done}/{len(tasks)} designs", end="", flush=True)
-            print()
-            return results
+            by_row = [None] * len(rows)
+            compute = 0.0
+            for future in as_completed(futures):
+                row_results, seconds = future.result()
+                by_row[order[future.key]] = row_results
+                compute += seconds
+                progress.update(len(row_results))
+            progress.close()
+            return [r for row in by_row for r in row], compute
         finally:
             client.close()
     finally:
@@ -114,20 +140,24 @@ def main(argv=None):
     parser.add_argument("--ks", nargs=3, type=float, default=[10000, 30000, 21], metavar=("MIN", "MAX", "POINTS"))
     parser.add_argument("--c", nargs=3, type=float, default=[1000, 4000, 21], metavar=("MIN", "MAX", "POINTS"))
     parser.add_argument("--duration", type=float, default=60.0, help="seconds of driving per design")
-    parser.add_argument("--step", type=float, default=0.005, help="communication step, s")
+    parser.add_argument("--step", type=float, default=None, help="communication step, s (default: the whole run in one step, which gives the same statistics)")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--speed", type=float, default=20.0)
     parser.add_argument("--scheduler", help="an existing dask scheduler, tcp://host:port")
     parser.add_argument("--serial", action="store_true", help="run without dask")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     ks_values = np.linspace(args.ks[0], args.ks[1], int(args.ks[2]))
     c_values = np.linspace(args.c[0], args.c[1], int(args.c[2]))
-    tasks = [(str(pathlib.Path(args.fmu).resolve()), float(ks), float(c), args.duration, args.step, args.seed, args.speed) for c in c_values for ks in ks_values]
+    fmu = str(pathlib.Path(args.fmu).resolve())
+    rows = [[(fmu, float(ks), float(c), args.duration, args.step, args.seed, args.speed) for ks in ks_values] for c in c_values]
+    count = len(ks_values) * len(c_values)
     started = time.time()
-    print(f"{len(tasks)} designs of {args.duration:g} s each, {'serially' if args.serial else 'on dask.distributed'}")
-    results = run_grid(args, tasks)
+    stepping = "one step per design" if args.step is None else f"steps of {args.step:g} s"
+    print(f"{count} designs of {args.duration:g} s each ({stepping}), {'serially' if args.serial else 'on dask.distributed'}")
+    results, compute = run_grid(args, rows)
     limit = results[0]["suspension.travelLimit"] / 3.0
     feasible = [i for i, r in enumerate(results) if r["stats.suspensionDeflection.rms"] < limit]
     front = [feasible[i] for i in pareto([(results[j]["comfort.weightedRms"], results[j]["stats.tireDynamicLoad.rms"]) for j in feasible])]
@@ -163,6 +193,7 @@ def main(argv=None):
     for i in front:
         r = results[i]
         print(f"  ks {r['ks']:8.1f} N/m  c {r['c']:7.1f} N.s/m  aw {r['comfort.weightedRms']:.4f} m/s2  F rms {r['stats.tireDynamicLoad.rms']:.1f} N")
+    print(f"compute: {compute:.2f} s over the workers, {1e3 * compute / count:.2f} ms per design")
     print(f"wrote {out / 'sweep.csv'} and {out / 'sweep.png'} in {time.time() - started:.1f} s")
     return results
 

@@ -94,24 +94,27 @@ fn main() {
         std::process::exit(1);
     });
     let mut zip = ZipWriter::new(file);
-    let options = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .unix_permissions(0o644);
+    let deflated = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated);
+    // The binary is stored, not deflated: every importer that runs the FMU unzips it first
+    // (fmpy on every simulate_fmu), and inflating 0.7 MB took 4 ms of a 10 ms run.
+    let stored = SimpleFileOptions::default().compression_method(CompressionMethod::Stored);
     let binary = format!("binaries/linux64/{}.so", contract::MODEL_IDENTIFIER);
-    let entries: [(&str, &[u8], u32); 3] = [
+    let entries: [(&str, &[u8], SimpleFileOptions, u32); 3] = [
         (
             "modelDescription.xml",
             contract::MODEL_DESCRIPTION_XML.as_bytes(),
+            deflated,
             0o644,
         ),
-        (&binary, &library, 0o755),
+        (&binary, &library, stored, 0o755),
         (
             "documentation/index.html",
             documentation().leak().as_bytes(),
+            deflated,
             0o644,
         ),
     ];
-    for (name, bytes, mode) in entries {
+    for (name, bytes, options, mode) in entries {
         zip.start_file(name, options.unix_permissions(mode))
             .and_then(|_| zip.write_all(bytes).map_err(Into::into))
             .unwrap_or_else(|e| {

@@ -35,7 +35,7 @@ def test_sweep_on_dask_equals_the_serial_sweep(tmp_path):
     sys.path.insert(0, str(ROOT / "scripts"))
     import sweep
 
-    common = ["--fmu", str(FMU_PATH), "--ks", "12000", "24000", "2", "--c", "1500", "3000", "2", "--duration", "2"]
+    common = ["--fmu", str(FMU_PATH), "--ks", "12000", "24000", "2", "--c", "1500", "3000", "2", "--duration", "2", "--quiet"]
     distributed = sweep.main(common + ["--out", str(tmp_path / "dask")])
     serial = sweep.main(common + ["--out", str(tmp_path / "serial"), "--serial"])
     assert distributed == serial
@@ -44,3 +44,20 @@ def test_sweep_on_dask_equals_the_serial_sweep(tmp_path):
     assert (tmp_path / "dask" / "sweep.png").stat().st_size > 1000
     # Analytic values sit beside the simulated ones.
     assert all(r["analytic.weightedRms"] > 0 for r in serial)
+
+
+def test_sweep_in_one_step_per_design_equals_the_step_by_step_sweep(tmp_path):
+    """The default sweep runs each design as one fmi2DoStep; its statistics are those of a run
+    in the paper's 0.005 s communication steps, to rounding."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import sweep
+
+    common = ["--fmu", str(FMU_PATH), "--ks", "12000", "24000", "3", "--c", "1500", "3000", "2", "--duration", "7.3", "--serial", "--quiet"]
+    one_step = sweep.main(common + ["--out", str(tmp_path / "one")])
+    stepped = sweep.main(common + ["--out", str(tmp_path / "stepped"), "--step", "0.005"])
+    assert len(one_step) == len(stepped) == 6
+    for a, b in zip(one_step, stepped):
+        assert (a["ks"], a["c"]) == (b["ks"], b["c"])
+        for name in sweep.OUTPUTS:
+            assert abs(a[name] - b[name]) <= 1e-9 * abs(b[name]), (name, a[name], b[name])
+        assert a["stats.bodyAcceleration.rms"] > 0

@@ -1,0 +1,63 @@
+"""The importer-side figures of ./scripts/bench: fmpy's simulate_fmu on QuarterCar.fmu beside
+the Reference FMUs' VanDerPol.fmu (same number of recorded outputs, runs alternated so that
+both see the same machine), and the time per design of ./scripts/sweep. Prints medians."""
+
+import pathlib
+import statistics
+import sys
+import time
+
+import fmpy
+
+BENCH = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(BENCH.parent / "scripts"))
+import sweep  # noqa: E402
+
+VANDERPOL = BENCH / "reference-fmus" / "VanDerPol.fmu"
+
+
+def median_ms(samples):
+    return 1e3 * statistics.median(samples)
+
+
+def main(fmu, runs):
+    fmpy.simulate_fmu(fmu)  # extract once and warm up
+    times = []
+    for _ in range(runs):
+        started = time.perf_counter()
+        fmpy.simulate_fmu(fmu, output_interval=0.005)
+        times.append(time.perf_counter() - started)
+    print(f"{'fmpy simulate_fmu, default experiment (5 s)':<42} {median_ms(times):9.1f} ms  (all {len(fmpy.read_model_description(fmu).modelVariables)} variables' outputs)")
+
+    pairs = [(fmu, ["bodyAcceleration", "tireDynamicLoad"]), (str(VANDERPOL), ["x0", "x1"])]
+    for interval in (0.001, 0.005):
+        samples = {name: [] for name, _ in pairs}
+        for _ in range(max(runs, 11)):
+            for name, outputs in pairs:
+                started = time.perf_counter()
+                fmpy.simulate_fmu(name, output=outputs, output_interval=interval, stop_time=5.0)
+                samples[name].append(time.perf_counter() - started)
+        ours, theirs = (median_ms(samples[name]) for name, _ in pairs)
+        label = f"fmpy 0-5 s at {interval * 1e3:g} ms, 2 outputs"
+        print(f"{label:<42} {ours:9.1f} ms  VanDerPol {theirs:.1f} ms  ratio {ours / theirs:.2f}x  (target <= 1.1x)")
+
+    fmu_path = str(pathlib.Path(fmu).resolve())
+    design = (fmu_path, 17155.7, 2165.5, 60.0, None, 1, 20.0)
+    sweep.run_point(*design)  # instantiate the worker's FMU once, as a sweep worker does
+    one_step, stepped = [], []
+    for _ in range(runs):
+        started = time.perf_counter()
+        sweep.run_point(*design)
+        one_step.append(time.perf_counter() - started)
+    for _ in range(min(runs, 3)):
+        started = time.perf_counter()
+        sweep.run_point(*design[:4], 0.005, *design[5:])
+        stepped.append(time.perf_counter() - started)
+    print(f"{'sweep: one 60 s design, one fmi2DoStep':<42} {median_ms(one_step):9.2f} ms  "
+          f"(441 designs: {0.441 * median_ms(one_step):.2f} s of compute; target < 2 s)")
+    print(f"{'sweep: one 60 s design, 12000 steps':<42} {median_ms(stepped):9.2f} ms  "
+          f"(ratio {statistics.median(stepped) / statistics.median(one_step):.0f}x)")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], int(sys.argv[2]))
