@@ -1,7 +1,7 @@
 //! The quarter car against closed-form results: static equilibrium, the free vibration of
 //! the undamped system (mode shapes and frequencies in closed form), the characteristic
 //! polynomial of the damped system, the undamped step response, and the theory values of
-//! DESIGN.md for the stationary covariance.
+//! docs/DESIGN.md for the stationary covariance.
 
 use quartercar::model::covariance::RoadResponse;
 use quartercar::model::{
@@ -192,7 +192,7 @@ fn stepping_is_exact_for_any_step_size() {
 
 #[test]
 fn stationary_rms_matches_design_values() {
-    // DESIGN.md: paper defaults, class B, 20 m/s, continuous white noise.
+    // docs/DESIGN.md: paper defaults, class B, 20 m/s, continuous white noise.
     let r = RoadResponse::new(SuspensionParameters::PAPER, RoadParameters::PAPER, 20.0);
     let rms = r.rms(&r.continuous_covariance());
     assert!((rms.body_acceleration - 0.5635).abs() < 1e-4, "{rms:?}");
@@ -205,7 +205,7 @@ fn stationary_rms_matches_design_values() {
     // The road's own variance is n0² Gq π / (2 n1).
     let sigma_z = (0.1f64.powi(2) * 64e-6 * std::f64::consts::PI / (2.0 * 0.01)).sqrt();
     assert!((rms.road_displacement - sigma_z).abs() < 1e-12);
-    // Held noise lowers the RMS as DESIGN.md tabulates (dx = 0.1 m).
+    // Held noise lowers the RMS as docs/DESIGN.md tabulates (dx = 0.1 m).
     for (speed, a_drop, f_drop) in [(10.0, 1.9, 7.4), (20.0, 0.5, 3.4), (30.0, 0.2, 2.2)] {
         let r = RoadResponse::new(SuspensionParameters::PAPER, RoadParameters::PAPER, speed);
         let continuous = r.rms(&r.continuous_covariance());

@@ -211,7 +211,7 @@ impl BumpParameters {
     }
 }
 
-/// The generated road (DESIGN.md, "The road generator").
+/// The generated road (docs/DESIGN.md, "The road generator").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RoadParameters {
     /// `road.class` / `road.GqCustom`.
@@ -234,7 +234,7 @@ impl RoadParameters {
     /// Most cells the road may need to rebuild its state (bounds instantiation time).
     pub const MAX_REBUILD_CELLS: f64 = 20.0e6;
 
-    /// The paper's class B road, as DESIGN.md defaults it.
+    /// The paper's class B road, as docs/DESIGN.md defaults it.
     pub const PAPER: RoadParameters = RoadParameters {
         class: RoadClass::Iso(2),
         reference_frequency_per_m: 0.1,

@@ -1,4 +1,4 @@
-//! The ISO 8608 road as filtered white noise along the road (DESIGN.md, "The road generator"):
+//! The ISO 8608 road as filtered white noise along the road (docs/DESIGN.md, "The road generator"):
 //!
 //! ```text
 //! dz/dx = -2π n1 z + 2π n0 sqrt(Gq(n0)) w(x),   w = ξ_k / sqrt(2 dx) on cell k

@@ -1,4 +1,4 @@
-//! The quarter-car equations of motion (DESIGN.md, "The model"), with the paper's typos
+//! The quarter-car equations of motion (docs/DESIGN.md, "The model"), with the paper's typos
 //! corrected:
 //!
 //! ```text

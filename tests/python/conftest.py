@@ -56,7 +56,8 @@ class Instance:
         return self.variables[name].valueReference
 
     def set(self, **values):
-        """Sets variables by name (use road_class for road.class: dots become underscores)."""
+        """Sets variables by name; a double underscore stands for the dot (road__class sets
+        road.class)."""
         for key, value in values.items():
             name = key.replace("__", ".")
             variable = self.variables[name]
