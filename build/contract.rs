@@ -1,0 +1,378 @@
+//! The variable contract as read from `modelDescription/modelDescription.xml`, and the rules it
+//! must follow: shared by `build.rs` (which refuses a malformed contract with a build error),
+//! the contract fuzz target and its replay test (which feed it malformed ones).
+
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::{Reader, XmlVersion};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// One `ScalarVariable` as read from the contract.
+#[derive(Debug, Default, Clone)]
+pub struct ScalarVariable {
+    pub index: usize,
+    pub name: String,
+    pub value_reference: u32,
+    pub causality: String,
+    pub variability: String,
+    pub initial: Option<String>,
+    pub value_type: String,
+    pub start: Option<String>,
+    pub min: Option<String>,
+    pub max: Option<String>,
+    pub unit: Option<String>,
+    pub description: String,
+}
+
+/// One `Unknown` of `ModelStructure`.
+#[derive(Debug, Clone)]
+pub struct Unknown {
+    pub index: usize,
+    pub dependencies: Option<Vec<usize>>,
+}
+
+#[derive(Debug, Default)]
+pub struct Contract {
+    pub model_identifier: Option<String>,
+    pub capabilities: BTreeMap<String, String>,
+    pub log_categories: Vec<String>,
+    pub variables: Vec<ScalarVariable>,
+    pub outputs: Vec<Unknown>,
+    pub initial_unknowns: Vec<Unknown>,
+    pub has_default_experiment: bool,
+}
+
+fn attributes(element: &BytesStart) -> Result<BTreeMap<String, String>, String> {
+    let mut map = BTreeMap::new();
+    for attribute in element.attributes() {
+        let attribute = attribute.map_err(|e| format!("bad attribute: {e}"))?;
+        let key: String = AsRef::<str>::as_ref(&attribute.key).to_owned();
+        let value = attribute
+            .normalized_value(XmlVersion::Implicit1_0)
+            .map_err(|e| format!("bad attribute value of {key}: {e}"))?
+            .into_owned();
+        if map.insert(key.clone(), value).is_some() {
+            return Err(format!("duplicate attribute {key}"));
+        }
+    }
+    Ok(map)
+}
+
+fn parse_unknown(attrs: &BTreeMap<String, String>) -> Result<Unknown, String> {
+    let index = attrs
+        .get("index")
+        .ok_or("an Unknown without index")?
+        .parse::<usize>()
+        .map_err(|e| format!("Unknown index: {e}"))?;
+    let dependencies = match attrs.get("dependencies") {
+        None => None,
+        Some(list) => Some(
+            list.split_whitespace()
+                .map(|d| {
+                    d.parse::<usize>()
+                        .map_err(|e| format!("Unknown {index}: dependency {d}: {e}"))
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+        ),
+    };
+    if let (Some(deps), Some(kinds)) = (&dependencies, attrs.get("dependenciesKind")) {
+        if kinds.split_whitespace().count() != deps.len() {
+            return Err(format!(
+                "Unknown {index}: dependenciesKind has not one entry per dependency"
+            ));
+        }
+    }
+    Ok(Unknown {
+        index,
+        dependencies,
+    })
+}
+
+/// Reads the contract; malformed XML or an element in the wrong place is the error.
+pub fn parse(text: &str) -> Result<Contract, String> {
+    let mut reader = Reader::from_str(text);
+    let mut contract = Contract::default();
+    let mut path: Vec<String> = Vec::new();
+    let mut current: Option<ScalarVariable> = None;
+    loop {
+        let event = reader
+            .read_event()
+            .map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?;
+        let (element, is_empty) = match &event {
+            Event::Start(e) => (Some(e.clone()), false),
+            Event::Empty(e) => (Some(e.clone()), true),
+            Event::End(_) => {
+                let closed = path.pop();
+                if closed.as_deref() == Some("ScalarVariable") {
+                    let variable = current.take().ok_or("unbalanced ScalarVariable")?;
+                    contract.variables.push(variable);
+                }
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let element = element.expect("start or empty element");
+        let name: String = AsRef::<str>::as_ref(&element.name()).to_owned();
+        let attrs = attributes(&element)?;
+        let parent = path.last().map(String::as_str).unwrap_or("");
+        match (parent, name.as_str()) {
+            ("fmiModelDescription", "CoSimulation") => {
+                contract.model_identifier = attrs.get("modelIdentifier").cloned();
+                contract.capabilities = attrs.clone();
+            }
+            ("fmiModelDescription", "ModelExchange") => {
+                return Err("this FMU is Co-Simulation only: remove ModelExchange".into());
+            }
+            ("fmiModelDescription", "DefaultExperiment") => contract.has_default_experiment = true,
+            ("LogCategories", "Category") => contract
+                .log_categories
+                .push(attrs.get("name").ok_or("a Category without name")?.clone()),
+            ("ModelVariables", "ScalarVariable") => {
+                let get = |k: &str| attrs.get(k).cloned();
+                let name = get("name").ok_or("a ScalarVariable without name")?;
+                let value_reference = get("valueReference")
+                    .ok_or_else(|| format!("{name}: no valueReference"))?
+                    .parse::<u32>()
+                    .map_err(|e| format!("{name}: valueReference: {e}"))?;
+                current = Some(ScalarVariable {
+                    index: contract.variables.len() + 1,
+                    name,
+                    value_reference,
+                    causality: get("causality").unwrap_or_else(|| "local".into()),
+                    variability: get("variability").unwrap_or_else(|| "continuous".into()),
+                    initial: get("initial"),
+                    description: get("description").unwrap_or_default(),
+                    ..Default::default()
+                });
+                if is_empty {
+                    return Err("a ScalarVariable without a type element".into());
+                }
+            }
+            ("ScalarVariable", type_name) => {
+                let variable = current
+                    .as_mut()
+                    .ok_or("a type element outside ScalarVariable")?;
+                if !variable.value_type.is_empty() {
+                    return Err(format!("{}: more than one type element", variable.name));
+                }
+                if !matches!(type_name, "Real" | "Integer" | "Boolean" | "String") {
+                    return Err(format!(
+                        "{}: type {type_name} is not supported here (Enumerations are not handled by libcosim or Ecos: use Integer with min/max)",
+                        variable.name
+                    ));
+                }
+                variable.value_type = type_name.to_string();
+                variable.start = attrs.get("start").cloned();
+                variable.min = attrs.get("min").cloned();
+                variable.max = attrs.get("max").cloned();
+                variable.unit = attrs.get("unit").cloned();
+            }
+            ("Outputs", "Unknown") => contract.outputs.push(parse_unknown(&attrs)?),
+            ("InitialUnknowns", "Unknown") => {
+                contract.initial_unknowns.push(parse_unknown(&attrs)?)
+            }
+            ("ModelStructure", "Derivatives") => {
+                return Err("Derivatives make no sense in a Co-Simulation-only FMU".into())
+            }
+            _ => {}
+        }
+        if !is_empty {
+            path.push(name);
+        }
+    }
+    Ok(contract)
+}
+
+fn allowed(causality: &str, variability: &str) -> bool {
+    matches!(
+        (causality, variability),
+        ("parameter", "fixed" | "tunable")
+            | ("calculatedParameter", "fixed" | "tunable")
+            | ("input", "discrete" | "continuous")
+            | ("output", "constant" | "discrete" | "continuous")
+            | ("local", _)
+            | ("independent", "continuous")
+    )
+}
+
+/// Every rule of the contract, each a named check; the first broken one is the error.
+pub fn check(contract: &Contract) -> Result<(), String> {
+    check_identity(contract)?;
+    let mut names = BTreeSet::new();
+    let mut references = BTreeSet::new();
+    for v in &contract.variables {
+        if !names.insert(v.name.clone()) {
+            return Err(format!("duplicate variable name {}", v.name));
+        }
+        if !references.insert(v.value_reference) {
+            return Err(format!(
+                "duplicate value reference {} ({})",
+                v.value_reference, v.name
+            ));
+        }
+        check_variable(v)?;
+    }
+    check_unknowns(contract, &contract.outputs, "Outputs")?;
+    check_unknowns(contract, &contract.initial_unknowns, "InitialUnknowns")?;
+    check_structure_lists(contract)?;
+    check_log_categories(contract)
+}
+
+/// The model identifier and the default experiment.
+fn check_identity(contract: &Contract) -> Result<(), String> {
+    if contract.model_identifier.as_deref() != Some("QuarterCar") {
+        return Err("CoSimulation modelIdentifier must be QuarterCar".into());
+    }
+    if !contract.has_default_experiment {
+        return Err("DefaultExperiment is missing".into());
+    }
+    Ok(())
+}
+
+/// One variable: its type, causality and variability, and its start value.
+fn check_variable(v: &ScalarVariable) -> Result<(), String> {
+    if v.value_type.is_empty() {
+        return Err(format!("{}: no type element", v.name));
+    }
+    let valid_causality = [
+        "parameter",
+        "calculatedParameter",
+        "input",
+        "output",
+        "local",
+        "independent",
+    ];
+    if !valid_causality.contains(&v.causality.as_str()) {
+        return Err(format!("{}: unknown causality {}", v.name, v.causality));
+    }
+    if !allowed(&v.causality, &v.variability) {
+        return Err(format!(
+            "{}: causality {} with variability {} is forbidden by FMI 2.0",
+            v.name, v.causality, v.variability
+        ));
+    }
+    if v.variability == "continuous" && v.value_type != "Real" {
+        return Err(format!("{}: only Real variables may be continuous", v.name));
+    }
+    let needs_start =
+        matches!(v.causality.as_str(), "parameter" | "input") || v.variability == "constant";
+    if needs_start && v.start.is_none() {
+        return Err(format!("{}: a {} needs a start value", v.name, v.causality));
+    }
+    let calculated =
+        v.causality == "calculatedParameter" || v.initial.as_deref() == Some("calculated");
+    if calculated && v.start.is_some() {
+        return Err(format!(
+            "{}: a calculated variable must not have a start value",
+            v.name
+        ));
+    }
+    if v.causality == "output" && v.start.is_none() && v.initial.as_deref() != Some("calculated") {
+        return Err(format!(
+            "{}: an output without start must say initial=\"calculated\"",
+            v.name
+        ));
+    }
+    check_start(v)
+}
+
+/// A start value parses as the variable's type.
+fn check_start(v: &ScalarVariable) -> Result<(), String> {
+    let Some(start) = &v.start else {
+        return Ok(());
+    };
+    match v.value_type.as_str() {
+        "Real" => {
+            start
+                .parse::<f64>()
+                .map_err(|e| format!("{}: start {start}: {e}", v.name))?;
+        }
+        "Integer" => {
+            start
+                .parse::<i32>()
+                .map_err(|e| format!("{}: start {start}: {e}", v.name))?;
+        }
+        "Boolean" if !matches!(start.as_str(), "true" | "false" | "1" | "0") => {
+            return Err(format!("{}: Boolean start {start}", v.name));
+        }
+        _ => {}
+    }
+    Ok(())
+}
+
+/// The Unknowns of one ModelStructure section: indices in range, each once, depending only on
+/// what may be known there.
+fn check_unknowns(contract: &Contract, list: &[Unknown], section: &str) -> Result<(), String> {
+    let count = contract.variables.len();
+    let by_index = |i: usize| contract.variables.get(i.wrapping_sub(1));
+    let mut seen = BTreeSet::new();
+    for u in list {
+        let v = by_index(u.index)
+            .ok_or_else(|| format!("{section}: index {} out of 1..{count}", u.index))?;
+        if !seen.insert(u.index) {
+            return Err(format!("{section}: {} listed twice", v.name));
+        }
+        for d in u.dependencies.iter().flatten() {
+            let dv = by_index(*d).ok_or_else(|| {
+                format!(
+                    "{section}: {} depends on index {d}, out of 1..{count}",
+                    v.name
+                )
+            })?;
+            let known = match section {
+                "Outputs" => dv.causality == "input" || dv.causality == "independent",
+                _ => matches!(dv.causality.as_str(), "input" | "parameter" | "independent"),
+            };
+            if !known {
+                return Err(format!(
+                    "{section}: {} depends on {}, which is not a known there",
+                    v.name, dv.name
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Outputs lists exactly the outputs, InitialUnknowns exactly the outputs and calculated
+/// parameters, both in ascending order.
+fn check_structure_lists(contract: &Contract) -> Result<(), String> {
+    let outputs: BTreeSet<usize> = contract.outputs.iter().map(|u| u.index).collect();
+    let initial: BTreeSet<usize> = contract.initial_unknowns.iter().map(|u| u.index).collect();
+    for v in &contract.variables {
+        let is_output = v.causality == "output";
+        if is_output != outputs.contains(&v.index) {
+            return Err(format!(
+                "ModelStructure/Outputs must list exactly the outputs: {} is {}",
+                v.name,
+                if is_output {
+                    "missing"
+                } else {
+                    "not an output"
+                }
+            ));
+        }
+        let must_be_initial = is_output || v.causality == "calculatedParameter";
+        if must_be_initial != initial.contains(&v.index) {
+            return Err(format!(
+                "ModelStructure/InitialUnknowns must list every output and calculatedParameter, and nothing else: {}",
+                v.name
+            ));
+        }
+    }
+    let sorted = |list: &[Unknown]| list.windows(2).all(|w| w[0].index < w[1].index);
+    if !sorted(&contract.outputs) || !sorted(&contract.initial_unknowns) {
+        return Err("ModelStructure Unknowns must be in ascending index order".into());
+    }
+    Ok(())
+}
+
+/// The log categories the FMU logs in.
+fn check_log_categories(contract: &Contract) -> Result<(), String> {
+    for required in ["logStatusError", "logStatusWarning"] {
+        if !contract.log_categories.iter().any(|c| c == required) {
+            return Err(format!("LogCategories must declare {required}"));
+        }
+    }
+    Ok(())
+}
