@@ -51,15 +51,15 @@
 
   <ModelVariables>
     <!-- 1 --><ScalarVariable name="m1" valueReference="1" causality="parameter" variability="fixed" description="Unsprung (wheel) mass">
-      <Real unit="kg" start="32.5" min="0"/></ScalarVariable>
+      <Real unit="kg" start="32.5" min="0.001" max="1e6"/></ScalarVariable>
     <!-- 2 --><ScalarVariable name="m2" valueReference="2" causality="parameter" variability="fixed" description="Sprung (body) mass">
-      <Real unit="kg" start="435" min="0"/></ScalarVariable>
+      <Real unit="kg" start="435" min="0.001" max="1e6"/></ScalarVariable>
     <!-- 3 --><ScalarVariable name="kw" valueReference="3" causality="parameter" variability="fixed" description="Tire stiffness">
-      <Real unit="N/m" start="192000" min="0"/></ScalarVariable>
+      <Real unit="N/m" start="192000" min="0" max="1e9"/></ScalarVariable>
     <!-- 4 --><ScalarVariable name="ks" valueReference="4" causality="parameter" variability="tunable" description="Suspension stiffness">
-      <Real unit="N/m" start="17155.7" min="0"/></ScalarVariable>
+      <Real unit="N/m" start="17155.7" min="0" max="1e9"/></ScalarVariable>
     <!-- 5 --><ScalarVariable name="c" valueReference="5" causality="parameter" variability="tunable" description="Damper coefficient">
-      <Real unit="N.s/m" start="2165.5" min="0"/></ScalarVariable>
+      <Real unit="N.s/m" start="2165.5" min="0" max="1e7"/></ScalarVariable>
     <!-- 6 --><ScalarVariable name="roadSource" valueReference="20" causality="parameter" variability="fixed" description="Road input: 1 external (input zg), 2 generated (ISO 8608 random road with the bump)">
       <Integer start="2" min="1" max="2"/></ScalarVariable>
     <!-- 7 --><ScalarVariable name="road.class" valueReference="21" causality="parameter" variability="fixed" description="ISO 8608 road class: 1 A, 2 B, 3 C, 4 D, 5 E, 6 F, 7 G, 8 H, 9 custom (road.GqCustom)">
@@ -70,14 +70,14 @@
       <Real unit="m3"/></ScalarVariable>
     <!-- 10 --><ScalarVariable name="road.n0" valueReference="12" causality="parameter" variability="fixed" description="Reference spatial frequency">
       <Real unit="1/m" start="0.1" min="0"/></ScalarVariable>
-    <!-- 11 --><ScalarVariable name="road.n1" valueReference="13" causality="parameter" variability="fixed" description="Lower cut-off spatial frequency of the road filter (at least 0.001)">
-      <Real unit="1/m" start="0.01" min="0.001"/></ScalarVariable>
+    <!-- 11 --><ScalarVariable name="road.n1" valueReference="13" causality="parameter" variability="fixed" description="Lower cut-off spatial frequency of the road filter (0.001 to 10)">
+      <Real unit="1/m" start="0.01" min="0.001" max="10"/></ScalarVariable>
     <!-- 12 --><ScalarVariable name="road.dx" valueReference="14" causality="parameter" variability="fixed" description="Length of one white-noise cell along the road">
       <Real unit="m" start="0.1" min="0"/></ScalarVariable>
     <!-- 13 --><ScalarVariable name="road.seed" valueReference="22" causality="parameter" variability="fixed" description="Road realization: the same seed gives the same road">
       <Integer start="1"/></ScalarVariable>
     <!-- 14 --><ScalarVariable name="road.offset" valueReference="15" causality="parameter" variability="fixed" description="Position of this wheel on the road at the start (a rear wheel: minus the wheelbase)">
-      <Real unit="m" start="0"/></ScalarVariable>
+      <Real unit="m" start="0" min="-1e9" max="1e9"/></ScalarVariable>
     <!-- 15 --><ScalarVariable name="bump.height" valueReference="16" causality="parameter" variability="fixed" description="Height of the raised-cosine bump (the paper's pulse; 0.01 m is our assumption, the paper gives none)">
       <Real unit="m" start="0.01"/></ScalarVariable>
     <!-- 16 --><ScalarVariable name="bump.start" valueReference="17" causality="parameter" variability="fixed" description="Position along the road where the bump begins">
@@ -86,8 +86,8 @@
       <Real unit="m" start="10" min="0"/></ScalarVariable>
     <!-- 18 --><ScalarVariable name="zg" valueReference="30" causality="input" variability="continuous" description="Road displacement under the tire, used when roadSource = 1, held over each step">
       <Real unit="m" start="0"/></ScalarVariable>
-    <!-- 19 --><ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" description="Vehicle speed, at least 0, held over each step">
-      <Real unit="m/s" start="20" min="0"/></ScalarVariable>
+    <!-- 19 --><ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" description="Vehicle speed, 0 to 1000 m/s, held over each step">
+      <Real unit="m/s" start="20" min="0" max="1000"/></ScalarVariable>
     <!-- 20 --><ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" description="Body (sprung mass) vertical acceleration z2''">
       <Real unit="m/s2"/></ScalarVariable>
     <!-- 21 --><ScalarVariable name="suspensionDeflection" valueReference="41" causality="output" variability="continuous" initial="calculated" description="Suspension deflection z2 - z1">
@@ -107,7 +107,7 @@
     <!-- 28 --><ScalarVariable name="roadPosition" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Position of the wheel on the road: road.offset plus the distance travelled">
       <Real unit="m"/></ScalarVariable>
     <!-- 29 --><ScalarVariable name="stats.interval" valueReference="50" causality="parameter" variability="fixed" description="Sampling interval of the running statistics and comfort measures, on the FMU's own time grid (the paper's 0.005 s)">
-      <Real unit="s" start="0.005" min="0"/></ScalarVariable>
+      <Real unit="s" start="0.005" min="1e-6"/></ScalarVariable>
     <!-- 30 --><ScalarVariable name="stats.start" valueReference="51" causality="parameter" variability="fixed" description="Time of the first statistics sample">
       <Real unit="s" start="0"/></ScalarVariable>
     <!-- 31 --><ScalarVariable name="suspension.travelLimit" valueReference="52" causality="parameter" variability="fixed" description="Suspension travel limit for suspension.limitHits (0.08 m: our assumption)">

@@ -125,12 +125,15 @@ impl SavedState {
         encode_settings(&mut payload, &self.settings);
         payload.f64s(&self.input_derivatives);
         payload.u8(u8::from(self.simulation_is_stale));
-        match &self.simulation {
-            Some(simulation) => {
+        // A stale simulation (parameters changed since it was built, before initialization
+        // ended) is rebuilt before anything reads it, so it is not saved: its settings may not
+        // even pass the checks across values yet.
+        match (&self.simulation, self.simulation_is_stale) {
+            (Some(simulation), false) => {
                 payload.u8(1);
                 simulation.encode(&mut payload);
             }
-            None => payload.u8(0),
+            _ => payload.u8(0),
         }
         let mut bytes = Vec::with_capacity(payload.bytes.len() + 80);
         bytes.extend_from_slice(SERIAL_MAGIC);
@@ -204,11 +207,22 @@ impl SavedState {
         let start_time_s = r.finite("the start time")?;
         let has_stop = r.bool("the stop-time flag")?;
         let stop = r.finite("the stop time")?;
+        // Canonical: without a stop time the field is written as 0 (one state, one encoding).
+        if !has_stop && stop.to_bits() != 0 {
+            return Err(format!(
+                "the state has no stop time but a stop-time field of {stop} (corrupt)"
+            ));
+        }
         let settings = decode_settings(&mut r)?;
         let mut input_derivatives = [0.0; 2];
         r.finite_into(&mut input_derivatives, "an input derivative")?;
         let simulation_is_stale = r.bool("the stale flag")?;
         let simulation = if r.bool("the simulation flag")? {
+            if simulation_is_stale {
+                return Err(
+                    "the state saves a stale simulation, which is never saved (corrupt)".into(),
+                );
+            }
             settings.validate_all().map_err(|e| e.to_string())?;
             let mut simulation = settings.build_simulation(start_time_s);
             simulation.decode(&mut r)?;

@@ -7,7 +7,7 @@ use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
-use crate::model::parameters::{require_finite, require_non_negative, ParameterError};
+use crate::model::parameters::{require_finite, require_speed, ParameterError};
 use crate::model::{
     Events, RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters,
 };
@@ -45,10 +45,10 @@ impl Failure {
 /// What an instance call returns.
 pub type CallResult = Result<fmi2Status, Failure>;
 
-/// The rules of the inputs: `speed` at least 0, everything finite.
+/// The rules of the inputs: `speed` from 0 to 1000 m/s, everything finite.
 fn check_input(value_reference: u32, value: f64) -> Result<(), ParameterError> {
     if value_reference == vr::SPEED {
-        require_non_negative("speed", value)
+        require_speed(value)
     } else {
         require_finite("zg", value)
     }
@@ -371,7 +371,11 @@ impl Instance {
             let mut all = true;
             for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
                 match instantaneous_output(value_reference) {
-                    Some(signal) => *value = simulation.signal(signal, zg),
+                    Some(signal) => {
+                        *value = simulation.signal(signal, zg);
+                        // A value that is not finite is refused, by the general path.
+                        all &= value.is_finite();
+                    }
                     None => {
                         all = false;
                         break;
@@ -444,7 +448,24 @@ impl Instance {
                 }
             };
         }
-        Ok(fmi2Status::fmi2OK)
+        match value_references
+            .iter()
+            .zip(values.iter())
+            .find(|(_, value)| !value.is_finite())
+        {
+            Some((&value_reference, &value)) => Err(self.not_finite(value_reference, value)),
+            None => Ok(fmi2Status::fmi2OK),
+        }
+    }
+
+    /// Why a value that is not finite is refused rather than reported.
+    #[cold]
+    #[inline(never)]
+    fn not_finite(&self, value_reference: u32, value: f64) -> Failure {
+        let name = contract::find(value_reference, ValueType::Real).map_or("a Real", |v| v.name);
+        Failure::error(format!(
+            "fmi2GetReal: {name} = {value} is not finite: the model's state has left the range of floating point (a restored state with extreme contents, or extreme inputs); reset the instance or restore a valid state"
+        ))
     }
 
     /// `fmi2GetInteger`.

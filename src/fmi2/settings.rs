@@ -2,7 +2,9 @@
 //! model's parameter types, with the refusal rules of each variable.
 
 use crate::contract::{vr, Start, VARIABLES};
-use crate::model::parameters::{require_finite, require_non_negative, require_positive};
+use crate::model::parameters::{
+    require_at_least, require_finite, require_non_negative, require_speed,
+};
 use crate::model::SamplingPlan;
 use crate::model::{
     BumpParameters, ParameterError, RoadClass, RoadParameters, RoadSource, Signal, Simulation,
@@ -179,11 +181,16 @@ impl Settings {
         require_non_negative("road.GqCustom", self.road_gq_custom_m3)?;
         self.road().validate()?;
         self.bump.validate()?;
-        require_positive("stats.interval", self.stats_interval_s)?;
+        require_at_least(
+            "stats.interval",
+            self.stats_interval_s,
+            1e-6,
+            "a microsecond; shorter intervals would take millions of samples a second",
+        )?;
         require_finite("stats.start", self.stats_start_s)?;
         require_non_negative("suspension.travelLimit", self.travel_limit_m)?;
         require_finite("zg", self.zg_m)?;
-        require_non_negative("speed", self.speed_m_per_s)
+        require_speed(self.speed_m_per_s)
     }
 
     /// Everything, including the checks across values (done at fmi2ExitInitializationMode).

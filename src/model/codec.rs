@@ -75,6 +75,24 @@ impl<'a> Reader<'a> {
             Err(format!("{what} = {value} is not finite"))
         }
     }
+    /// Reads a finite `f64` that is not negative.
+    pub fn non_negative(&mut self, what: &str) -> Result<f64, String> {
+        let value = self.finite(what)?;
+        if value >= 0.0 {
+            Ok(value)
+        } else {
+            Err(format!("{what} = {value} is negative"))
+        }
+    }
+    /// Reads an `i32` count, which is not negative.
+    pub fn count_i32(&mut self, what: &str) -> Result<i32, String> {
+        let value = self.i32(what)?;
+        if value >= 0 {
+            Ok(value)
+        } else {
+            Err(format!("{what} = {value} is negative"))
+        }
+    }
     /// Reads a `u64`.
     pub fn u64(&mut self, what: &str) -> Result<u64, String> {
         Ok(u64::from_le_bytes(self.take::<8>(what)?))

@@ -64,6 +64,48 @@ pub fn require_non_negative(name: &'static str, value: f64) -> Result<(), Parame
 }
 
 /// `value` must be finite and >= `minimum`.
+/// `value` must be finite and within `[minimum, maximum]`.
+pub fn require_between(
+    name: &'static str,
+    value: f64,
+    (minimum, maximum): (f64, f64),
+    why: &str,
+) -> Result<(), ParameterError> {
+    require_finite(name, value)?;
+    if (minimum..=maximum).contains(&value) {
+        Ok(())
+    } else {
+        Err(refuse(
+            name,
+            value,
+            format!("must be from {minimum} to {maximum} ({why})"),
+        ))
+    }
+}
+
+/// Masses from a gram to a thousand tonnes, kg. With stiffnesses up to
+/// [`STIFFNESS_RANGE_N_PER_M`] and damping up to [`DAMPING_RANGE_N_S_PER_M`] the system's
+/// fastest rate stays below 1e10 1/s: any vehicle is far inside (a wheel hops near 12 Hz), and
+/// the exact stepping's matrix exponentials stay cheap and accurate. A mass of 1e-84 kg made
+/// one exponential take minutes.
+pub const MASS_RANGE_KG: (f64, f64) = (1e-3, 1e6);
+/// Stiffnesses, N/m (see [`MASS_RANGE_KG`]).
+pub const STIFFNESS_RANGE_N_PER_M: (f64, f64) = (f64::MIN_POSITIVE, 1e9);
+/// Damping, N.s/m (see [`MASS_RANGE_KG`]).
+pub const DAMPING_RANGE_N_S_PER_M: (f64, f64) = (0.0, 1e7);
+/// Speeds, m/s: up to 1000 m/s (3600 km/h), which bounds the road's and the bump's rates.
+pub const SPEED_RANGE_M_PER_S: (f64, f64) = (0.0, 1e3);
+
+/// The input `speed`, m/s.
+pub fn require_speed(value: f64) -> Result<(), ParameterError> {
+    require_between(
+        "speed",
+        value,
+        SPEED_RANGE_M_PER_S,
+        "a vehicle's speed; above it the road's rates leave the range the exact stepping handles",
+    )
+}
+
 pub fn require_at_least(
     name: &'static str,
     value: f64,
@@ -117,11 +159,33 @@ impl SuspensionParameters {
 
     /// Masses and stiffnesses > 0, damping >= 0, all finite.
     pub fn validate(&self) -> Result<(), ParameterError> {
+        let physical =
+            "a physical vehicle's range, which keeps the exact stepping fast and accurate";
         require_positive("m1", self.unsprung_mass_kg)?;
+        require_between("m1", self.unsprung_mass_kg, MASS_RANGE_KG, physical)?;
         require_positive("m2", self.sprung_mass_kg)?;
+        require_between("m2", self.sprung_mass_kg, MASS_RANGE_KG, physical)?;
         require_positive("kw", self.tire_stiffness_n_per_m)?;
+        require_between(
+            "kw",
+            self.tire_stiffness_n_per_m,
+            STIFFNESS_RANGE_N_PER_M,
+            physical,
+        )?;
         require_positive("ks", self.suspension_stiffness_n_per_m)?;
-        require_non_negative("c", self.damping_n_s_per_m)
+        require_between(
+            "ks",
+            self.suspension_stiffness_n_per_m,
+            STIFFNESS_RANGE_N_PER_M,
+            physical,
+        )?;
+        require_non_negative("c", self.damping_n_s_per_m)?;
+        require_between(
+            "c",
+            self.damping_n_s_per_m,
+            DAMPING_RANGE_N_S_PER_M,
+            physical,
+        )
     }
 }
 
@@ -188,8 +252,22 @@ impl BumpParameters {
     pub fn validate(&self) -> Result<(), ParameterError> {
         require_finite("bump.height", self.height_m)?;
         require_finite("bump.start", self.start_m)?;
-        require_non_negative("bump.length", self.length_m)
+        require_non_negative("bump.length", self.length_m)?;
+        if self.length_m > 0.0 && self.length_m < Self::MIN_LENGTH_M {
+            return Err(refuse(
+                "bump.length",
+                self.length_m,
+                format!(
+                    "must be 0 (no bump) or at least {} m: a shorter bump's rate 2 pi speed / length leaves the range the exact stepping handles",
+                    Self::MIN_LENGTH_M
+                ),
+            ));
+        }
+        Ok(())
     }
+
+    /// The shortest bump, m.
+    pub const MIN_LENGTH_M: f64 = 1e-3;
 
     /// Whether the bump has any effect.
     pub fn is_active(&self) -> bool {
@@ -261,9 +339,26 @@ impl RoadParameters {
             Self::MIN_CUTOFF_PER_M,
             "below it the road's memory 37/(2 pi n1) would exceed 6 km",
         )?;
+        require_between(
+            "road.n1",
+            self.cutoff_frequency_per_m,
+            (Self::MIN_CUTOFF_PER_M, Self::MAX_CUTOFF_PER_M),
+            "a cut-off above road waves of 10 cm; above it the road's rates leave the range the exact stepping handles",
+        )?;
         require_positive("road.dx", self.cell_length_m)?;
-        require_finite("road.offset", self.offset_m)
+        require_between(
+            "road.offset",
+            self.offset_m,
+            Self::OFFSET_RANGE_M,
+            "a million kilometres either way; beyond it the road's cell numbers would overflow",
+        )
     }
+
+    /// The highest `road.n1`, 1/m (ISO 8608 uses 0.011).
+    pub const MAX_CUTOFF_PER_M: f64 = 10.0;
+
+    /// Where a wheel may start along the road, m.
+    pub const OFFSET_RANGE_M: (f64, f64) = (-1e9, 1e9);
 
     /// The cross-check of `road.n1` and `road.dx`: the road state is rebuilt from at most
     /// [`Self::MAX_REBUILD_CELLS`] cells (bounds the time to initialize).

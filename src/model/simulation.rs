@@ -751,6 +751,19 @@ impl Simulation {
         let time = r.finite("the time")?;
         let compensation = r.finite("the time compensation")?;
         let statistics = Statistics::decode(self.statistics.plan, r)?;
+        // The next sample is the first one not yet taken: not before now, and (once sampling
+        // has begun) at most one interval ahead. Otherwise the next step would take samples
+        // that were never due, or billions of them.
+        let next_s = statistics.next_time_s();
+        let slack = self.sample_tolerance_s(time) + 1e-9 * statistics.plan.interval_s;
+        let behind = next_s < time - slack;
+        let ahead =
+            statistics.next_index() > 0 && next_s - statistics.plan.interval_s > time + slack;
+        if behind || ahead || compensation.abs() > 1e-6 * (time.abs() + 1.0) {
+            return Err(format!(
+                "the state's time {time} s (compensation {compensation} s) does not fit its next sample at {next_s} s (corrupt)"
+            ));
+        }
         let tag = r.u8("the road source")?;
         let mut drive = self.drive.clone();
         match (&mut drive, tag) {
@@ -764,6 +777,16 @@ impl Simulation {
                 if !(0.0..=d.profile.parameters.cell_length_m).contains(&s) {
                     return Err(format!(
                         "the position in the cell, {s} m, is outside the cell"
+                    ));
+                }
+                // The cell and the position in it are where the distance travelled puts the
+                // wheel (up to rounding of the two running sums).
+                let dx = d.profile.parameters.cell_length_m;
+                let position = self.offset_m + distance;
+                let placed = cell as f64 * dx + s;
+                if (placed - position).abs() > 1e-3 * dx + 1e-9 * position.abs() {
+                    return Err(format!(
+                        "the road cell {cell} and position {s} m in it put the wheel at {placed} m, but the distance travelled puts it at {position} m (corrupt)"
                     ));
                 }
                 d.walker = RoadWalker::restore(&d.profile, cell, z_start, xi, shadow);

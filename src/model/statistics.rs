@@ -44,13 +44,46 @@ impl RunningStatistics {
     }
 
     fn decode(r: &mut Reader) -> Result<Self, String> {
-        Ok(Self {
+        let decoded = Self {
             count: r.u64("a sample count")?,
             mean_abs: r.finite("a mean")?,
             sum_squared_deviation_abs: r.finite("a sum of squares")?,
             max_abs: r.finite("a maximum")?,
             mean_square: r.finite("a mean square")?,
-        })
+        };
+        decoded.consistent()?;
+        Ok(decoded)
+    }
+
+    /// What running statistics of absolute values always satisfy (up to rounding): nothing
+    /// negative, nothing before the first sample, a mean and a mean square within the
+    /// maximum. A saved state that breaks this is corrupt, checksum or not.
+    fn consistent(&self) -> Result<(), String> {
+        let slack = 1.0 + 1e-9;
+        let fields = [
+            self.mean_abs,
+            self.sum_squared_deviation_abs,
+            self.max_abs,
+            self.mean_square,
+        ];
+        let problem = if fields.iter().any(|&x| x < 0.0) {
+            Some("a negative mean, sum of squares, maximum or mean square")
+        } else if self.count == 0 && fields.iter().any(|&x| x != 0.0) {
+            Some("values before the first sample")
+        } else if self.mean_abs > self.max_abs * slack {
+            Some("a mean above the maximum")
+        } else if self.mean_square > self.max_abs * self.max_abs * slack {
+            Some("a mean square above the square of the maximum")
+        } else {
+            None
+        };
+        match problem {
+            Some(problem) => Err(format!(
+                "the state's statistics are inconsistent ({problem}: count {}, mean {}, sum of squares {}, max {}, mean square {})",
+                self.count, self.mean_abs, self.sum_squared_deviation_abs, self.max_abs, self.mean_square
+            )),
+            None => Ok(()),
+        }
     }
 
     /// Number of samples.
@@ -192,6 +225,11 @@ impl Statistics {
         self.next_time_s
     }
 
+    /// The index of the next sample on the grid (0 before the first).
+    pub fn next_index(&self) -> u64 {
+        self.next_index
+    }
+
     fn set_next_index(&mut self, index: u64) {
         self.next_index = index;
         self.next_time_s = self.plan.start_s + index as f64 * self.plan.interval_s;
@@ -264,9 +302,9 @@ impl Statistics {
             suspension_deflection: RunningStatistics::decode(r)?,
             tire_dynamic_load: RunningStatistics::decode(r)?,
             weighted_acceleration: RunningStatistics::decode(r)?,
-            fourth_power_dose: r.finite("the dose")?,
-            lift_off_count: r.i32("the lift-off count")?,
-            limit_hits: r.i32("the limit hits")?,
+            fourth_power_dose: r.non_negative("the dose")?,
+            lift_off_count: r.count_i32("the lift-off count")?,
+            limit_hits: r.count_i32("the limit hits")?,
             lifted: r.bool("the lift-off flag")?,
             beyond_limit: r.bool("the limit flag")?,
         })

@@ -1,0 +1,245 @@
+//! Regression tests for what the fuzz targets found (tests/fuzzing/): saved states that pass
+//! their checksum but would have made the FMU report wrong numbers or step for minutes, and
+//! parameters whose rates left the range the exact stepping handles. Each test builds its
+//! input from a real state or call, so it states the rule rather than replaying bytes.
+
+mod common;
+
+use common::*;
+use quartercar::contract::vr;
+use quartercar::model::codec::{Reader, Writer};
+use quartercar::model::{
+    BumpParameters, RoadInput, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
+};
+use std::ffi::{c_char, c_void};
+
+/// Byte offsets in `Simulation::encode`: distance, time, compensation, then the statistics
+/// (next index, then four running statistics of count, mean, sum of squares, max, mean square).
+const TIME: usize = 8;
+const BODY_MEAN: usize = 40;
+const BODY_MAX: usize = 56;
+/// After the statistics (24 + 8 + 4 x 40 + 8 + 4 + 4 + 1 + 1) come the road tag and the states.
+const TAG: usize = 210;
+
+fn generated_run() -> Simulation {
+    let suspension = SuspensionParameters::PAPER;
+    let mut sim = Simulation::generated(
+        suspension,
+        RoadParameters::PAPER,
+        BumpParameters::PAPER,
+        0.0,
+        SamplingPlan::paper(&suspension),
+    );
+    for _ in 0..60 {
+        sim.step(0.005, 20.0, RoadInput::held(0.0));
+    }
+    sim
+}
+
+fn encoded(sim: &Simulation) -> Vec<u8> {
+    let mut w = Writer::default();
+    sim.encode(&mut w);
+    w.bytes
+}
+
+fn decode(bytes: &[u8]) -> Result<Simulation, String> {
+    let mut fresh = generated_run();
+    fresh.decode(&mut Reader::new(bytes)).map(|()| fresh)
+}
+
+fn put_f64(bytes: &mut [u8], at: usize, value: f64) {
+    bytes[at..at + 8].copy_from_slice(&value.to_le_bytes());
+}
+
+fn f64_at(bytes: &[u8], at: usize) -> f64 {
+    f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap())
+}
+
+#[test]
+fn a_saved_simulation_decodes_to_itself() {
+    let bytes = encoded(&generated_run());
+    assert_eq!(bytes[TAG], 2, "the offsets above follow the encoding");
+    let decoded = decode(&bytes).expect("a real state decodes");
+    assert_eq!(encoded(&decoded), bytes);
+}
+
+#[test]
+fn inconsistent_statistics_are_refused() {
+    // Found as statistics that overflowed to an infinite std on the next step.
+    let real = encoded(&generated_run());
+    let max = f64_at(&real, BODY_MAX);
+    for (at, value, why) in [
+        (BODY_MEAN, 2.0 * max + 1.0, "a mean above the maximum"),
+        (BODY_MEAN, -1.0, "negative"),
+        (BODY_MAX, 1e-300, "a maximum below the mean"),
+    ] {
+        let mut bytes = real.clone();
+        put_f64(&mut bytes, at, value);
+        let error = decode(&bytes).expect_err(why);
+        assert!(error.contains("inconsistent"), "{why}: {error}");
+    }
+}
+
+#[test]
+fn a_time_that_does_not_fit_the_next_sample_is_refused() {
+    // Found as a state whose next step took billions of samples that were never due.
+    let mut bytes = encoded(&generated_run());
+    put_f64(&mut bytes, TIME, 1e9);
+    let error = decode(&bytes).expect_err("a time far past the next sample");
+    assert!(error.contains("does not fit its next sample"), "{error}");
+}
+
+#[test]
+fn a_road_cell_away_from_the_distance_travelled_is_refused() {
+    let mut bytes = encoded(&generated_run());
+    let states = 9 + 8; // the generated road's augmented state: 9 + the Wk filter's 8
+    let cell_at = TAG + 1 + 8 * states;
+    let cell = i64::from_le_bytes(bytes[cell_at..cell_at + 8].try_into().unwrap());
+    bytes[cell_at..cell_at + 8].copy_from_slice(&(cell + 1000).to_le_bytes());
+    let error = decode(&bytes).expect_err("a cell 100 m away");
+    assert!(error.contains("distance travelled"), "{error}");
+}
+
+fn serialized(fmu: &Fmu) -> Vec<u8> {
+    let a = api();
+    let mut state: *mut c_void = std::ptr::null_mut();
+    assert_eq!((a.fmi2GetFMUstate)(fmu.component, &mut state), OK);
+    let mut size = 0;
+    assert_eq!(
+        (a.fmi2SerializedFMUstateSize)(fmu.component, state, &mut size),
+        OK
+    );
+    let mut bytes = vec![0u8; size];
+    assert_eq!(
+        (a.fmi2SerializeFMUstate)(
+            fmu.component,
+            state,
+            bytes.as_mut_ptr() as *mut c_char,
+            size
+        ),
+        OK
+    );
+    assert_eq!((a.fmi2FreeFMUstate)(fmu.component, &mut state), OK);
+    bytes
+}
+
+/// Where the payload of a serialized state begins, and the bytes with their CRC made right.
+fn payload_start(bytes: &[u8]) -> usize {
+    14 + usize::from(u16::from_le_bytes([bytes[12], bytes[13]])) + 8
+}
+
+fn with_crc(mut bytes: Vec<u8>) -> Vec<u8> {
+    let end = bytes.len() - 4;
+    let crc = crc32fast::hash(&bytes[..end]);
+    bytes[end..].copy_from_slice(&crc.to_le_bytes());
+    bytes
+}
+
+fn deserialize(fmu: &Fmu, bytes: &[u8]) -> (Status, *mut c_void) {
+    let mut state: *mut c_void = std::ptr::null_mut();
+    let status = (api().fmi2DeSerializeFMUstate)(
+        fmu.component,
+        bytes.as_ptr() as *const c_char,
+        bytes.len(),
+        &mut state,
+    );
+    (status, state)
+}
+
+#[test]
+fn a_stop_time_field_without_a_stop_time_is_refused() {
+    // Found as a state that decoded but serialized to other bytes (not canonical).
+    let fmu = Fmu::new();
+    fmu.initialize(None);
+    let mut bytes = serialized(&fmu);
+    let stop_at = payload_start(&bytes) + 1 + 8 + 8 + 1;
+    assert_eq!(bytes[stop_at - 1], 0, "no stop time was set");
+    bytes[stop_at..stop_at + 8].copy_from_slice(&7.5f64.to_le_bytes());
+    let (status, state) = deserialize(&fmu, &with_crc(bytes));
+    fmu.assert_refused(status, &["stop-time field", "7.5"]);
+    assert!(state.is_null());
+}
+
+#[test]
+fn a_value_that_overflows_is_refused_by_get_real_with_its_name() {
+    // A state whose values are finite but so large that a step overflows: the outputs are
+    // refused, never reported as infinite or NaN.
+    let fmu = Fmu::new();
+    assert_eq!(fmu.set_integer(vr::ROAD_SOURCE, 1), OK);
+    fmu.initialize(None);
+    let mut bytes = serialized(&fmu);
+    let end = bytes.len() - 4;
+    // The external road's augmented state closes the payload: [X, zg, zg', zg'', w].
+    let states = 7 + 8;
+    for k in 0..states {
+        let at = end - 8 * (states - k);
+        bytes[at..at + 8].copy_from_slice(&f64::MAX.to_le_bytes());
+    }
+    let (status, mut state) = deserialize(&fmu, &with_crc(bytes));
+    assert_eq!(status, OK, "{}", fmu.last_error());
+    let a = api();
+    assert_eq!((a.fmi2SetFMUstate)(fmu.component, state), OK);
+    assert_eq!((a.fmi2FreeFMUstate)(fmu.component, &mut state), OK);
+    let _ = (a.fmi2DoStep)(fmu.component, 0.0, 0.01, 1);
+    let (status, value) = fmu.real(vr::BODY_ACCELERATION);
+    fmu.assert_refused(status, &["bodyAcceleration", "is not finite"]);
+    assert!(value.is_nan(), "the value array is left as it was given");
+}
+
+#[test]
+fn parameters_beyond_a_physical_vehicle_are_refused_with_their_names() {
+    // Found as m2 = 1.3e-84 kg (one matrix exponential took minutes), road.n1 = 4e60 1/m,
+    // and road.offset = -1.8e308 m (the road's cell number overflowed).
+    for (reference, name, value) in [
+        (vr::M2, "m2", 1.3e-84),
+        (vr::M1, "m1", 1e7),
+        (vr::KW, "kw", 1e10),
+        (vr::KS, "ks", 1e12),
+        (vr::C, "c", 1e8),
+        (vr::SPEED, "speed", 1e4),
+        (vr::ROAD_N1, "road.n1", 4e60),
+        (vr::ROAD_OFFSET, "road.offset", -f64::MAX),
+        (vr::BUMP_LENGTH, "bump.length", 1e-300),
+        (vr::STATS_INTERVAL, "stats.interval", 1e-9),
+    ] {
+        let fmu = Fmu::new();
+        let status = fmu.set_real(reference, value);
+        fmu.assert_refused(status, &[name, &value.to_string()]);
+    }
+    // The edges of the ranges are accepted, and such a car runs.
+    let fmu = Fmu::new();
+    for (reference, value) in [
+        (vr::M2, 1e-3),
+        (vr::M1, 1e6),
+        (vr::KS, 1e9),
+        (vr::SPEED, 1e3),
+    ] {
+        assert_eq!(fmu.set_real(reference, value), OK, "{}", fmu.last_error());
+    }
+    fmu.initialize(None);
+    assert!((api().fmi2DoStep)(fmu.component, 0.0, 0.01, 1) <= 1);
+    assert!(fmu.get(vr::Z1).is_finite());
+}
+
+#[test]
+fn a_state_saved_in_initialization_with_values_not_yet_checked_together_restores() {
+    // Found as a state that fmi2SerializeFMUstate wrote but fmi2DeSerializeFMUstate refused:
+    // road.dx = 1e-295 passes its own check (it is positive) and fails only the check across
+    // values (the road's rebuild length), which comes when outputs are computed.
+    let fmu = Fmu::new();
+    let a = api();
+    assert_eq!(
+        (a.fmi2SetupExperiment)(fmu.component, 0, 0.0, 0.0, 0, 0.0),
+        OK
+    );
+    assert_eq!((a.fmi2EnterInitializationMode)(fmu.component), OK);
+    assert!(fmu.get(vr::Z1).is_finite(), "outputs computed once");
+    assert_eq!(fmu.set_real(vr::ROAD_DX, 1e-295), OK);
+    let bytes = serialized(&fmu);
+    let (status, mut state) = deserialize(&fmu, &bytes);
+    assert_eq!(status, OK, "{}", fmu.last_error());
+    assert_eq!((a.fmi2SetFMUstate)(fmu.component, state), OK);
+    assert_eq!((a.fmi2FreeFMUstate)(fmu.component, &mut state), OK);
+    let (status, _) = fmu.real(vr::Z1);
+    fmu.assert_refused(status, &["road.dx", "initial outputs cannot be computed"]);
+}
