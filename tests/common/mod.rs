@@ -64,6 +64,19 @@ macro_rules! symbols {
                 },)* }
             }
         }
+        impl Api {
+            /// The exports linked into this binary instead of a loaded library: the fuzz
+            /// targets call them in-process, so that their coverage and sanitizers see the code.
+            #[cfg(fuzzing)]
+            fn linked() -> Api {
+                use quartercar::fmi2::exports as linked;
+                // SAFETY: each export has exactly the C signature named in the table (the
+                // loaded library's symbols are transmuted to the same types above).
+                Api { $($name: unsafe {
+                    std::mem::transmute::<*const (), $ty>(linked::$name as *const ())
+                },)* }
+            }
+        }
         pub const SYMBOL_COUNT: usize = [$(stringify!($name)),*].len();
     };
 }
@@ -121,6 +134,9 @@ pub fn library_path() -> std::path::PathBuf {
 
 pub fn api() -> &'static Api {
     static API: std::sync::OnceLock<Api> = std::sync::OnceLock::new();
+    #[cfg(fuzzing)]
+    return API.get_or_init(Api::linked);
+    #[allow(unreachable_code)]
     API.get_or_init(|| {
         let path = CString::new(library_path().to_str().unwrap()).unwrap();
         let handle = unsafe { libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
