@@ -5,22 +5,14 @@
 //! fmi2Error, log, and change nothing; nothing crashes.
 
 mod common;
+mod fuzzing;
 
 use common::*;
+use fuzzing::{Model as Reference, State, REALS};
 use proptest::prelude::*;
 use quartercar::contract::vr;
-use quartercar::model::{
-    BumpParameters, RoadInput, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
-};
+use quartercar::model::RoadInput;
 use std::ffi::c_void;
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum State {
-    Instantiated,
-    Initialization,
-    StepComplete,
-    Terminated,
-}
 
 #[derive(Debug, Clone)]
 enum Op {
@@ -37,15 +29,6 @@ enum Op {
     NullValue,
 }
 
-/// Settable Reals: (value reference, tunable or input, a valid value, an invalid value).
-const REALS: [(u32, bool, f64, f64); 5] = [
-    (vr::KS, true, 19_000.0, -1.0),
-    (vr::C, true, 1_800.0, f64::NAN),
-    (vr::M1, false, 36.0, 0.0),
-    (vr::SPEED, true, 13.0, -5.0),
-    (vr::ZG, true, 0.004, f64::INFINITY),
-];
-
 fn op() -> impl Strategy<Value = Op> {
     prop_oneof![
         2 => Just(Op::Setup),
@@ -61,56 +44,6 @@ fn op() -> impl Strategy<Value = Op> {
         1 => Just(Op::SaveRestore),
         1 => Just(Op::NullValue),
     ]
-}
-
-/// The reference: what the standard and our rules say, and a plain run of the model.
-struct Reference {
-    state: State,
-    suspension: SuspensionParameters,
-    road_source: i32,
-    speed: f64,
-    zg: f64,
-    time: f64,
-    run: Option<Simulation>,
-}
-
-impl Reference {
-    fn new() -> Self {
-        Self {
-            state: State::Instantiated,
-            suspension: SuspensionParameters::PAPER,
-            road_source: 2,
-            speed: 20.0,
-            zg: 0.0,
-            time: 0.0,
-            run: None,
-        }
-    }
-
-    fn start(&mut self) {
-        let plan = SamplingPlan::paper(&self.suspension);
-        self.run = Some(if self.road_source == 1 {
-            Simulation::external(self.suspension, 0.0, self.zg, 0.0, plan)
-        } else {
-            Simulation::generated(
-                self.suspension,
-                RoadParameters::PAPER,
-                BumpParameters::PAPER,
-                0.0,
-                plan,
-            )
-        });
-    }
-
-    fn slot(&mut self, reference: u32) -> &mut f64 {
-        match reference {
-            vr::KS => &mut self.suspension.suspension_stiffness_n_per_m,
-            vr::C => &mut self.suspension.damping_n_s_per_m,
-            vr::M1 => &mut self.suspension.unsprung_mass_kg,
-            vr::SPEED => &mut self.speed,
-            _ => &mut self.zg,
-        }
-    }
 }
 
 /// What can be observed without changing anything, where the state allows reading.

@@ -4,6 +4,7 @@
 //! input from a real state or call, so it states the rule rather than replaying bytes.
 
 mod common;
+mod fuzzing;
 
 use common::*;
 use quartercar::contract::vr;
@@ -104,21 +105,7 @@ fn serialized(fmu: &Fmu) -> Vec<u8> {
     let a = api();
     let mut state: *mut c_void = std::ptr::null_mut();
     assert_eq!((a.fmi2GetFMUstate)(fmu.component, &mut state), OK);
-    let mut size = 0;
-    assert_eq!(
-        (a.fmi2SerializedFMUstateSize)(fmu.component, state, &mut size),
-        OK
-    );
-    let mut bytes = vec![0u8; size];
-    assert_eq!(
-        (a.fmi2SerializeFMUstate)(
-            fmu.component,
-            state,
-            bytes.as_mut_ptr() as *mut c_char,
-            size
-        ),
-        OK
-    );
+    let bytes = fuzzing::serialize(fmu, state);
     assert_eq!((a.fmi2FreeFMUstate)(fmu.component, &mut state), OK);
     bytes
 }

@@ -94,7 +94,8 @@ fn check_status(fmu: &Fmu, what: &str, status: Status, errors_before: usize) {
     }
 }
 
-fn serialize(fmu: &Fmu, state: *mut c_void) -> Vec<u8> {
+/// The bytes of a saved state, through fmi2SerializedFMUstateSize and fmi2SerializeFMUstate.
+pub fn serialize(fmu: &Fmu, state: *mut c_void) -> Vec<u8> {
     let a = api();
     let mut size = 0usize;
     assert_eq!(
@@ -331,8 +332,9 @@ fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8]) {
     assert_eq!((a.fmi2FreeFMUstate)(fmu.component, &mut state), OK);
 }
 
+/// The FMI 2.0 Co-Simulation states the reference model tracks.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum State {
+pub enum State {
     Instantiated,
     Initialization,
     StepComplete,
@@ -446,7 +448,7 @@ enum Op {
 }
 
 /// Settable Reals: (value reference, tunable or input, a valid value, an invalid value).
-const REALS: [(u32, bool, f64, f64); 5] = [
+pub const REALS: [(u32, bool, f64, f64); 5] = [
     (vr::KS, true, 19_000.0, -1.0),
     (vr::C, true, 1_800.0, f64::NAN),
     (vr::M1, false, 36.0, 0.0),
@@ -456,22 +458,32 @@ const REALS: [(u32, bool, f64, f64); 5] = [
 
 const STEPS: [f64; 6] = [0.001, 0.0025, 0.007, 1e-9, 0.13, 1.7];
 
-/// The reference: what the standard and our rules say, and a plain run of the model.
-struct Model {
-    state: State,
-    suspension: SuspensionParameters,
-    road_source: i32,
-    speed: f64,
-    zg: f64,
-    time: f64,
-    stop: Option<f64>,
-    run: Option<Simulation>,
+/// The reference: what the standard and our rules say, and a plain run of the model (also
+/// the reference of the proptest sequences in `tests/call_sequences.rs`).
+pub struct Model {
+    /// The FMI state.
+    pub state: State,
+    /// The suspension parameters as set.
+    pub suspension: SuspensionParameters,
+    /// `roadSource` as set.
+    pub road_source: i32,
+    /// `speed` as set, m/s.
+    pub speed: f64,
+    /// `zg` as set, m.
+    pub zg: f64,
+    /// The FMU's time, s.
+    pub time: f64,
+    /// The stop time of fmi2SetupExperiment, s.
+    pub stop: Option<f64>,
+    /// The plain run, from fmi2ExitInitializationMode on.
+    pub run: Option<Simulation>,
     /// False once a wild call changed something the reference does not follow.
-    tracking: bool,
+    pub tracking: bool,
 }
 
 impl Model {
-    fn new() -> Self {
+    /// A freshly instantiated FMU.
+    pub fn new() -> Self {
         Self {
             state: State::Instantiated,
             suspension: SuspensionParameters::PAPER,
@@ -485,7 +497,8 @@ impl Model {
         }
     }
 
-    fn start(&mut self) {
+    /// fmi2ExitInitializationMode: the plain run starts.
+    pub fn start(&mut self) {
         let plan = SamplingPlan::paper(&self.suspension);
         self.run = Some(if self.road_source == 1 {
             Simulation::external(self.suspension, 0.0, self.zg, 0.0, plan)
@@ -517,6 +530,17 @@ impl Model {
 
     fn readable(&self) -> bool {
         self.state != State::Instantiated
+    }
+
+    /// The value a settable Real of `REALS` is kept in.
+    pub fn slot(&mut self, reference: u32) -> &mut f64 {
+        match reference {
+            vr::KS => &mut self.suspension.suspension_stiffness_n_per_m,
+            vr::C => &mut self.suspension.damping_n_s_per_m,
+            vr::M1 => &mut self.suspension.unsprung_mass_kg,
+            vr::SPEED => &mut self.speed,
+            _ => &mut self.zg,
+        }
     }
 }
 
@@ -618,13 +642,7 @@ pub fn call_sequence(data: &[u8]) {
                 let ok = settable && *valid;
                 let status = fmu.set_real(reference, value);
                 if ok {
-                    match reference {
-                        vr::KS => model.suspension.suspension_stiffness_n_per_m = value,
-                        vr::C => model.suspension.damping_n_s_per_m = value,
-                        vr::M1 => model.suspension.unsprung_mass_kg = value,
-                        vr::SPEED => model.speed = value,
-                        _ => model.zg = value,
-                    }
+                    *model.slot(reference) = value;
                     let suspension = model.suspension;
                     if let Some(run) = model.run.as_mut() {
                         run.set_suspension(suspension);
