@@ -101,24 +101,9 @@ fn a_road_cell_away_from_the_distance_travelled_is_refused() {
     assert!(error.contains("distance travelled"), "{error}");
 }
 
-fn serialized(fmu: &Fmu) -> Vec<u8> {
-    let a = api();
-    let mut state: *mut c_void = std::ptr::null_mut();
-    assert_eq!((a.fmi2GetFMUstate)(fmu.component, &mut state), OK);
-    let bytes = fuzzing::serialize(fmu, state);
-    assert_eq!((a.fmi2FreeFMUstate)(fmu.component, &mut state), OK);
-    bytes
-}
-
-/// Where the payload of a serialized state begins, and the bytes with their CRC made right.
-fn payload_start(bytes: &[u8]) -> usize {
-    14 + usize::from(u16::from_le_bytes([bytes[12], bytes[13]])) + 8
-}
-
+/// The bytes with their length and CRC made to agree again.
 fn with_crc(mut bytes: Vec<u8>) -> Vec<u8> {
-    let end = bytes.len() - 4;
-    let crc = crc32fast::hash(&bytes[..end]);
-    bytes[end..].copy_from_slice(&crc.to_le_bytes());
+    fuzzing::fix_header(&mut bytes);
     bytes
 }
 
@@ -138,8 +123,8 @@ fn a_stop_time_field_without_a_stop_time_is_refused() {
     // Found as a state that decoded but serialized to other bytes (not canonical).
     let fmu = Fmu::new();
     fmu.initialize(None);
-    let mut bytes = serialized(&fmu);
-    let stop_at = payload_start(&bytes) + 1 + 8 + 8 + 1;
+    let mut bytes = fuzzing::saved_bytes(&fmu);
+    let stop_at = fuzzing::payload_start(&bytes).expect("a header") + 1 + 8 + 8 + 1;
     assert_eq!(bytes[stop_at - 1], 0, "no stop time was set");
     bytes[stop_at..stop_at + 8].copy_from_slice(&7.5f64.to_le_bytes());
     let (status, state) = deserialize(&fmu, &with_crc(bytes));
@@ -154,7 +139,7 @@ fn a_value_that_overflows_is_refused_by_get_real_with_its_name() {
     let fmu = Fmu::new();
     assert_eq!(fmu.set_integer(vr::ROAD_SOURCE, 1), OK);
     fmu.initialize(None);
-    let mut bytes = serialized(&fmu);
+    let mut bytes = fuzzing::saved_bytes(&fmu);
     let end = bytes.len() - 4;
     // The external road's augmented state closes the payload: [X, zg, zg', zg'', w].
     let states = 7 + 8;
@@ -222,7 +207,7 @@ fn a_state_saved_in_initialization_with_values_not_yet_checked_together_restores
     assert_eq!((a.fmi2EnterInitializationMode)(fmu.component), OK);
     assert!(fmu.get(vr::Z1).is_finite(), "outputs computed once");
     assert_eq!(fmu.set_real(vr::ROAD_DX, 1e-295), OK);
-    let bytes = serialized(&fmu);
+    let bytes = fuzzing::saved_bytes(&fmu);
     let (status, mut state) = deserialize(&fmu, &bytes);
     assert_eq!(status, OK, "{}", fmu.last_error());
     assert_eq!((a.fmi2SetFMUstate)(fmu.component, state), OK);

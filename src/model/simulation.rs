@@ -383,11 +383,15 @@ impl Simulation {
         let Drive::Generated(d) = &self.drive else {
             return 1;
         };
+        // Most steps on a fine grid hold no sample: decided before any division.
+        let ahead_s = self.time_s + step_s - self.statistics.next_time_s();
+        if ahead_s <= 0.0 {
+            return 1;
+        }
         let cells = speed_m_per_s * step_s / d.profile.parameters.cell_length_m;
         let interval_s = self.statistics.plan.interval_s;
-        let ahead_s = self.time_s + step_s - self.statistics.next_time_s();
         let samples = (ahead_s / interval_s + 1e-9).floor() + 1.0;
-        if !(ahead_s > 0.0 && cells * samples > MAX_JUMP_SAMPLE_PAIRS) {
+        if cells * samples <= MAX_JUMP_SAMPLE_PAIRS {
             return 1;
         }
         // The work stays linear in the step; the cap only keeps the count an integer.

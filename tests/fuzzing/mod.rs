@@ -51,21 +51,16 @@ fn error_count(fmu: &Fmu) -> usize {
     fmu.messages().iter().filter(|m| m.status >= ERROR).count()
 }
 
-/// The names of the Real variables, in the order [`observe`] reads them.
-fn real_variables() -> impl Iterator<Item = &'static str> {
+/// The Real variables, in the order [`observe`] reads them.
+fn reals() -> impl Iterator<Item = &'static contract::Variable> {
     contract::VARIABLES
         .iter()
         .filter(|v| v.value_type == ValueType::Real)
-        .map(|v| v.name)
 }
 
 /// Every Real the FMU reports, as bits (NaN-safe to compare), where reading is allowed.
 fn observe(fmu: &Fmu) -> Option<Vec<u64>> {
-    let references: Vec<c_uint> = contract::VARIABLES
-        .iter()
-        .filter(|v| v.value_type == ValueType::Real)
-        .map(|v| v.value_reference)
-        .collect();
+    let references: Vec<c_uint> = reals().map(|v| v.value_reference).collect();
     let mut values = vec![0.0; references.len()];
     let status = (api().fmi2GetReal)(
         fmu.component,
@@ -139,22 +134,27 @@ fn make_real_state_bytes(road_source: i32) -> Vec<u8> {
             OK
         );
     }
+    saved_bytes(&fmu)
+}
+
+/// The instance's current state, serialized (got, serialized and freed).
+pub fn saved_bytes(fmu: &Fmu) -> Vec<u8> {
     let mut state: *mut c_void = std::ptr::null_mut();
     assert_eq!((api().fmi2GetFMUstate)(fmu.component, &mut state), OK);
-    let bytes = serialize(&fmu, state);
+    let bytes = serialize(fmu, state);
     assert_eq!((api().fmi2FreeFMUstate)(fmu.component, &mut state), OK);
     bytes
 }
 
 /// Where the serialized format's header ends and its payload begins.
-fn payload_start(bytes: &[u8]) -> Option<usize> {
+pub fn payload_start(bytes: &[u8]) -> Option<usize> {
     let guid_length = usize::from(u16::from_le_bytes(bytes.get(12..14)?.try_into().ok()?));
     Some(14 + guid_length + 8)
 }
 
 /// Makes the length field and the CRC-32 agree with the bytes, so that a mutation reaches the
 /// payload decoder instead of stopping at the checksum.
-fn fix_header(bytes: &mut [u8]) {
+pub fn fix_header(bytes: &mut [u8]) {
     let Some(start) = payload_start(bytes) else {
         return;
     };
@@ -303,13 +303,6 @@ fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8]) {
         "a decoded state was refused: {}",
         fmu.last_error()
     );
-    if std::env::var_os("QUARTERCAR_FUZZ_DEBUG").is_some() {
-        if let Some(values) = observe(fmu) {
-            for (name, v) in real_variables().zip(values) {
-                eprintln!("{name} = {}", f64::from_bits(v));
-            }
-        }
-    }
     // Whatever the state, the instance answers every call with a status, never a panic.
     let mut time = f64::NAN;
     let errors = error_count(fmu);
@@ -319,10 +312,10 @@ fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8]) {
     let status = (a.fmi2DoStep)(fmu.component, time, 0.01, 1);
     check_status(fmu, "fmi2DoStep after a decoded state", status, errors);
     if let (OK | WARNING, Some(values)) = (status, observe(fmu)) {
-        let not_finite: Vec<String> = real_variables()
+        let not_finite: Vec<String> = reals()
             .zip(&values)
             .filter(|(_, v)| !f64::from_bits(**v).is_finite())
-            .map(|(name, v)| format!("{name} = {}", f64::from_bits(*v)))
+            .map(|(variable, v)| format!("{} = {}", variable.name, f64::from_bits(*v)))
             .collect();
         assert!(
             not_finite.is_empty(),
