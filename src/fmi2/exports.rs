@@ -50,7 +50,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
-    fmu_resource_location: fmi2String,
+    // The model reads no resources.
+    _fmu_resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -99,24 +100,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
             }
             Err(e) => return early_error(&name, &format!("fmi2Instantiate: {e}")),
         }
-        let resource_location = if fmu_resource_location.is_null() {
-            None
-        } else {
-            // SAFETY: non-NULL and NUL-terminated by the standard.
-            let uri = unsafe { CStr::from_ptr(fmu_resource_location) }.to_string_lossy();
-            Some(
-                percent_encoding::percent_decode_str(&uri)
-                    .decode_utf8_lossy()
-                    .into_owned(),
-            )
-        };
         let logger = Logger::new(
             functions.logger,
             functions.component_environment,
             &name,
             logging_on != FMI2_FALSE,
         );
-        let instance = Box::new(Instance::new(logger, resource_location));
+        let instance = Box::new(Instance::new(logger));
         instance.info(&format!(
             "fmi2Instantiate: instance {name} of QuarterCar {} created",
             contract::GUID

@@ -77,12 +77,11 @@ pub struct Instance {
     pub(super) stop_time_s: Option<f64>,
     /// `zg'` and `zg''` for the next step (fmi2SetRealInputDerivatives); cleared by each step.
     pub(super) input_derivatives: [f64; 2],
-    resource_location: Option<String>,
 }
 
 impl Instance {
     /// A just-instantiated instance.
-    pub fn new(logger: Logger, resource_location: Option<String>) -> Self {
+    pub fn new(logger: Logger) -> Self {
         Self {
             magic: MAGIC,
             logger,
@@ -95,13 +94,7 @@ impl Instance {
             start_time_s: 0.0,
             stop_time_s: None,
             input_derivatives: [0.0; 2],
-            resource_location,
         }
-    }
-
-    /// The percent-decoded resource location given at instantiation, if any.
-    pub fn resource_location(&self) -> Option<&str> {
-        self.resource_location.as_deref()
     }
 
     /// The instance's current time, s.

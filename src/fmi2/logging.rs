@@ -72,11 +72,6 @@ impl Logger {
         }
     }
 
-    /// The instance name as given to `fmi2Instantiate`.
-    pub fn instance_name(&self) -> String {
-        self.instance_name.to_string_lossy().into_owned()
-    }
-
     /// `fmi2SetDebugLogging`: `categories` empty sets every category; an unknown category is
     /// refused and nothing changes.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {

@@ -7,7 +7,7 @@
 //! `(f5/f6)² (1 + p/(Q5 ω5) + p²/ω5²) / (1 + p/(Q6 ω6) + p²/ω6²)`.
 
 use super::parameters::SuspensionParameters;
-use super::suspension::{BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY};
+use super::suspension::BODY_ACCELERATION_ROW;
 use nalgebra::{DMatrix, SMatrix, SVector};
 use std::f64::consts::TAU;
 
@@ -143,16 +143,9 @@ impl WkFilter {
         first: usize,
         suspension: &SuspensionParameters,
     ) {
-        let (m2, ks, c) = (
-            suspension.sprung_mass_kg,
-            suspension.suspension_stiffness_n_per_m,
-            suspension.damping_n_s_per_m,
-        );
-        let mut acceleration_row = [0.0; 4];
-        acceleration_row[BODY_VELOCITY] = -c / m2;
-        acceleration_row[WHEEL_VELOCITY] = c / m2;
-        acceleration_row[BODY_DISPLACEMENT] = -ks / m2;
-        acceleration_row[WHEEL_DISPLACEMENT] = ks / m2;
+        // The body acceleration is the first output row of the state space: one equation.
+        let space = suspension.state_space();
+        let acceleration_row = space.c.row(BODY_ACCELERATION_ROW);
         for i in 0..WK_STATES {
             for j in 0..WK_STATES {
                 generator[(first + i, first + j)] = self.a[(i, j)];

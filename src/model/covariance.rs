@@ -9,7 +9,7 @@
 use super::comfort::{WkFilter, WK_STATES};
 use super::parameters::{RoadParameters, SuspensionParameters};
 use super::road::RoadProfile;
-use super::suspension::{BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY};
+use super::suspension::{BODY_ACCELERATION_ROW, SUSPENSION_DEFLECTION_ROW, TIRE_DYNAMIC_LOAD_ROW};
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
 const ROAD: usize = 4;
@@ -63,24 +63,19 @@ impl RoadResponse {
 
     /// Row vectors giving `[a, d, F, zg, aw]` from `q`.
     pub fn output_rows(&self) -> [SVector<f64, STATES>; 5] {
-        let p = &self.suspension;
-        let (m2, ks, c, kw) = (
-            p.sprung_mass_kg,
-            p.suspension_stiffness_n_per_m,
-            p.damping_n_s_per_m,
-            p.tire_stiffness_n_per_m,
-        );
-        let mut acceleration = SVector::zeros();
-        acceleration[BODY_VELOCITY] = -c / m2;
-        acceleration[WHEEL_VELOCITY] = c / m2;
-        acceleration[BODY_DISPLACEMENT] = -ks / m2;
-        acceleration[WHEEL_DISPLACEMENT] = ks / m2;
-        let mut deflection = SVector::zeros();
-        deflection[BODY_DISPLACEMENT] = 1.0;
-        deflection[WHEEL_DISPLACEMENT] = -1.0;
-        let mut load = SVector::zeros();
-        load[WHEEL_DISPLACEMENT] = kw;
-        load[ROAD] = -kw;
+        // The suspension outputs are the state space's `C` and `D`: one place for each equation.
+        let space = self.suspension.state_space();
+        let suspension_row = |output: usize| {
+            let mut row = SVector::zeros();
+            for (j, coefficient) in space.c.row(output).iter().enumerate() {
+                row[j] = *coefficient;
+            }
+            row[ROAD] = space.d[output];
+            row
+        };
+        let acceleration = suspension_row(BODY_ACCELERATION_ROW);
+        let deflection = suspension_row(SUSPENSION_DEFLECTION_ROW);
+        let load = suspension_row(TIRE_DYNAMIC_LOAD_ROW);
         let mut road = SVector::zeros();
         road[ROAD] = 1.0;
         let mut weighted = SVector::zeros();

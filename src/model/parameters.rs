@@ -273,20 +273,6 @@ impl BumpParameters {
     pub fn is_active(&self) -> bool {
         self.height_m != 0.0 && self.length_m > 0.0
     }
-
-    /// Height of the bump at a position along the road, m.
-    pub fn height_at(&self, position_m: f64) -> f64 {
-        if !self.is_active() {
-            return 0.0;
-        }
-        let along = position_m - self.start_m;
-        if (0.0..self.length_m).contains(&along) {
-            let phase = std::f64::consts::TAU * along / self.length_m;
-            0.5 * self.height_m * (1.0 - phase.cos())
-        } else {
-            0.0
-        }
-    }
 }
 
 /// The generated road (docs/DESIGN.md, "The road generator").

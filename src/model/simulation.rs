@@ -641,12 +641,6 @@ impl Simulation {
         self.observe_state().weighted_acceleration
     }
 
-    /// The road displacement in effect: `zg_input_m` for the external road, else the
-    /// generated road (with the bump) under the wheel.
-    pub fn road_displacement(&self, zg_input_m: f64) -> f64 {
-        self.linear_outputs(zg_input_m).road_displacement
-    }
-
     /// The linear outputs now; for the external road `zg_input_m` is the current input.
     pub fn linear_outputs(&self, zg_input_m: f64) -> Outputs {
         match &self.drive {

@@ -22,6 +22,13 @@ pub const WHEEL_DISPLACEMENT: usize = 3;
 /// Number of suspension states.
 pub const STATES: usize = 4;
 
+/// Row of the body acceleration `z2''` in [`StateSpace::c`].
+pub const BODY_ACCELERATION_ROW: usize = 0;
+/// Row of the suspension deflection `z2 - z1`.
+pub const SUSPENSION_DEFLECTION_ROW: usize = 1;
+/// Row of the tire dynamic load `kw (z1 - zg)`.
+pub const TIRE_DYNAMIC_LOAD_ROW: usize = 2;
+
 /// `X' = A X + B zg`, `Y = C X + D zg` with `Y = [z2'', z2 - z1, kw (z1 - zg)]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {
@@ -87,16 +94,6 @@ impl SuspensionParameters {
         -(self.damping_n_s_per_m * relative_velocity
             + self.suspension_stiffness_n_per_m * deflection)
             / self.sprung_mass_kg
-    }
-
-    /// Wheel acceleration `z1''`, m/s², for state `x` on road displacement `zg`.
-    pub fn wheel_acceleration(&self, x: &[f64], road_displacement_m: f64) -> f64 {
-        let relative_velocity = x[BODY_VELOCITY] - x[WHEEL_VELOCITY];
-        let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];
-        (self.damping_n_s_per_m * relative_velocity
-            + self.suspension_stiffness_n_per_m * deflection
-            - self.tire_dynamic_load(x, road_displacement_m))
-            / self.unsprung_mass_kg
     }
 
     /// Suspension deflection `z2 - z1`, m.
