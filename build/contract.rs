@@ -21,13 +21,34 @@ pub struct ScalarVariable {
     pub max: Option<String>,
     pub unit: Option<String>,
     pub description: String,
+    /// How an output is computed (`quantity`: state, sampled or analytic).
+    pub quantity: Option<String>,
+    /// The direct dependencies of an output, by name (`dependsOn`).
+    pub depends_on: Option<String>,
+    /// Their kinds (`dependsOnKind`), one per dependency.
+    pub depends_on_kind: Option<String>,
+    /// The dependencies of an initial unknown, by name (`initiallyDependsOn`).
+    pub initially_depends_on: Option<String>,
 }
 
+/// The attributes of `ScalarVariable` that are this project's, not FMI's: the packaged
+/// modelDescription.xml carries what they say as its ModelStructure instead.
+pub const OWN_ATTRIBUTES: [&str; 4] = [
+    "quantity",
+    "dependsOn",
+    "dependsOnKind",
+    "initiallyDependsOn",
+];
+
+/// The ways an output is computed, and what each needs of the variable.
+pub const QUANTITIES: [&str; 3] = ["state", "sampled", "analytic"];
+
 /// One `Unknown` of `ModelStructure`.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Unknown {
     pub index: usize,
     pub dependencies: Option<Vec<usize>>,
+    pub dependencies_kind: Option<String>,
 }
 
 #[derive(Debug, Default)]
@@ -84,6 +105,7 @@ fn parse_unknown(attrs: &BTreeMap<String, String>) -> Result<Unknown, String> {
     Ok(Unknown {
         index,
         dependencies,
+        dependencies_kind: attrs.get("dependenciesKind").cloned(),
     })
 }
 
@@ -142,6 +164,10 @@ pub fn parse(text: &str) -> Result<Contract, String> {
                     variability: get("variability").unwrap_or_else(|| "continuous".into()),
                     initial: get("initial"),
                     description: get("description").unwrap_or_default(),
+                    quantity: get("quantity"),
+                    depends_on: get("dependsOn"),
+                    depends_on_kind: get("dependsOnKind"),
+                    initially_depends_on: get("initiallyDependsOn"),
                     ..Default::default()
                 });
                 if is_empty {
@@ -180,7 +206,132 @@ pub fn parse(text: &str) -> Result<Contract, String> {
             path.push(name);
         }
     }
+    let declares_by_name = contract.variables.iter().any(|v| {
+        v.depends_on.is_some() || v.initially_depends_on.is_some() || v.quantity.is_some()
+    });
+    if declares_by_name {
+        if !contract.outputs.is_empty() || !contract.initial_unknowns.is_empty() {
+            return Err(
+                "ModelStructure is generated from the variables' dependsOn and initiallyDependsOn: leave it empty (<ModelStructure/>)"
+                    .into(),
+            );
+        }
+        structure_from_names(&mut contract)?;
+    }
     Ok(contract)
+}
+
+/// The ModelStructure that the variables declare by name: Outputs are the outputs and
+/// InitialUnknowns the outputs and calculated parameters, in the order of ModelVariables, so
+/// inserting a variable cannot shift an index.
+fn structure_from_names(contract: &mut Contract) -> Result<(), String> {
+    let index_of: BTreeMap<&str, usize> = contract
+        .variables
+        .iter()
+        .map(|v| (v.name.as_str(), v.index))
+        .collect();
+    let resolve = |owner: &str, attribute: &str, list: &str| -> Result<Vec<usize>, String> {
+        list.split_whitespace()
+            .map(|name| {
+                index_of.get(name).copied().ok_or_else(|| {
+                    format!("{owner}: {attribute} names {name}, which is not a variable")
+                })
+            })
+            .collect()
+    };
+    let mut outputs = Vec::new();
+    let mut initial_unknowns = Vec::new();
+    for v in &contract.variables {
+        let is_output = v.causality == "output";
+        let is_initial = is_output || v.causality == "calculatedParameter";
+        if is_output {
+            let list = v.depends_on.as_deref().ok_or_else(|| {
+                format!("{}: an output must say dependsOn (\"\" for none)", v.name)
+            })?;
+            outputs.push(Unknown {
+                index: v.index,
+                dependencies: Some(resolve(&v.name, "dependsOn", list)?),
+                dependencies_kind: v.depends_on_kind.clone(),
+            });
+        } else if v.depends_on.is_some() || v.depends_on_kind.is_some() {
+            return Err(format!("{}: only outputs have dependsOn", v.name));
+        }
+        if is_initial {
+            let list = v.initially_depends_on.as_deref().ok_or_else(|| {
+                format!(
+                    "{}: an output or calculatedParameter must say initiallyDependsOn (\"\" for none)",
+                    v.name
+                )
+            })?;
+            initial_unknowns.push(Unknown {
+                index: v.index,
+                dependencies: Some(resolve(&v.name, "initiallyDependsOn", list)?),
+                dependencies_kind: None,
+            });
+        } else if v.initially_depends_on.is_some() {
+            return Err(format!(
+                "{}: only outputs and calculated parameters have initiallyDependsOn",
+                v.name
+            ));
+        }
+    }
+    for u in &outputs {
+        if let (Some(deps), Some(kinds)) = (&u.dependencies, &u.dependencies_kind) {
+            if kinds.split_whitespace().count() != deps.len() {
+                return Err(format!(
+                    "{}: dependsOnKind has not one entry per dependency",
+                    contract.variables[u.index - 1].name
+                ));
+            }
+        }
+    }
+    contract.outputs = outputs;
+    contract.initial_unknowns = initial_unknowns;
+    Ok(())
+}
+
+/// The packaged modelDescription.xml: the contract text without this project's own
+/// attributes, with the ModelStructure they declare written out by index.
+pub fn packaged(text: &str, contract: &Contract) -> Result<String, String> {
+    let mut out = text.to_string();
+    for attribute in OWN_ATTRIBUTES {
+        let pattern = format!(" {attribute}=\"");
+        while let Some(at) = out.find(&pattern) {
+            let value_end = out[at + pattern.len()..]
+                .find('"')
+                .ok_or_else(|| format!("an unterminated {attribute} attribute"))?;
+            out.replace_range(at..at + pattern.len() + value_end + 1, "");
+        }
+    }
+    let placeholder = "<ModelStructure/>";
+    if out.matches(placeholder).count() != 1 {
+        return Err(format!(
+            "the contract must hold exactly one {placeholder}, where the generated ModelStructure goes"
+        ));
+    }
+    let mut structure = String::from("<ModelStructure>\n    <Outputs>\n");
+    let write = |structure: &mut String, u: &Unknown| {
+        let deps = u.dependencies.as_deref().unwrap_or_default();
+        let list: Vec<String> = deps.iter().map(usize::to_string).collect();
+        structure.push_str(&format!(
+            "      <Unknown index=\"{}\" dependencies=\"{}\"",
+            u.index,
+            list.join(" ")
+        ));
+        if let Some(kinds) = &u.dependencies_kind {
+            structure.push_str(&format!(" dependenciesKind=\"{kinds}\""));
+        }
+        structure.push_str("/>\n");
+    };
+    for u in &contract.outputs {
+        write(&mut structure, u);
+    }
+    structure.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    for u in &contract.initial_unknowns {
+        write(&mut structure, u);
+    }
+    structure.push_str("    </InitialUnknowns>\n  </ModelStructure>");
+    Ok(out.replace(placeholder, &structure))
 }
 
 fn allowed(causality: &str, variability: &str) -> bool {
@@ -273,7 +424,32 @@ fn check_variable(v: &ScalarVariable) -> Result<(), String> {
             v.name
         ));
     }
+    check_quantity(v)?;
     check_start(v)
+}
+
+/// An output says how it is computed; nothing else does.
+fn check_quantity(v: &ScalarVariable) -> Result<(), String> {
+    match (v.causality.as_str(), v.quantity.as_deref()) {
+        ("output", None) => Err(format!(
+            "{}: an output must say its quantity ({})",
+            v.name,
+            QUANTITIES.join(", ")
+        )),
+        ("output", Some(q)) if !QUANTITIES.contains(&q) => Err(format!(
+            "{}: quantity {q} is none of {}",
+            v.name,
+            QUANTITIES.join(", ")
+        )),
+        ("output", Some("state" | "analytic")) if v.value_type != "Real" => Err(format!(
+            "{}: a {} quantity is Real",
+            v.name,
+            v.quantity.as_deref().unwrap_or_default()
+        )),
+        ("output", _) => Ok(()),
+        (_, Some(_)) => Err(format!("{}: only outputs have a quantity", v.name)),
+        (_, None) => Ok(()),
+    }
 }
 
 /// A start value parses as the variable's type.

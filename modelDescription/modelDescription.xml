@@ -50,192 +50,126 @@
   <DefaultExperiment startTime="0" stopTime="5" stepSize="0.005"/>
 
   <ModelVariables>
-    <!-- 1 --><ScalarVariable name="m1" valueReference="1" causality="parameter" variability="fixed" description="Unsprung (wheel) mass">
+    <ScalarVariable name="m1" valueReference="1" causality="parameter" variability="fixed" description="Unsprung (wheel) mass">
       <Real unit="kg" start="32.5" min="0.001" max="1e6"/></ScalarVariable>
-    <!-- 2 --><ScalarVariable name="m2" valueReference="2" causality="parameter" variability="fixed" description="Sprung (body) mass">
+    <ScalarVariable name="m2" valueReference="2" causality="parameter" variability="fixed" description="Sprung (body) mass">
       <Real unit="kg" start="435" min="0.001" max="1e6"/></ScalarVariable>
-    <!-- 3 --><ScalarVariable name="kw" valueReference="3" causality="parameter" variability="fixed" description="Tire stiffness">
+    <ScalarVariable name="kw" valueReference="3" causality="parameter" variability="fixed" description="Tire stiffness">
       <Real unit="N/m" start="192000" min="0" max="1e9"/></ScalarVariable>
-    <!-- 4 --><ScalarVariable name="ks" valueReference="4" causality="parameter" variability="tunable" description="Suspension stiffness">
+    <ScalarVariable name="ks" valueReference="4" causality="parameter" variability="tunable" description="Suspension stiffness">
       <Real unit="N/m" start="17155.7" min="0" max="1e9"/></ScalarVariable>
-    <!-- 5 --><ScalarVariable name="c" valueReference="5" causality="parameter" variability="tunable" description="Damper coefficient">
+    <ScalarVariable name="c" valueReference="5" causality="parameter" variability="tunable" description="Damper coefficient">
       <Real unit="N.s/m" start="2165.5" min="0" max="1e7"/></ScalarVariable>
-    <!-- 6 --><ScalarVariable name="roadSource" valueReference="20" causality="parameter" variability="fixed" description="Road input: 1 external (input zg), 2 generated (ISO 8608 random road with the bump)">
+    <ScalarVariable name="roadSource" valueReference="20" causality="parameter" variability="fixed" description="Road input: 1 external (input zg), 2 generated (ISO 8608 random road with the bump)">
       <Integer start="2" min="1" max="2"/></ScalarVariable>
-    <!-- 7 --><ScalarVariable name="road.class" valueReference="21" causality="parameter" variability="fixed" description="ISO 8608 road class: 1 A, 2 B, 3 C, 4 D, 5 E, 6 F, 7 G, 8 H, 9 custom (road.GqCustom)">
+    <ScalarVariable name="road.class" valueReference="21" causality="parameter" variability="fixed" description="ISO 8608 road class: 1 A, 2 B, 3 C, 4 D, 5 E, 6 F, 7 G, 8 H, 9 custom (road.GqCustom)">
       <Integer start="2" min="1" max="9"/></ScalarVariable>
-    <!-- 8 --><ScalarVariable name="road.GqCustom" valueReference="10" causality="parameter" variability="fixed" description="Road roughness Gq(n0) used when road.class = 9">
+    <ScalarVariable name="road.GqCustom" valueReference="10" causality="parameter" variability="fixed" description="Road roughness Gq(n0) used when road.class = 9">
       <Real unit="m3" start="64e-6" min="0"/></ScalarVariable>
-    <!-- 9 --><ScalarVariable name="road.Gq" valueReference="11" causality="calculatedParameter" variability="fixed" initial="calculated" description="Road roughness Gq(n0) in effect (ISO 8608:2016 class geometric mean, or road.GqCustom)">
+    <ScalarVariable name="road.Gq" valueReference="11" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="road.class road.GqCustom" description="Road roughness Gq(n0) in effect (ISO 8608:2016 class geometric mean, or road.GqCustom)">
       <Real unit="m3"/></ScalarVariable>
-    <!-- 10 --><ScalarVariable name="road.n0" valueReference="12" causality="parameter" variability="fixed" description="Reference spatial frequency">
+    <ScalarVariable name="road.n0" valueReference="12" causality="parameter" variability="fixed" description="Reference spatial frequency">
       <Real unit="1/m" start="0.1" min="0"/></ScalarVariable>
-    <!-- 11 --><ScalarVariable name="road.n1" valueReference="13" causality="parameter" variability="fixed" description="Lower cut-off spatial frequency of the road filter (0.001 to 10)">
+    <ScalarVariable name="road.n1" valueReference="13" causality="parameter" variability="fixed" description="Lower cut-off spatial frequency of the road filter (0.001 to 10)">
       <Real unit="1/m" start="0.01" min="0.001" max="10"/></ScalarVariable>
-    <!-- 12 --><ScalarVariable name="road.dx" valueReference="14" causality="parameter" variability="fixed" description="Length of one white-noise cell along the road">
+    <ScalarVariable name="road.dx" valueReference="14" causality="parameter" variability="fixed" description="Length of one white-noise cell along the road">
       <Real unit="m" start="0.1" min="0"/></ScalarVariable>
-    <!-- 13 --><ScalarVariable name="road.seed" valueReference="22" causality="parameter" variability="fixed" description="Road realization: the same seed gives the same road">
+    <ScalarVariable name="road.seed" valueReference="22" causality="parameter" variability="fixed" description="Road realization: the same seed gives the same road">
       <Integer start="1"/></ScalarVariable>
-    <!-- 14 --><ScalarVariable name="road.offset" valueReference="15" causality="parameter" variability="fixed" description="Position of this wheel on the road at the start (a rear wheel: minus the wheelbase)">
+    <ScalarVariable name="road.offset" valueReference="15" causality="parameter" variability="fixed" description="Position of this wheel on the road at the start (a rear wheel: minus the wheelbase)">
       <Real unit="m" start="0" min="-1e9" max="1e9"/></ScalarVariable>
-    <!-- 15 --><ScalarVariable name="bump.height" valueReference="16" causality="parameter" variability="fixed" description="Height of the raised-cosine bump (the paper's pulse; 0.01 m is our assumption, the paper gives none)">
+    <ScalarVariable name="bump.height" valueReference="16" causality="parameter" variability="fixed" description="Height of the raised-cosine bump (the paper's pulse; 0.01 m is our assumption, the paper gives none)">
       <Real unit="m" start="0.01"/></ScalarVariable>
-    <!-- 16 --><ScalarVariable name="bump.start" valueReference="17" causality="parameter" variability="fixed" description="Position along the road where the bump begins">
+    <ScalarVariable name="bump.start" valueReference="17" causality="parameter" variability="fixed" description="Position along the road where the bump begins">
       <Real unit="m" start="20"/></ScalarVariable>
-    <!-- 17 --><ScalarVariable name="bump.length" valueReference="18" causality="parameter" variability="fixed" description="Length of the bump along the road">
+    <ScalarVariable name="bump.length" valueReference="18" causality="parameter" variability="fixed" description="Length of the bump along the road">
       <Real unit="m" start="10" min="0"/></ScalarVariable>
-    <!-- 18 --><ScalarVariable name="zg" valueReference="30" causality="input" variability="continuous" description="Road displacement under the tire, used when roadSource = 1, held over each step">
+    <ScalarVariable name="zg" valueReference="30" causality="input" variability="continuous" description="Road displacement under the tire, used when roadSource = 1, held over each step">
       <Real unit="m" start="0"/></ScalarVariable>
-    <!-- 19 --><ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" description="Vehicle speed, 0 to 1000 m/s, held over each step">
+    <ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" description="Vehicle speed, 0 to 1000 m/s, held over each step">
       <Real unit="m/s" start="20" min="0" max="1000"/></ScalarVariable>
-    <!-- 20 --><ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" description="Body (sprung mass) vertical acceleration z2''">
+    <ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Body (sprung mass) vertical acceleration z2''">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 21 --><ScalarVariable name="suspensionDeflection" valueReference="41" causality="output" variability="continuous" initial="calculated" description="Suspension deflection z2 - z1">
+    <ScalarVariable name="suspensionDeflection" valueReference="41" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Suspension deflection z2 - z1">
       <Real unit="m"/></ScalarVariable>
-    <!-- 22 --><ScalarVariable name="tireDynamicLoad" valueReference="42" causality="output" variability="continuous" initial="calculated" description="Tire dynamic load kw (z1 - zg)">
+    <ScalarVariable name="tireDynamicLoad" valueReference="42" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="zg" dependsOnKind="fixed" initiallyDependsOn="" description="Tire dynamic load kw (z1 - zg)">
       <Real unit="N"/></ScalarVariable>
-    <!-- 23 --><ScalarVariable name="roadDisplacement" valueReference="43" causality="output" variability="continuous" initial="calculated" description="Road displacement zg in effect (the input or the generated road)">
+    <ScalarVariable name="roadDisplacement" valueReference="43" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="zg" dependsOnKind="constant" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Road displacement zg in effect (the input or the generated road)">
       <Real unit="m"/></ScalarVariable>
-    <!-- 24 --><ScalarVariable name="z1" valueReference="44" causality="output" variability="continuous" initial="calculated" description="Wheel (unsprung mass) displacement">
+    <ScalarVariable name="z1" valueReference="44" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Wheel (unsprung mass) displacement">
       <Real unit="m"/></ScalarVariable>
-    <!-- 25 --><ScalarVariable name="z2" valueReference="45" causality="output" variability="continuous" initial="calculated" description="Body (sprung mass) displacement">
+    <ScalarVariable name="z2" valueReference="45" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Body (sprung mass) displacement">
       <Real unit="m"/></ScalarVariable>
-    <!-- 26 --><ScalarVariable name="v1" valueReference="46" causality="output" variability="continuous" initial="calculated" description="Wheel (unsprung mass) velocity">
+    <ScalarVariable name="v1" valueReference="46" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Wheel (unsprung mass) velocity">
       <Real unit="m/s"/></ScalarVariable>
-    <!-- 27 --><ScalarVariable name="v2" valueReference="47" causality="output" variability="continuous" initial="calculated" description="Body (sprung mass) velocity">
+    <ScalarVariable name="v2" valueReference="47" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Body (sprung mass) velocity">
       <Real unit="m/s"/></ScalarVariable>
-    <!-- 28 --><ScalarVariable name="roadPosition" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Position of the wheel on the road: road.offset plus the distance travelled">
+    <ScalarVariable name="roadPosition" valueReference="48" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="road.offset" description="Position of the wheel on the road: road.offset plus the distance travelled">
       <Real unit="m"/></ScalarVariable>
-    <!-- 29 --><ScalarVariable name="stats.interval" valueReference="50" causality="parameter" variability="fixed" description="Sampling interval of the running statistics and comfort measures, on the FMU's own time grid (the paper's 0.005 s)">
+    <ScalarVariable name="stats.interval" valueReference="50" causality="parameter" variability="fixed" description="Sampling interval of the running statistics and comfort measures, on the FMU's own time grid (the paper's 0.005 s)">
       <Real unit="s" start="0.005" min="1e-6"/></ScalarVariable>
-    <!-- 30 --><ScalarVariable name="stats.start" valueReference="51" causality="parameter" variability="fixed" description="Time of the first statistics sample">
+    <ScalarVariable name="stats.start" valueReference="51" causality="parameter" variability="fixed" description="Time of the first statistics sample">
       <Real unit="s" start="0"/></ScalarVariable>
-    <!-- 31 --><ScalarVariable name="suspension.travelLimit" valueReference="52" causality="parameter" variability="fixed" description="Suspension travel limit for suspension.limitHits (0.08 m: our assumption)">
+    <ScalarVariable name="suspension.travelLimit" valueReference="52" causality="parameter" variability="fixed" description="Suspension travel limit for suspension.limitHits (0.08 m: our assumption)">
       <Real unit="m" start="0.08" min="0"/></ScalarVariable>
-    <!-- 32 --><ScalarVariable name="tire.staticLoad" valueReference="53" causality="calculatedParameter" variability="fixed" initial="calculated" description="Static tire load (m1 + m2) g, g = 9.80665 m/s2">
+    <ScalarVariable name="tire.staticLoad" valueReference="53" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="m1 m2" description="Static tire load (m1 + m2) g, g = 9.80665 m/s2">
       <Real unit="N"/></ScalarVariable>
-    <!-- 33 --><ScalarVariable name="stats.bodyAcceleration.mean" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Mean of |body acceleration| over the samples so far">
+    <ScalarVariable name="stats.bodyAcceleration.mean" valueReference="60" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Mean of |body acceleration| over the samples so far">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 34 --><ScalarVariable name="stats.bodyAcceleration.std" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Standard deviation (n - 1) of |body acceleration| over the samples so far">
+    <ScalarVariable name="stats.bodyAcceleration.std" valueReference="61" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Standard deviation (n - 1) of |body acceleration| over the samples so far">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 35 --><ScalarVariable name="stats.bodyAcceleration.max" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Maximum of |body acceleration| over the samples so far">
+    <ScalarVariable name="stats.bodyAcceleration.max" valueReference="62" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Maximum of |body acceleration| over the samples so far">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 36 --><ScalarVariable name="stats.bodyAcceleration.rms" valueReference="63" causality="output" variability="continuous" initial="calculated" description="RMS of body acceleration over the samples so far">
+    <ScalarVariable name="stats.bodyAcceleration.rms" valueReference="63" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="RMS of body acceleration over the samples so far">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 37 --><ScalarVariable name="stats.suspensionDeflection.mean" valueReference="64" causality="output" variability="continuous" initial="calculated" description="Mean of |suspension deflection| over the samples so far">
+    <ScalarVariable name="stats.suspensionDeflection.mean" valueReference="64" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Mean of |suspension deflection| over the samples so far">
       <Real unit="m"/></ScalarVariable>
-    <!-- 38 --><ScalarVariable name="stats.suspensionDeflection.std" valueReference="65" causality="output" variability="continuous" initial="calculated" description="Standard deviation (n - 1) of |suspension deflection| over the samples so far">
+    <ScalarVariable name="stats.suspensionDeflection.std" valueReference="65" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Standard deviation (n - 1) of |suspension deflection| over the samples so far">
       <Real unit="m"/></ScalarVariable>
-    <!-- 39 --><ScalarVariable name="stats.suspensionDeflection.max" valueReference="66" causality="output" variability="continuous" initial="calculated" description="Maximum of |suspension deflection| over the samples so far">
+    <ScalarVariable name="stats.suspensionDeflection.max" valueReference="66" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Maximum of |suspension deflection| over the samples so far">
       <Real unit="m"/></ScalarVariable>
-    <!-- 40 --><ScalarVariable name="stats.suspensionDeflection.rms" valueReference="67" causality="output" variability="continuous" initial="calculated" description="RMS of suspension deflection over the samples so far">
+    <ScalarVariable name="stats.suspensionDeflection.rms" valueReference="67" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="RMS of suspension deflection over the samples so far">
       <Real unit="m"/></ScalarVariable>
-    <!-- 41 --><ScalarVariable name="stats.tireDynamicLoad.mean" valueReference="68" causality="output" variability="continuous" initial="calculated" description="Mean of |tire dynamic load| over the samples so far">
+    <ScalarVariable name="stats.tireDynamicLoad.mean" valueReference="68" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Mean of |tire dynamic load| over the samples so far">
       <Real unit="N"/></ScalarVariable>
-    <!-- 42 --><ScalarVariable name="stats.tireDynamicLoad.std" valueReference="69" causality="output" variability="continuous" initial="calculated" description="Standard deviation (n - 1) of |tire dynamic load| over the samples so far">
+    <ScalarVariable name="stats.tireDynamicLoad.std" valueReference="69" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Standard deviation (n - 1) of |tire dynamic load| over the samples so far">
       <Real unit="N"/></ScalarVariable>
-    <!-- 43 --><ScalarVariable name="stats.tireDynamicLoad.max" valueReference="70" causality="output" variability="continuous" initial="calculated" description="Maximum of |tire dynamic load| over the samples so far">
+    <ScalarVariable name="stats.tireDynamicLoad.max" valueReference="70" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Maximum of |tire dynamic load| over the samples so far">
       <Real unit="N"/></ScalarVariable>
-    <!-- 44 --><ScalarVariable name="stats.tireDynamicLoad.rms" valueReference="71" causality="output" variability="continuous" initial="calculated" description="RMS of tire dynamic load over the samples so far">
+    <ScalarVariable name="stats.tireDynamicLoad.rms" valueReference="71" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="RMS of tire dynamic load over the samples so far">
       <Real unit="N"/></ScalarVariable>
-    <!-- 45 --><ScalarVariable name="stats.sampleCount" valueReference="72" causality="output" variability="discrete" initial="calculated" description="Number of statistics samples taken so far">
+    <ScalarVariable name="stats.sampleCount" valueReference="72" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of statistics samples taken so far">
       <Integer/></ScalarVariable>
-    <!-- 46 --><ScalarVariable name="comfort.weightedAcceleration" valueReference="73" causality="output" variability="continuous" initial="calculated" description="Body acceleration weighted by ISO 2631-1 Wk (vertical, seated)">
+    <ScalarVariable name="comfort.weightedAcceleration" valueReference="73" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Body acceleration weighted by ISO 2631-1 Wk (vertical, seated)">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 47 --><ScalarVariable name="comfort.weightedRms" valueReference="74" causality="output" variability="continuous" initial="calculated" description="ISO 2631-1 frequency-weighted RMS acceleration aw over the samples so far">
+    <ScalarVariable name="comfort.weightedRms" valueReference="74" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 frequency-weighted RMS acceleration aw over the samples so far">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 48 --><ScalarVariable name="comfort.vdv" valueReference="75" causality="output" variability="continuous" initial="calculated" description="ISO 2631-1 vibration dose value (sum of aw^4 dt over the samples)^(1/4)">
+    <ScalarVariable name="comfort.vdv" valueReference="75" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 vibration dose value (sum of aw^4 dt over the samples)^(1/4)">
       <Real unit="m/s1.75"/></ScalarVariable>
-    <!-- 49 --><ScalarVariable name="comfort.class" valueReference="76" causality="output" variability="discrete" initial="calculated" description="ISO 2631-1 Annex C comfort band of comfort.weightedRms: 1 below 0.315 m/s2 (not uncomfortable), 2 below 0.63, 3 below 1.0, 4 below 1.6, 5 below 2.5, 6 at or above 2.5 (extremely uncomfortable)">
+    <ScalarVariable name="comfort.class" valueReference="76" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 Annex C comfort band of comfort.weightedRms: 1 below 0.315 m/s2 (not uncomfortable), 2 below 0.63, 3 below 1.0, 4 below 1.6, 5 below 2.5, 6 at or above 2.5 (extremely uncomfortable)">
       <Integer min="1" max="6"/></ScalarVariable>
-    <!-- 50 --><ScalarVariable name="analytic.bodyAccelerationRms" valueReference="80" causality="output" variability="continuous" initial="calculated" description="Stationary RMS body acceleration on the generated road (continuous white noise, no bump), from the Lyapunov equation">
+    <ScalarVariable name="analytic.bodyAccelerationRms" valueReference="80" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS body acceleration on the generated road (continuous white noise, no bump), from the Lyapunov equation">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 51 --><ScalarVariable name="analytic.suspensionDeflectionRms" valueReference="81" causality="output" variability="continuous" initial="calculated" description="Stationary RMS suspension deflection on the generated road">
+    <ScalarVariable name="analytic.suspensionDeflectionRms" valueReference="81" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS suspension deflection on the generated road">
       <Real unit="m"/></ScalarVariable>
-    <!-- 52 --><ScalarVariable name="analytic.tireDynamicLoadRms" valueReference="82" causality="output" variability="continuous" initial="calculated" description="Stationary RMS tire dynamic load on the generated road">
+    <ScalarVariable name="analytic.tireDynamicLoadRms" valueReference="82" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS tire dynamic load on the generated road">
       <Real unit="N"/></ScalarVariable>
-    <!-- 53 --><ScalarVariable name="analytic.roadRms" valueReference="83" causality="output" variability="continuous" initial="calculated" description="Stationary RMS of the generated road">
+    <ScalarVariable name="analytic.roadRms" valueReference="83" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS of the generated road">
       <Real unit="m"/></ScalarVariable>
-    <!-- 54 --><ScalarVariable name="analytic.weightedRms" valueReference="84" causality="output" variability="continuous" initial="calculated" description="Stationary ISO 2631-1 weighted RMS body acceleration on the generated road">
+    <ScalarVariable name="analytic.weightedRms" valueReference="84" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary ISO 2631-1 weighted RMS body acceleration on the generated road">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 55 --><ScalarVariable name="tire.liftOffCount" valueReference="85" causality="output" variability="discrete" initial="calculated" description="Number of times the tire left the road (tireDynamicLoad above tire.staticLoad) at a statistics sample">
+    <ScalarVariable name="tire.liftOffCount" valueReference="85" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of times the tire left the road (tireDynamicLoad above tire.staticLoad) at a statistics sample">
       <Integer/></ScalarVariable>
-    <!-- 56 --><ScalarVariable name="suspension.limitHits" valueReference="86" causality="output" variability="discrete" initial="calculated" description="Number of times |suspensionDeflection| went beyond suspension.travelLimit at a statistics sample">
+    <ScalarVariable name="suspension.limitHits" valueReference="86" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of times |suspensionDeflection| went beyond suspension.travelLimit at a statistics sample">
       <Integer/></ScalarVariable>
   </ModelVariables>
 
-  <ModelStructure>
-    <Outputs>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies="18" dependenciesKind="fixed"/>
-      <Unknown index="23" dependencies="18" dependenciesKind="constant"/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="19" dependenciesKind="dependent"/>
-      <Unknown index="51" dependencies="19" dependenciesKind="dependent"/>
-      <Unknown index="52" dependencies="19" dependenciesKind="dependent"/>
-      <Unknown index="53" dependencies="19" dependenciesKind="dependent"/>
-      <Unknown index="54" dependencies="19" dependenciesKind="dependent"/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="9" dependencies="7 8"/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies="6 7 8 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="24" dependencies="6 7 8 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="25" dependencies="6 7 8 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies="14"/>
-      <Unknown index="32" dependencies="1 2"/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 7 8 10 11 12 19"/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-    </InitialUnknowns>
-  </ModelStructure>
+  <!-- build.rs writes the ModelStructure from the variables: Outputs lists every output with
+       its dependsOn (the inputs it depends on directly, by name; dependsOnKind as FMI's
+       dependenciesKind), InitialUnknowns every output and calculatedParameter with its
+       initiallyDependsOn. The attributes quantity (how an output is computed: "state", linear
+       in the model's state; "sampled", from the statistics; "analytic", from the stationary
+       covariance), dependsOn, dependsOnKind and initiallyDependsOn are this project's and do not
+       reach the packaged file. -->
+  <ModelStructure/>
 </fmiModelDescription>

@@ -85,6 +85,19 @@ pub struct Variable {
     pub unit: &'static str,
 }
 
+/// How an output is computed: its binding to the model, generated from its `quantity`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// Linear in the state (and the road): has time derivatives and a feedthrough of `zg`.
+    State(crate::model::outputs::Signal),
+    /// A Real of the statistics, changing only at samples.
+    SampledReal(crate::model::outputs::SampledReal),
+    /// An Integer of the statistics, changing only at samples.
+    SampledInteger(crate::model::outputs::SampledInteger),
+    /// Of the stationary covariance: depends on the parameters and the speed only.
+    Analytic(crate::model::outputs::Analytic),
+}
+
 include!(concat!(env!("OUT_DIR"), "/contract.rs"));
 
 /// The variable with this value reference and base type, if the contract has one.

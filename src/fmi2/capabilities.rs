@@ -4,13 +4,14 @@
 //! handling is in `exports.rs`.
 
 use super::instance::{CallResult, Failure, Instance};
-use super::settings::{instantaneous_output, Settings};
+use super::settings::Settings;
 use super::state::FmiState;
 use super::types::fmi2Status;
-use crate::contract::{self, vr, Causality, ValueType};
+use crate::contract::{self, vr, Causality, Quantity, ValueType};
 use crate::model::codec::{Reader, Writer};
+use crate::model::comfort::{WkFilter, WK_STATES};
 use crate::model::covariance::analytic_rms_speed_derivative;
-use crate::model::{RoadSource, Simulation};
+use crate::model::{RoadSource, Simulation, View};
 
 /// Marks a live saved state.
 pub const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
@@ -334,7 +335,7 @@ impl Instance {
             .simulation
             .as_ref()
             .ok_or_else(|| Failure::error("no outputs before initialization"))?;
-        let (first, second) = simulation.output_derivatives(speed, input);
+        let (first, second) = simulation.derivative_views(speed, input);
         for ((&value_reference, &order), value) in
             value_references.iter().zip(orders).zip(values.iter_mut())
         {
@@ -354,8 +355,10 @@ impl Instance {
             let derivatives = if order == 1 { &first } else { &second };
             // Statistics change only at samples and the analytic values only with the
             // parameters and the speed: zero between them.
-            *value =
-                instantaneous_output(value_reference).map_or(0.0, |signal| derivatives.get(signal));
+            *value = match contract::quantity(value_reference) {
+                Some(Quantity::State(signal)) => signal.of(derivatives),
+                _ => 0.0,
+            };
         }
         Ok(fmi2Status::fmi2OK)
     }
@@ -389,7 +392,7 @@ impl Instance {
         }
         let initializing = self.state == FmiState::InitializationMode;
         let external = self.settings.road_source() == RoadSource::External;
-        let kw = self.settings.suspension.tire_stiffness_n_per_m;
+        let wk = WkFilter::iso_2631();
         let speed_derivative = if speed_seed != 0.0 {
             analytic_rms_speed_derivative(
                 &self.settings.suspension,
@@ -409,39 +412,32 @@ impl Instance {
                     variable.name
                 )));
             }
-            // d/d zg: the external road feeds the tire load and the road output directly;
-            // in initialization mode the equilibrium start follows zg too.
-            let d_zg = if !external {
-                0.0
-            } else {
-                match unknown {
-                    vr::ROAD_DISPLACEMENT => 1.0,
-                    vr::TIRE_DYNAMIC_LOAD if !initializing => -kw,
-                    vr::Z1 | vr::Z2 if initializing => 1.0,
-                    _ => 0.0,
+            let quantity = contract::quantity(unknown);
+            // d/d zg: the external road's feedthrough, a state output evaluated on a unit
+            // road; in initialization mode the equilibrium start (z1 = z2 = zg) follows it too.
+            let d_zg = match quantity {
+                Some(Quantity::State(signal)) if external => {
+                    let start = if initializing { 1.0 } else { 0.0 };
+                    signal.of(&View {
+                        suspension: &self.settings.suspension,
+                        wk: &wk,
+                        x: [0.0, start, 0.0, start],
+                        w: [0.0; WK_STATES],
+                        road_m: 1.0,
+                        road_position_m: 0.0,
+                    })
                 }
+                _ => 0.0,
             };
-            let d_speed = match unknown {
-                vr::ANALYTIC_BODY_ACCELERATION_RMS
-                | vr::ANALYTIC_SUSPENSION_DEFLECTION_RMS
-                | vr::ANALYTIC_TIRE_DYNAMIC_LOAD_RMS
-                | vr::ANALYTIC_ROAD_RMS
-                | vr::ANALYTIC_WEIGHTED_RMS
-                    if speed_seed != 0.0 =>
-                {
+            let d_speed = match quantity {
+                Some(Quantity::Analytic(analytic)) if speed_seed != 0.0 => {
                     let d = speed_derivative.ok_or_else(|| {
                         Failure::error(format!(
                             "d {}/d speed does not exist at speed 0 (the RMS grows like the square root of the speed)",
                             variable.name
                         ))
                     })?;
-                    match unknown {
-                        vr::ANALYTIC_BODY_ACCELERATION_RMS => d.body_acceleration,
-                        vr::ANALYTIC_SUSPENSION_DEFLECTION_RMS => d.suspension_deflection,
-                        vr::ANALYTIC_TIRE_DYNAMIC_LOAD_RMS => d.tire_dynamic_load,
-                        vr::ANALYTIC_ROAD_RMS => d.road_displacement,
-                        _ => d.weighted_acceleration,
-                    }
+                    analytic.of(&d)
                 }
                 _ => 0.0,
             };

@@ -2,10 +2,10 @@
 //! Rust; the C ABI in `exports.rs` reaches it only through `boundary.rs`.
 
 use super::logging::{Category, Logger};
-use super::settings::{instantaneous_output, Settings};
+use super::settings::Settings;
 use super::state::FmiState;
 use super::types::fmi2Status;
-use crate::contract::{self, vr, Causality, ValueType, Variability, Variable};
+use crate::contract::{self, vr, Causality, Quantity, ValueType, Variability, Variable};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
 use crate::model::parameters::{require_finite, require_speed, ParameterError};
 use crate::model::{
@@ -358,18 +358,18 @@ impl Instance {
     /// `fmi2GetReal`.
     #[inline]
     pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
-        // The call a master makes every step: instantaneous outputs after a step.
+        // The call a master makes every step: state outputs after a step.
         if let (FmiState::StepComplete, Some(simulation)) = (self.state, &self.simulation) {
-            let zg = self.settings.zg_m;
+            let view = simulation.view(self.settings.zg_m);
             let mut all = true;
             for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
-                match instantaneous_output(value_reference) {
-                    Some(signal) => {
-                        *value = simulation.signal(signal, zg);
+                match contract::quantity(value_reference) {
+                    Some(Quantity::State(signal)) => {
+                        *value = signal.of(&view);
                         // A value that is not finite is refused, by the general path.
                         all &= value.is_finite();
                     }
-                    None => {
+                    _ => {
                         all = false;
                         break;
                     }
@@ -386,58 +386,20 @@ impl Instance {
     #[inline(never)]
     fn get_real_checked(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
-            // The outputs a master reads every step: each computes only itself.
-            if let Some(signal) = instantaneous_output(value_reference) {
-                let zg = self.settings.zg_m;
-                *value = self.current_simulation()?.signal(signal, zg);
-                continue;
-            }
-            let variable = self.variable(value_reference, ValueType::Real)?;
-            if variable.causality != Causality::Output {
-                *value = self.settings.real(value_reference).ok_or_else(|| {
-                    Failure::error(format!("{} has no value here", variable.name))
-                })?;
-                continue;
-            }
-            if matches!(
-                value_reference,
-                vr::ANALYTIC_BODY_ACCELERATION_RMS
-                    | vr::ANALYTIC_SUSPENSION_DEFLECTION_RMS
-                    | vr::ANALYTIC_TIRE_DYNAMIC_LOAD_RMS
-                    | vr::ANALYTIC_ROAD_RMS
-                    | vr::ANALYTIC_WEIGHTED_RMS
-            ) {
-                let rms = self.analytic();
-                *value = match value_reference {
-                    vr::ANALYTIC_BODY_ACCELERATION_RMS => rms.body_acceleration,
-                    vr::ANALYTIC_SUSPENSION_DEFLECTION_RMS => rms.suspension_deflection,
-                    vr::ANALYTIC_TIRE_DYNAMIC_LOAD_RMS => rms.tire_dynamic_load,
-                    vr::ANALYTIC_ROAD_RMS => rms.road_displacement,
-                    _ => rms.weighted_acceleration,
-                };
-                continue;
-            }
-            let stats = self.current_simulation()?.statistics();
-            *value = match value_reference {
-                vr::STATS_BODY_ACCELERATION_MEAN => stats.body_acceleration.mean_abs(),
-                vr::STATS_BODY_ACCELERATION_STD => stats.body_acceleration.std_abs(),
-                vr::STATS_BODY_ACCELERATION_MAX => stats.body_acceleration.max_abs(),
-                vr::STATS_BODY_ACCELERATION_RMS => stats.body_acceleration.rms(),
-                vr::STATS_SUSPENSION_DEFLECTION_MEAN => stats.suspension_deflection.mean_abs(),
-                vr::STATS_SUSPENSION_DEFLECTION_STD => stats.suspension_deflection.std_abs(),
-                vr::STATS_SUSPENSION_DEFLECTION_MAX => stats.suspension_deflection.max_abs(),
-                vr::STATS_SUSPENSION_DEFLECTION_RMS => stats.suspension_deflection.rms(),
-                vr::STATS_TIRE_DYNAMIC_LOAD_MEAN => stats.tire_dynamic_load.mean_abs(),
-                vr::STATS_TIRE_DYNAMIC_LOAD_STD => stats.tire_dynamic_load.std_abs(),
-                vr::STATS_TIRE_DYNAMIC_LOAD_MAX => stats.tire_dynamic_load.max_abs(),
-                vr::STATS_TIRE_DYNAMIC_LOAD_RMS => stats.tire_dynamic_load.rms(),
-                vr::COMFORT_WEIGHTED_RMS => stats.weighted_rms(),
-                vr::COMFORT_VDV => stats.vibration_dose_value(),
-                _ => {
-                    return Err(Failure::error(format!(
-                        "output {} is declared but not computed",
-                        variable.name
-                    )))
+            *value = match contract::quantity(value_reference) {
+                Some(Quantity::State(signal)) => {
+                    let zg = self.settings.zg_m;
+                    signal.of(&self.current_simulation()?.view(zg))
+                }
+                Some(Quantity::SampledReal(sampled)) => {
+                    sampled.of(self.current_simulation()?.statistics())
+                }
+                Some(Quantity::Analytic(analytic)) => analytic.of(&self.analytic()),
+                Some(Quantity::SampledInteger(_)) | None => {
+                    let variable = self.variable(value_reference, ValueType::Real)?;
+                    self.settings.real(value_reference).ok_or_else(|| {
+                        Failure::error(format!("{} has no value here", variable.name))
+                    })?
                 }
             };
         }
@@ -464,24 +426,15 @@ impl Instance {
     /// `fmi2GetInteger`.
     pub fn get_integer(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
-            let variable = self.variable(value_reference, ValueType::Integer)?;
-            if variable.causality != Causality::Output {
-                *value = self.settings.integer(value_reference).ok_or_else(|| {
-                    Failure::error(format!("{} has no value here", variable.name))
-                })?;
-                continue;
-            }
-            let stats = self.current_simulation()?.statistics();
-            *value = match value_reference {
-                vr::STATS_SAMPLE_COUNT => i32::try_from(stats.sample_count()).unwrap_or(i32::MAX),
-                vr::COMFORT_CLASS => stats.comfort_class(),
-                vr::TIRE_LIFT_OFF_COUNT => stats.lift_off_count,
-                vr::SUSPENSION_LIMIT_HITS => stats.limit_hits,
+            *value = match contract::quantity(value_reference) {
+                Some(Quantity::SampledInteger(sampled)) => {
+                    sampled.of(self.current_simulation()?.statistics())
+                }
                 _ => {
-                    return Err(Failure::error(format!(
-                        "output {} is declared but not computed",
-                        variable.name
-                    )))
+                    let variable = self.variable(value_reference, ValueType::Integer)?;
+                    self.settings.integer(value_reference).ok_or_else(|| {
+                        Failure::error(format!("{} has no value here", variable.name))
+                    })?
                 }
             };
         }

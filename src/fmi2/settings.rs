@@ -7,7 +7,7 @@ use crate::model::parameters::{
 };
 use crate::model::SamplingPlan;
 use crate::model::{
-    BumpParameters, ParameterError, RoadClass, RoadParameters, RoadSource, Signal, Simulation,
+    BumpParameters, ParameterError, RoadClass, RoadParameters, RoadSource, Simulation,
     SuspensionParameters,
 };
 
@@ -237,23 +237,4 @@ fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> Paramet
         value: f64::from(value),
         requirement: requirement.to_string(),
     }
-}
-
-/// Which of the model's instantaneous outputs (or of their derivatives) a value reference
-/// names; `None` for the outputs that are not instantaneous (statistics, analytic) and for
-/// everything else.
-pub fn instantaneous_output(value_reference: u32) -> Option<Signal> {
-    Some(match value_reference {
-        vr::BODY_ACCELERATION => Signal::BodyAcceleration,
-        vr::SUSPENSION_DEFLECTION => Signal::SuspensionDeflection,
-        vr::TIRE_DYNAMIC_LOAD => Signal::TireDynamicLoad,
-        vr::ROAD_DISPLACEMENT => Signal::RoadDisplacement,
-        vr::Z1 => Signal::WheelDisplacement,
-        vr::Z2 => Signal::BodyDisplacement,
-        vr::V1 => Signal::WheelVelocity,
-        vr::V2 => Signal::BodyVelocity,
-        vr::ROAD_POSITION => Signal::RoadPosition,
-        vr::COMFORT_WEIGHTED_ACCELERATION => Signal::WeightedAcceleration,
-        _ => return None,
-    })
 }

@@ -5,15 +5,17 @@ pub mod codec;
 pub mod comfort;
 pub mod covariance;
 pub mod exact;
+pub mod outputs;
 pub mod parameters;
 pub mod road;
 pub mod simulation;
 pub mod statistics;
 pub mod suspension;
 
+pub use outputs::View;
 pub use parameters::{
     BumpParameters, ParameterError, RoadClass, RoadParameters, SuspensionParameters,
 };
 pub use road::{NoiseStream, RoadProfile, RoadWalker};
-pub use simulation::{Outputs, RoadInput, RoadSource, Signal, Simulation};
+pub use simulation::{Outputs, RoadInput, RoadSource, Simulation};
 pub use statistics::{Events, SamplingPlan, Statistics};

@@ -5,12 +5,11 @@
 use super::codec::{Reader, Writer};
 use super::comfort::{WkFilter, WK_STATES};
 use super::exact::{JumpResponse, TransitionCache, TransitionTable};
+use super::outputs::{self, View};
 use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::road::{RoadProfile, RoadWalker};
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
-use super::suspension::{
-    BODY_DISPLACEMENT, BODY_VELOCITY, STATES, WHEEL_DISPLACEMENT, WHEEL_VELOCITY,
-};
+use super::suspension::{BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::TAU;
 use std::sync::Arc;
@@ -24,8 +23,8 @@ pub enum RoadSource {
     Generated,
 }
 
-/// The model's outputs at one instant (all linear in the augmented state, so they have exact
-/// time derivatives).
+/// What the statistics sample, and a snapshot for tests: the "state" outputs at one instant
+/// (each computed by its function in [`super::outputs`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Outputs {
     /// `z2''`, m/s².
@@ -48,49 +47,6 @@ pub struct Outputs {
     pub road_position: f64,
     /// Wk-weighted body acceleration, m/s².
     pub weighted_acceleration: f64,
-}
-
-/// One of the instantaneous [`Outputs`], to read just that one.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Signal {
-    /// [`Outputs::body_acceleration`].
-    BodyAcceleration,
-    /// [`Outputs::suspension_deflection`].
-    SuspensionDeflection,
-    /// [`Outputs::tire_dynamic_load`].
-    TireDynamicLoad,
-    /// [`Outputs::road_displacement`].
-    RoadDisplacement,
-    /// [`Outputs::z1`].
-    WheelDisplacement,
-    /// [`Outputs::z2`].
-    BodyDisplacement,
-    /// [`Outputs::v1`].
-    WheelVelocity,
-    /// [`Outputs::v2`].
-    BodyVelocity,
-    /// [`Outputs::road_position`].
-    RoadPosition,
-    /// [`Outputs::weighted_acceleration`].
-    WeightedAcceleration,
-}
-
-impl Outputs {
-    /// The value of one signal.
-    pub fn get(&self, signal: Signal) -> f64 {
-        match signal {
-            Signal::BodyAcceleration => self.body_acceleration,
-            Signal::SuspensionDeflection => self.suspension_deflection,
-            Signal::TireDynamicLoad => self.tire_dynamic_load,
-            Signal::RoadDisplacement => self.road_displacement,
-            Signal::WheelDisplacement => self.z1,
-            Signal::BodyDisplacement => self.z2,
-            Signal::WheelVelocity => self.v1,
-            Signal::BodyVelocity => self.v2,
-            Signal::RoadPosition => self.road_position,
-            Signal::WeightedAcceleration => self.weighted_acceleration,
-        }
-    }
 }
 
 /// External road: `y = [X, zg, zg', zg'', w]`, the input held, ramped or quadratic over the
@@ -641,79 +597,86 @@ impl Simulation {
         self.observe_state().weighted_acceleration
     }
 
-    /// The linear outputs now; for the external road `zg_input_m` is the current input.
-    pub fn linear_outputs(&self, zg_input_m: f64) -> Outputs {
-        match &self.drive {
-            Drive::External(d) => self.observe(d.y.as_slice(), zg_input_m),
-            Drive::Generated(_) => self.observe_state(),
-        }
-    }
-
-    /// One output now, computing only it; `zg_input_m` as for [`Self::outputs`].
+    /// The state outputs now, for [`super::outputs`]; for the external road `zg_input_m` is
+    /// the current input.
     #[inline]
-    pub fn signal(&self, signal: Signal, zg_input_m: f64) -> f64 {
+    pub fn view(&self, zg_input_m: f64) -> View<'_> {
         let (y, wk_first, road) = match &self.drive {
             Drive::External(d) => (d.y.as_slice(), EXTERNAL_WK, zg_input_m),
             Drive::Generated(d) => (d.y.as_slice(), GENERATED_WK, generated_road(d.y.as_slice())),
         };
-        let p = &self.suspension;
-        match signal {
-            Signal::BodyAcceleration => p.body_acceleration(y),
-            Signal::SuspensionDeflection => p.suspension_deflection(y),
-            Signal::TireDynamicLoad => p.tire_dynamic_load(y, road),
-            Signal::RoadDisplacement => road,
-            Signal::WheelDisplacement => y[WHEEL_DISPLACEMENT],
-            Signal::BodyDisplacement => y[BODY_DISPLACEMENT],
-            Signal::WheelVelocity => y[WHEEL_VELOCITY],
-            Signal::BodyVelocity => y[BODY_VELOCITY],
-            Signal::RoadPosition => self.offset_m + self.distance_m,
-            Signal::WeightedAcceleration => self.wk.output(&y[wk_first..wk_first + WK_STATES]),
-        }
+        let position = self.offset_m + self.distance_m;
+        view_in(&self.suspension, &self.wk, y, wk_first, road, position)
     }
 
     /// The outputs now; `zg_input_m` is the current input (used by the external road only).
     pub fn outputs(&self, zg_input_m: f64) -> Outputs {
+        let y = self.state();
+        let road = match &self.drive {
+            Drive::External(_) => zg_input_m,
+            Drive::Generated(_) => generated_road(y),
+        };
         Outputs {
             road_position: self.offset_m + self.distance_m,
-            ..self.linear_outputs(zg_input_m)
+            ..self.observe(y, road)
         }
     }
 
-    /// Exact first and second time derivatives of the linear outputs now, for the interval
-    /// ahead (right-sided): at `speed_m_per_s`, with the external road following `input`
-    /// and the generated road in its current cell.
-    pub fn output_derivatives(&self, speed_m_per_s: f64, input: RoadInput) -> (Outputs, Outputs) {
+    /// Views of the exact first and second time derivatives of the state now, for the interval
+    /// ahead (right-sided): at `speed_m_per_s`, with the external road following `input` and
+    /// the generated road in its current cell. The state outputs evaluated on them are their
+    /// derivatives.
+    pub fn derivative_views(&self, speed_m_per_s: f64, input: RoadInput) -> (View<'_>, View<'_>) {
+        let (p, wk) = (&self.suspension, &self.wk);
         match &self.drive {
             Drive::External(d) => {
                 let mut y = d.y;
                 y[EXTERNAL_ROAD] = input.displacement_m;
                 y[EXTERNAL_ROAD_RATE] = input.rate_m_per_s;
                 y[EXTERNAL_ROAD_ACCELERATION] = input.acceleration_m_per_s2;
-                let m = external_generator(&self.suspension, &self.wk);
+                let m = external_generator(p, wk);
                 let first = m * y;
                 let second = m * first;
                 (
-                    self.observe(first.as_slice(), first[EXTERNAL_ROAD]),
-                    self.observe(second.as_slice(), second[EXTERNAL_ROAD]),
+                    view_in(
+                        p,
+                        wk,
+                        first.as_slice(),
+                        EXTERNAL_WK,
+                        first[EXTERNAL_ROAD],
+                        speed_m_per_s,
+                    ),
+                    view_in(
+                        p,
+                        wk,
+                        second.as_slice(),
+                        EXTERNAL_WK,
+                        second[EXTERNAL_ROAD],
+                        0.0,
+                    ),
                 )
             }
             Drive::Generated(d) => {
-                let m = GeneratedDrive::generator(
-                    &d.profile,
-                    &d.bump,
-                    &self.suspension,
-                    &self.wk,
-                    speed_m_per_s,
-                );
+                let m = GeneratedDrive::generator(&d.profile, &d.bump, p, wk, speed_m_per_s);
                 let first = m * d.y;
                 let second = m * first;
-                let rate = Outputs {
-                    road_position: speed_m_per_s,
-                    ..self.observe(first.as_slice(), self.road_of(first.as_slice()))
-                };
                 (
-                    rate,
-                    self.observe(second.as_slice(), self.road_of(second.as_slice())),
+                    view_in(
+                        p,
+                        wk,
+                        first.as_slice(),
+                        GENERATED_WK,
+                        generated_road(first.as_slice()),
+                        speed_m_per_s,
+                    ),
+                    view_in(
+                        p,
+                        wk,
+                        second.as_slice(),
+                        GENERATED_WK,
+                        generated_road(second.as_slice()),
+                        0.0,
+                    ),
                 )
             }
         }
@@ -859,8 +822,28 @@ enum StepShape {
     MeetsBumpEdge,
 }
 
-/// The linear outputs of an augmented state `y` (or of its time derivative) on the road
-/// displacement `zg`, with the comfort filter's states from `wk_first`.
+/// The view of an augmented state `y` (or of its time derivative) on the road displacement
+/// `zg`, with the comfort filter's states from `wk_first`.
+#[inline]
+fn view_in<'a>(
+    suspension: &'a SuspensionParameters,
+    wk: &'a WkFilter,
+    y: &[f64],
+    wk_first: usize,
+    zg: f64,
+    road_position_m: f64,
+) -> View<'a> {
+    View {
+        suspension,
+        wk,
+        x: std::array::from_fn(|i| y[i]),
+        w: std::array::from_fn(|i| y[wk_first + i]),
+        road_m: zg,
+        road_position_m,
+    }
+}
+
+/// The linear outputs of an augmented state `y` (see [`view_in`]).
 #[inline]
 fn observe_in(
     p: &SuspensionParameters,
@@ -869,16 +852,17 @@ fn observe_in(
     wk_first: usize,
     zg: f64,
 ) -> Outputs {
+    let view = view_in(p, wk, y, wk_first, zg, 0.0);
     Outputs {
-        body_acceleration: p.body_acceleration(y),
-        suspension_deflection: p.suspension_deflection(y),
-        tire_dynamic_load: p.tire_dynamic_load(y, zg),
-        road_displacement: zg,
-        z1: y[WHEEL_DISPLACEMENT],
-        z2: y[BODY_DISPLACEMENT],
-        v1: y[WHEEL_VELOCITY],
-        v2: y[BODY_VELOCITY],
-        weighted_acceleration: wk.output(&y[wk_first..wk_first + WK_STATES]),
+        body_acceleration: outputs::body_acceleration(&view),
+        suspension_deflection: outputs::suspension_deflection(&view),
+        tire_dynamic_load: outputs::tire_dynamic_load(&view),
+        road_displacement: outputs::road_displacement(&view),
+        z1: outputs::z1(&view),
+        z2: outputs::z2(&view),
+        v1: outputs::v1(&view),
+        v2: outputs::v2(&view),
+        weighted_acceleration: outputs::comfort_weighted_acceleration(&view),
         road_position: 0.0,
     }
 }

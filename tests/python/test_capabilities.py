@@ -145,9 +145,13 @@ def test_directional_derivatives_are_exact_and_agree_with_the_model_structure(ma
     assert generated.slave.getDirectionalDerivative([vr("tireDynamicLoad")], [vr("zg")], [1.0]) == [0.0]
 
 
-def test_output_derivatives_equal_finite_differences_of_a_fine_run(make_instance):
+@pytest.mark.parametrize("road_source", [2, 1])
+def test_output_derivatives_equal_finite_differences_of_a_fine_run(make_instance, road_source):
     names = ["bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "roadDisplacement", "z1", "v2", "roadPosition", "comfort.weightedAcceleration"]
-    fmu = make_instance({"speed": 17.0})
+    fmu = make_instance({"speed": 17.0, "roadSource": road_source})
+    if road_source == 1:
+        # Off equilibrium on the external road: a step in zg, held.
+        fmu.set_by_name("zg", 0.02)
     record(fmu, 333, 0.003)
     refs = [fmu.vr(n) for n in names]
     first = np.array(fmu.slave.getRealOutputDerivatives(refs, [1] * len(refs)))
