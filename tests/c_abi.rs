@@ -235,7 +235,9 @@ fn bad_values_are_refused_by_name_and_value_and_the_previous_value_kept() {
     assert_eq!((api().fmi2EnterInitializationMode)(fmu.component), OK);
     for (reference, value, needles) in cases {
         let before = fmu.get(reference);
-        fmu.assert_refused(fmu.set_real(reference, value), needles);
+        // Whichever check refuses it, the message names the exact C function.
+        let needles = [needles, &["fmi2SetReal: "]].concat();
+        fmu.assert_refused(fmu.set_real(reference, value), &needles);
         assert_eq!(
             fmu.get(reference).to_bits(),
             before.to_bits(),
@@ -252,15 +254,18 @@ fn bad_values_are_refused_by_name_and_value_and_the_previous_value_kept() {
     assert_eq!(fmu.get(vr::KS), 17_155.7);
     fmu.assert_refused(fmu.set_integer(vr::ROAD_SOURCE, 3), &["roadSource", "3"]);
     fmu.assert_refused(fmu.set_integer(vr::ROAD_CLASS, 0), &["road.class", "0"]);
-    fmu.assert_refused(fmu.set_real(9999, 1.0), &["unknown value reference 9999"]);
+    fmu.assert_refused(
+        fmu.set_real(9999, 1.0),
+        &["fmi2SetReal: unknown value reference 9999"],
+    );
     fmu.assert_refused(
         fmu.set_real(vr::ROAD_SOURCE, 1.0),
-        &["roadSource", "Integer"],
+        &["fmi2SetReal: ", "roadSource", "Integer"],
     );
     let mut flag = 0;
     fmu.assert_refused(
         (api().fmi2GetBoolean)(fmu.component, &vr::M1, 1, &mut flag),
-        &["m1"],
+        &["fmi2GetBoolean: ", "m1"],
     );
     // The instance stays usable: correct the value and go on.
     assert_eq!(fmu.set_real(vr::M2, 400.0), OK);

@@ -111,11 +111,8 @@ fn report_failure(instance: &mut Instance, function: Function, failure: Failure)
     } else {
         Category::Warning
     };
-    let message = if failure.message.starts_with("fmi2") {
-        failure.message
-    } else {
-        format!("{}: {}", function.name(), failure.message)
-    };
+    // Every refusal reads "<the C function>: <why>", whichever check fired.
+    let message = format!("{}: {}", function.name(), failure.message);
     instance.logger.log(failure.status, category, &message);
     failure.status
 }

@@ -18,7 +18,7 @@ pub const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
 /// First bytes of a serialized state.
 const SERIAL_MAGIC: &[u8; 8] = b"QCARSTAT";
 /// Version of the serialized layout; bumped whenever the payload changes.
-pub const SERIAL_FORMAT_VERSION: u32 = 1;
+pub const SERIAL_FORMAT_VERSION: u32 = 2;
 
 /// Everything that determines an instance's future. `repr(C)` keeps the mark first.
 #[derive(Debug, Clone)]
@@ -57,59 +57,36 @@ fn state_from_code(code: u8) -> Result<FmiState, String> {
     })
 }
 
+/// The parameters and inputs, in the order of the contract: what a saved state holds of the
+/// settings. Walking the contract, a new parameter cannot be left out of a saved state.
+fn saved_settings() -> impl Iterator<Item = &'static contract::Variable> {
+    contract::VARIABLES
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
+}
+
 fn encode_settings(w: &mut Writer, s: &Settings) {
-    let p = &s.suspension;
-    w.f64s(&[
-        p.unsprung_mass_kg,
-        p.sprung_mass_kg,
-        p.tire_stiffness_n_per_m,
-        p.suspension_stiffness_n_per_m,
-        p.damping_n_s_per_m,
-    ]);
-    w.i32(s.road_source);
-    w.i32(s.road_class);
-    w.i32(s.road.seed);
-    w.f64s(&[
-        s.road_gq_custom_m3,
-        s.road.reference_frequency_per_m,
-        s.road.cutoff_frequency_per_m,
-        s.road.cell_length_m,
-        s.road.offset_m,
-        s.bump.height_m,
-        s.bump.start_m,
-        s.bump.length_m,
-        s.stats_interval_s,
-        s.stats_start_s,
-        s.travel_limit_m,
-        s.zg_m,
-        s.speed_m_per_s,
-    ]);
+    for v in saved_settings() {
+        // Every parameter and input has a slot (tested); a missing one would be written as a
+        // value that decoding refuses, never as a silently wrong number.
+        match v.value_type {
+            ValueType::Integer => w.i32(s.integer(v.value_reference).unwrap_or(i32::MIN)),
+            _ => w.f64(s.real(v.value_reference).unwrap_or(f64::NAN)),
+        }
+    }
 }
 
 fn decode_settings(r: &mut Reader) -> Result<Settings, String> {
     let mut s = Settings::default();
-    let p = &mut s.suspension;
-    p.unsprung_mass_kg = r.finite("m1")?;
-    p.sprung_mass_kg = r.finite("m2")?;
-    p.tire_stiffness_n_per_m = r.finite("kw")?;
-    p.suspension_stiffness_n_per_m = r.finite("ks")?;
-    p.damping_n_s_per_m = r.finite("c")?;
-    s.road_source = r.i32("roadSource")?;
-    s.road_class = r.i32("road.class")?;
-    s.road.seed = r.i32("road.seed")?;
-    s.road_gq_custom_m3 = r.finite("road.GqCustom")?;
-    s.road.reference_frequency_per_m = r.finite("road.n0")?;
-    s.road.cutoff_frequency_per_m = r.finite("road.n1")?;
-    s.road.cell_length_m = r.finite("road.dx")?;
-    s.road.offset_m = r.finite("road.offset")?;
-    s.bump.height_m = r.finite("bump.height")?;
-    s.bump.start_m = r.finite("bump.start")?;
-    s.bump.length_m = r.finite("bump.length")?;
-    s.stats_interval_s = r.finite("stats.interval")?;
-    s.stats_start_s = r.finite("stats.start")?;
-    s.travel_limit_m = r.finite("suspension.travelLimit")?;
-    s.zg_m = r.finite("zg")?;
-    s.speed_m_per_s = r.finite("speed")?;
+    for v in saved_settings() {
+        let stored = match v.value_type {
+            ValueType::Integer => s.set_integer(v.value_reference, r.i32(v.name)?),
+            _ => s.set_real(v.value_reference, r.finite(v.name)?),
+        };
+        if !stored {
+            return Err(format!("{} has no place in this build's settings", v.name));
+        }
+    }
     s.validate_values().map_err(|e| e.to_string())?;
     Ok(s)
 }

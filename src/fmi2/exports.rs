@@ -221,7 +221,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Function::GetValues, |instance| {
+    with_instance(c, Function::GetReal, |instance| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, value) = unsafe {
             (
@@ -244,7 +244,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, Function::GetValues, |instance| {
+    with_instance(c, Function::GetInteger, |instance| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, value) = unsafe {
             (
@@ -267,7 +267,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Function::GetValues, |instance| {
+    with_instance(c, Function::GetBoolean, |instance| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, _) = unsafe {
             (
@@ -290,7 +290,7 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    with_instance(c, Function::GetValues, |instance| {
+    with_instance(c, Function::GetString, |instance| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, _) = unsafe {
             (
@@ -313,7 +313,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Function::SetValues, |instance| {
+    with_instance(c, Function::SetReal, |instance| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, value) = unsafe {
             (
@@ -336,7 +336,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, Function::SetValues, |instance| {
+    with_instance(c, Function::SetInteger, |instance| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, value) = unsafe {
             (
@@ -359,7 +359,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Function::SetValues, |instance| {
+    with_instance(c, Function::SetBoolean, |instance| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, _) = unsafe {
             (
@@ -382,7 +382,7 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    with_instance(c, Function::SetValues, |instance| {
+    with_instance(c, Function::SetString, |instance| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, _) = unsafe {
             (
@@ -428,7 +428,7 @@ unsafe fn saved_state<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, Failure
 /// `state` must point to an `fmi2FMUstate` (NULL or a previous state).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Function::FmuState, |instance| {
+    with_instance(c, Function::GetFMUstate, |instance| {
         // SAFETY: the importer's writable pointer.
         let _ = unsafe { output_value(state, "FMUstate")? };
         // SAFETY: checked non-NULL above.
@@ -443,7 +443,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
 /// `state` must be a state from `fmi2GetFMUstate` or `fmi2DeSerializeFMUstate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Function::FmuState, |instance| {
+    with_instance(c, Function::SetFMUstate, |instance| {
         // SAFETY: the importer's state pointer, mark-checked.
         let saved = unsafe { saved_state(state)? }.clone();
         instance.restore(&saved)
@@ -459,7 +459,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, Function::FmuState, |_| {
+    with_instance(c, Function::FreeFMUstate, |_| {
         // SAFETY: the importer's writable pointer.
         let slot = unsafe { output_value(state, "FMUstate")? };
         if slot.is_null() {
@@ -492,7 +492,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    with_instance(c, Function::FmuState, |_| {
+    with_instance(c, Function::SerializedFMUstateSize, |_| {
         // SAFETY: the importer's pointers, checked.
         let (saved, size) = unsafe { (saved_state(state)?, output_value(size, "size")?) };
         *size = saved.serialize().len();
@@ -511,12 +511,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with_instance(c, Function::FmuState, |_| {
+    with_instance(c, Function::SerializeFMUstate, |_| {
         // SAFETY: the importer's state pointer, mark-checked.
         let serialized = unsafe { saved_state(state)? }.serialize();
         if size < serialized.len() {
             return Err(Failure::error(format!(
-                "fmi2SerializeFMUstate: size = {size} refused: the state needs {} bytes (fmi2SerializedFMUstateSize)",
+                "size = {size} refused: the state needs {} bytes (fmi2SerializedFMUstateSize)",
                 serialized.len()
             )));
         }
@@ -539,7 +539,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, Function::FmuState, |_| {
+    with_instance(c, Function::DeSerializeFMUstate, |_| {
         // SAFETY: the importer's buffer and writable state pointer.
         let (input, _) = unsafe {
             (
@@ -547,9 +547,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 output_value(state, "FMUstate")?,
             )
         };
-        let saved = SavedState::deserialize(input).map_err(|e| {
-            Failure::error(format!("fmi2DeSerializeFMUstate: {e}; nothing changed"))
-        })?;
+        let saved = SavedState::deserialize(input)
+            .map_err(|e| Failure::error(format!("{e}; nothing changed")))?;
         // SAFETY: checked non-NULL above.
         unsafe { store_state(state, saved) };
         Ok(fmi2Status::fmi2OK)
@@ -571,7 +570,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     seed: *const fmi2Real,
     sensitivity: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Function::DirectionalDerivative, |instance| {
+    with_instance(c, Function::GetDirectionalDerivative, |instance| {
         // SAFETY: the importer's arrays.
         let (unknowns, knowns, seed, sensitivity) = unsafe {
             (
@@ -597,7 +596,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Function::SetInputDerivatives, |instance| {
+    with_instance(c, Function::SetRealInputDerivatives, |instance| {
         // SAFETY: the importer's arrays.
         let (vr, order, value) = unsafe {
             (
@@ -622,7 +621,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Function::GetOutputDerivatives, |instance| {
+    with_instance(c, Function::GetRealOutputDerivatives, |instance| {
         // SAFETY: the importer's arrays.
         let (vr, order, value) = unsafe {
             (
@@ -668,7 +667,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
         // SAFETY: the importer's writable value.
         let _ = unsafe { output_value(value, "value")? };
         Err(Failure::discard(format!(
-            "fmi2GetStatus: status kind {kind} is not available: steps complete synchronously, none is pending"
+            "status kind {kind} is not available: steps complete synchronously, none is pending"
         )))
     })
 }
@@ -683,7 +682,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Function::GetStatus, |instance| {
+    with_instance(c, Function::GetRealStatus, |instance| {
         // SAFETY: the importer's writable value.
         let value = unsafe { output_value(value, "value")? };
         if kind == FMI2_LAST_SUCCESSFUL_TIME {
@@ -691,7 +690,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
             Ok(fmi2Status::fmi2OK)
         } else {
             Err(Failure::discard(format!(
-                "fmi2GetRealStatus: status kind {kind} is not a Real status (only fmi2LastSuccessfulTime = {FMI2_LAST_SUCCESSFUL_TIME} is)"
+                "status kind {kind} is not a Real status (only fmi2LastSuccessfulTime = {FMI2_LAST_SUCCESSFUL_TIME} is)"
             )))
         }
     })
@@ -707,11 +706,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, Function::GetStatus, |_| {
+    with_instance(c, Function::GetIntegerStatus, |_| {
         // SAFETY: the importer's writable value.
         let _ = unsafe { output_value(value, "value")? };
         Err(Failure::discard(format!(
-            "fmi2GetIntegerStatus: status kind {kind} is not available: FMI 2.0 defines no Integer status"
+            "status kind {kind} is not available: FMI 2.0 defines no Integer status"
         )))
     })
 }
@@ -726,7 +725,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Function::GetStatus, |_| {
+    with_instance(c, Function::GetBooleanStatus, |_| {
         // SAFETY: the importer's writable value.
         let value = unsafe { output_value(value, "value")? };
         if kind == FMI2_TERMINATED {
@@ -734,7 +733,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
             Ok(fmi2Status::fmi2OK)
         } else {
             Err(Failure::discard(format!(
-                "fmi2GetBooleanStatus: status kind {kind} is not a Boolean status (only fmi2Terminated = {FMI2_TERMINATED} is)"
+                "status kind {kind} is not a Boolean status (only fmi2Terminated = {FMI2_TERMINATED} is)"
             )))
         }
     })
@@ -750,11 +749,11 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    with_instance(c, Function::GetStatus, |_| {
+    with_instance(c, Function::GetStringStatus, |_| {
         // SAFETY: the importer's writable value.
         let _ = unsafe { output_value(value, "value")? };
         Err(Failure::discard(format!(
-            "fmi2GetStringStatus: status kind {kind} is not available: no step is ever pending"
+            "status kind {kind} is not available: no step is ever pending"
         )))
     })
 }

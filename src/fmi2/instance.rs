@@ -126,13 +126,13 @@ impl Instance {
     pub fn setup_experiment(&mut self, start_s: f64, stop_s: Option<f64>) -> CallResult {
         if !start_s.is_finite() {
             return Err(Failure::error(format!(
-                "fmi2SetupExperiment: startTime = {start_s} refused: must be a finite number"
+                "startTime = {start_s} refused: must be a finite number"
             )));
         }
         if let Some(stop) = stop_s {
             if !(stop.is_finite() && stop >= start_s) {
                 return Err(Failure::error(format!(
-                    "fmi2SetupExperiment: stopTime = {stop} refused: must be finite and at least startTime = {start_s}"
+                    "stopTime = {stop} refused: must be finite and at least startTime = {start_s}"
                 )));
             }
         }
@@ -153,16 +153,14 @@ impl Instance {
     /// `fmi2ExitInitializationMode`: checks every value together, then starts the model in
     /// static equilibrium on the road under the wheel.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        self.settings.validate_all().map_err(|e| {
-            Failure::error(format!(
-                "fmi2ExitInitializationMode: {e}; still in initialization mode"
-            ))
-        })?;
+        self.settings
+            .validate_all()
+            .map_err(|e| Failure::error(format!("{e}; still in initialization mode")))?;
         self.simulation = Some(self.settings.build_simulation(self.time_s));
         self.simulation_is_stale = false;
         self.state = FmiState::StepComplete;
         self.info(&format!(
-            "fmi2ExitInitializationMode: initialized at t = {} s on the {} road",
+            "initialized at t = {} s on the {} road",
             self.time_s,
             match self.settings.road_source() {
                 RoadSource::External => "external",
@@ -281,18 +279,17 @@ impl Instance {
             if variable.causality == Causality::Input {
                 // The inputs' own rules; checked here so that the common per-step call does
                 // not re-check every parameter.
-                check_input(value_reference, value).map_err(|e| {
-                    Failure::error(format!("fmi2SetReal: {e}; the previous value is kept"))
-                })?;
+                check_input(value_reference, value)
+                    .map_err(|e| Failure::error(format!("{e}; the previous value is kept")))?;
             } else {
                 parameters_changed = true;
             }
             candidate.set_real(value_reference, value);
         }
         if parameters_changed {
-            candidate.validate_values().map_err(|e| {
-                Failure::error(format!("fmi2SetReal: {e}; the previous value is kept"))
-            })?;
+            candidate
+                .validate_values()
+                .map_err(|e| Failure::error(format!("{e}; the previous value is kept")))?;
         }
         self.commit(candidate, parameters_changed);
         Ok(fmi2Status::fmi2OK)
@@ -306,9 +303,9 @@ impl Instance {
             self.check_settable(variable)?;
             candidate.set_integer(value_reference, value);
         }
-        candidate.validate_values().map_err(|e| {
-            Failure::error(format!("fmi2SetInteger: {e}; the previous value is kept"))
-        })?;
+        candidate
+            .validate_values()
+            .map_err(|e| Failure::error(format!("{e}; the previous value is kept")))?;
         self.commit(candidate, !value_references.is_empty());
         Ok(fmi2Status::fmi2OK)
     }
@@ -419,7 +416,7 @@ impl Instance {
     fn not_finite(&self, value_reference: u32, value: f64) -> Failure {
         let name = contract::find(value_reference, ValueType::Real).map_or("a Real", |v| v.name);
         Failure::error(format!(
-            "fmi2GetReal: {name} = {value} is not finite: the model's state has left the range of floating point (a restored state with extreme contents, or extreme inputs); reset the instance or restore a valid state"
+            "{name} = {value} is not finite: the model's state has left the range of floating point (a restored state with extreme contents, or extreme inputs); reset the instance or restore a valid state"
         ))
     }
 
@@ -468,7 +465,7 @@ impl Instance {
         let simulation = self
             .simulation
             .as_mut()
-            .ok_or_else(|| Failure::error("fmi2DoStep: not initialized"))?;
+            .ok_or_else(|| Failure::error("not initialized"))?;
         let events = simulation.step(step_s, self.settings.speed_m_per_s, input);
         if events != Events::default() {
             self.warn_about(events);
@@ -490,16 +487,16 @@ impl Instance {
     fn refuse_step(&self, communication_point_s: f64, step_s: f64, tolerance: f64) -> Failure {
         Failure::error(if !(step_s.is_finite() && step_s > 0.0) {
             format!(
-                "fmi2DoStep: communicationStepSize = {step_s} refused: must be a finite number greater than 0"
+                "communicationStepSize = {step_s} refused: must be a finite number greater than 0"
             )
         } else if !(communication_point_s - self.time_s).abs().le(&tolerance) {
             format!(
-                "fmi2DoStep: currentCommunicationPoint = {communication_point_s} s does not match the FMU's time {} s",
+                "currentCommunicationPoint = {communication_point_s} s does not match the FMU's time {} s",
                 self.time_s
             )
         } else {
             format!(
-                "fmi2DoStep: a step of {step_s} s from {communication_point_s} s would pass stopTime = {} s",
+                "a step of {step_s} s from {communication_point_s} s would pass stopTime = {} s",
                 self.stop_time_s.unwrap_or(f64::NAN)
             )
         })

@@ -238,3 +238,34 @@ fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> Paramet
         requirement: requirement.to_string(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contract::{Causality, ValueType};
+
+    #[test]
+    fn every_parameter_and_input_has_a_slot_and_calculated_parameters_a_value() {
+        let settings = Settings::default();
+        for v in VARIABLES {
+            let has_value = match v.value_type {
+                ValueType::Integer => settings.integer(v.value_reference).is_some(),
+                _ => settings.real(v.value_reference).is_some(),
+            };
+            let mut copy = settings;
+            let settable = match v.value_type {
+                ValueType::Integer => copy.set_integer(v.value_reference, 1),
+                _ => copy.set_real(v.value_reference, 1.0),
+            };
+            match v.causality {
+                Causality::Parameter | Causality::Input => {
+                    assert!(has_value && settable, "{} has no slot in Settings", v.name)
+                }
+                Causality::CalculatedParameter => {
+                    assert!(has_value && !settable, "{} is not computed", v.name)
+                }
+                _ => assert!(!has_value && !settable, "{} is not a setting", v.name),
+            }
+        }
+    }
+}

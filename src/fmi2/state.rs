@@ -34,7 +34,8 @@ impl FmiState {
 
 use FmiState::*;
 
-/// Every function that takes an instance, with the states the standard allows it in.
+/// Every function that takes an instance, named as in C, with the states the standard allows
+/// it in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Function {
     /// `fmi2SetDebugLogging`.
@@ -49,24 +50,54 @@ pub enum Function {
     Terminate,
     /// `fmi2Reset`.
     Reset,
-    /// `fmi2GetReal` and its siblings.
-    GetValues,
-    /// `fmi2SetReal` and its siblings.
-    SetValues,
-    /// `fmi2GetFMUstate`, `fmi2SetFMUstate`, `fmi2FreeFMUstate` and serialization.
-    FmuState,
+    /// `fmi2GetReal`.
+    GetReal,
+    /// `fmi2GetInteger`.
+    GetInteger,
+    /// `fmi2GetBoolean`.
+    GetBoolean,
+    /// `fmi2GetString`.
+    GetString,
+    /// `fmi2SetReal`.
+    SetReal,
+    /// `fmi2SetInteger`.
+    SetInteger,
+    /// `fmi2SetBoolean`.
+    SetBoolean,
+    /// `fmi2SetString`.
+    SetString,
+    /// `fmi2GetFMUstate`.
+    GetFMUstate,
+    /// `fmi2SetFMUstate`.
+    SetFMUstate,
+    /// `fmi2FreeFMUstate`.
+    FreeFMUstate,
+    /// `fmi2SerializedFMUstateSize`.
+    SerializedFMUstateSize,
+    /// `fmi2SerializeFMUstate`.
+    SerializeFMUstate,
+    /// `fmi2DeSerializeFMUstate`.
+    DeSerializeFMUstate,
     /// `fmi2GetDirectionalDerivative`.
-    DirectionalDerivative,
+    GetDirectionalDerivative,
     /// `fmi2SetRealInputDerivatives`.
-    SetInputDerivatives,
+    SetRealInputDerivatives,
     /// `fmi2GetRealOutputDerivatives`.
-    GetOutputDerivatives,
+    GetRealOutputDerivatives,
     /// `fmi2DoStep`.
     DoStep,
     /// `fmi2CancelStep`.
     CancelStep,
-    /// `fmi2GetStatus` and its siblings.
+    /// `fmi2GetStatus`.
     GetStatus,
+    /// `fmi2GetRealStatus`.
+    GetRealStatus,
+    /// `fmi2GetIntegerStatus`.
+    GetIntegerStatus,
+    /// `fmi2GetBooleanStatus`.
+    GetBooleanStatus,
+    /// `fmi2GetStringStatus`.
+    GetStringStatus,
 }
 
 impl Function {
@@ -79,15 +110,30 @@ impl Function {
             Function::ExitInitializationMode => "fmi2ExitInitializationMode",
             Function::Terminate => "fmi2Terminate",
             Function::Reset => "fmi2Reset",
-            Function::GetValues => "fmi2Get*",
-            Function::SetValues => "fmi2Set*",
-            Function::FmuState => "FMU state",
-            Function::DirectionalDerivative => "fmi2GetDirectionalDerivative",
-            Function::SetInputDerivatives => "fmi2SetRealInputDerivatives",
-            Function::GetOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Function::GetReal => "fmi2GetReal",
+            Function::GetInteger => "fmi2GetInteger",
+            Function::GetBoolean => "fmi2GetBoolean",
+            Function::GetString => "fmi2GetString",
+            Function::SetReal => "fmi2SetReal",
+            Function::SetInteger => "fmi2SetInteger",
+            Function::SetBoolean => "fmi2SetBoolean",
+            Function::SetString => "fmi2SetString",
+            Function::GetFMUstate => "fmi2GetFMUstate",
+            Function::SetFMUstate => "fmi2SetFMUstate",
+            Function::FreeFMUstate => "fmi2FreeFMUstate",
+            Function::SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
+            Function::SerializeFMUstate => "fmi2SerializeFMUstate",
+            Function::DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
+            Function::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Function::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Function::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
             Function::DoStep => "fmi2DoStep",
             Function::CancelStep => "fmi2CancelStep",
-            Function::GetStatus => "fmi2Get*Status",
+            Function::GetStatus => "fmi2GetStatus",
+            Function::GetRealStatus => "fmi2GetRealStatus",
+            Function::GetIntegerStatus => "fmi2GetIntegerStatus",
+            Function::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Function::GetStringStatus => "fmi2GetStringStatus",
         }
     }
 
@@ -95,7 +141,7 @@ impl Function {
     /// so "step in progress" and "step canceled" never occur).
     pub fn allowed_in(self) -> &'static [FmiState] {
         match self {
-            Function::SetDebugLogging => &[
+            Function::SetDebugLogging | Function::Reset => &[
                 Instantiated,
                 InitializationMode,
                 StepComplete,
@@ -106,31 +152,40 @@ impl Function {
             Function::SetupExperiment | Function::EnterInitializationMode => &[Instantiated],
             Function::ExitInitializationMode => &[InitializationMode],
             Function::Terminate => &[StepComplete, StepFailed],
-            Function::Reset => &[
-                Instantiated,
-                InitializationMode,
-                StepComplete,
-                StepFailed,
-                Terminated,
-                Fatal,
-            ],
-            Function::GetValues | Function::DirectionalDerivative => {
+            Function::GetReal
+            | Function::GetInteger
+            | Function::GetBoolean
+            | Function::GetString
+            | Function::GetDirectionalDerivative => {
                 &[InitializationMode, StepComplete, StepFailed, Terminated]
             }
-            Function::SetValues | Function::SetInputDerivatives => {
+            Function::SetReal
+            | Function::SetInteger
+            | Function::SetBoolean
+            | Function::SetString
+            | Function::SetRealInputDerivatives => {
                 &[Instantiated, InitializationMode, StepComplete]
             }
-            Function::FmuState => &[
+            Function::GetFMUstate
+            | Function::SetFMUstate
+            | Function::FreeFMUstate
+            | Function::SerializedFMUstateSize
+            | Function::SerializeFMUstate
+            | Function::DeSerializeFMUstate => &[
                 Instantiated,
                 InitializationMode,
                 StepComplete,
                 StepFailed,
                 Terminated,
             ],
-            Function::GetOutputDerivatives => &[StepComplete, StepFailed, Terminated],
+            Function::GetRealOutputDerivatives => &[StepComplete, StepFailed, Terminated],
             Function::DoStep => &[StepComplete],
             Function::CancelStep => &[],
-            Function::GetStatus => &[StepComplete, StepFailed, Terminated],
+            Function::GetStatus
+            | Function::GetRealStatus
+            | Function::GetIntegerStatus
+            | Function::GetBooleanStatus
+            | Function::GetStringStatus => &[StepComplete, StepFailed, Terminated],
         }
     }
 }
