@@ -3,9 +3,9 @@
 //! a logged message, and catches any panic (returning `fmi2Fatal`) so that none crosses into
 //! the importer. No panic hook is installed: that would be process-wide.
 
-use super::capabilities::{SavedState, STATE_MAGIC};
 use super::instance::{CallResult, Failure, Instance, MAGIC};
 use super::logging::Category;
+use super::saved_state::{SavedState, STATE_MAGIC};
 use super::state::{FmiState, Function};
 use super::types::{fmi2Component, fmi2Status};
 use std::any::Any;
@@ -27,7 +27,8 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> String {
 
 /// Whether `pointer` is non-NULL, aligned, and starts with `mark`: instances and saved states
 /// are `repr(C)` with their mark as the first field, so a stray pointer is refused before
-/// anything else in it is trusted.
+/// anything else in it is trusted. For a pointer already freed this is a heuristic: the mark
+/// was cleared before the free, but the memory may since hold anything.
 ///
 /// # Safety
 /// `pointer` must be NULL or point to at least 8 readable bytes.
@@ -59,12 +60,16 @@ pub unsafe fn live_saved_state(state: *mut std::ffi::c_void) -> Option<*mut Save
 
 /// Runs `body` on the instance behind `component` if `function` is allowed in its state;
 /// logs any refusal and maps it to its status; catches panics.
-pub(crate) fn with_instance(
+///
+/// # Safety
+/// `component` must be NULL or a pointer returned by `fmi2Instantiate` (one freed since is
+/// refused by its cleared mark, a heuristic: see [`carries_mark`]).
+pub(crate) unsafe fn with_instance(
     component: fmi2Component,
     function: Function,
     body: impl FnOnce(&mut Instance) -> CallResult,
 ) -> fmi2Status {
-    // SAFETY: the importer passes back what fmi2Instantiate returned (or NULL, refused here).
+    // SAFETY: forwarded contract; NULL and unmarked pointers are refused here.
     let Some(pointer) = (unsafe { live_instance(component) }) else {
         return fmi2Status::fmi2Error;
     };

@@ -38,7 +38,9 @@ pub struct Logger {
     enabled: Vec<bool>,
 }
 
-// The environment pointer is the importer's; we only hand it back to its own callback.
+// SAFETY: the environment pointer is the importer's and never dereferenced here: it is only
+// handed back to the importer's own callback, and one instance is never called from two
+// threads at once (FMI 2.0, section 2.1.5).
 unsafe impl Send for Logger {}
 
 /// Makes a message safe to hand to a printf-style logger: no `%` (a fullwidth percent sign

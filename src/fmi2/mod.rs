@@ -1,12 +1,19 @@
 //! The FMI 2.0 Co-Simulation C ABI: the exported functions, the instance and its state
 //! machine, logging through the importer's callback, and the one boundary (`boundary.rs`)
 //! that checks pointers and catches panics. All `unsafe` code of the crate lives here.
+//!
+//! The rule for exports: a function that takes a pointer from the importer (an instance, a
+//! state, an array, a string) is `unsafe extern "C"`, with its safety contract in a comment;
+//! only `fmi2GetTypesPlatform` and `fmi2GetVersion` are safe.
+
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub mod boundary;
-pub mod capabilities;
+pub mod derivatives;
 pub mod exports;
 pub mod instance;
 pub mod logging;
+pub mod saved_state;
 pub mod settings;
 pub mod state;
 pub mod types;

@@ -1,6 +1,8 @@
 //! The physics, in pure Rust with no FFI: validated parameters, the quarter-car state space,
 //! exact stepping by matrix exponential, and the ISO 8608 road generator.
 
+#![forbid(unsafe_code)]
+
 pub mod codec;
 pub mod comfort;
 pub mod covariance;

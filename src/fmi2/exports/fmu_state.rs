@@ -1,0 +1,184 @@
+//! FMU state: get, set, free, serialize and deserialize.
+
+use crate::fmi2::boundary::{
+    input_slice, live_saved_state, output_slice, output_value, with_instance,
+};
+use crate::fmi2::instance::{Failure, Instance};
+use crate::fmi2::saved_state::SavedState;
+use crate::fmi2::state::Function;
+use crate::fmi2::types::*;
+
+/// Stores `saved` where `state` points: over a live saved state there, else in a new one.
+///
+/// # Safety
+/// `state` must be a valid pointer to an `fmi2FMUstate` (checked non-NULL by the caller).
+unsafe fn store_state(state: *mut fmi2FMUstate, saved: SavedState) {
+    // SAFETY: `state` is writable; a previous value is reused only if it carries the mark.
+    unsafe {
+        match live_saved_state(*state) {
+            Some(existing) => *existing = saved,
+            None => *state = Box::into_raw(Box::new(saved)) as fmi2FMUstate,
+        }
+    }
+}
+
+/// The live saved state behind `state`, or a refusal.
+///
+/// # Safety
+/// As for `live_saved_state`.
+unsafe fn saved_state<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, Failure> {
+    // SAFETY: forwarded contract; the mark is checked first.
+    match unsafe { live_saved_state(state) } {
+        // SAFETY: a live state of ours, not freed while the importer holds it.
+        Some(pointer) => Ok(unsafe { &*pointer }),
+        None => Err(Failure::error(
+            "the FMU state is NULL or not one made by this FMU (fmi2GetFMUstate or fmi2DeSerializeFMUstate)",
+        )),
+    }
+}
+
+/// `fmi2GetFMUstate`: saves everything that determines the future.
+///
+/// # Safety
+/// `state` must point to an `fmi2FMUstate` (NULL or a previous state).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's writable pointer.
+        let _ = unsafe { output_value(state, "FMUstate")? };
+        // SAFETY: checked non-NULL above.
+        unsafe { store_state(state, instance.save()) };
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::GetFMUstate, body) }
+}
+
+/// `fmi2SetFMUstate`: restores a saved state, bit for bit.
+///
+/// # Safety
+/// `state` must be a state from `fmi2GetFMUstate` or `fmi2DeSerializeFMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's state pointer, mark-checked.
+        let saved = unsafe { saved_state(state)? }.clone();
+        instance.restore(&saved)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::SetFMUstate, body) }
+}
+
+/// `fmi2FreeFMUstate`: frees a saved state and sets the pointer to NULL.
+///
+/// # Safety
+/// `state` must point to an `fmi2FMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let body = |_: &mut Instance| {
+        // SAFETY: the importer's writable pointer.
+        let slot = unsafe { output_value(state, "FMUstate")? };
+        if slot.is_null() {
+            return Ok(fmi2Status::fmi2OK);
+        }
+        // SAFETY: the importer's state pointer, mark-checked.
+        match unsafe { live_saved_state(*slot) } {
+            // SAFETY: a live state of ours: the mark is cleared before its box is dropped.
+            Some(pointer) => unsafe {
+                (*pointer).magic = 0;
+                drop(Box::from_raw(pointer));
+            },
+            None => {
+                return Err(Failure::error(
+                    "the FMU state to free is not one made by this FMU",
+                ))
+            }
+        }
+        *slot = std::ptr::null_mut();
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::FreeFMUstate, body) }
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// `state` must be a saved state; `size` writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    let body = |_: &mut Instance| {
+        // SAFETY: the importer's pointers, checked.
+        let (saved, size) = unsafe { (saved_state(state)?, output_value(size, "size")?) };
+        *size = saved.serialize().len();
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::SerializedFMUstateSize, body) }
+}
+
+/// `fmi2SerializeFMUstate`: the versioned, checksummed bytes of a saved state.
+///
+/// # Safety
+/// `state` must be a saved state; `bytes` must hold `size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    let body = |_: &mut Instance| {
+        // SAFETY: the importer's state pointer, mark-checked.
+        let serialized = unsafe { saved_state(state)? }.serialize();
+        if size < serialized.len() {
+            return Err(Failure::error(format!(
+                "size = {size} refused: the state needs {} bytes (fmi2SerializedFMUstateSize)",
+                serialized.len()
+            )));
+        }
+        // SAFETY: the importer's buffer of `size` bytes.
+        let out = unsafe { output_slice(bytes as *mut u8, serialized.len(), "serializedState")? };
+        out.copy_from_slice(&serialized);
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::SerializeFMUstate, body) }
+}
+
+/// `fmi2DeSerializeFMUstate`: checks the bytes (magic, version, GUID, length, checksum,
+/// every value) and makes a saved state of them; refused bytes change nothing.
+///
+/// # Safety
+/// `bytes` must hold `size` bytes; `state` must point to an `fmi2FMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let body = |_: &mut Instance| {
+        // SAFETY: the importer's buffer and writable state pointer.
+        let (input, _) = unsafe {
+            (
+                input_slice(bytes as *const u8, size, "serializedState")?,
+                output_value(state, "FMUstate")?,
+            )
+        };
+        let saved = SavedState::deserialize(input)
+            .map_err(|e| Failure::error(format!("{e}; nothing changed")))?;
+        // SAFETY: checked non-NULL above.
+        unsafe { store_state(state, saved) };
+        Ok(fmi2Status::fmi2OK)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::DeSerializeFMUstate, body) }
+}

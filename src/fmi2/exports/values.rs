@@ -1,0 +1,207 @@
+//! `fmi2Get*` and `fmi2Set*` of the four base types.
+
+use crate::contract::ValueType;
+use crate::fmi2::boundary::{input_slice, output_slice, with_instance};
+use crate::fmi2::instance::Instance;
+use crate::fmi2::state::Function;
+use crate::fmi2::types::*;
+
+/// `fmi2GetReal`.
+///
+/// # Safety
+/// `vr` and `value` must hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's arrays of nvr elements.
+        let (vr, value) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                output_slice(value, nvr, "value")?,
+            )
+        };
+        instance.get_real(vr, value)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::GetReal, body) }
+}
+
+/// `fmi2GetInteger`.
+///
+/// # Safety
+/// `vr` and `value` must hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's arrays of nvr elements.
+        let (vr, value) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                output_slice(value, nvr, "value")?,
+            )
+        };
+        instance.get_integer(vr, value)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::GetInteger, body) }
+}
+
+/// `fmi2GetBoolean`: the contract has no Boolean variables.
+///
+/// # Safety
+/// `vr` and `value` must hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's arrays of nvr elements.
+        let (vr, _) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                output_slice(value, nvr, "value")?,
+            )
+        };
+        instance.set_none(ValueType::Boolean, vr)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::GetBoolean, body) }
+}
+
+/// `fmi2GetString`: the contract has no String variables.
+///
+/// # Safety
+/// `vr` and `value` must hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's arrays of nvr elements.
+        let (vr, _) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                output_slice(value, nvr, "value")?,
+            )
+        };
+        instance.set_none(ValueType::String, vr)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::GetString, body) }
+}
+
+/// `fmi2SetReal`.
+///
+/// # Safety
+/// `vr` and `value` must hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's arrays of nvr elements.
+        let (vr, value) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                input_slice(value, nvr, "value")?,
+            )
+        };
+        instance.set_real(vr, value)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::SetReal, body) }
+}
+
+/// `fmi2SetInteger`.
+///
+/// # Safety
+/// `vr` and `value` must hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's arrays of nvr elements.
+        let (vr, value) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                input_slice(value, nvr, "value")?,
+            )
+        };
+        instance.set_integer(vr, value)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::SetInteger, body) }
+}
+
+/// `fmi2SetBoolean`: the contract has no Boolean variables.
+///
+/// # Safety
+/// `vr` and `value` must hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's arrays of nvr elements.
+        let (vr, _) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                input_slice(value, nvr, "value")?,
+            )
+        };
+        instance.set_none(ValueType::Boolean, vr)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::SetBoolean, body) }
+}
+
+/// `fmi2SetString`: the contract has no String variables.
+///
+/// # Safety
+/// `vr` and `value` must hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    let body = |instance: &mut Instance| {
+        // SAFETY: the importer's arrays of nvr elements.
+        let (vr, _) = unsafe {
+            (
+                input_slice(vr, nvr, "vr")?,
+                input_slice(value, nvr, "value")?,
+            )
+        };
+        instance.set_none(ValueType::String, vr)
+    };
+    // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
+    unsafe { with_instance(c, Function::SetString, body) }
+}
