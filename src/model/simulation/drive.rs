@@ -1,0 +1,174 @@
+//! The interface every road drive implements: how the road under the tire enters the
+//! augmented state, how that state is advanced, sampled inside a step, differentiated and
+//! saved. [`Drive`] holds one of them; [`with_drive!`] is the one place that dispatches.
+
+use super::super::codec::{Reader, Writer};
+use super::super::comfort::WkFilter;
+use super::super::outputs::View;
+use super::super::parameters::SuspensionParameters;
+use super::external::ExternalDrive;
+use super::generated::GeneratedDrive;
+use super::{RoadInput, RoadSource};
+use std::sync::Arc;
+
+/// A road drive: the suspension coupled with one source of the road displacement `zg`, as one
+/// augmented linear system `y' = M y` whose first four states are the suspension's.
+pub(super) trait RoadDrive {
+    /// Which source this is.
+    const SOURCE: RoadSource;
+
+    /// The augmented state.
+    fn state(&self) -> &[f64];
+
+    /// The augmented state, to overwrite.
+    fn state_mut(&mut self) -> &mut [f64];
+
+    /// Where the Wk filter's states begin in the augmented state.
+    fn wk_first(&self) -> usize;
+
+    /// The road displacement `zg` of an augmented state (or of its time derivative).
+    fn road_of(&self, y: &[f64]) -> f64;
+
+    /// The road displacement reported now: the external road's current input, or the road
+    /// in the state.
+    fn road_now(&self, zg_input_m: f64) -> f64 {
+        let _ = zg_input_m;
+        self.road_of(self.state())
+    }
+
+    /// Takes the external input for the step ahead (ignored by roads that need none).
+    fn set_input(&mut self, input: RoadInput) {
+        let _ = input;
+    }
+
+    /// Noise cells crossed in a step of `step_s` at `speed_m_per_s` (0 for roads without
+    /// noise jumps): what makes samples inside a step costly.
+    fn cells_in(&self, step_s: f64, speed_m_per_s: f64) -> f64 {
+        let _ = (step_s, speed_m_per_s);
+        0.0
+    }
+
+    /// Advances the state by `duration_s` at `speed_m_per_s`.
+    fn advance(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        duration_s: f64,
+        speed_m_per_s: f64,
+    );
+
+    /// Forgets every table derived from the suspension parameters (they changed).
+    fn forget_tables(&mut self);
+
+    /// Before a step of `step_s` with samples inside it: keeps the start state and the table
+    /// that carries it to times inside the step. False, with nothing done, where the step must
+    /// instead be split at its samples.
+    fn prepare_samples_within(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        step_s: f64,
+        speed_m_per_s: f64,
+    ) -> bool;
+
+    /// After [`Self::advance`] of a prepared step: the state `sigma_s` into it.
+    fn view_within<'a>(
+        &self,
+        suspension: &'a SuspensionParameters,
+        wk: &'a WkFilter,
+        sigma_s: f64,
+    ) -> View<'a>;
+
+    /// Views of the exact first and second time derivatives of the state now, for the
+    /// interval ahead (`road_position_m` is left 0 for the caller).
+    fn derivative_views<'a>(
+        &self,
+        suspension: &'a SuspensionParameters,
+        wk: &'a WkFilter,
+        speed_m_per_s: f64,
+        input: RoadInput,
+    ) -> (View<'a>, View<'a>);
+
+    /// Writes the drive's dynamic state.
+    fn encode(&self, w: &mut Writer);
+
+    /// Reads what [`Self::encode`] wrote, for a wheel at `position_m` along the road.
+    fn decode(&mut self, r: &mut Reader, position_m: f64) -> Result<(), String>;
+}
+
+/// One drive of each kind. The external drive stays inline (its step is the fastest path and
+/// there is one drive per instance); the generated one, with its road tables, is boxed.
+#[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)]
+pub(super) enum Drive {
+    /// `roadSource` 1.
+    External(ExternalDrive),
+    /// `roadSource` 2.
+    Generated(Box<GeneratedDrive>),
+}
+
+/// Runs `$body` with `$d` bound to the drive inside `$drive` (a `Drive`, `&Drive` or
+/// `&mut Drive`): the one dispatch over the kinds of drive, resolved statically.
+macro_rules! with_drive {
+    ($drive:expr, $d:ident => $body:expr) => {
+        match $drive {
+            Drive::External($d) => $body,
+            Drive::Generated($d) => $body,
+        }
+    };
+}
+pub(super) use with_drive;
+
+impl Drive {
+    /// Which source the drive is.
+    pub(super) fn source(&self) -> RoadSource {
+        match self {
+            Drive::External(_) => ExternalDrive::SOURCE,
+            Drive::Generated(_) => GeneratedDrive::SOURCE,
+        }
+    }
+}
+
+/// The view of an augmented state `y` (or of its time derivative) on the road displacement
+/// `zg`, with the comfort filter's states from `wk_first`.
+#[inline]
+pub(super) fn view_in<'a>(
+    suspension: &'a SuspensionParameters,
+    wk: &'a WkFilter,
+    y: &[f64],
+    wk_first: usize,
+    zg: f64,
+    road_position_m: f64,
+) -> View<'a> {
+    View {
+        suspension,
+        wk,
+        x: std::array::from_fn(|i| y[i]),
+        w: std::array::from_fn(|i: usize| y[wk_first + i]),
+        road_m: zg,
+        road_position_m,
+    }
+}
+
+/// A table derived from the bits of (step length, speed), kept for the last key asked for;
+/// shared, not copied, by saved states (it follows from the parameters).
+pub(super) type Keyed<T> = Option<((u64, u64), Arc<T>)>;
+
+/// The table of `slot` for `key`, built by `build` (out of line) if the slot holds another.
+#[inline]
+pub(super) fn keyed<T>(slot: &mut Keyed<T>, key: (u64, u64), build: impl FnOnce() -> T) -> &Arc<T> {
+    if slot.as_ref().is_some_and(|(held, _)| *held != key) {
+        *slot = None;
+    }
+    &slot
+        .get_or_insert_with(|| (key, Arc::new(out_of_line(build))))
+        .1
+}
+
+/// Runs `build` in a frame of its own, so that its workspace (matrix exponentials) does not
+/// enlarge the stack frame of every step.
+#[cold]
+#[inline(never)]
+fn out_of_line<T>(build: impl FnOnce() -> T) -> T {
+    build()
+}

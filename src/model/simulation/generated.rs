@@ -1,0 +1,487 @@
+//! The generated road: ISO 8608 noise, held over cells of `road.dx` and filtered, plus the
+//! bump, stepped exactly with events at cell boundaries and bump edges.
+
+use super::super::codec::{Reader, Writer};
+use super::super::comfort::{WkFilter, WK_STATES};
+use super::super::exact::{JumpResponse, TransitionCache, TransitionTable};
+use super::super::outputs::View;
+use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
+use super::super::road::{RoadProfile, RoadWalker};
+use super::super::suspension::{BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
+use super::drive::{keyed, view_in, Keyed, RoadDrive};
+use super::{RoadInput, RoadSource};
+use nalgebra::{SMatrix, SVector};
+use std::f64::consts::TAU;
+use std::sync::Arc;
+
+/// `y = [X, zn, bc, bs, ξ, hb, w]`; `zg = zn + hb - bc`, with `zn` the filtered noise,
+/// `(bc, bs) = hb (cos θ, sin θ)` the bump's phase `θ = 2π (x - start) / L`, `ξ` the held
+/// noise, `hb` half the bump height (0 outside the bump) and `w` the Wk filter states.
+const GENERATED_STATES: usize = 9 + WK_STATES;
+const GENERATED_WK: usize = 9;
+const ROAD_NOISE: usize = 4;
+const BUMP_COS: usize = 5;
+const BUMP_SIN: usize = 6;
+const NOISE_INPUT: usize = 7;
+const BUMP_HALF_HEIGHT: usize = 8;
+
+/// [`JumpResponse`] of the generated-road system.
+type GeneratedJumpResponse = JumpResponse<GENERATED_STATES, STATES, GENERATED_WK>;
+/// [`TransitionTable`] of the generated-road system.
+type GeneratedTable = TransitionTable<GENERATED_STATES, STATES, GENERATED_WK>;
+
+/// Where the wheel is relative to the bump.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum BumpZone {
+    Before,
+    Inside,
+    After,
+}
+
+/// The quarter car on the generated road.
+#[derive(Debug, Clone)]
+pub(crate) struct GeneratedDrive {
+    profile: RoadProfile,
+    bump: BumpParameters,
+    walker: RoadWalker,
+    /// How far into the current cell the wheel is, m.
+    s_m: f64,
+    zone: BumpZone,
+    y: SVector<f64, GENERATED_STATES>,
+    cache: TransitionCache<GENERATED_STATES>,
+    /// The response to a noise jump within a step, for the last (step, speed) that split.
+    noise_response: Keyed<GeneratedJumpResponse>,
+    /// The noise jumps inside the last step: (time into the step, s; Δξ).
+    jumps: Vec<(f64, f64)>,
+    /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
+    sample_table: Keyed<GeneratedTable>,
+    /// The start state of a step with samples inside, with its table.
+    sampled_step: Option<(SVector<f64, GENERATED_STATES>, Arc<GeneratedTable>)>,
+}
+
+/// The generated road `zg = zn + hb - bc` of a generated-road state (or its derivative).
+fn generated_road(y: &[f64]) -> f64 {
+    y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS]
+}
+
+/// How a step meets the road's events.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum StepShape {
+    /// It stays inside the current cell, away from the bump's edges.
+    InsideCell,
+    /// It crosses cell boundaries inside it, and no bump edge.
+    CrossesCells,
+    /// It ends on a cell boundary (within rounding), and meets no bump edge.
+    EndsOnBoundary,
+    /// A bump edge is inside it or at its end.
+    MeetsBumpEdge,
+}
+
+/// Positions closer than this to a cell boundary or bump edge count as on it (rounding of the
+/// accumulated position is far smaller; a sliver step would only cost a matrix exponential).
+fn event_tolerance_m(cell_length_m: f64) -> f64 {
+    1e-9 * cell_length_m
+}
+
+impl GeneratedDrive {
+    /// In static equilibrium on the road under the wheel at `road.offset`.
+    pub(super) fn new(road: RoadParameters, bump: BumpParameters) -> Self {
+        let profile = RoadProfile::new(road);
+        let dx = road.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        let (mut cell, mut s) = profile.locate(road.offset_m);
+        if s > dx - tolerance {
+            cell += 1;
+            s = 0.0;
+        }
+        let walker = RoadWalker::at_cell(&profile, cell);
+        let position = cell as f64 * dx + s;
+        let mut y = SVector::<f64, GENERATED_STATES>::zeros();
+        y[ROAD_NOISE] = profile.value_in_cell(walker.z_start_m, walker.xi, s);
+        y[NOISE_INPUT] = walker.xi;
+        let zone = if !bump.is_active() || position >= bump.start_m + bump.length_m - tolerance {
+            BumpZone::After
+        } else if position >= bump.start_m - tolerance {
+            let half = 0.5 * bump.height_m;
+            let phase = TAU * (position - bump.start_m).max(0.0) / bump.length_m;
+            y[BUMP_HALF_HEIGHT] = half;
+            y[BUMP_COS] = half * phase.cos();
+            y[BUMP_SIN] = half * phase.sin();
+            BumpZone::Inside
+        } else {
+            BumpZone::Before
+        };
+        let zg0 = generated_road(y.as_slice());
+        y[BODY_DISPLACEMENT] = zg0;
+        y[WHEEL_DISPLACEMENT] = zg0;
+        Self {
+            profile,
+            bump,
+            walker,
+            s_m: s,
+            zone,
+            y,
+            cache: TransitionCache::default(),
+            noise_response: None,
+            jumps: Vec::with_capacity(8),
+            sample_table: None,
+            sampled_step: None,
+        }
+    }
+
+    fn position_m(&self) -> f64 {
+        self.walker.cell as f64 * self.profile.parameters.cell_length_m + self.s_m
+    }
+
+    /// The generator matrix of suspension, road filter and bump phase at `speed`.
+    fn generator(
+        profile: &RoadProfile,
+        bump: &BumpParameters,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        speed: f64,
+    ) -> SMatrix<f64, GENERATED_STATES, GENERATED_STATES> {
+        let mut m = SMatrix::zeros();
+        suspension.write_augmented_rows(
+            &mut m,
+            &[(ROAD_NOISE, 1.0), (BUMP_HALF_HEIGHT, 1.0), (BUMP_COS, -1.0)],
+        );
+        wk.write_rows(&mut m, GENERATED_WK, suspension);
+        // Along the road at speed u: d/dt = u d/dx.
+        m[(ROAD_NOISE, ROAD_NOISE)] = -profile.decay_per_m * speed;
+        m[(ROAD_NOISE, NOISE_INPUT)] = profile.noise_gain * speed;
+        if bump.is_active() {
+            let angular_rate = TAU * speed / bump.length_m;
+            m[(BUMP_COS, BUMP_SIN)] = -angular_rate;
+            m[(BUMP_SIN, BUMP_COS)] = angular_rate;
+        }
+        m
+    }
+
+    fn propagate(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        duration_s: f64,
+        speed: f64,
+    ) {
+        let (profile, bump) = (&self.profile, &self.bump);
+        self.cache
+            .propagate::<STATES, GENERATED_WK>(&mut self.y, duration_s, speed, || {
+                Self::generator(profile, bump, suspension, wk, speed)
+            });
+    }
+
+    /// How a step of `step_s` at `speed` meets the cell boundaries and the bump's edges.
+    fn shape(&self, speed: f64, step_s: f64) -> StepShape {
+        let dx = self.profile.parameters.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        let travel = speed * step_s;
+        let to_cell = dx - self.s_m;
+        if self.to_bump_edge_m() <= travel + tolerance {
+            StepShape::MeetsBumpEdge
+        } else if travel < to_cell - tolerance {
+            StepShape::InsideCell
+        } else if speed > 0.0 && travel > to_cell + tolerance {
+            StepShape::CrossesCells
+        } else {
+            StepShape::EndsOnBoundary
+        }
+    }
+
+    /// How far the next bump edge is, m (0 if it is due, infinite after the bump).
+    fn to_bump_edge_m(&self) -> f64 {
+        match self.zone {
+            BumpZone::Before => (self.bump.start_m - self.position_m()).max(0.0),
+            BumpZone::Inside => {
+                (self.bump.start_m + self.bump.length_m - self.position_m()).max(0.0)
+            }
+            BumpZone::After => f64::INFINITY,
+        }
+    }
+
+    /// Steps `step_s` at `speed`, split at cell boundaries and bump edges.
+    fn advance_at(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        speed: f64,
+        step_s: f64,
+    ) {
+        self.jumps.clear();
+        match self.shape(speed, step_s) {
+            StepShape::InsideCell => {
+                self.propagate(suspension, wk, step_s, speed);
+                self.s_m += speed * step_s;
+                return;
+            }
+            StepShape::CrossesCells => {
+                self.advance_by_superposition(suspension, wk, speed, step_s);
+                return;
+            }
+            StepShape::EndsOnBoundary | StepShape::MeetsBumpEdge => {}
+        }
+        let dx = self.profile.parameters.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        let mut remaining = step_s;
+        loop {
+            let travel = speed * remaining;
+            let to_cell = dx - self.s_m;
+            let to_bump = self.to_bump_edge_m();
+            let to_event = to_cell.min(to_bump);
+            if travel < to_event - tolerance {
+                self.propagate(suspension, wk, remaining, speed);
+                self.s_m += travel;
+                return;
+            }
+            let last = travel <= to_event + tolerance;
+            let duration = if last { remaining } else { to_event / speed };
+            self.propagate(suspension, wk, duration, speed);
+            if to_cell <= to_event + tolerance {
+                self.walker.advance(&self.profile);
+                self.s_m = 0.0;
+                self.y[ROAD_NOISE] = self.walker.z_start_m;
+                self.y[NOISE_INPUT] = self.walker.xi;
+            } else {
+                self.s_m += to_event;
+            }
+            if to_bump <= to_event + tolerance {
+                self.cross_bump_edge();
+            }
+            if last {
+                return;
+            }
+            remaining -= duration;
+        }
+    }
+
+    /// A step that crosses cell boundaries (but no bump edge) in one go: the system is linear,
+    /// so `y(h) = e^{M h} y(0) + Σ_j e^{M (h - τ_j)} e_ξ Δξ_j` over the noise jumps `Δξ_j` at
+    /// `τ_j`, with the jump response read from a [`JumpResponse`] instead of a matrix
+    /// exponential per split. For steps of [`StepShape::CrossesCells`].
+    fn advance_by_superposition(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        speed: f64,
+        step_s: f64,
+    ) {
+        let dx = self.profile.parameters.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        let travel = speed * step_s;
+        let to_cell = dx - self.s_m;
+        self.propagate(suspension, wk, step_s, speed);
+        let (profile, bump) = (&self.profile, &self.bump);
+        let response = keyed(
+            &mut self.noise_response,
+            (step_s.to_bits(), speed.to_bits()),
+            || {
+                let generator = Self::generator(profile, bump, suspension, wk, speed);
+                JumpResponse::new(&generator, NOISE_INPUT, step_s)
+            },
+        );
+        let mut crossing = to_cell;
+        let mut crossings = 0u64;
+        let ends_on_boundary = loop {
+            if crossing > travel - tolerance {
+                break crossing <= travel + tolerance;
+            }
+            let old_xi = self.walker.xi;
+            self.walker.advance(&self.profile);
+            crossings += 1;
+            let at_s = crossing / speed;
+            let jump = self.walker.xi - old_xi;
+            response.add_column((step_s - at_s).max(0.0), jump, &mut self.y);
+            self.jumps.push((at_s, jump));
+            crossing += dx;
+        };
+        if ends_on_boundary {
+            self.walker.advance(&self.profile);
+            self.s_m = 0.0;
+            self.y[ROAD_NOISE] = self.walker.z_start_m;
+        } else {
+            self.s_m = (self.s_m + travel - crossings as f64 * dx).clamp(0.0, dx);
+        }
+        self.y[NOISE_INPUT] = self.walker.xi;
+    }
+
+    fn cross_bump_edge(&mut self) {
+        match self.zone {
+            BumpZone::Before => {
+                let half = 0.5 * self.bump.height_m;
+                self.y[BUMP_HALF_HEIGHT] = half;
+                self.y[BUMP_COS] = half;
+                self.y[BUMP_SIN] = 0.0;
+                self.zone = BumpZone::Inside;
+            }
+            BumpZone::Inside => {
+                self.y[BUMP_HALF_HEIGHT] = 0.0;
+                self.y[BUMP_COS] = 0.0;
+                self.y[BUMP_SIN] = 0.0;
+                self.zone = BumpZone::After;
+            }
+            BumpZone::After => {}
+        }
+    }
+}
+
+impl RoadDrive for GeneratedDrive {
+    const SOURCE: RoadSource = RoadSource::Generated;
+
+    fn state(&self) -> &[f64] {
+        self.y.as_slice()
+    }
+
+    fn state_mut(&mut self) -> &mut [f64] {
+        self.y.as_mut_slice()
+    }
+
+    fn wk_first(&self) -> usize {
+        GENERATED_WK
+    }
+
+    fn road_of(&self, y: &[f64]) -> f64 {
+        generated_road(y)
+    }
+
+    fn cells_in(&self, step_s: f64, speed_m_per_s: f64) -> f64 {
+        speed_m_per_s * step_s / self.profile.parameters.cell_length_m
+    }
+
+    fn advance(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        duration_s: f64,
+        speed_m_per_s: f64,
+    ) {
+        self.advance_at(suspension, wk, speed_m_per_s, duration_s);
+    }
+
+    fn forget_tables(&mut self) {
+        self.cache.clear();
+        self.noise_response = None;
+        self.sample_table = None;
+        self.sampled_step = None;
+    }
+
+    fn prepare_samples_within(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        step_s: f64,
+        speed_m_per_s: f64,
+    ) -> bool {
+        if self.shape(speed_m_per_s, step_s) == StepShape::MeetsBumpEdge {
+            return false;
+        }
+        let key = (step_s.to_bits(), speed_m_per_s.to_bits());
+        let (profile, bump) = (&self.profile, &self.bump);
+        let table = Arc::clone(keyed(&mut self.sample_table, key, || {
+            let generator = Self::generator(profile, bump, suspension, wk, speed_m_per_s);
+            TransitionTable::new(&generator, step_s)
+        }));
+        self.sampled_step = Some((self.y, table));
+        true
+    }
+
+    fn view_within<'a>(
+        &self,
+        suspension: &'a SuspensionParameters,
+        wk: &'a WkFilter,
+        sigma_s: f64,
+    ) -> View<'a> {
+        let (y0, table) = self
+            .sampled_step
+            .as_ref()
+            .expect("prepare_samples_within came first");
+        let mut y = table.apply(sigma_s, y0);
+        // The jumps of this step, with the response they were superposed with.
+        if let Some((_, response)) = &self.noise_response {
+            for &(at_s, jump) in self.jumps.iter().filter(|(at_s, _)| *at_s < sigma_s) {
+                response.add_column(sigma_s - at_s, jump, &mut y);
+            }
+        }
+        view_in(
+            suspension,
+            wk,
+            y.as_slice(),
+            GENERATED_WK,
+            generated_road(y.as_slice()),
+            0.0,
+        )
+    }
+
+    fn derivative_views<'a>(
+        &self,
+        suspension: &'a SuspensionParameters,
+        wk: &'a WkFilter,
+        speed_m_per_s: f64,
+        _input: RoadInput,
+    ) -> (View<'a>, View<'a>) {
+        let m = Self::generator(&self.profile, &self.bump, suspension, wk, speed_m_per_s);
+        let first = m * self.y;
+        let second = m * first;
+        let view = |y: &SVector<f64, GENERATED_STATES>| {
+            view_in(
+                suspension,
+                wk,
+                y.as_slice(),
+                GENERATED_WK,
+                generated_road(y.as_slice()),
+                0.0,
+            )
+        };
+        (view(&first), view(&second))
+    }
+
+    fn encode(&self, w: &mut Writer) {
+        w.f64s(self.y.as_slice());
+        w.i64(self.walker.cell);
+        w.f64s(&[
+            self.walker.z_start_m,
+            self.walker.xi,
+            self.walker.shadow_m(),
+            self.s_m,
+        ]);
+        w.u8(match self.zone {
+            BumpZone::Before => 0,
+            BumpZone::Inside => 1,
+            BumpZone::After => 2,
+        });
+    }
+
+    fn decode(&mut self, r: &mut Reader, position_m: f64) -> Result<(), String> {
+        let d = self;
+        r.finite_into(d.y.as_mut_slice(), "a state")?;
+        let cell = r.i64("the road cell")?;
+        let mut values = [0.0; 4];
+        r.finite_into(&mut values, "the road state")?;
+        let [z_start, xi, shadow, s] = values;
+        if !(0.0..=d.profile.parameters.cell_length_m).contains(&s) {
+            return Err(format!(
+                "the position in the cell, {s} m, is outside the cell"
+            ));
+        }
+        // The cell and the position in it are where the distance travelled puts the
+        // wheel (up to rounding of the two running sums).
+        let dx = d.profile.parameters.cell_length_m;
+        let position = position_m;
+        let placed = cell as f64 * dx + s;
+        if (placed - position).abs() > 1e-3 * dx + 1e-9 * position.abs() {
+            return Err(format!(
+                "the road cell {cell} and position {s} m in it put the wheel at {placed} m, but the distance travelled puts it at {position} m (corrupt)"
+            ));
+        }
+        d.walker = RoadWalker::restore(&d.profile, cell, z_start, xi, shadow);
+        d.s_m = s;
+        d.zone = match r.u8("the bump zone")? {
+            0 => BumpZone::Before,
+            1 => BumpZone::Inside,
+            2 => BumpZone::After,
+            other => return Err(format!("bump zone {other} is unknown")),
+        };
+        d.forget_tables();
+        Ok(())
+    }
+}
