@@ -10,13 +10,12 @@ import argparse
 import pathlib
 import time
 
-import fmpy
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from fmpy.fmi2 import FMU2Slave  # noqa: E402
+from quartercar import Instance  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 PAPER_SPEED = 20.0
@@ -51,14 +50,7 @@ class Runner:
     """One FMU instance, reset and re-initialized for each run."""
 
     def __init__(self, fmu_path):
-        self.md = fmpy.read_model_description(fmu_path)
-        self.unzipdir = fmpy.extract(fmu_path)
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.integer = {v.name for v in self.md.modelVariables if v.type == "Integer"}
-        self.slave = FMU2Slave(
-            guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier="QuarterCar", instanceName="study"
-        )
-        self.slave.instantiate()
+        self.car = Instance.open(fmu_path, name="study")
         self.runs = 0
         self.progress = None
 
@@ -66,30 +58,21 @@ class Runner:
         """One run. With record, steps of h and the outputs after each (for the plots);
         without, the whole run in one fmi2DoStep: the FMU is exact for any step and samples
         its statistics on its own 0.005 s grid inside it, so the statistics are the same."""
-        s = self.slave
-        s.reset()
-        s.setupExperiment(startTime=0.0, stopTime=stop)
-        s.enterInitializationMode()
-        for name, value in values.items():
-            if name in self.integer:
-                s.setInteger([self.vr[name]], [int(value)])
-            else:
-                s.setReal([self.vr[name]], [float(value)])
-        s.exitInitializationMode()
-        out_vrs = [self.vr[SIGNALS[k][0]] for k in SIGNALS]
-        n = int(round(stop / h))
-        series = np.zeros((n + 1, 3)) if record else None
+        car = self.car.reset().initialize(values, stop_time=stop)
+        outputs = [SIGNALS[k][0] for k in SIGNALS]
+        series = None
         if record:
-            series[0] = s.getReal(out_vrs)
-        if record:
+            n = int(round(stop / h))
+            series = np.zeros((n + 1, 3))
+            series[0] = car.get_reals(outputs)
             for k in range(n):
-                s.doStep(k * h, h)
-                series[k + 1] = s.getReal(out_vrs)
+                car.step(h)
+                series[k + 1] = car.get_reals(outputs)
         else:
-            s.doStep(0.0, stop)
+            car.step(stop)
         names = [f"stats.{SIGNALS[k][0]}.{q}" for k in SIGNALS for q in ("mean", "std", "max", "rms")]
         names += list(ANALYTIC.values()) + ["comfort.weightedRms", "analytic.weightedRms"]
-        result = dict(zip(names, s.getReal([self.vr[x] for x in names])))
+        result = dict(zip(names, car.get_reals(names)))
         result["series"] = series
         self.runs += 1
         if self.progress is not None:
@@ -97,8 +80,7 @@ class Runner:
         return result
 
     def close(self):
-        self.slave.terminate()
-        self.slave.freeInstance()
+        self.car.free()
 
 
 def bump_for(speed):

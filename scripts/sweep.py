@@ -14,6 +14,7 @@ import sys
 import time
 
 import numpy as np
+from quartercar import Instance
 from tqdm import tqdm
 
 OUTPUTS = [
@@ -37,36 +38,18 @@ def run_point(fmu_path, ks, c, duration, step, seed, speed):
     With step None the whole run is one fmi2DoStep: the FMU is exact for any step and samples
     its statistics on its own stats.interval grid inside the step, so this gives the numbers
     of a step-by-step run (to rounding) at a fraction of the cost of the Python calls."""
-    import fmpy
-    from fmpy.fmi2 import FMU2Slave
-
-    runner = _RUNNERS.get(fmu_path)
-    if runner is None:
-        md = fmpy.read_model_description(fmu_path)
-        slave = FMU2Slave(
-            guid=md.guid,
-            unzipDirectory=fmpy.extract(fmu_path),
-            modelIdentifier=md.coSimulation.modelIdentifier,
-            instanceName="sweep",
-        )
-        slave.instantiate()
-        refs = {v.name: v.valueReference for v in md.modelVariables}
-        runner = _RUNNERS[fmu_path] = (slave, refs)
-    slave, refs = runner
-    slave.reset()
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.setReal([refs["ks"], refs["c"], refs["speed"]], [ks, c, speed])
-    slave.setInteger([refs["road.seed"], refs["road.class"]], [seed, 2])
-    slave.setReal([refs["bump.height"]], [0.0])
-    slave.exitInitializationMode()
+    car = _RUNNERS.get(fmu_path)
+    if car is None:
+        car = _RUNNERS[fmu_path] = Instance.open(fmu_path, name="sweep")
+    car.reset().initialize(
+        {"ks": ks, "c": c, "speed": speed, "road.seed": seed, "road.class": 2, "bump.height": 0.0}
+    )
     if step is None:
-        slave.doStep(0.0, duration)
+        car.step(duration)
     else:
-        n = int(round(duration / step))
-        for k in range(n):
-            slave.doStep(k * step, step)
-    values = slave.getReal([refs[name] for name in OUTPUTS])
+        for _ in range(int(round(duration / step))):
+            car.step(step)
+    values = car.get_reals(OUTPUTS)
     return {"ks": ks, "c": c, **dict(zip(OUTPUTS, values))}
 
 

@@ -29,19 +29,14 @@ def system_folder(fmu):
     return folder
 
 
-def value_references(fmu):
-    import fmpy
-
-    md = fmpy.read_model_description(str(fmu))
-    return {v.name: v.valueReference for v in md.modelVariables}
-
-
 def run_libcosim(fmu, step, steps):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
+    from quartercar import value_references
+
     refs = value_references(fmu)
     execution = CosimExecution.from_ssp_file(ssp_path=str(system_folder(fmu)), step_size=int(round(step * 1e9)))
     index = {info.name.decode(): info.index for info in execution.slave_infos()}

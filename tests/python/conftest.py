@@ -1,16 +1,18 @@
-"""Shared helpers: the packaged FMU, and an instance wrapper around fmpy's FMU2Slave that
-captures the log and sets and gets variables by name."""
+"""Shared helpers: the packaged FMU, and instances of it through scripts/quartercar.py (the
+driver the scripts use too), which captures the log and sets and gets variables by name."""
 
 import ctypes
 import os
 import pathlib
+import sys
 
 import fmpy
 import numpy as np
 import pytest
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+from quartercar import Instance  # noqa: E402
 FMU_PATH = pathlib.Path(os.environ.get("QUARTERCAR_FMU", ROOT / "target" / "fmu" / "QuarterCar.fmu"))
 
 
@@ -28,76 +30,6 @@ def model_description(fmu_path):
 @pytest.fixture(scope="session")
 def unzipdir(fmu_path, tmp_path_factory):
     return fmpy.extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("QuarterCar")))
-
-
-class Instance:
-    """One FMU instance driven through fmpy's FMU2Slave, with its log captured."""
-
-    def __init__(self, model_description, unzipdir, name="car", logging_on=False):
-        self.md = model_description
-        self.variables = {v.name: v for v in model_description.modelVariables}
-        self.messages = []
-
-        def log(environment, instance, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(log)
-        self.slave = FMU2Slave(
-            guid=model_description.guid,
-            unzipDirectory=unzipdir,
-            modelIdentifier=model_description.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
-        self.slave.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
-        self.time = 0.0
-
-    def vr(self, name):
-        return self.variables[name].valueReference
-
-    def set(self, **values):
-        """Sets variables by name; a double underscore stands for the dot (road__class sets
-        road.class)."""
-        for key, value in values.items():
-            name = key.replace("__", ".")
-            variable = self.variables[name]
-            if variable.type == "Integer":
-                self.slave.setInteger([variable.valueReference], [int(value)])
-            else:
-                self.slave.setReal([variable.valueReference], [float(value)])
-
-    def set_by_name(self, name, value):
-        self.set(**{name.replace(".", "__"): value})
-
-    def get(self, *names):
-        values = []
-        for name in names:
-            variable = self.variables[name]
-            if variable.type == "Integer":
-                values.append(self.slave.getInteger([variable.valueReference])[0])
-            else:
-                values.append(self.slave.getReal([variable.valueReference])[0])
-        return values[0] if len(values) == 1 else values
-
-    def initialize(self, start_values=None, stop_time=None):
-        self.slave.setupExperiment(startTime=0.0, stopTime=stop_time)
-        self.slave.enterInitializationMode()
-        for name, value in (start_values or {}).items():
-            self.set_by_name(name, value)
-        self.slave.exitInitializationMode()
-        self.time = 0.0
-        return self
-
-    def step(self, h):
-        self.slave.doStep(self.time, h)
-        self.time += h
-
-    def errors(self):
-        return [m for s, c, m in self.messages if s >= 3]
-
-    def free(self):
-        self.slave.terminate()
-        self.slave.fmi2FreeInstance(self.slave.component)
 
 
 @pytest.fixture
