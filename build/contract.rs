@@ -29,15 +29,18 @@ pub struct ScalarVariable {
     pub depends_on_kind: Option<String>,
     /// The dependencies of an initial unknown, by name (`initiallyDependsOn`).
     pub initially_depends_on: Option<String>,
+    /// Where a parameter or input is kept in the FMU's `Settings` (`field`), a Rust field path.
+    pub field: Option<String>,
 }
 
 /// The attributes of `ScalarVariable` that are this project's, not FMI's: the packaged
 /// modelDescription.xml carries what they say as its ModelStructure instead.
-pub const OWN_ATTRIBUTES: [&str; 4] = [
+pub const OWN_ATTRIBUTES: [&str; 5] = [
     "quantity",
     "dependsOn",
     "dependsOnKind",
     "initiallyDependsOn",
+    "field",
 ];
 
 /// The ways an output is computed, and what each needs of the variable.
@@ -168,6 +171,7 @@ pub fn parse(text: &str) -> Result<Contract, String> {
                     depends_on: get("dependsOn"),
                     depends_on_kind: get("dependsOnKind"),
                     initially_depends_on: get("initiallyDependsOn"),
+                    field: get("field"),
                     ..Default::default()
                 });
                 if is_empty {
@@ -425,7 +429,37 @@ fn check_variable(v: &ScalarVariable) -> Result<(), String> {
         ));
     }
     check_quantity(v)?;
+    check_field(v)?;
     check_start(v)
+}
+
+/// A parameter or input says where it is kept (a Rust field path); nothing else does.
+fn check_field(v: &ScalarVariable) -> Result<(), String> {
+    let settable = matches!(v.causality.as_str(), "parameter" | "input");
+    match (&v.field, settable) {
+        (None, true) => Err(format!(
+            "{}: a {} must say its field (where Settings keeps it)",
+            v.name, v.causality
+        )),
+        (Some(_), false) => Err(format!(
+            "{}: only parameters and inputs have a field",
+            v.name
+        )),
+        (Some(path), true) => {
+            let identifier = |part: &str| {
+                part.chars()
+                    .next()
+                    .is_some_and(|c| c.is_ascii_lowercase() || c == '_')
+                    && part.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            };
+            if path.split('.').all(identifier) {
+                Ok(())
+            } else {
+                Err(format!("{}: field {path} is not a Rust field path", v.name))
+            }
+        }
+        (None, false) => Ok(()),
+    }
 }
 
 /// An output says how it is computed; nothing else does.

@@ -50,43 +50,43 @@
   <DefaultExperiment startTime="0" stopTime="5" stepSize="0.005"/>
 
   <ModelVariables>
-    <ScalarVariable name="m1" valueReference="1" causality="parameter" variability="fixed" description="Unsprung (wheel) mass">
+    <ScalarVariable name="m1" valueReference="1" causality="parameter" variability="fixed" field="suspension.unsprung_mass_kg" description="Unsprung (wheel) mass">
       <Real unit="kg" start="32.5" min="0.001" max="1e6"/></ScalarVariable>
-    <ScalarVariable name="m2" valueReference="2" causality="parameter" variability="fixed" description="Sprung (body) mass">
+    <ScalarVariable name="m2" valueReference="2" causality="parameter" variability="fixed" field="suspension.sprung_mass_kg" description="Sprung (body) mass">
       <Real unit="kg" start="435" min="0.001" max="1e6"/></ScalarVariable>
-    <ScalarVariable name="kw" valueReference="3" causality="parameter" variability="fixed" description="Tire stiffness">
+    <ScalarVariable name="kw" valueReference="3" causality="parameter" variability="fixed" field="suspension.tire_stiffness_n_per_m" description="Tire stiffness">
       <Real unit="N/m" start="192000" min="0" max="1e9"/></ScalarVariable>
-    <ScalarVariable name="ks" valueReference="4" causality="parameter" variability="tunable" description="Suspension stiffness">
+    <ScalarVariable name="ks" valueReference="4" causality="parameter" variability="tunable" field="suspension.suspension_stiffness_n_per_m" description="Suspension stiffness">
       <Real unit="N/m" start="17155.7" min="0" max="1e9"/></ScalarVariable>
-    <ScalarVariable name="c" valueReference="5" causality="parameter" variability="tunable" description="Damper coefficient">
+    <ScalarVariable name="c" valueReference="5" causality="parameter" variability="tunable" field="suspension.damping_n_s_per_m" description="Damper coefficient">
       <Real unit="N.s/m" start="2165.5" min="0" max="1e7"/></ScalarVariable>
-    <ScalarVariable name="roadSource" valueReference="20" causality="parameter" variability="fixed" description="Road input: 1 external (input zg), 2 generated (ISO 8608 random road with the bump)">
+    <ScalarVariable name="roadSource" valueReference="20" causality="parameter" variability="fixed" field="road_source" description="Road input: 1 external (input zg), 2 generated (ISO 8608 random road with the bump)">
       <Integer start="2" min="1" max="2"/></ScalarVariable>
-    <ScalarVariable name="road.class" valueReference="21" causality="parameter" variability="fixed" description="ISO 8608 road class: 1 A, 2 B, 3 C, 4 D, 5 E, 6 F, 7 G, 8 H, 9 custom (road.GqCustom)">
+    <ScalarVariable name="road.class" valueReference="21" causality="parameter" variability="fixed" field="road_class" description="ISO 8608 road class: 1 A, 2 B, 3 C, 4 D, 5 E, 6 F, 7 G, 8 H, 9 custom (road.GqCustom)">
       <Integer start="2" min="1" max="9"/></ScalarVariable>
-    <ScalarVariable name="road.GqCustom" valueReference="10" causality="parameter" variability="fixed" description="Road roughness Gq(n0) used when road.class = 9">
+    <ScalarVariable name="road.GqCustom" valueReference="10" causality="parameter" variability="fixed" field="road_gq_custom_m3" description="Road roughness Gq(n0) used when road.class = 9">
       <Real unit="m3" start="64e-6" min="0"/></ScalarVariable>
     <ScalarVariable name="road.Gq" valueReference="11" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="road.class road.GqCustom" description="Road roughness Gq(n0) in effect (ISO 8608:2016 class geometric mean, or road.GqCustom)">
       <Real unit="m3"/></ScalarVariable>
-    <ScalarVariable name="road.n0" valueReference="12" causality="parameter" variability="fixed" description="Reference spatial frequency">
+    <ScalarVariable name="road.n0" valueReference="12" causality="parameter" variability="fixed" field="road.reference_frequency_per_m" description="Reference spatial frequency">
       <Real unit="1/m" start="0.1" min="0"/></ScalarVariable>
-    <ScalarVariable name="road.n1" valueReference="13" causality="parameter" variability="fixed" description="Lower cut-off spatial frequency of the road filter (0.001 to 10)">
+    <ScalarVariable name="road.n1" valueReference="13" causality="parameter" variability="fixed" field="road.cutoff_frequency_per_m" description="Lower cut-off spatial frequency of the road filter (0.001 to 10)">
       <Real unit="1/m" start="0.01" min="0.001" max="10"/></ScalarVariable>
-    <ScalarVariable name="road.dx" valueReference="14" causality="parameter" variability="fixed" description="Length of one white-noise cell along the road">
+    <ScalarVariable name="road.dx" valueReference="14" causality="parameter" variability="fixed" field="road.cell_length_m" description="Length of one white-noise cell along the road">
       <Real unit="m" start="0.1" min="0"/></ScalarVariable>
-    <ScalarVariable name="road.seed" valueReference="22" causality="parameter" variability="fixed" description="Road realization: the same seed gives the same road">
+    <ScalarVariable name="road.seed" valueReference="22" causality="parameter" variability="fixed" field="road.seed" description="Road realization: the same seed gives the same road">
       <Integer start="1"/></ScalarVariable>
-    <ScalarVariable name="road.offset" valueReference="15" causality="parameter" variability="fixed" description="Position of this wheel on the road at the start (a rear wheel: minus the wheelbase)">
+    <ScalarVariable name="road.offset" valueReference="15" causality="parameter" variability="fixed" field="road.offset_m" description="Position of this wheel on the road at the start (a rear wheel: minus the wheelbase)">
       <Real unit="m" start="0" min="-1e9" max="1e9"/></ScalarVariable>
-    <ScalarVariable name="bump.height" valueReference="16" causality="parameter" variability="fixed" description="Height of the raised-cosine bump (the paper's pulse; 0.01 m is our assumption, the paper gives none)">
+    <ScalarVariable name="bump.height" valueReference="16" causality="parameter" variability="fixed" field="bump.height_m" description="Height of the raised-cosine bump (the paper's pulse; 0.01 m is our assumption, the paper gives none)">
       <Real unit="m" start="0.01"/></ScalarVariable>
-    <ScalarVariable name="bump.start" valueReference="17" causality="parameter" variability="fixed" description="Position along the road where the bump begins">
+    <ScalarVariable name="bump.start" valueReference="17" causality="parameter" variability="fixed" field="bump.start_m" description="Position along the road where the bump begins">
       <Real unit="m" start="20"/></ScalarVariable>
-    <ScalarVariable name="bump.length" valueReference="18" causality="parameter" variability="fixed" description="Length of the bump along the road">
+    <ScalarVariable name="bump.length" valueReference="18" causality="parameter" variability="fixed" field="bump.length_m" description="Length of the bump along the road">
       <Real unit="m" start="10" min="0"/></ScalarVariable>
-    <ScalarVariable name="zg" valueReference="30" causality="input" variability="continuous" description="Road displacement under the tire, used when roadSource = 1, held over each step">
+    <ScalarVariable name="zg" valueReference="30" causality="input" variability="continuous" field="zg_m" description="Road displacement under the tire, used when roadSource = 1, held over each step">
       <Real unit="m" start="0"/></ScalarVariable>
-    <ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" description="Vehicle speed, 0 to 1000 m/s, held over each step">
+    <ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" field="speed_m_per_s" description="Vehicle speed, 0 to 1000 m/s, held over each step">
       <Real unit="m/s" start="20" min="0" max="1000"/></ScalarVariable>
     <ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Body (sprung mass) vertical acceleration z2''">
       <Real unit="m/s2"/></ScalarVariable>
@@ -106,11 +106,11 @@
       <Real unit="m/s"/></ScalarVariable>
     <ScalarVariable name="roadPosition" valueReference="48" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="road.offset" description="Position of the wheel on the road: road.offset plus the distance travelled">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="stats.interval" valueReference="50" causality="parameter" variability="fixed" description="Sampling interval of the running statistics and comfort measures, on the FMU's own time grid (the paper's 0.005 s)">
+    <ScalarVariable name="stats.interval" valueReference="50" causality="parameter" variability="fixed" field="stats_interval_s" description="Sampling interval of the running statistics and comfort measures, on the FMU's own time grid (the paper's 0.005 s)">
       <Real unit="s" start="0.005" min="1e-6"/></ScalarVariable>
-    <ScalarVariable name="stats.start" valueReference="51" causality="parameter" variability="fixed" description="Time of the first statistics sample">
+    <ScalarVariable name="stats.start" valueReference="51" causality="parameter" variability="fixed" field="stats_start_s" description="Time of the first statistics sample">
       <Real unit="s" start="0"/></ScalarVariable>
-    <ScalarVariable name="suspension.travelLimit" valueReference="52" causality="parameter" variability="fixed" description="Suspension travel limit for suspension.limitHits (0.08 m: our assumption)">
+    <ScalarVariable name="suspension.travelLimit" valueReference="52" causality="parameter" variability="fixed" field="travel_limit_m" description="Suspension travel limit for suspension.limitHits (0.08 m: our assumption)">
       <Real unit="m" start="0.08" min="0"/></ScalarVariable>
     <ScalarVariable name="tire.staticLoad" valueReference="53" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="m1 m2" description="Static tire load (m1 + m2) g, g = 9.80665 m/s2">
       <Real unit="N"/></ScalarVariable>
@@ -169,7 +169,8 @@
        dependenciesKind), InitialUnknowns every output and calculatedParameter with its
        initiallyDependsOn. The attributes quantity (how an output is computed: "state", linear
        in the model's state; "sampled", from the statistics; "analytic", from the stationary
-       covariance), dependsOn, dependsOnKind and initiallyDependsOn are this project's and do not
-       reach the packaged file. -->
+       covariance), dependsOn, dependsOnKind, initiallyDependsOn and field (where a parameter or
+       input is kept in the Rust Settings) are this project's and do not reach the packaged
+       file. -->
   <ModelStructure/>
 </fmiModelDescription>

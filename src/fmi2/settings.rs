@@ -70,40 +70,6 @@ impl Default for Settings {
 }
 
 impl Settings {
-    fn real_slot(&mut self, value_reference: u32) -> Option<&mut f64> {
-        let s = self;
-        Some(match value_reference {
-            vr::M1 => &mut s.suspension.unsprung_mass_kg,
-            vr::M2 => &mut s.suspension.sprung_mass_kg,
-            vr::KW => &mut s.suspension.tire_stiffness_n_per_m,
-            vr::KS => &mut s.suspension.suspension_stiffness_n_per_m,
-            vr::C => &mut s.suspension.damping_n_s_per_m,
-            vr::ROAD_GQ_CUSTOM => &mut s.road_gq_custom_m3,
-            vr::ROAD_N0 => &mut s.road.reference_frequency_per_m,
-            vr::ROAD_N1 => &mut s.road.cutoff_frequency_per_m,
-            vr::ROAD_DX => &mut s.road.cell_length_m,
-            vr::ROAD_OFFSET => &mut s.road.offset_m,
-            vr::BUMP_HEIGHT => &mut s.bump.height_m,
-            vr::BUMP_START => &mut s.bump.start_m,
-            vr::BUMP_LENGTH => &mut s.bump.length_m,
-            vr::STATS_INTERVAL => &mut s.stats_interval_s,
-            vr::STATS_START => &mut s.stats_start_s,
-            vr::SUSPENSION_TRAVEL_LIMIT => &mut s.travel_limit_m,
-            vr::ZG => &mut s.zg_m,
-            vr::SPEED => &mut s.speed_m_per_s,
-            _ => return None,
-        })
-    }
-
-    fn integer_slot(&mut self, value_reference: u32) -> Option<&mut i32> {
-        Some(match value_reference {
-            vr::ROAD_SOURCE => &mut self.road_source,
-            vr::ROAD_CLASS => &mut self.road_class,
-            vr::ROAD_SEED => &mut self.road.seed,
-            _ => return None,
-        })
-    }
-
     /// The settable or calculated Real `value_reference`, if it is one.
     pub fn real(&self, value_reference: u32) -> Option<f64> {
         match value_reference {
@@ -230,6 +196,9 @@ impl Settings {
         }
     }
 }
+
+// `real_slot` and `integer_slot`: value reference to field, from the contract's `field`s.
+include!(concat!(env!("OUT_DIR"), "/settings.rs"));
 
 fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> ParameterError {
     ParameterError {

@@ -885,7 +885,7 @@ pub fn call_sequence(data: &[u8]) {
 
 /// Tokens a mutation of the contract splices in: attribute values and markup that the
 /// checker must judge.
-const CONTRACT_TOKENS: [&str; 24] = [
+const CONTRACT_TOKENS: [&str; 31] = [
     "\"",
     "<",
     ">",
@@ -910,6 +910,13 @@ const CONTRACT_TOKENS: [&str; 24] = [
     "<Unknown index=\"2\"/>",
     "&amp;",
     "&bogus;",
+    "quantity=\"state\"",
+    "quantity=\"x\"",
+    "dependsOn=\"zg speed\"",
+    "dependsOn=\"nonesuch\"",
+    "initiallyDependsOn=\"m1 m1\"",
+    "field=\"zg_m\"",
+    "<ModelStructure/>",
 ];
 
 /// The independent check of an accepted contract: rules stated again, apart from the checker.
