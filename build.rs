@@ -201,7 +201,7 @@ fn generate(contract: &Contract, guid: &str, filled: &str) -> String {
         };
         let _ = writeln!(
             code,
-            "    Variable {{ index: {}, name: {:?}, value_reference: {}, value_type: ValueType::{}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {}, max: {}, unit: {:?} }},",
+            "    Variable {{ index: {}, name: {:?}, value_reference: {}, value_type: ValueType::{}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {}, max: {}, unit: {:?}, description: {:?} }},",
             v.index,
             v.name,
             v.value_reference,
@@ -212,6 +212,7 @@ fn generate(contract: &Contract, guid: &str, filled: &str) -> String {
             option_f64(&v.min),
             option_f64(&v.max),
             v.unit.clone().unwrap_or_default(),
+            v.description,
         );
     }
     let _ = writeln!(code, "];\n");

@@ -83,6 +83,8 @@ pub struct Variable {
     pub max: Option<f64>,
     /// The unit name ("" if none).
     pub unit: &'static str,
+    /// The description, as parsed (entities resolved).
+    pub description: &'static str,
 }
 
 /// How an output is computed: its binding to the model, generated from its `quantity`.

@@ -35,7 +35,6 @@ fn variable_table() -> String {
             (None, Some(hi)) => format!("&le; {hi}"),
             (None, None) => String::new(),
         };
-        let description = contract_description(v.name);
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{:?}, {:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(v.name),
@@ -46,26 +45,10 @@ fn variable_table() -> String {
             escape(v.unit),
             escape(&start),
             range,
-            escape(&description)
+            escape(v.description)
         ));
     }
     rows
-}
-
-/// The description attribute of a variable, read from the packaged model description.
-fn contract_description(name: &str) -> String {
-    let xml = contract::MODEL_DESCRIPTION_XML;
-    let needle = format!("name=\"{name}\"");
-    xml.find(&needle)
-        .and_then(|at| {
-            let rest = &xml[at..];
-            let end = rest.find('>')?;
-            let tag = &rest[..end];
-            let start = tag.find("description=\"")? + "description=\"".len();
-            let len = tag[start..].find('"')?;
-            Some(tag[start..start + len].to_string())
-        })
-        .unwrap_or_default()
 }
 
 fn documentation() -> String {
