@@ -60,8 +60,8 @@
       <Real unit="N/m" start="17155.7" min="0" max="1e9"/></ScalarVariable>
     <ScalarVariable name="c" valueReference="5" causality="parameter" variability="tunable" field="suspension.damping_n_s_per_m" description="Damper coefficient">
       <Real unit="N.s/m" start="2165.5" min="0" max="1e7"/></ScalarVariable>
-    <ScalarVariable name="roadSource" valueReference="20" causality="parameter" variability="fixed" field="road_source" description="Road input: 1 external (input zg), 2 generated (ISO 8608 random road with the bump)">
-      <Integer start="2" min="1" max="2"/></ScalarVariable>
+    <ScalarVariable name="roadSource" valueReference="20" causality="parameter" variability="fixed" field="road_source" description="Road input: 1 external (input zg), 2 generated (ISO 8608 random road with the bump), 3 external velocity (input road.velocity, integrated from the zg of the end of initialization)">
+      <Integer start="2" min="1" max="3"/></ScalarVariable>
     <ScalarVariable name="road.class" valueReference="21" causality="parameter" variability="fixed" field="road_class" description="ISO 8608 road class: 1 A, 2 B, 3 C, 4 D, 5 E, 6 F, 7 G, 8 H, 9 custom (road.GqCustom)">
       <Integer start="2" min="1" max="9"/></ScalarVariable>
     <ScalarVariable name="road.GqCustom" valueReference="10" causality="parameter" variability="fixed" field="road_gq_custom_m3" description="Road roughness Gq(n0) used when road.class = 9">
@@ -86,9 +86,17 @@
       <Real unit="m" start="10" min="0"/></ScalarVariable>
     <ScalarVariable name="zg" valueReference="30" causality="input" variability="continuous" field="zg_m" description="Road displacement under the tire, used when roadSource = 1, held over each step">
       <Real unit="m" start="0"/></ScalarVariable>
+    <ScalarVariable name="body.source" valueReference="23" causality="parameter" variability="fixed" field="body_source" description="Body: 1 the quarter car's own sprung mass m2, 2 an external body FMU at the strut's top mount (input strut.topVelocity; bodyAcceleration, comfort.*, stats.bodyAcceleration.* and analytic.* then read 0)">
+      <Integer start="1" min="1" max="2"/></ScalarVariable>
+    <ScalarVariable name="road.velocity" valueReference="32" causality="input" variability="continuous" field="road_velocity_m_per_s" description="Vertical velocity of the ground under the tire, used when roadSource = 3 (integrated inside: roadDisplacement shows it); held, or ramped with its derivatives">
+      <Real unit="m/s" start="0"/></ScalarVariable>
+    <ScalarVariable name="strut.topVelocity" valueReference="33" causality="input" variability="continuous" field="top_velocity_m_per_s" description="Vertical velocity of the strut's top mount (the body at this corner), used when body.source = 2 (its displacement is integrated inside); held, or ramped with its derivatives">
+      <Real unit="m/s" start="0"/></ScalarVariable>
+    <ScalarVariable name="actuator.force" valueReference="34" causality="input" variability="continuous" field="actuator_force_n" description="Force of an active suspension actuator between body and wheel, positive pushing them apart; held, or ramped with its derivatives">
+      <Real unit="N" start="0"/></ScalarVariable>
     <ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" field="speed_m_per_s" description="Vehicle speed, 0 to 1000 m/s, held over each step">
       <Real unit="m/s" start="20" min="0" max="1000"/></ScalarVariable>
-    <ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Body (sprung mass) vertical acceleration z2''">
+    <ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="actuator.force" dependsOnKind="fixed" initiallyDependsOn="m2 body.source actuator.force" description="Body (sprung mass) vertical acceleration z2'' (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="suspensionDeflection" valueReference="41" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Suspension deflection z2 - z1">
       <Real unit="m"/></ScalarVariable>
@@ -102,10 +110,14 @@
       <Real unit="m"/></ScalarVariable>
     <ScalarVariable name="v1" valueReference="46" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Wheel (unsprung mass) velocity">
       <Real unit="m/s"/></ScalarVariable>
-    <ScalarVariable name="v2" valueReference="47" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Body (sprung mass) velocity">
+    <ScalarVariable name="v2" valueReference="47" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="strut.topVelocity" dependsOnKind="constant" initiallyDependsOn="body.source strut.topVelocity" description="Body (sprung mass) velocity; with body.source = 2 the top mount's, strut.topVelocity">
       <Real unit="m/s"/></ScalarVariable>
     <ScalarVariable name="roadPosition" valueReference="48" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="road.offset" description="Position of the wheel on the road: road.offset plus the distance travelled">
       <Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="strut.topDisplacement" valueReference="87" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Displacement of the strut's top mount: z2, or with body.source = 2 the integral of strut.topVelocity">
+      <Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="strut.force" valueReference="88" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="strut.topVelocity actuator.force" dependsOnKind="tunable constant" initiallyDependsOn="c body.source strut.topVelocity actuator.force" description="Dynamic force of the strut on the body, upward: -ks (z_top - z1) - c (v_top - v1) + actuator.force (with body.source = 1: m2 bodyAcceleration)">
+      <Real unit="N"/></ScalarVariable>
     <ScalarVariable name="stats.interval" valueReference="50" causality="parameter" variability="fixed" field="stats_interval_s" description="Sampling interval of the running statistics and comfort measures, on the FMU's own time grid (the paper's 0.005 s)">
       <Real unit="s" start="0.005" min="1e-6"/></ScalarVariable>
     <ScalarVariable name="stats.start" valueReference="51" causality="parameter" variability="fixed" field="stats_start_s" description="Time of the first statistics sample">
@@ -114,13 +126,15 @@
       <Real unit="m" start="0.08" min="0"/></ScalarVariable>
     <ScalarVariable name="tire.staticLoad" valueReference="53" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="m1 m2" description="Static tire load (m1 + m2) g, g = 9.80665 m/s2">
       <Real unit="N"/></ScalarVariable>
-    <ScalarVariable name="stats.bodyAcceleration.mean" valueReference="60" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Mean of |body acceleration| over the samples so far">
+    <ScalarVariable name="strut.staticForce" valueReference="54" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="m2" description="Static load of the strut, m2 g (g = 9.80665 m/s2): what a body FMU that includes gravity adds to strut.force; with body.source = 2, m2 is this corner's share of the body">
+      <Real unit="N"/></ScalarVariable>
+    <ScalarVariable name="stats.bodyAcceleration.mean" valueReference="60" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Mean of |body acceleration| over the samples so far (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="stats.bodyAcceleration.std" valueReference="61" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Standard deviation (n - 1) of |body acceleration| over the samples so far">
+    <ScalarVariable name="stats.bodyAcceleration.std" valueReference="61" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Standard deviation (n - 1) of |body acceleration| over the samples so far (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="stats.bodyAcceleration.max" valueReference="62" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Maximum of |body acceleration| over the samples so far">
+    <ScalarVariable name="stats.bodyAcceleration.max" valueReference="62" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Maximum of |body acceleration| over the samples so far (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="stats.bodyAcceleration.rms" valueReference="63" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="RMS of body acceleration over the samples so far">
+    <ScalarVariable name="stats.bodyAcceleration.rms" valueReference="63" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="RMS of body acceleration over the samples so far (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="stats.suspensionDeflection.mean" valueReference="64" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Mean of |suspension deflection| over the samples so far">
       <Real unit="m"/></ScalarVariable>
@@ -140,23 +154,23 @@
       <Real unit="N"/></ScalarVariable>
     <ScalarVariable name="stats.sampleCount" valueReference="72" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of statistics samples taken so far">
       <Integer/></ScalarVariable>
-    <ScalarVariable name="comfort.weightedAcceleration" valueReference="73" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Body acceleration weighted by ISO 2631-1 Wk (vertical, seated)">
+    <ScalarVariable name="comfort.weightedAcceleration" valueReference="73" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Body acceleration weighted by ISO 2631-1 Wk (vertical, seated) (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="comfort.weightedRms" valueReference="74" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 frequency-weighted RMS acceleration aw over the samples so far">
+    <ScalarVariable name="comfort.weightedRms" valueReference="74" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 frequency-weighted RMS acceleration aw over the samples so far (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="comfort.vdv" valueReference="75" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 vibration dose value (sum of aw^4 dt over the samples)^(1/4)">
+    <ScalarVariable name="comfort.vdv" valueReference="75" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 vibration dose value (sum of aw^4 dt over the samples)^(1/4) (0 when body.source = 2)">
       <Real unit="m/s1.75"/></ScalarVariable>
-    <ScalarVariable name="comfort.class" valueReference="76" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 Annex C comfort band of comfort.weightedRms: 1 below 0.315 m/s2 (not uncomfortable), 2 below 0.63, 3 below 1.0, 4 below 1.6, 5 below 2.5, 6 at or above 2.5 (extremely uncomfortable)">
+    <ScalarVariable name="comfort.class" valueReference="76" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 Annex C comfort band of comfort.weightedRms: 1 below 0.315 m/s2 (not uncomfortable), 2 below 0.63, 3 below 1.0, 4 below 1.6, 5 below 2.5, 6 at or above 2.5 (extremely uncomfortable) (0 when body.source = 2)">
       <Integer min="1" max="6"/></ScalarVariable>
-    <ScalarVariable name="analytic.bodyAccelerationRms" valueReference="80" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS body acceleration on the generated road (continuous white noise, no bump), from the Lyapunov equation">
+    <ScalarVariable name="analytic.bodyAccelerationRms" valueReference="80" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS body acceleration on the generated road (continuous white noise, no bump), from the Lyapunov equation (of the passive suspension; 0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="analytic.suspensionDeflectionRms" valueReference="81" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS suspension deflection on the generated road">
+    <ScalarVariable name="analytic.suspensionDeflectionRms" valueReference="81" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS suspension deflection on the generated road (of the passive suspension; 0 when body.source = 2)">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="analytic.tireDynamicLoadRms" valueReference="82" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS tire dynamic load on the generated road">
+    <ScalarVariable name="analytic.tireDynamicLoadRms" valueReference="82" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS tire dynamic load on the generated road (of the passive suspension; 0 when body.source = 2)">
       <Real unit="N"/></ScalarVariable>
-    <ScalarVariable name="analytic.roadRms" valueReference="83" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS of the generated road">
+    <ScalarVariable name="analytic.roadRms" valueReference="83" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary RMS of the generated road (of the passive suspension; 0 when body.source = 2)">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="analytic.weightedRms" valueReference="84" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary ISO 2631-1 weighted RMS body acceleration on the generated road">
+    <ScalarVariable name="analytic.weightedRms" valueReference="84" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary ISO 2631-1 weighted RMS body acceleration on the generated road (of the passive suspension; 0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="tire.liftOffCount" valueReference="85" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of times the tire left the road (tireDynamicLoad above tire.staticLoad) at a statistics sample">
       <Integer/></ScalarVariable>

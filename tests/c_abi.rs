@@ -252,7 +252,8 @@ fn bad_values_are_refused_by_name_and_value_and_the_previous_value_kept() {
         &["c = -5"],
     );
     assert_eq!(fmu.get(vr::KS), 17_155.7);
-    fmu.assert_refused(fmu.set_integer(vr::ROAD_SOURCE, 3), &["roadSource", "3"]);
+    fmu.assert_refused(fmu.set_integer(vr::ROAD_SOURCE, 4), &["roadSource", "4"]);
+    fmu.assert_refused(fmu.set_integer(vr::BODY_SOURCE, 0), &["body.source", "0"]);
     fmu.assert_refused(fmu.set_integer(vr::ROAD_CLASS, 0), &["road.class", "0"]);
     fmu.assert_refused(
         fmu.set_real(9999, 1.0),

@@ -11,7 +11,7 @@ use common::*;
 use fuzzing::{Model as Reference, State, REALS};
 use proptest::prelude::*;
 use quartercar::contract::vr;
-use quartercar::model::RoadInput;
+use quartercar::model::Inputs;
 use std::ffi::c_void;
 
 #[derive(Debug, Clone)]
@@ -120,7 +120,7 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
                 let status = (a.fmi2DoStep)(c, point, h, 1);
                 if ok {
                     let run = model.run.as_mut().expect("initialized");
-                    run.step(h, model.speed, RoadInput::held(model.zg));
+                    run.step(h, model.speed, Inputs::held(model.zg));
                     model.time += h;
                 }
                 (status, ok)
@@ -145,7 +145,7 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
             }
             Op::SetSource { source } => {
                 let ok = matches!(model.state, State::Instantiated | State::Initialization)
-                    && (1..=2).contains(&source);
+                    && (1..=3).contains(&source);
                 let status = fmu.set_integer(vr::ROAD_SOURCE, source);
                 if ok {
                     model.road_source = source;

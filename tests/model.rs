@@ -4,9 +4,7 @@
 //! docs/DESIGN.md for the stationary covariance.
 
 use quartercar::model::covariance::RoadResponse;
-use quartercar::model::{
-    RoadInput, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
-};
+use quartercar::model::{Inputs, RoadParameters, SamplingPlan, Simulation, SuspensionParameters};
 
 fn nondefault() -> SuspensionParameters {
     SuspensionParameters {
@@ -45,7 +43,7 @@ fn rests_in_static_equilibrium_under_a_constant_road() {
         let mut sim = Simulation::external(p, 0.0, 0.0, 0.0, SamplingPlan::paper(&p));
         let zg = 0.037;
         for _ in 0..4000 {
-            sim.step(0.01, 20.0, RoadInput::held(zg));
+            sim.step(0.01, 20.0, Inputs::held(zg));
         }
         let o = sim.outputs(zg);
         assert!(
@@ -58,7 +56,7 @@ fn rests_in_static_equilibrium_under_a_constant_road() {
         );
         // Started on the road: nothing moves beyond rounding.
         let mut at_rest = Simulation::external(p, 0.0, zg, 0.0, SamplingPlan::paper(&p));
-        at_rest.step(0.3, 20.0, RoadInput::held(zg));
+        at_rest.step(0.3, 20.0, Inputs::held(zg));
         let o = at_rest.outputs(zg);
         for (value, expected) in [(o.z1, zg), (o.z2, zg), (o.v1, 0.0), (o.v2, 0.0)] {
             assert!((value - expected).abs() < 1e-12 * zg, "{o:?}");
@@ -77,7 +75,7 @@ fn undamped_modes_oscillate_at_their_closed_form_frequencies() {
             let h = 1e-3;
             let mut worst: f64 = 0.0;
             for k in 1..=3000 {
-                sim.step(h, 0.0, RoadInput::held(0.0));
+                sim.step(h, 0.0, Inputs::held(0.0));
                 let t = k as f64 * h;
                 let o = sim.outputs(0.0);
                 worst = worst
@@ -153,7 +151,7 @@ fn undamped_step_in_zg_follows_the_modal_solution() {
         let mut sim = Simulation::external(p, 0.0, 0.0, 0.0, SamplingPlan::paper(&p));
         let h = 7e-4;
         for k in 1..=5000 {
-            sim.step(h, 0.0, RoadInput::held(step));
+            sim.step(h, 0.0, Inputs::held(step));
             let t = k as f64 * h;
             let z2 = step + a1 * (w1 * t).cos() + a2 * (w2 * t).cos();
             let z1 = step + a1 * s1 * (w1 * t).cos() + a2 * s2 * (w2 * t).cos();
@@ -181,9 +179,9 @@ fn stepping_is_exact_for_any_step_size() {
     let mut coarse = Simulation::external(p, 0.0, 0.0, 0.0, SamplingPlan::paper(&p));
     for k in 0..500 {
         for _ in 0..10 {
-            fine.step(1e-3, 20.0, RoadInput::held(zg(k)));
+            fine.step(1e-3, 20.0, Inputs::held(zg(k)));
         }
-        coarse.step(1e-2, 20.0, RoadInput::held(zg(k)));
+        coarse.step(1e-2, 20.0, Inputs::held(zg(k)));
         let (a, b) = (fine.outputs(zg(k)), coarse.outputs(zg(k)));
         assert!((a.tire_dynamic_load - b.tire_dynamic_load).abs() < 1e-9 * 500.0);
         assert!((a.z2 - b.z2).abs() < 1e-9 * 0.01);

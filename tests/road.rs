@@ -4,7 +4,7 @@
 
 use quartercar::model::covariance::RoadResponse;
 use quartercar::model::{
-    BumpParameters, RoadClass, RoadInput, RoadParameters, RoadProfile, RoadWalker, SamplingPlan,
+    BumpParameters, Inputs, RoadClass, RoadParameters, RoadProfile, RoadWalker, SamplingPlan,
     Simulation, SuspensionParameters,
 };
 use std::f64::consts::PI;
@@ -206,7 +206,7 @@ fn long_runs_have_the_held_noise_stationary_covariance() {
             let mut series: [Vec<f64>; 5] = Default::default();
             let mut phases = Vec::new();
             for k in 0..steps + settle {
-                sim.step(sample_s, speed, RoadInput::held(0.0));
+                sim.step(sample_s, speed, Inputs::held(0.0));
                 if k + 1 >= settle {
                     let o = sim.outputs(0.0);
                     for (s, v) in series.iter_mut().zip([

@@ -10,7 +10,7 @@ use common::*;
 use quartercar::contract::vr;
 use quartercar::model::codec::{Reader, Writer};
 use quartercar::model::{
-    BumpParameters, RoadInput, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
+    BumpParameters, Inputs, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
 };
 use std::ffi::{c_char, c_void};
 
@@ -32,7 +32,7 @@ fn generated_run() -> Simulation {
         SamplingPlan::paper(&suspension),
     );
     for _ in 0..60 {
-        sim.step(0.005, 20.0, RoadInput::held(0.0));
+        sim.step(0.005, 20.0, Inputs::held(0.0));
     }
     sim
 }
@@ -93,7 +93,9 @@ fn a_time_that_does_not_fit_the_next_sample_is_refused() {
 #[test]
 fn a_road_cell_away_from_the_distance_travelled_is_refused() {
     let mut bytes = encoded(&generated_run());
-    let states = 9 + 8; // the generated road's augmented state: 9 + the Wk filter's 8
+    // The generated road's augmented state: [X, zn, bc, bs, xi, hb], the actuator's and the
+    // top mount's chains, and the Wk filter's 8.
+    let states = 9 + 5 + 8;
     let cell_at = TAG + 1 + 8 * states;
     let cell = i64::from_le_bytes(bytes[cell_at..cell_at + 8].try_into().unwrap());
     bytes[cell_at..cell_at + 8].copy_from_slice(&(cell + 1000).to_le_bytes());
@@ -141,8 +143,9 @@ fn a_value_that_overflows_is_refused_by_get_real_with_its_name() {
     fmu.initialize(None);
     let mut bytes = fuzzing::saved_bytes(&fmu);
     let end = bytes.len() - 4;
-    // The external road's augmented state closes the payload: [X, zg, zg', zg'', w].
-    let states = 7 + 8;
+    // The external road's augmented state closes the payload: X, zg and its three
+    // derivatives, the actuator's and the top mount's chains, and the Wk filter's 8.
+    let states = 8 + 5 + 8;
     for k in 0..states {
         let at = end - 8 * (states - k);
         bytes[at..at + 8].copy_from_slice(&f64::MAX.to_le_bytes());

@@ -8,9 +8,7 @@ use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, Quantity, ValueType, Variability, Variable};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
 use crate::model::parameters::{require_finite, require_speed, ParameterError};
-use crate::model::{
-    Events, RoadInput, RoadParameters, RoadSource, Simulation, SuspensionParameters,
-};
+use crate::model::{Events, Inputs, RoadParameters, Simulation, SuspensionParameters};
 
 /// The analytic stationary RMS, with the inputs it was computed for.
 type AnalyticCache = Option<((SuspensionParameters, RoadParameters, u64), AnalyticRms)>;
@@ -50,9 +48,22 @@ fn check_input(value_reference: u32, value: f64) -> Result<(), ParameterError> {
     if value_reference == vr::SPEED {
         require_speed(value)
     } else {
-        require_finite("zg", value)
+        let name = contract::find(value_reference, ValueType::Real).map_or("an input", |v| v.name);
+        require_finite(name, value)
     }
 }
+
+/// The inputs that take derivatives (`fmi2SetRealInputDerivatives`), in the order of
+/// [`Instance::input_derivatives`].
+pub(super) const INTERPOLATED_INPUTS: [u32; 4] = [
+    vr::ZG,
+    vr::ROAD_VELOCITY,
+    vr::STRUT_TOP_VELOCITY,
+    vr::ACTUATOR_FORCE,
+];
+
+/// First and second time derivatives of each of [`INTERPOLATED_INPUTS`] for the next step.
+pub(super) type InputDerivatives = [[f64; 2]; INTERPOLATED_INPUTS.len()];
 
 /// Marks a live instance, so that a stray pointer is refused rather than used.
 pub const MAGIC: u64 = 0x5143_4152_464d_5532;
@@ -75,8 +86,9 @@ pub struct Instance {
     pub(super) time_s: f64,
     pub(super) start_time_s: f64,
     pub(super) stop_time_s: Option<f64>,
-    /// `zg'` and `zg''` for the next step (fmi2SetRealInputDerivatives); cleared by each step.
-    pub(super) input_derivatives: [f64; 2],
+    /// The inputs' derivatives for the next step (fmi2SetRealInputDerivatives); cleared by
+    /// each step.
+    pub(super) input_derivatives: InputDerivatives,
 }
 
 impl Instance {
@@ -93,7 +105,7 @@ impl Instance {
             time_s: 0.0,
             start_time_s: 0.0,
             stop_time_s: None,
-            input_derivatives: [0.0; 2],
+            input_derivatives: [[0.0; 2]; INTERPOLATED_INPUTS.len()],
         }
     }
 
@@ -117,7 +129,7 @@ impl Instance {
         self.time_s = 0.0;
         self.start_time_s = 0.0;
         self.stop_time_s = None;
-        self.input_derivatives = [0.0; 2];
+        self.input_derivatives = [[0.0; 2]; INTERPOLATED_INPUTS.len()];
         self.info("fmi2Reset: back to the instantiated state with the start values");
         Ok(fmi2Status::fmi2OK)
     }
@@ -160,13 +172,21 @@ impl Instance {
         self.simulation_is_stale = false;
         self.state = FmiState::StepComplete;
         self.info(&format!(
-            "initialized at t = {} s on the {} road",
+            "fmi2ExitInitializationMode: initialized at t = {} s on the {} road",
             self.time_s,
-            match self.settings.road_source() {
-                RoadSource::External => "external",
-                RoadSource::Generated => "generated",
+            match self.settings.road_source {
+                1 => "external (zg)",
+                3 => "external (road.velocity)",
+                _ => "generated",
             }
         ));
+        if self.settings.coupling().external_body {
+            self.logger.log(
+                fmi2Status::fmi2Warning,
+                Category::Warning,
+                "fmi2ExitInitializationMode: body.source = 2: the body is another FMU's, so bodyAcceleration, comfort.*, stats.bodyAcceleration.* and analytic.* read 0 here; the body FMU knows them",
+            );
+        }
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -257,8 +277,15 @@ impl Instance {
     #[inline]
     pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
         // The call a master makes every step: one valid input between steps.
-        if let ([reference @ (vr::ZG | vr::SPEED)], [value], FmiState::StepComplete) =
-            (value_references, values, self.state)
+        if let (
+            [reference @ (vr::ZG
+            | vr::SPEED
+            | vr::ROAD_VELOCITY
+            | vr::STRUT_TOP_VELOCITY
+            | vr::ACTUATOR_FORCE)],
+            [value],
+            FmiState::StepComplete,
+        ) = (value_references, values, self.state)
         {
             if check_input(*reference, *value).is_ok() {
                 self.settings.set_real(*reference, *value);
@@ -337,15 +364,22 @@ impl Instance {
 
     /// The analytic stationary RMS for the current parameters and speed (cached).
     fn analytic(&mut self) -> AnalyticRms {
+        // With an external body the sprung mass is another FMU's: no stationary body response
+        // here, the values of speed 0 (all 0).
+        let speed = if self.settings.coupling().external_body {
+            0.0
+        } else {
+            self.settings.speed_m_per_s
+        };
         let key = (
             self.settings.suspension,
             self.settings.road(),
-            self.settings.speed_m_per_s.to_bits(),
+            speed.to_bits(),
         );
         match &self.analytic {
             Some((cached, rms)) if *cached == key => *rms,
             _ => {
-                let rms = analytic_rms(&key.0, &key.1, self.settings.speed_m_per_s);
+                let rms = analytic_rms(&key.0, &key.1, speed);
                 self.analytic = Some((key, rms));
                 rms
             }
@@ -357,7 +391,7 @@ impl Instance {
     pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         // The call a master makes every step: state outputs after a step.
         if let (FmiState::StepComplete, Some(simulation)) = (self.state, &self.simulation) {
-            let view = simulation.view(self.settings.zg_m);
+            let view = simulation.view(&self.settings.inputs());
             let mut all = true;
             for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
                 match contract::quantity(value_reference) {
@@ -385,8 +419,8 @@ impl Instance {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
             *value = match contract::quantity(value_reference) {
                 Some(Quantity::State(signal)) => {
-                    let zg = self.settings.zg_m;
-                    signal.of(&self.current_simulation()?.view(zg))
+                    let inputs = self.settings.inputs();
+                    signal.of(&self.current_simulation()?.view(&inputs))
                 }
                 Some(Quantity::SampledReal(sampled)) => {
                     sampled.of(self.current_simulation()?.statistics())
@@ -438,13 +472,20 @@ impl Instance {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// The external road over the next step: `zg` with the derivatives set for it.
-    pub(super) fn road_input(&self) -> RoadInput {
-        RoadInput {
-            displacement_m: self.settings.zg_m,
-            rate_m_per_s: self.input_derivatives[0],
-            acceleration_m_per_s2: self.input_derivatives[1],
+    /// The inputs over the next step: as set, with the derivatives set for them.
+    pub(super) fn step_inputs(&self) -> Inputs {
+        let mut inputs = self.settings.inputs();
+        let ramps = [
+            &mut inputs.zg_m,
+            &mut inputs.road_velocity_m_per_s,
+            &mut inputs.top_velocity_m_per_s,
+            &mut inputs.actuator_force_n,
+        ];
+        for (ramp, [rate, acceleration]) in ramps.into_iter().zip(self.input_derivatives) {
+            ramp.rate = rate;
+            ramp.acceleration = acceleration;
         }
+        inputs
     }
 
     /// `fmi2DoStep`: one exact step with the inputs held.
@@ -461,7 +502,7 @@ impl Instance {
         if !valid {
             return Err(self.refuse_step(communication_point_s, step_s, tolerance));
         }
-        let input = self.road_input();
+        let input = self.step_inputs();
         let simulation = self
             .simulation
             .as_mut()
@@ -472,7 +513,7 @@ impl Instance {
         }
         self.time_s = end_s;
         // Input derivatives hold for one step: without new ones the next step holds zg.
-        self.input_derivatives = [0.0; 2];
+        self.input_derivatives = [[0.0; 2]; INTERPOLATED_INPUTS.len()];
         Ok(if events == Events::default() {
             fmi2Status::fmi2OK
         } else {

@@ -1,7 +1,7 @@
 //! FMU state: get, set, and serialize with a checked byte format (magic, version, GUID,
 //! length, payload, CRC-32). Safe Rust; the pointer handling is in `exports.rs`.
 
-use super::instance::{CallResult, Instance};
+use super::instance::{CallResult, InputDerivatives, Instance};
 use super::settings::Settings;
 use super::state::FmiState;
 use super::types::fmi2Status;
@@ -28,7 +28,7 @@ pub struct SavedState {
     time_s: f64,
     start_time_s: f64,
     stop_time_s: Option<f64>,
-    input_derivatives: [f64; 2],
+    input_derivatives: InputDerivatives,
 }
 
 fn state_code(state: FmiState) -> u8 {
@@ -97,7 +97,7 @@ impl SavedState {
         payload.u8(u8::from(self.stop_time_s.is_some()));
         payload.f64(self.stop_time_s.unwrap_or(0.0));
         encode_settings(&mut payload, &self.settings);
-        payload.f64s(&self.input_derivatives);
+        payload.f64s(self.input_derivatives.as_flattened());
         payload.u8(u8::from(self.simulation_is_stale));
         // A stale simulation (parameters changed since it was built, before initialization
         // ended) is rebuilt before anything reads it, so it is not saved: its settings may not
@@ -188,8 +188,8 @@ impl SavedState {
             ));
         }
         let settings = decode_settings(&mut r)?;
-        let mut input_derivatives = [0.0; 2];
-        r.finite_into(&mut input_derivatives, "an input derivative")?;
+        let mut input_derivatives: InputDerivatives = Default::default();
+        r.finite_into(input_derivatives.as_flattened_mut(), "an input derivative")?;
         let simulation_is_stale = r.bool("the stale flag")?;
         let simulation = if r.bool("the simulation flag")? {
             if simulation_is_stale {

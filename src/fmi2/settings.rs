@@ -7,8 +7,8 @@ use crate::model::parameters::{
 };
 use crate::model::SamplingPlan;
 use crate::model::{
-    BumpParameters, ParameterError, RoadClass, RoadParameters, RoadSource, Simulation,
-    SuspensionParameters,
+    BumpParameters, Coupling, Inputs, ParameterError, Ramp, RoadClass, RoadParameters, RoadSource,
+    Simulation, SuspensionParameters,
 };
 
 /// Every settable value of one instance, as last accepted.
@@ -16,8 +16,10 @@ use crate::model::{
 pub struct Settings {
     /// `m1`, `m2`, `kw`, `ks`, `c`.
     pub suspension: SuspensionParameters,
-    /// `roadSource`: 1 external, 2 generated.
+    /// `roadSource`: 1 external `zg`, 2 generated, 3 external `road.velocity`.
     pub road_source: i32,
+    /// `body.source`: 1 own sprung mass, 2 external body.
+    pub body_source: i32,
     /// `road.class`: 1..8 = A..H, 9 custom.
     pub road_class: i32,
     /// `road.GqCustom`, m³.
@@ -36,6 +38,12 @@ pub struct Settings {
     pub zg_m: f64,
     /// Input `speed`, m/s.
     pub speed_m_per_s: f64,
+    /// Input `road.velocity`, m/s.
+    pub road_velocity_m_per_s: f64,
+    /// Input `strut.topVelocity`, m/s.
+    pub top_velocity_m_per_s: f64,
+    /// Input `actuator.force`, N.
+    pub actuator_force_n: f64,
 }
 
 impl Default for Settings {
@@ -44,6 +52,7 @@ impl Default for Settings {
         let mut settings = Settings {
             suspension: SuspensionParameters::PAPER,
             road_source: 0,
+            body_source: 0,
             road_class: 0,
             road_gq_custom_m3: 0.0,
             road: RoadParameters::PAPER,
@@ -53,6 +62,9 @@ impl Default for Settings {
             travel_limit_m: 0.0,
             zg_m: 0.0,
             speed_m_per_s: 0.0,
+            road_velocity_m_per_s: 0.0,
+            top_velocity_m_per_s: 0.0,
+            actuator_force_n: 0.0,
         };
         for variable in VARIABLES {
             match variable.start {
@@ -75,6 +87,7 @@ impl Settings {
         match value_reference {
             vr::ROAD_GQ => return Some(self.road().gq_m3()),
             vr::TIRE_STATIC_LOAD => return Some(self.suspension.static_tire_load_n()),
+            vr::STRUT_STATIC_FORCE => return Some(self.suspension.static_strut_force_n()),
             _ => {}
         }
         let mut copy = *self;
@@ -118,23 +131,48 @@ impl Settings {
         }
     }
 
-    /// The road source in effect.
+    /// The road source in effect (the external road takes `zg` or `road.velocity`).
     pub fn road_source(&self) -> RoadSource {
-        if self.road_source == 1 {
-            RoadSource::External
-        } else {
+        if self.road_source == 2 {
             RoadSource::Generated
+        } else {
+            RoadSource::External
+        }
+    }
+
+    /// How the quarter car couples: `road.velocity` or `zg`, its own body or an external one.
+    pub fn coupling(&self) -> Coupling {
+        Coupling {
+            road_velocity_input: self.road_source == 3,
+            external_body: self.body_source == 2,
+        }
+    }
+
+    /// The inputs as set, held.
+    pub fn inputs(&self) -> Inputs {
+        Inputs {
+            zg_m: Ramp::held(self.zg_m),
+            road_velocity_m_per_s: Ramp::held(self.road_velocity_m_per_s),
+            top_velocity_m_per_s: Ramp::held(self.top_velocity_m_per_s),
+            actuator_force_n: Ramp::held(self.actuator_force_n),
         }
     }
 
     /// Every value in its own domain (what a single `fmi2Set*` may refuse).
     pub fn validate_values(&self) -> Result<(), ParameterError> {
         self.suspension.validate()?;
-        if !(1..=2).contains(&self.road_source) {
+        if !(1..=3).contains(&self.road_source) {
             return Err(integer_refusal(
                 "roadSource",
                 self.road_source,
-                "must be 1 (external input zg) or 2 (generated road)",
+                "must be 1 (external input zg), 2 (generated road) or 3 (external input road.velocity)",
+            ));
+        }
+        if !(1..=2).contains(&self.body_source) {
+            return Err(integer_refusal(
+                "body.source",
+                self.body_source,
+                "must be 1 (the own sprung mass m2) or 2 (an external body at the strut's top mount)",
             ));
         }
         if !(1..=9).contains(&self.road_class) {
@@ -156,6 +194,9 @@ impl Settings {
         require_finite("stats.start", self.stats_start_s)?;
         require_non_negative("suspension.travelLimit", self.travel_limit_m)?;
         require_finite("zg", self.zg_m)?;
+        require_finite("road.velocity", self.road_velocity_m_per_s)?;
+        require_finite("strut.topVelocity", self.top_velocity_m_per_s)?;
+        require_finite("actuator.force", self.actuator_force_n)?;
         require_speed(self.speed_m_per_s)
     }
 
@@ -175,6 +216,7 @@ impl Settings {
             interval_s: self.stats_interval_s,
             static_load_n: self.suspension.static_tire_load_n(),
             travel_limit_m: self.travel_limit_m,
+            body_outputs: self.body_source != 2,
         }
     }
 
@@ -182,17 +224,24 @@ impl Settings {
     /// [`Self::validate_all`]).
     pub fn build_simulation(&self, start_s: f64) -> Simulation {
         let plan = self.sampling_plan();
+        let coupling = self.coupling();
         match self.road_source() {
-            RoadSource::External => Simulation::external(
+            RoadSource::External => Simulation::external_coupled(
                 self.suspension,
                 self.road.offset_m,
                 self.zg_m,
                 start_s,
                 plan,
+                coupling,
             ),
-            RoadSource::Generated => {
-                Simulation::generated(self.suspension, self.road(), self.bump, start_s, plan)
-            }
+            RoadSource::Generated => Simulation::generated_coupled(
+                self.suspension,
+                self.road(),
+                self.bump,
+                start_s,
+                plan,
+                coupling.external_body,
+            ),
         }
     }
 }

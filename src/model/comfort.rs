@@ -6,8 +6,6 @@
 //! acceleration–velocity transition `(1 + p/ω3) / (1 + p/(Q4 ω4) + p²/ω4²)` and the upward step
 //! `(f5/f6)² (1 + p/(Q5 ω5) + p²/ω5²) / (1 + p/(Q6 ω6) + p²/ω6²)`.
 
-use super::parameters::SuspensionParameters;
-use super::suspension::BODY_ACCELERATION_ROW;
 use nalgebra::{DMatrix, SMatrix, SVector};
 use std::f64::consts::TAU;
 
@@ -135,23 +133,21 @@ impl WkFilter {
             .norm()
     }
 
-    /// Writes the filter rows (states from `first`) of an augmented generator whose first four
-    /// states are the suspension's: the filter is driven by the body acceleration.
+    /// Writes the filter rows (states from `first`) of an augmented generator: the filter is
+    /// driven by the body acceleration, `Σ coefficient · y[index]` over `acceleration_row`
+    /// ([`super::SuspensionParameters::body_acceleration_row`]).
     pub fn write_rows<const N: usize>(
         &self,
         generator: &mut SMatrix<f64, N, N>,
         first: usize,
-        suspension: &SuspensionParameters,
+        acceleration_row: &[(usize, f64)],
     ) {
-        // The body acceleration is the first output row of the state space: one equation.
-        let space = suspension.state_space();
-        let acceleration_row = space.c.row(BODY_ACCELERATION_ROW);
         for i in 0..WK_STATES {
             for j in 0..WK_STATES {
                 generator[(first + i, first + j)] = self.a[(i, j)];
             }
-            for (j, coefficient) in acceleration_row.iter().enumerate() {
-                generator[(first + i, j)] = self.b[i] * coefficient;
+            for &(j, coefficient) in acceleration_row {
+                generator[(first + i, j)] += self.b[i] * coefficient;
             }
         }
     }

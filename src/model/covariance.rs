@@ -50,9 +50,9 @@ impl RoadResponse {
     pub fn new(suspension: SuspensionParameters, road: RoadParameters, speed_m_per_s: f64) -> Self {
         let profile = RoadProfile::new(road);
         let mut system = SMatrix::<f64, STATES, STATES>::zeros();
-        suspension.write_augmented_rows(&mut system, &[(ROAD, 1.0)]);
+        suspension.write_augmented_rows(&mut system, &[(ROAD, 1.0)], None);
         system[(ROAD, ROAD)] = -profile.decay_per_m * speed_m_per_s;
-        WkFilter::iso_2631().write_rows(&mut system, WK, &suspension);
+        WkFilter::iso_2631().write_rows(&mut system, WK, &suspension.body_acceleration_row(None));
         Self {
             suspension,
             profile,

@@ -19,5 +19,5 @@ pub use parameters::{
     BumpParameters, ParameterError, RoadClass, RoadParameters, SuspensionParameters,
 };
 pub use road::{NoiseStream, RoadProfile, RoadWalker};
-pub use simulation::{Outputs, RoadInput, RoadSource, Simulation};
+pub use simulation::{Coupling, Inputs, Outputs, Ramp, RoadSource, Simulation};
 pub use statistics::{Events, SamplingPlan, Statistics};

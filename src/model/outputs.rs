@@ -31,11 +31,29 @@ pub struct View<'a> {
     pub road_m: f64,
     /// `road.offset` plus the distance travelled, m.
     pub road_position_m: f64,
+    /// The actuator force between body and wheel, N.
+    pub actuator_n: f64,
+    /// Whether the sprung mass is this FMU's (false with an external body, whose
+    /// accelerations are not this FMU's to know: those outputs read 0).
+    pub body_outputs: bool,
 }
 
-/// `z2''`, m/s².
+/// `z2''`, m/s²: the strut's force over the sprung mass (0 with an external body).
 pub fn body_acceleration(view: &View) -> f64 {
-    view.suspension.body_acceleration(&view.x)
+    if !view.body_outputs {
+        return 0.0;
+    }
+    strut_force(view) / view.suspension.sprung_mass_kg
+}
+
+/// The strut's dynamic force on the body, upward, N: `-ks (z_top - z1) - c (v_top - v1) + u`.
+pub fn strut_force(view: &View) -> f64 {
+    view.suspension.strut_force(&view.x, view.actuator_n)
+}
+
+/// Displacement of the strut's top mount, m (the body's `z2` with the own body).
+pub fn strut_top_displacement(view: &View) -> f64 {
+    view.x[BODY_DISPLACEMENT]
 }
 
 /// `z2 - z1`, m.
@@ -78,8 +96,11 @@ pub fn road_position(view: &View) -> f64 {
     view.road_position_m
 }
 
-/// Wk-weighted body acceleration, m/s².
+/// Wk-weighted body acceleration, m/s² (0 with an external body).
 pub fn comfort_weighted_acceleration(view: &View) -> f64 {
+    if !view.body_outputs {
+        return 0.0;
+    }
     view.wk.output(&view.w)
 }
 
@@ -158,8 +179,11 @@ pub fn comfort_vdv(statistics: &Statistics) -> f64 {
     statistics.vibration_dose_value()
 }
 
-/// ISO 2631-1 Annex C comfort band of `aw`, 1 to 6.
+/// ISO 2631-1 Annex C comfort band of `aw`, 1 to 6 (0 with an external body).
 pub fn comfort_class(statistics: &Statistics) -> i32 {
+    if !statistics.plan.body_outputs {
+        return 0;
+    }
     statistics.comfort_class()
 }
 

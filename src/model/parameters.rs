@@ -152,6 +152,12 @@ impl SuspensionParameters {
     /// Standard gravity, m/s² (for the static tire load).
     pub const GRAVITY_M_PER_S2: f64 = 9.80665;
 
+    /// Static load of the strut, `m2 g`, N: what a body that includes gravity adds to the
+    /// strut's dynamic force.
+    pub fn static_strut_force_n(&self) -> f64 {
+        self.sprung_mass_kg * Self::GRAVITY_M_PER_S2
+    }
+
     /// Static tire load `(m1 + m2) g`, N.
     pub fn static_tire_load_n(&self) -> f64 {
         (self.unsprung_mass_kg + self.sprung_mass_kg) * Self::GRAVITY_M_PER_S2

@@ -129,6 +129,9 @@ pub struct SamplingPlan {
     pub static_load_n: f64,
     /// Suspension travel limit, m.
     pub travel_limit_m: f64,
+    /// Whether the sprung mass is this FMU's (false with an external body: the body's
+    /// statistics then read 0).
+    pub body_outputs: bool,
 }
 
 impl SamplingPlan {
@@ -139,6 +142,7 @@ impl SamplingPlan {
             interval_s: 0.005,
             static_load_n: suspension.static_tire_load_n(),
             travel_limit_m: 0.08,
+            body_outputs: true,
         }
     }
 }

@@ -29,6 +29,20 @@ pub const SUSPENSION_DEFLECTION_ROW: usize = 1;
 /// Row of the tire dynamic load `kw (z1 - zg)`.
 pub const TIRE_DYNAMIC_LOAD_ROW: usize = 2;
 
+/// Where the physical ports sit in an augmented state: the actuator force's chain
+/// `[u, u', u'']` from `actuator`, and (for an external body) the top mount's acceleration and
+/// jerk `[a, j]` from `top_acceleration`, its velocity and displacement taking the places of
+/// `z2'` and `z2` in `X`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Ports {
+    /// Index of `u`, N.
+    pub actuator: usize,
+    /// Index of the top mount's acceleration, m/s².
+    pub top_acceleration: usize,
+    /// Whether an external body moves the top mount (`body.source` = 2).
+    pub external_body: bool,
+}
+
 /// `X' = A X + B zg`, `Y = C X + D zg` with `Y = [z2'', z2 - z1, kw (z1 - zg)]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {
@@ -70,11 +84,14 @@ impl SuspensionParameters {
     }
 
     /// Writes the suspension rows of an augmented generator matrix whose first four states
-    /// are `X`; the road displacement is `zg = Σ weight · y[index]` over `road_terms`.
+    /// are `X`; the road displacement is `zg = Σ weight · y[index]` over `road_terms`. With
+    /// `ports`, the actuator force acts between body and wheel, and an external body replaces
+    /// the sprung mass by the strut's top mount, moved by its own input chain.
     pub fn write_augmented_rows<const N: usize>(
         &self,
         generator: &mut SMatrix<f64, N, N>,
         road_terms: &[(usize, f64)],
+        ports: Option<&Ports>,
     ) {
         let space = self.state_space();
         for row in 0..STATES {
@@ -85,9 +102,53 @@ impl SuspensionParameters {
         for &(index, weight) in road_terms {
             generator[(WHEEL_VELOCITY, index)] += space.b[WHEEL_VELOCITY] * weight;
         }
+        let Some(ports) = ports else {
+            return;
+        };
+        // The actuator pushes body and wheel apart: +u on the body, -u on the wheel.
+        generator[(WHEEL_VELOCITY, ports.actuator)] = -1.0 / self.unsprung_mass_kg;
+        generator[(ports.actuator, ports.actuator + 1)] = 1.0;
+        generator[(ports.actuator + 1, ports.actuator + 2)] = 1.0;
+        if ports.external_body {
+            // The top mount follows its input: v' = a, a' = j (held or ramped by the master).
+            for col in 0..STATES {
+                generator[(BODY_VELOCITY, col)] = 0.0;
+            }
+            generator[(BODY_VELOCITY, ports.top_acceleration)] = 1.0;
+            generator[(ports.top_acceleration, ports.top_acceleration + 1)] = 1.0;
+        } else {
+            generator[(BODY_VELOCITY, ports.actuator)] = 1.0 / self.sprung_mass_kg;
+        }
     }
 
-    /// Body acceleration `z2''`, m/s², for state `x`.
+    /// The body-acceleration row of an augmented state laid out with `ports`: `C`'s first row
+    /// over `X`, the actuator's `1 / m2`, or nothing for an external body.
+    pub fn body_acceleration_row(&self, ports: Option<&Ports>) -> [(usize, f64); 5] {
+        let space = self.state_space();
+        let row = space.c.row(BODY_ACCELERATION_ROW);
+        match ports {
+            Some(ports) if ports.external_body => [(0, 0.0); 5],
+            _ => [
+                (0, row[0]),
+                (1, row[1]),
+                (2, row[2]),
+                (3, row[3]),
+                ports.map_or((0, 0.0), |p| (p.actuator, 1.0 / self.sprung_mass_kg)),
+            ],
+        }
+    }
+
+    /// The strut's force on the body (upward), N: spring and damper on the relative motion of
+    /// top mount and wheel, plus the actuator force `actuator_n`.
+    pub fn strut_force(&self, x: &[f64], actuator_n: f64) -> f64 {
+        let relative_velocity = x[BODY_VELOCITY] - x[WHEEL_VELOCITY];
+        let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];
+        -(self.damping_n_s_per_m * relative_velocity
+            + self.suspension_stiffness_n_per_m * deflection)
+            + actuator_n
+    }
+
+    /// Body acceleration `z2''`, m/s², for state `x` (without an actuator).
     pub fn body_acceleration(&self, x: &[f64]) -> f64 {
         let relative_velocity = x[BODY_VELOCITY] - x[WHEEL_VELOCITY];
         let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];

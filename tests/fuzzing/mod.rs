@@ -14,7 +14,8 @@ use crate::common::*;
 use arbitrary::{Arbitrary, Unstructured};
 use quartercar::contract::{self, vr, ValueType};
 use quartercar::model::{
-    BumpParameters, RoadInput, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
+    BumpParameters, Coupling, Inputs, RoadParameters, SamplingPlan, Simulation,
+    SuspensionParameters,
 };
 use std::ffi::{c_char, c_int, c_uint, c_void};
 use std::sync::OnceLock;
@@ -493,8 +494,14 @@ impl Model {
     /// fmi2ExitInitializationMode: the plain run starts.
     pub fn start(&mut self) {
         let plan = SamplingPlan::paper(&self.suspension);
+        let velocity = Coupling {
+            road_velocity_input: true,
+            external_body: false,
+        };
         self.run = Some(if self.road_source == 1 {
             Simulation::external(self.suspension, 0.0, self.zg, 0.0, plan)
+        } else if self.road_source == 3 {
+            Simulation::external_coupled(self.suspension, 0.0, self.zg, 0.0, plan, velocity)
         } else {
             Simulation::generated(
                 self.suspension,
@@ -516,7 +523,7 @@ impl Model {
 
     fn step(&mut self, h: f64) {
         if let Some(run) = self.run.as_mut() {
-            run.step(h, self.speed, RoadInput::held(self.zg));
+            run.step(h, self.speed, Inputs::held(self.zg));
         }
         self.time += h;
     }
@@ -646,7 +653,7 @@ pub fn call_sequence(data: &[u8]) {
             Op::SetSource { source } => {
                 let source = i32::from(*source);
                 let ok = matches!(model.state, State::Instantiated | State::Initialization)
-                    && (1..=2).contains(&source);
+                    && (1..=3).contains(&source);
                 let status = fmu.set_integer(vr::ROAD_SOURCE, source);
                 if ok {
                     model.road_source = source;

@@ -62,7 +62,9 @@ def test_model_description_contract(model_description):
     assert (float(default.startTime), float(default.stopTime), float(default.stepSize)) == (0, 5, 0.005)
     outputs = {u.variable.name: u for u in model_description.outputs}
     assert [d.name for d in outputs["tireDynamicLoad"].dependencies] == ["zg"]
-    assert outputs["bodyAcceleration"].dependencies == []
+    assert [d.name for d in outputs["bodyAcceleration"].dependencies] == ["actuator.force"]
+    assert [d.name for d in outputs["strut.force"].dependencies] == ["strut.topVelocity", "actuator.force"]
+    assert outputs["suspensionDeflection"].dependencies == []
     initial = {u.variable.name for u in model_description.initialUnknowns}
     expected = {v.name for v in model_description.modelVariables if v.causality in ("output", "calculatedParameter")}
     assert initial == expected

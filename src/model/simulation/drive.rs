@@ -6,9 +6,10 @@ use super::super::codec::{Reader, Writer};
 use super::super::comfort::WkFilter;
 use super::super::outputs::View;
 use super::super::parameters::SuspensionParameters;
+use super::super::suspension::{Ports, BODY_VELOCITY};
 use super::external::ExternalDrive;
 use super::generated::GeneratedDrive;
-use super::{RoadInput, RoadSource};
+use super::{Inputs, RoadSource};
 use std::sync::Arc;
 
 /// A road drive: the suspension coupled with one source of the road displacement `zg`, as one
@@ -29,17 +30,18 @@ pub(super) trait RoadDrive {
     /// The road displacement `zg` of an augmented state (or of its time derivative).
     fn road_of(&self, y: &[f64]) -> f64;
 
-    /// The road displacement reported now: the external road's current input, or the road
-    /// in the state.
-    fn road_now(&self, zg_input_m: f64) -> f64 {
-        let _ = zg_input_m;
+    /// Where the actuator and the top mount sit in the state.
+    fn ports(&self) -> Ports;
+
+    /// The road displacement reported now: the external road's current input `zg`, or the
+    /// road in the state.
+    fn road_now(&self, inputs: &Inputs) -> f64 {
+        let _ = inputs;
         self.road_of(self.state())
     }
 
-    /// Takes the external input for the step ahead (ignored by roads that need none).
-    fn set_input(&mut self, input: RoadInput) {
-        let _ = input;
-    }
+    /// Takes the inputs for the step ahead.
+    fn set_input(&mut self, inputs: &Inputs);
 
     /// Noise cells crossed in a step of `step_s` at `speed_m_per_s` (0 for roads without
     /// noise jumps): what makes samples inside a step costly.
@@ -86,7 +88,7 @@ pub(super) trait RoadDrive {
         suspension: &'a SuspensionParameters,
         wk: &'a WkFilter,
         speed_m_per_s: f64,
-        input: RoadInput,
+        inputs: &Inputs,
     ) -> (View<'a>, View<'a>);
 
     /// Writes the drive's dynamic state.
@@ -147,7 +149,31 @@ pub(super) fn view_in<'a>(
         w: std::array::from_fn(|i: usize| y[wk_first + i]),
         road_m: zg,
         road_position_m,
+        actuator_n: 0.0,
+        body_outputs: true,
     }
+}
+
+/// Puts the actuator force's chain and, with an external body, the top mount's velocity and
+/// its derivatives into an augmented state laid out with `ports`.
+pub(super) fn set_ports(y: &mut [f64], ports: &Ports, inputs: &Inputs) {
+    let u = &inputs.actuator_force_n;
+    y[ports.actuator] = u.value;
+    y[ports.actuator + 1] = u.rate;
+    y[ports.actuator + 2] = u.acceleration;
+    if ports.external_body {
+        let v = &inputs.top_velocity_m_per_s;
+        y[BODY_VELOCITY] = v.value;
+        y[ports.top_acceleration] = v.rate;
+        y[ports.top_acceleration + 1] = v.acceleration;
+    }
+}
+
+/// `view` of the augmented state `y` (or its derivative) with the actuator force of `y`.
+pub(super) fn with_ports<'a>(mut view: View<'a>, y: &[f64], ports: &Ports) -> View<'a> {
+    view.actuator_n = y[ports.actuator];
+    view.body_outputs = !ports.external_body;
+    view
 }
 
 /// A table derived from the bits of (step length, speed), kept for the last key asked for;

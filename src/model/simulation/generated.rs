@@ -7,18 +7,22 @@ use super::super::exact::{JumpResponse, TransitionCache, TransitionTable};
 use super::super::outputs::View;
 use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::super::road::{RoadProfile, RoadWalker};
-use super::super::suspension::{BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
-use super::drive::{keyed, view_in, Keyed, RoadDrive};
-use super::{RoadInput, RoadSource};
+use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
+use super::drive::{keyed, set_ports, view_in, with_ports, Keyed, RoadDrive};
+use super::{Inputs, RoadSource};
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::TAU;
 use std::sync::Arc;
 
-/// `y = [X, zn, bc, bs, ξ, hb, w]`; `zg = zn + hb - bc`, with `zn` the filtered noise,
-/// `(bc, bs) = hb (cos θ, sin θ)` the bump's phase `θ = 2π (x - start) / L`, `ξ` the held
-/// noise, `hb` half the bump height (0 outside the bump) and `w` the Wk filter states.
-const GENERATED_STATES: usize = 9 + WK_STATES;
-const GENERATED_WK: usize = 9;
+/// `y = [X, zn, bc, bs, ξ, hb, u, u', u'', a_top, j_top, w]`; `zg = zn + hb - bc`, with `zn`
+/// the filtered noise, `(bc, bs) = hb (cos θ, sin θ)` the bump's phase
+/// `θ = 2π (x - start) / L`, `ξ` the held noise, `hb` half the bump height (0 outside the
+/// bump), `u` the actuator force's chain, `a_top`, `j_top` the top mount's (external body)
+/// and `w` the Wk filter states.
+const GENERATED_STATES: usize = 14 + WK_STATES;
+const GENERATED_ACTUATOR: usize = 9;
+const GENERATED_TOP_ACCELERATION: usize = 12;
+const GENERATED_WK: usize = 14;
 const ROAD_NOISE: usize = 4;
 const BUMP_COS: usize = 5;
 const BUMP_SIN: usize = 6;
@@ -47,6 +51,7 @@ pub(crate) struct GeneratedDrive {
     /// How far into the current cell the wheel is, m.
     s_m: f64,
     zone: BumpZone,
+    ports: Ports,
     y: SVector<f64, GENERATED_STATES>,
     cache: TransitionCache<GENERATED_STATES>,
     /// The response to a noise jump within a step, for the last (step, speed) that split.
@@ -84,8 +89,20 @@ fn event_tolerance_m(cell_length_m: f64) -> f64 {
 }
 
 impl GeneratedDrive {
+    /// The view of a generated-road state (or of its time derivative).
+    fn view_of<'a>(
+        &self,
+        suspension: &'a SuspensionParameters,
+        wk: &'a WkFilter,
+        y: &SVector<f64, GENERATED_STATES>,
+    ) -> View<'a> {
+        let road = generated_road(y.as_slice());
+        let view = view_in(suspension, wk, y.as_slice(), GENERATED_WK, road, 0.0);
+        with_ports(view, y.as_slice(), &self.ports)
+    }
+
     /// In static equilibrium on the road under the wheel at `road.offset`.
-    pub(super) fn new(road: RoadParameters, bump: BumpParameters) -> Self {
+    pub(super) fn new(road: RoadParameters, bump: BumpParameters, external_body: bool) -> Self {
         let profile = RoadProfile::new(road);
         let dx = road.cell_length_m;
         let tolerance = event_tolerance_m(dx);
@@ -115,6 +132,11 @@ impl GeneratedDrive {
         y[BODY_DISPLACEMENT] = zg0;
         y[WHEEL_DISPLACEMENT] = zg0;
         Self {
+            ports: Ports {
+                actuator: GENERATED_ACTUATOR,
+                top_acceleration: GENERATED_TOP_ACCELERATION,
+                external_body,
+            },
             profile,
             bump,
             walker,
@@ -137,6 +159,7 @@ impl GeneratedDrive {
     fn generator(
         profile: &RoadProfile,
         bump: &BumpParameters,
+        ports: &Ports,
         suspension: &SuspensionParameters,
         wk: &WkFilter,
         speed: f64,
@@ -145,8 +168,10 @@ impl GeneratedDrive {
         suspension.write_augmented_rows(
             &mut m,
             &[(ROAD_NOISE, 1.0), (BUMP_HALF_HEIGHT, 1.0), (BUMP_COS, -1.0)],
+            Some(ports),
         );
-        wk.write_rows(&mut m, GENERATED_WK, suspension);
+        let acceleration_row = suspension.body_acceleration_row(Some(ports));
+        wk.write_rows(&mut m, GENERATED_WK, &acceleration_row);
         // Along the road at speed u: d/dt = u d/dx.
         m[(ROAD_NOISE, ROAD_NOISE)] = -profile.decay_per_m * speed;
         m[(ROAD_NOISE, NOISE_INPUT)] = profile.noise_gain * speed;
@@ -165,10 +190,10 @@ impl GeneratedDrive {
         duration_s: f64,
         speed: f64,
     ) {
-        let (profile, bump) = (&self.profile, &self.bump);
+        let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
         self.cache
             .propagate::<STATES, GENERATED_WK>(&mut self.y, duration_s, speed, || {
-                Self::generator(profile, bump, suspension, wk, speed)
+                Self::generator(profile, bump, ports, suspension, wk, speed)
             });
     }
 
@@ -271,12 +296,12 @@ impl GeneratedDrive {
         let travel = speed * step_s;
         let to_cell = dx - self.s_m;
         self.propagate(suspension, wk, step_s, speed);
-        let (profile, bump) = (&self.profile, &self.bump);
+        let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
         let response = keyed(
             &mut self.noise_response,
             (step_s.to_bits(), speed.to_bits()),
             || {
-                let generator = Self::generator(profile, bump, suspension, wk, speed);
+                let generator = Self::generator(profile, bump, ports, suspension, wk, speed);
                 JumpResponse::new(&generator, NOISE_INPUT, step_s)
             },
         );
@@ -344,6 +369,14 @@ impl RoadDrive for GeneratedDrive {
         generated_road(y)
     }
 
+    fn ports(&self) -> Ports {
+        self.ports
+    }
+
+    fn set_input(&mut self, inputs: &Inputs) {
+        set_ports(self.y.as_mut_slice(), &self.ports, inputs);
+    }
+
     fn cells_in(&self, step_s: f64, speed_m_per_s: f64) -> f64 {
         speed_m_per_s * step_s / self.profile.parameters.cell_length_m
     }
@@ -376,9 +409,9 @@ impl RoadDrive for GeneratedDrive {
             return false;
         }
         let key = (step_s.to_bits(), speed_m_per_s.to_bits());
-        let (profile, bump) = (&self.profile, &self.bump);
+        let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
         let table = Arc::clone(keyed(&mut self.sample_table, key, || {
-            let generator = Self::generator(profile, bump, suspension, wk, speed_m_per_s);
+            let generator = Self::generator(profile, bump, ports, suspension, wk, speed_m_per_s);
             TransitionTable::new(&generator, step_s)
         }));
         self.sampled_step = Some((self.y, table));
@@ -402,14 +435,7 @@ impl RoadDrive for GeneratedDrive {
                 response.add_column(sigma_s - at_s, jump, &mut y);
             }
         }
-        view_in(
-            suspension,
-            wk,
-            y.as_slice(),
-            GENERATED_WK,
-            generated_road(y.as_slice()),
-            0.0,
-        )
+        self.view_of(suspension, wk, &y)
     }
 
     fn derivative_views<'a>(
@@ -417,22 +443,24 @@ impl RoadDrive for GeneratedDrive {
         suspension: &'a SuspensionParameters,
         wk: &'a WkFilter,
         speed_m_per_s: f64,
-        _input: RoadInput,
+        inputs: &Inputs,
     ) -> (View<'a>, View<'a>) {
-        let m = Self::generator(&self.profile, &self.bump, suspension, wk, speed_m_per_s);
-        let first = m * self.y;
+        let m = Self::generator(
+            &self.profile,
+            &self.bump,
+            &self.ports,
+            suspension,
+            wk,
+            speed_m_per_s,
+        );
+        let mut y = self.y;
+        set_ports(y.as_mut_slice(), &self.ports, inputs);
+        let first = m * y;
         let second = m * first;
-        let view = |y: &SVector<f64, GENERATED_STATES>| {
-            view_in(
-                suspension,
-                wk,
-                y.as_slice(),
-                GENERATED_WK,
-                generated_road(y.as_slice()),
-                0.0,
-            )
-        };
-        (view(&first), view(&second))
+        (
+            self.view_of(suspension, wk, &first),
+            self.view_of(suspension, wk, &second),
+        )
     }
 
     fn encode(&self, w: &mut Writer) {

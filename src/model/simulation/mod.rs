@@ -12,7 +12,8 @@ use super::comfort::WkFilter;
 use super::outputs::{self, View};
 use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
-use drive::{view_in, with_drive, Drive, RoadDrive};
+use super::suspension::BODY_VELOCITY;
+use drive::{view_in, with_drive, with_ports, Drive, RoadDrive};
 use external::ExternalDrive;
 use generated::GeneratedDrive;
 
@@ -61,25 +62,58 @@ pub struct Outputs {
     pub weighted_acceleration: f64,
 }
 
-/// The external road input over one step: `zg(t) = zg + zg' t + zg'' t² / 2`.
+/// An input over one step: `x(t) = value + rate t + acceleration t² / 2` (held when the rate
+/// and acceleration are 0), in the input's unit.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct RoadInput {
-    /// `zg` at the start of the step, m.
-    pub displacement_m: f64,
-    /// `zg'`, m/s (0: held).
-    pub rate_m_per_s: f64,
-    /// `zg''`, m/s².
-    pub acceleration_m_per_s2: f64,
+pub struct Ramp {
+    /// The value at the start of the step.
+    pub value: f64,
+    /// Its first time derivative, per second.
+    pub rate: f64,
+    /// Its second time derivative, per second squared.
+    pub acceleration: f64,
 }
 
-impl RoadInput {
-    /// `zg` held over the step.
-    pub fn held(displacement_m: f64) -> Self {
+impl Ramp {
+    /// `value` held over the step.
+    pub fn held(value: f64) -> Self {
         Self {
-            displacement_m,
+            value,
             ..Self::default()
         }
     }
+}
+
+/// The inputs over one step; each drive reads those of its coupling.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Inputs {
+    /// `zg`, m (`roadSource` 1).
+    pub zg_m: Ramp,
+    /// `road.velocity`, m/s (`roadSource` 3).
+    pub road_velocity_m_per_s: Ramp,
+    /// `strut.topVelocity`, m/s (`body.source` 2).
+    pub top_velocity_m_per_s: Ramp,
+    /// `actuator.force`, N.
+    pub actuator_force_n: Ramp,
+}
+
+impl Inputs {
+    /// `zg` held over the step, every other input 0.
+    pub fn held(zg_m: f64) -> Self {
+        Self {
+            zg_m: Ramp::held(zg_m),
+            ..Self::default()
+        }
+    }
+}
+
+/// How the quarter car couples with its surroundings, beyond the road source.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Coupling {
+    /// The external road is the integral of `road.velocity` (`roadSource` 3), not `zg`.
+    pub road_velocity_input: bool,
+    /// An external body moves the strut's top mount (`body.source` 2).
+    pub external_body: bool,
 }
 
 /// The most (noise jump, sample) pairs one piece of a step superposes; see
@@ -109,7 +143,28 @@ impl Simulation {
         start_s: f64,
         sampling: SamplingPlan,
     ) -> Self {
-        let drive = Drive::External(ExternalDrive::new(zg0_m));
+        Self::external_coupled(
+            suspension,
+            offset_m,
+            zg0_m,
+            start_s,
+            sampling,
+            Coupling::default(),
+        )
+    }
+
+    /// A quarter car on the external road (`zg` or the integral of `road.velocity`, from
+    /// `zg0`), with its own or an external body as `coupling` says, in static equilibrium on
+    /// `zg0`, at `start_s`.
+    pub fn external_coupled(
+        suspension: SuspensionParameters,
+        offset_m: f64,
+        zg0_m: f64,
+        start_s: f64,
+        sampling: SamplingPlan,
+        coupling: Coupling,
+    ) -> Self {
+        let drive = Drive::External(ExternalDrive::new(zg0_m, coupling));
         Self::start(suspension, offset_m, start_s, sampling, drive)
     }
 
@@ -122,7 +177,19 @@ impl Simulation {
         start_s: f64,
         sampling: SamplingPlan,
     ) -> Self {
-        let drive = Drive::Generated(Box::new(GeneratedDrive::new(road, bump)));
+        Self::generated_coupled(suspension, road, bump, start_s, sampling, false)
+    }
+
+    /// [`Self::generated`], under an external body when `external_body`.
+    pub fn generated_coupled(
+        suspension: SuspensionParameters,
+        road: RoadParameters,
+        bump: BumpParameters,
+        start_s: f64,
+        sampling: SamplingPlan,
+        external_body: bool,
+    ) -> Self {
+        let drive = Drive::Generated(Box::new(GeneratedDrive::new(road, bump, external_body)));
         Self::start(suspension, road.offset_m, start_s, sampling, drive)
     }
 
@@ -183,7 +250,7 @@ impl Simulation {
     /// Advances by `step_s` with the speed held; for the external road `zg` follows `input`. Samples
     /// on the statistics grid inside the step are taken at their times; returns first lift-off
     /// or limit hits.
-    pub fn step(&mut self, step_s: f64, speed_m_per_s: f64, input: RoadInput) -> Events {
+    pub fn step(&mut self, step_s: f64, speed_m_per_s: f64, input: Inputs) -> Events {
         let pieces = self.sub_steps(step_s, speed_m_per_s);
         if pieces <= 1 {
             return self.step_whole(step_s, speed_m_per_s, input);
@@ -225,8 +292,8 @@ impl Simulation {
     }
 
     /// [`Self::step`] in one piece.
-    fn step_whole(&mut self, step_s: f64, speed_m_per_s: f64, input: RoadInput) -> Events {
-        with_drive!(&mut self.drive, d => d.set_input(input));
+    fn step_whole(&mut self, step_s: f64, speed_m_per_s: f64, input: Inputs) -> Events {
+        with_drive!(&mut self.drive, d => d.set_input(&input));
         let mut events = Events::default();
         let start_s = self.time_s;
         let corrected_step = step_s - self.time_compensation_s;
@@ -366,7 +433,8 @@ impl Simulation {
     fn observe_state(&self) -> Outputs {
         with_drive!(&self.drive, d => {
             let y = d.state();
-            observe(&view_in(&self.suspension, &self.wk, y, d.wk_first(), d.road_of(y), 0.0))
+            let view = view_in(&self.suspension, &self.wk, y, d.wk_first(), d.road_of(y), 0.0);
+            observe(&with_ports(view, y, &d.ports()))
         })
     }
 
@@ -380,22 +448,31 @@ impl Simulation {
         self.observe_state().weighted_acceleration
     }
 
-    /// The state outputs now, for [`super::outputs`]; for the external road `zg_input_m` is
-    /// the current input.
+    /// The state outputs now, for [`super::outputs`], with the inputs as currently set: the
+    /// external road's `zg`, the actuator force and an external body's top velocity feed
+    /// through directly.
     #[inline]
-    pub fn view(&self, zg_input_m: f64) -> View<'_> {
+    pub fn view(&self, inputs: &Inputs) -> View<'_> {
         let position = self.offset_m + self.distance_m;
         with_drive!(&self.drive, d => {
-            let road = d.road_now(zg_input_m);
-            view_in(&self.suspension, &self.wk, d.state(), d.wk_first(), road, position)
+            let y = d.state();
+            let road = d.road_now(inputs);
+            let mut view = view_in(&self.suspension, &self.wk, y, d.wk_first(), road, position);
+            let ports = d.ports();
+            view.actuator_n = inputs.actuator_force_n.value;
+            view.body_outputs = !ports.external_body;
+            if ports.external_body {
+                view.x[BODY_VELOCITY] = inputs.top_velocity_m_per_s.value;
+            }
+            view
         })
     }
 
-    /// The outputs now; `zg_input_m` is the current input (used by the external road only).
+    /// The outputs now with `zg_input_m` the current `zg` and every other input 0.
     pub fn outputs(&self, zg_input_m: f64) -> Outputs {
         Outputs {
             road_position: self.offset_m + self.distance_m,
-            ..observe(&self.view(zg_input_m))
+            ..observe(&self.view(&Inputs::held(zg_input_m)))
         }
     }
 
@@ -403,7 +480,7 @@ impl Simulation {
     /// ahead (right-sided): at `speed_m_per_s`, with the external road following `input` and
     /// the generated road in its current cell. The state outputs evaluated on them are their
     /// derivatives.
-    pub fn derivative_views(&self, speed_m_per_s: f64, input: RoadInput) -> (View<'_>, View<'_>) {
+    pub fn derivative_views(&self, speed_m_per_s: f64, input: &Inputs) -> (View<'_>, View<'_>) {
         let (p, wk) = (&self.suspension, &self.wk);
         let (first, second) =
             with_drive!(&self.drive, d => d.derivative_views(p, wk, speed_m_per_s, input));
