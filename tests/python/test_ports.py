@@ -1,0 +1,200 @@
+"""The physical ports (actuator.force, roadSource 3 with road.velocity, body.source 2 with
+strut.topVelocity) against an independent exact solution: scipy's matrix exponential of the
+quarter car augmented with each input's polynomial over the step, for random values held or
+ramped (through input derivatives) over uneven steps. Then a corner under a rigid mass that
+a test master integrates equals the whole quarter car, at order 1 with held inputs and order
+2 when the master passes the mass's acceleration and jerk as input derivatives."""
+
+import numpy as np
+import pytest
+from scipy.linalg import expm
+
+from conftest import NONDEFAULT
+
+G = 9.80665
+
+
+def corner_matrices(p, external_body):
+    """x = [z2', z2, z1', z1] (with an external body z2', z2 are the top mount's, moved by
+    its input alone); the columns of B: how zg and the actuator force u enter x'."""
+    m1, m2, kw, ks, c = (p[k] for k in ("m1", "m2", "kw", "ks", "c"))
+    A = np.array(
+        [
+            [-c / m2, -ks / m2, c / m2, ks / m2],
+            [1, 0, 0, 0],
+            [c / m1, ks / m1, -c / m1, -(ks + kw) / m1],
+            [0, 0, 1, 0],
+        ]
+    )
+    b_zg = np.array([0.0, 0.0, kw / m1, 0.0])
+    b_u = np.array([1 / m2, 0.0, -1 / m1, 0.0])
+    if external_body:
+        A[0, :] = 0.0
+        b_u[0] = 0.0
+    return A, b_zg, b_u
+
+
+def exact_step(A, x, h, couplings):
+    """x after h, with x' = A x + sum of b q(t) over the couplings (q, b): each input
+    q(t) = q0 + q1 t + q2 t^2 / 2 over the step, by one matrix exponential of the system
+    augmented with the inputs' Taylor chains."""
+    n = len(x)
+    size = n + 3 * len(couplings)
+    M = np.zeros((size, size))
+    M[:n, :n] = A
+    y = np.zeros(size)
+    y[:n] = x
+    for k, (chain, b) in enumerate(couplings):
+        first = n + 3 * k
+        M[first, first + 1] = 1.0
+        M[first + 1, first + 2] = 1.0
+        y[first : first + 3] = chain
+        M[:n, first] += b
+    return (expm(M * h) @ y)[:n]
+
+
+def outputs(p, x, zg, u, v_top=None):
+    m1, m2, kw, ks, c = (p[k] for k in ("m1", "m2", "kw", "ks", "c"))
+    top_v = x[0] if v_top is None else v_top
+    strut = -ks * (x[1] - x[3]) - c * (top_v - x[2]) + u
+    return {"strut.force": strut, "tireDynamicLoad": kw * (x[3] - zg), "z1": x[3], "strut.topDisplacement": x[1]}
+
+
+def check(fmu_value, exact, scale, name):
+    assert abs(fmu_value - exact) <= 1e-9 * scale, (name, fmu_value, exact)
+
+
+@pytest.mark.parametrize("ramped", [False, True])
+def test_actuator_force_on_the_external_road_is_exact(make_instance, ramped):
+    p = NONDEFAULT
+    fmu = make_instance({**p, "roadSource": 1})
+    A, b_zg, b_u = corner_matrices(p, external_body=False)
+    rng = np.random.default_rng(11)
+    x = np.zeros(4)
+    worst = {}
+    for k in range(200):
+        h = rng.uniform(0.0005, 0.02)
+        zg = (rng.uniform(-0.01, 0.01), rng.uniform(-0.1, 0.1) * ramped, rng.uniform(-5, 5) * ramped)
+        u = (rng.uniform(-800, 800), rng.uniform(-2e4, 2e4) * ramped, rng.uniform(-1e6, 1e6) * ramped)
+        fmu.set(zg=zg[0], actuator__force=u[0])
+        if ramped:
+            fmu.slave.setRealInputDerivatives(
+                [fmu.vr("zg"), fmu.vr("zg"), fmu.vr("actuator.force"), fmu.vr("actuator.force")],
+                [1, 2, 1, 2],
+                [zg[1], zg[2], u[1], u[2]],
+            )
+        fmu.step(h)
+        x = exact_step(A, x, h, [(zg, b_zg), (u, b_u)])
+        expected = outputs(p, x, zg[0], u[0])
+        # Outputs read after the step see the inputs as set (the step's start values).
+        for name, value in expected.items():
+            scale = {"strut.force": 1000.0, "tireDynamicLoad": 1000.0}.get(name, 0.01)
+            check(fmu.get(name), value, scale, name)
+            worst[name] = max(worst.get(name, 0.0), abs(fmu.get(name) - value) / scale)
+        m2 = p["m2"]
+        assert fmu.get("strut.force") == pytest.approx(m2 * fmu.get("bodyAcceleration"), rel=1e-12, abs=1e-9)
+
+
+@pytest.mark.parametrize("ramped", [False, True])
+def test_the_road_velocity_is_integrated_exactly(make_instance, ramped):
+    p = NONDEFAULT
+    zg0 = 0.004
+    fmu = make_instance({**p, "roadSource": 3, "zg": zg0})
+    assert fmu.get("roadDisplacement") == zg0
+    A, b_zg, _ = corner_matrices(p, external_body=False)
+    # The road is a state: zg' = road.velocity.
+    A5 = np.zeros((5, 5))
+    A5[:4, :4] = A
+    A5[:4, 4] = b_zg
+    rng = np.random.default_rng(12)
+    x = np.array([0.0, zg0, 0.0, zg0, zg0])
+    for k in range(200):
+        h = rng.uniform(0.0005, 0.02)
+        v = (rng.uniform(-0.2, 0.2), rng.uniform(-5, 5) * ramped, rng.uniform(-100, 100) * ramped)
+        fmu.set(road__velocity=v[0], zg=123.0)  # zg is not used with roadSource 3
+        if ramped:
+            fmu.slave.setRealInputDerivatives([fmu.vr("road.velocity")] * 2, [1, 2], [v[1], v[2]])
+        fmu.step(h)
+        x = exact_step(A5, x, h, [(v, np.eye(5)[4])])
+        check(fmu.get("roadDisplacement"), x[4], 0.01, "roadDisplacement")
+        for name, value in outputs(p, x[:4], x[4], 0.0).items():
+            check(fmu.get(name), value, {"strut.force": 1000.0, "tireDynamicLoad": 1000.0}.get(name, 0.01), name)
+    # road.velocity feeds through nothing: its directional derivatives are 0.
+    refs = [fmu.vr(n) for n in ("tireDynamicLoad", "roadDisplacement", "strut.force")]
+    assert fmu.slave.getDirectionalDerivative(refs, [fmu.vr("road.velocity")], [1.0]) == [0.0, 0.0, 0.0]
+
+
+@pytest.mark.parametrize("ramped", [False, True])
+def test_an_external_body_moves_the_top_mount_exactly(make_instance, ramped):
+    p = NONDEFAULT
+    fmu = make_instance({**p, "roadSource": 1, "body.source": 2}, logging_on=True)
+    notes = [m for s, c, m in fmu.messages if "body.source = 2" in m]
+    assert len(notes) == 1 and "read 0" in notes[0]
+    A, b_zg, b_u = corner_matrices(p, external_body=True)
+    rng = np.random.default_rng(13)
+    x = np.zeros(4)
+    for k in range(200):
+        h = rng.uniform(0.0005, 0.02)
+        zg = (rng.uniform(-0.01, 0.01), 0.0, 0.0)
+        u = (rng.uniform(-300, 300), rng.uniform(-1e4, 1e4) * ramped, 0.0)
+        v = (rng.uniform(-0.3, 0.3), rng.uniform(-20, 20) * ramped, rng.uniform(-500, 500) * ramped)
+        fmu.set(zg=zg[0], actuator__force=u[0], strut__topVelocity=v[0])
+        if ramped:
+            refs = [fmu.vr("actuator.force"), fmu.vr("strut.topVelocity"), fmu.vr("strut.topVelocity")]
+            fmu.slave.setRealInputDerivatives(refs, [1, 1, 2], [u[1], v[1], v[2]])
+        fmu.step(h)
+        # The top mount moves with its input: z_top' = v_top, v_top' = its rate chain.
+        x[0] = v[0]
+        x = exact_step(A, x, h, [(zg, b_zg), (u, b_u), ((v[1], v[2], 0.0), np.eye(4)[0])])
+        for name, value in outputs(p, x, zg[0], u[0], v_top=v[0]).items():
+            check(fmu.get(name), value, {"strut.force": 1000.0, "tireDynamicLoad": 1000.0}.get(name, 0.01), name)
+    # The body's outputs are the body FMU's: 0 here.
+    for name in ["bodyAcceleration", "comfort.weightedAcceleration", "stats.bodyAcceleration.rms", "comfort.weightedRms", "analytic.bodyAccelerationRms"]:
+        assert fmu.get(name) == 0.0, name
+    assert fmu.get("comfort.class") == 0
+    # Feedthrough of the top velocity: strut.force by -c, v2 by 1.
+    d = fmu.slave.getDirectionalDerivative([fmu.vr("strut.force"), fmu.vr("v2")], [fmu.vr("strut.topVelocity")], [1.0])
+    assert d == pytest.approx([-p["c"], 1.0], rel=1e-15)
+    assert fmu.get("strut.staticForce") == pytest.approx(p["m2"] * G, rel=1e-15)
+
+
+def whole_and_corner(make_instance, h, with_derivatives, duration=2.0):
+    """The body displacement of the whole quarter car and of a corner under a rigid mass m2
+    integrated by the test master (exactly for the force it is given), on the same road."""
+    p = NONDEFAULT
+    m2 = p["m2"]
+    whole = make_instance({**p, "roadSource": 1})
+    corner = make_instance({**p, "roadSource": 1, "body.source": 2})
+    v, z = 0.0, 0.0  # the master's mass: deviations from static equilibrium
+    errors = []
+    n = int(round(duration / h))
+    for k in range(n):
+        t = k * h
+        zg = 0.01 * np.sin(2 * np.pi * 1.5 * t) + 0.004 * np.sin(2 * np.pi * 7.0 * t)
+        zg_rate = 0.01 * 2 * np.pi * 1.5 * np.cos(2 * np.pi * 1.5 * t) + 0.004 * 2 * np.pi * 7.0 * np.cos(2 * np.pi * 7.0 * t)
+        for fmu in (whole, corner):
+            fmu.set(zg=zg)
+            fmu.slave.setRealInputDerivatives([fmu.vr("zg")], [1], [zg_rate])
+        corner.set(strut__topVelocity=v)
+        force = corner.get("strut.force")
+        if with_derivatives:
+            # The force's rate depends on the top mount's acceleration: pass that first.
+            corner.slave.setRealInputDerivatives([corner.vr("strut.topVelocity")], [1], [force / m2])
+            force_rate = corner.slave.getRealOutputDerivatives([corner.vr("strut.force")], [1])[0]
+            corner.slave.setRealInputDerivatives([corner.vr("strut.topVelocity")], [2], [force_rate / m2])
+        whole.step(h)
+        corner.step(h)
+        # The master's rigid mass, with the force held (or ramped, as passed to the corner).
+        rate = force_rate / m2 if with_derivatives else 0.0
+        z += v * h + force / m2 * h**2 / 2 + rate * h**3 / 6
+        v += force / m2 * h + rate * h**2 / 2
+        errors.append(abs(corner.get("strut.topDisplacement") - whole.get("z2")))
+    return max(errors)
+
+
+@pytest.mark.parametrize("with_derivatives, order", [(False, 1), (True, 2)])
+def test_a_corner_under_a_rigid_mass_converges_to_the_whole_quarter_car(make_instance, with_derivatives, order):
+    coarse = whole_and_corner(make_instance, 0.004, with_derivatives)
+    fine = whole_and_corner(make_instance, 0.002, with_derivatives)
+    ratio = coarse / fine
+    assert 2**order * 0.8 < ratio < 2**order * 1.25, (coarse, fine, ratio)
