@@ -93,10 +93,10 @@ fn a_time_that_does_not_fit_the_next_sample_is_refused() {
 #[test]
 fn a_road_cell_away_from_the_distance_travelled_is_refused() {
     let mut bytes = encoded(&generated_run());
-    // The generated road's augmented state: [X, zn, bc, bs, xi, hb], the actuator's and the
-    // top mount's chains, and the Wk filter's 8.
-    let states = 9 + 5 + 8;
-    let cell_at = TAG + 1 + 8 * states;
+    // After the road tag and the layout flag, the generated road's augmented state in its
+    // plain layout: [X, zn, bc, bs, xi, hb] and the Wk filter's 8.
+    let states = 9 + 8;
+    let cell_at = TAG + 2 + 8 * states;
     let cell = i64::from_le_bytes(bytes[cell_at..cell_at + 8].try_into().unwrap());
     bytes[cell_at..cell_at + 8].copy_from_slice(&(cell + 1000).to_le_bytes());
     let error = decode(&bytes).expect_err("a cell 100 m away");
@@ -143,9 +143,9 @@ fn a_value_that_overflows_is_refused_by_get_real_with_its_name() {
     fmu.initialize(None);
     let mut bytes = fuzzing::saved_bytes(&fmu);
     let end = bytes.len() - 4;
-    // The external road's augmented state closes the payload: X, zg and its three
-    // derivatives, the actuator's and the top mount's chains, and the Wk filter's 8.
-    let states = 8 + 5 + 8;
+    // The external road's augmented state closes the payload, in its plain layout: X, zg and
+    // its two derivatives, and the Wk filter's 8.
+    let states = 7 + 8;
     for k in 0..states {
         let at = end - 8 * (states - k);
         bytes[at..at + 8].copy_from_slice(&f64::MAX.to_le_bytes());

@@ -198,3 +198,40 @@ def test_a_corner_under_a_rigid_mass_converges_to_the_whole_quarter_car(make_ins
     fine = whole_and_corner(make_instance, 0.002, with_derivatives)
     ratio = coarse / fine
     assert 2**order * 0.8 < ratio < 2**order * 1.25, (coarse, fine, ratio)
+
+
+def test_an_actuator_on_the_generated_road_superposes_on_the_passive_run(make_instance):
+    """The model is linear: the generated-road run with an actuator force (first given after
+    some steps, when the FMU takes on the actuator's states) is the passive run plus the
+    actuator's own response on a flat road, which the exact tests above check."""
+    p = NONDEFAULT
+    active = make_instance({**p, "speed": 17.0})
+    passive = make_instance({**p, "speed": 17.0})
+    flat = make_instance({**p, "roadSource": 1})
+    rng = np.random.default_rng(14)
+    state = None
+    for k in range(400):
+        h = rng.uniform(0.0005, 0.006)
+        u = 0.0 if k < 150 else rng.uniform(-500, 500)
+        for fmu in (active, flat):
+            fmu.set(actuator__force=u)
+        if k == 100:
+            state = active.slave.getFMUstate()
+            saved_time = active.time
+        for fmu in (active, passive, flat):
+            fmu.step(h)
+        for name, scale in [("z1", 0.01), ("z2", 0.01), ("strut.force", 1000.0), ("tireDynamicLoad", 1000.0), ("bodyAcceleration", 10.0)]:
+            expected = passive.get(name) + flat.get(name)  # the flat road's zg is 0
+            check(active.get(name), expected, scale, name)
+    # A state saved before the actuator's states existed restores, and the run repeats.
+    end = [active.get(n) for n in ("z1", "z2", "strut.force")]
+    active.slave.setFMUstate(state)
+    active.time = saved_time
+    rng = np.random.default_rng(14)
+    for k in range(400):
+        h = rng.uniform(0.0005, 0.006)
+        u = 0.0 if k < 150 else rng.uniform(-500, 500)
+        if k >= 100:
+            active.set(actuator__force=u)
+            active.step(h)
+    assert [active.get(n) for n in ("z1", "z2", "strut.force")] == end

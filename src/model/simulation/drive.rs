@@ -7,17 +7,14 @@ use super::super::comfort::WkFilter;
 use super::super::outputs::View;
 use super::super::parameters::SuspensionParameters;
 use super::super::suspension::{Ports, BODY_VELOCITY};
-use super::external::ExternalDrive;
-use super::generated::GeneratedDrive;
+use super::external::{PlainExternal, PortedExternal};
+use super::generated::{PlainGenerated, PortedGenerated};
 use super::{Inputs, RoadSource};
 use std::sync::Arc;
 
 /// A road drive: the suspension coupled with one source of the road displacement `zg`, as one
 /// augmented linear system `y' = M y` whose first four states are the suspension's.
 pub(super) trait RoadDrive {
-    /// Which source this is.
-    const SOURCE: RoadSource;
-
     /// The augmented state.
     fn state(&self) -> &[f64];
 
@@ -30,8 +27,8 @@ pub(super) trait RoadDrive {
     /// The road displacement `zg` of an augmented state (or of its time derivative).
     fn road_of(&self, y: &[f64]) -> f64;
 
-    /// Where the actuator and the top mount sit in the state.
-    fn ports(&self) -> Ports;
+    /// Where the actuator and the top mount sit in the state (`None`: a layout without them).
+    fn ports(&self) -> Option<Ports>;
 
     /// The road displacement reported now: the external road's current input `zg`, or the
     /// road in the state.
@@ -98,15 +95,19 @@ pub(super) trait RoadDrive {
     fn decode(&mut self, r: &mut Reader, position_m: f64) -> Result<(), String>;
 }
 
-/// One drive of each kind. The external drive stays inline (its step is the fastest path and
-/// there is one drive per instance); the generated one, with its road tables, is boxed.
+/// One drive of each kind and layout. The plain external drive stays inline (its step is the
+/// fastest path and there is one drive per instance); the others are boxed.
 #[derive(Debug, Clone)]
 #[allow(clippy::large_enum_variant)]
 pub(super) enum Drive {
-    /// `roadSource` 1.
-    External(ExternalDrive),
-    /// `roadSource` 2.
-    Generated(Box<GeneratedDrive>),
+    /// `roadSource` 1, no ports.
+    External(PlainExternal),
+    /// `roadSource` 1 or 3, with the ports.
+    ExternalPorted(Box<PortedExternal>),
+    /// `roadSource` 2, no ports.
+    Generated(Box<PlainGenerated>),
+    /// `roadSource` 2, with the ports.
+    GeneratedPorted(Box<PortedGenerated>),
 }
 
 /// Runs `$body` with `$d` bound to the drive inside `$drive` (a `Drive`, `&Drive` or
@@ -115,7 +116,9 @@ macro_rules! with_drive {
     ($drive:expr, $d:ident => $body:expr) => {
         match $drive {
             Drive::External($d) => $body,
+            Drive::ExternalPorted($d) => $body,
             Drive::Generated($d) => $body,
+            Drive::GeneratedPorted($d) => $body,
         }
     };
 }
@@ -125,8 +128,22 @@ impl Drive {
     /// Which source the drive is.
     pub(super) fn source(&self) -> RoadSource {
         match self {
-            Drive::External(_) => ExternalDrive::SOURCE,
-            Drive::Generated(_) => GeneratedDrive::SOURCE,
+            Drive::External(_) | Drive::ExternalPorted(_) => RoadSource::External,
+            Drive::Generated(_) | Drive::GeneratedPorted(_) => RoadSource::Generated,
+        }
+    }
+
+    /// Whether the drive has the ports' chains.
+    pub(super) fn is_ported(&self) -> bool {
+        matches!(self, Drive::ExternalPorted(_) | Drive::GeneratedPorted(_))
+    }
+
+    /// The same drive in the ported layout (itself if it is).
+    pub(super) fn ported(&self) -> Drive {
+        match self {
+            Drive::External(d) => Drive::ExternalPorted(Box::new(d.ported())),
+            Drive::Generated(d) => Drive::GeneratedPorted(Box::new(d.ported())),
+            ported => ported.clone(),
         }
     }
 }
@@ -170,9 +187,11 @@ pub(super) fn set_ports(y: &mut [f64], ports: &Ports, inputs: &Inputs) {
 }
 
 /// `view` of the augmented state `y` (or its derivative) with the actuator force of `y`.
-pub(super) fn with_ports<'a>(mut view: View<'a>, y: &[f64], ports: &Ports) -> View<'a> {
-    view.actuator_n = y[ports.actuator];
-    view.body_outputs = !ports.external_body;
+pub(super) fn with_ports<'a>(mut view: View<'a>, y: &[f64], ports: Option<&Ports>) -> View<'a> {
+    if let Some(ports) = ports {
+        view.actuator_n = y[ports.actuator];
+        view.body_outputs = !ports.external_body;
+    }
     view
 }
 

@@ -1,6 +1,12 @@
 //! The external road: `zg` is the FMU input (`roadSource` 1), or the integral of the input
 //! `road.velocity` (`roadSource` 3); each input held over the step, or ramped and quadratic
 //! when its derivatives are given.
+//!
+//! Two layouts of one drive: the plain quarter car `[X, zg, zg', zg'', w]`, and the ported one
+//! `[X, zg, zg', zg'', zg''', u, u', u'', a_top, j_top, w]` with the actuator force `u`, the
+//! top mount's acceleration and jerk (external body) and the road's third derivative
+//! (`road.velocity` ramped). A run starts plain unless its coupling needs the ports, and
+//! becomes ported the first time an actuator force is given: the common step stays small.
 
 use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
@@ -9,44 +15,70 @@ use super::super::outputs::View;
 use super::super::parameters::SuspensionParameters;
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::drive::{keyed, set_ports, view_in, with_ports, Keyed, RoadDrive};
-use super::{Coupling, Inputs, RoadSource};
-use nalgebra::{SMatrix, SVector};
+use super::{Coupling, Inputs};
+use nalgebra::{Const, DimMin, SMatrix, SVector};
 use std::sync::Arc;
 
-/// `y = [X, zg, zg', zg'', zg''', u, u', u'', a_top, j_top, w]`: the road and the actuator
-/// force `u` held, ramped or quadratic over the step, the top mount's acceleration and jerk
-/// (external body), and `w` the ISO 2631-1 Wk filter states.
-const EXTERNAL_STATES: usize = 13 + WK_STATES;
-const EXTERNAL_ROAD: usize = 4;
-const EXTERNAL_ROAD_RATE: usize = 5;
-const EXTERNAL_ROAD_ACCELERATION: usize = 6;
-const EXTERNAL_ROAD_JERK: usize = 7;
-const EXTERNAL_ACTUATOR: usize = 8;
-const EXTERNAL_TOP_ACCELERATION: usize = 11;
-const EXTERNAL_WK: usize = 13;
+const ROAD: usize = 4;
+const ROAD_RATE: usize = 5;
+const ROAD_ACCELERATION: usize = 6;
+/// Ported layout only.
+const ROAD_JERK: usize = 7;
+const ACTUATOR: usize = 8;
+const TOP_ACCELERATION: usize = 11;
 
-/// [`TransitionTable`] of the external-road system.
-type ExternalTable = TransitionTable<EXTERNAL_STATES, STATES, EXTERNAL_WK>;
+/// The plain layout: `[X, zg, zg', zg'', w]`.
+pub(crate) type PlainExternal = ExternalDrive<{ 7 + WK_STATES }, 7>;
+/// The ported layout, with the actuator's and the top mount's chains.
+pub(crate) type PortedExternal = ExternalDrive<{ 13 + WK_STATES }, 13>;
 
-/// The quarter car on the external road.
+/// The quarter car on the external road, in a layout of `N` states whose Wk filter states
+/// begin at `WK`.
 #[derive(Debug, Clone)]
-pub(crate) struct ExternalDrive {
+pub(crate) struct ExternalDrive<const N: usize, const WK: usize> {
     coupling: Coupling,
-    y: SVector<f64, EXTERNAL_STATES>,
-    cache: TransitionCache<EXTERNAL_STATES>,
+    y: SVector<f64, N>,
+    cache: TransitionCache<N>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
-    sample_table: Keyed<ExternalTable>,
+    sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     /// The start state of a step with samples inside, with its table.
-    sampled_step: Option<(SVector<f64, EXTERNAL_STATES>, Arc<ExternalTable>)>,
+    sampled_step: Option<(SVector<f64, N>, Arc<TransitionTable<N, STATES, WK>>)>,
 }
 
-impl ExternalDrive {
-    /// In static equilibrium on `zg0_m`.
+impl PlainExternal {
+    /// In static equilibrium on `zg0_m`, for a coupling that needs no ports.
+    pub(super) fn new(zg0_m: f64) -> Self {
+        Self::at_rest(zg0_m, Coupling::default())
+    }
+
+    /// The same state in the ported layout (the ports' chains 0).
+    pub(super) fn ported(&self) -> PortedExternal {
+        let mut ported = PortedExternal::at_rest(0.0, self.coupling);
+        ported.y.as_mut_slice()[..ROAD_JERK].copy_from_slice(&self.y.as_slice()[..ROAD_JERK]);
+        ported.y.as_mut_slice()[13..].copy_from_slice(&self.y.as_slice()[7..]);
+        ported
+    }
+}
+
+impl PortedExternal {
+    /// In static equilibrium on `zg0_m`, coupled as `coupling` says.
     pub(super) fn new(zg0_m: f64, coupling: Coupling) -> Self {
+        Self::at_rest(zg0_m, coupling)
+    }
+}
+
+impl<const N: usize, const WK: usize> ExternalDrive<N, WK>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    /// Whether this layout has the ports' chains.
+    const PORTED: bool = WK > ROAD_JERK;
+
+    fn at_rest(zg0_m: f64, coupling: Coupling) -> Self {
         let mut y = SVector::zeros();
         y[BODY_DISPLACEMENT] = zg0_m;
         y[WHEEL_DISPLACEMENT] = zg0_m;
-        y[EXTERNAL_ROAD] = zg0_m;
+        y[ROAD] = zg0_m;
         Self {
             coupling,
             y,
@@ -55,70 +87,70 @@ impl ExternalDrive {
             sampled_step: None,
         }
     }
-}
 
-/// Where the ports sit in the external-road state.
-fn ports(coupling: Coupling) -> Ports {
-    Ports {
-        actuator: EXTERNAL_ACTUATOR,
-        top_acceleration: EXTERNAL_TOP_ACCELERATION,
-        external_body: coupling.external_body,
+    /// Where the ports sit, in the ported layout.
+    fn port_layout(coupling: Coupling) -> Option<Ports> {
+        Self::PORTED.then_some(Ports {
+            actuator: ACTUATOR,
+            top_acceleration: TOP_ACCELERATION,
+            external_body: coupling.external_body,
+        })
+    }
+
+    /// The generator of the external-road system.
+    fn generator(
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        coupling: Coupling,
+    ) -> SMatrix<f64, N, N> {
+        let mut m = SMatrix::zeros();
+        let ports = Self::port_layout(coupling);
+        suspension.write_augmented_rows(&mut m, &[(ROAD, 1.0)], ports.as_ref());
+        m[(ROAD, ROAD_RATE)] = 1.0;
+        m[(ROAD_RATE, ROAD_ACCELERATION)] = 1.0;
+        if Self::PORTED {
+            m[(ROAD_ACCELERATION, ROAD_JERK)] = 1.0;
+        }
+        let acceleration_row = suspension.body_acceleration_row(ports.as_ref());
+        wk.write_rows(&mut m, WK, &acceleration_row);
+        m
+    }
+
+    /// The view of an external-road state (or of its time derivative).
+    fn view_of<'a>(
+        suspension: &'a SuspensionParameters,
+        wk: &'a WkFilter,
+        coupling: Coupling,
+        y: &SVector<f64, N>,
+    ) -> View<'a> {
+        let view = view_in(suspension, wk, y.as_slice(), WK, y[ROAD], 0.0);
+        with_ports(view, y.as_slice(), Self::port_layout(coupling).as_ref())
+    }
+
+    /// Puts the step's inputs into the state: the road (`zg`, or `road.velocity` whose
+    /// integral `zg` is), the actuator force and the top mount's motion (external body).
+    fn set_chains(y: &mut SVector<f64, N>, coupling: Coupling, inputs: &Inputs) {
+        let (road, first) = if coupling.road_velocity_input {
+            (&inputs.road_velocity_m_per_s, ROAD_RATE)
+        } else {
+            if Self::PORTED {
+                y[ROAD_JERK] = 0.0;
+            }
+            (&inputs.zg_m, ROAD)
+        };
+        y[first] = road.value;
+        y[first + 1] = road.rate;
+        y[first + 2] = road.acceleration;
+        if let Some(ports) = Self::port_layout(coupling) {
+            set_ports(y.as_mut_slice(), &ports, inputs);
+        }
     }
 }
 
-/// The generator of the external-road system.
-fn external_generator(
-    suspension: &SuspensionParameters,
-    wk: &WkFilter,
-    coupling: Coupling,
-) -> SMatrix<f64, EXTERNAL_STATES, EXTERNAL_STATES> {
-    let mut m = SMatrix::zeros();
-    let ports = ports(coupling);
-    suspension.write_augmented_rows(&mut m, &[(EXTERNAL_ROAD, 1.0)], Some(&ports));
-    m[(EXTERNAL_ROAD, EXTERNAL_ROAD_RATE)] = 1.0;
-    m[(EXTERNAL_ROAD_RATE, EXTERNAL_ROAD_ACCELERATION)] = 1.0;
-    m[(EXTERNAL_ROAD_ACCELERATION, EXTERNAL_ROAD_JERK)] = 1.0;
-    let acceleration_row = suspension.body_acceleration_row(Some(&ports));
-    wk.write_rows(&mut m, EXTERNAL_WK, &acceleration_row);
-    m
-}
-
-/// The view of an external-road state (or of its time derivative).
-fn view_of<'a>(
-    suspension: &'a SuspensionParameters,
-    wk: &'a WkFilter,
-    coupling: Coupling,
-    y: &SVector<f64, EXTERNAL_STATES>,
-) -> View<'a> {
-    let view = view_in(
-        suspension,
-        wk,
-        y.as_slice(),
-        EXTERNAL_WK,
-        y[EXTERNAL_ROAD],
-        0.0,
-    );
-    with_ports(view, y.as_slice(), &ports(coupling))
-}
-
-/// Puts the step's inputs into the state: the road (`zg`, or `road.velocity` whose integral
-/// `zg` is), the actuator force and the top mount's motion (external body).
-fn set_chains(y: &mut SVector<f64, EXTERNAL_STATES>, coupling: Coupling, inputs: &Inputs) {
-    let (road, first) = if coupling.road_velocity_input {
-        (&inputs.road_velocity_m_per_s, EXTERNAL_ROAD_RATE)
-    } else {
-        y[EXTERNAL_ROAD_JERK] = 0.0;
-        (&inputs.zg_m, EXTERNAL_ROAD)
-    };
-    y[first] = road.value;
-    y[first + 1] = road.rate;
-    y[first + 2] = road.acceleration;
-    set_ports(y.as_mut_slice(), &ports(coupling), inputs);
-}
-
-impl RoadDrive for ExternalDrive {
-    const SOURCE: RoadSource = RoadSource::External;
-
+impl<const N: usize, const WK: usize> RoadDrive for ExternalDrive<N, WK>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
     fn state(&self) -> &[f64] {
         self.y.as_slice()
     }
@@ -128,27 +160,27 @@ impl RoadDrive for ExternalDrive {
     }
 
     fn wk_first(&self) -> usize {
-        EXTERNAL_WK
+        WK
     }
 
     fn road_of(&self, y: &[f64]) -> f64 {
-        y[EXTERNAL_ROAD]
+        y[ROAD]
     }
 
-    fn ports(&self) -> Ports {
-        ports(self.coupling)
+    fn ports(&self) -> Option<Ports> {
+        Self::port_layout(self.coupling)
     }
 
     fn road_now(&self, inputs: &Inputs) -> f64 {
         if self.coupling.road_velocity_input {
-            self.y[EXTERNAL_ROAD]
+            self.y[ROAD]
         } else {
             inputs.zg_m.value
         }
     }
 
     fn set_input(&mut self, inputs: &Inputs) {
-        set_chains(&mut self.y, self.coupling, inputs);
+        Self::set_chains(&mut self.y, self.coupling, inputs);
     }
 
     fn advance(
@@ -160,8 +192,8 @@ impl RoadDrive for ExternalDrive {
     ) {
         let coupling = self.coupling;
         self.cache
-            .propagate::<STATES, EXTERNAL_WK>(&mut self.y, duration_s, 0.0, || {
-                external_generator(suspension, wk, coupling)
+            .propagate::<STATES, WK>(&mut self.y, duration_s, 0.0, || {
+                Self::generator(suspension, wk, coupling)
             })
     }
 
@@ -181,7 +213,7 @@ impl RoadDrive for ExternalDrive {
         let key = (step_s.to_bits(), speed_m_per_s.to_bits());
         let coupling = self.coupling;
         let table = Arc::clone(keyed(&mut self.sample_table, key, || {
-            TransitionTable::new(&external_generator(suspension, wk, coupling), step_s)
+            TransitionTable::new(&Self::generator(suspension, wk, coupling), step_s)
         }));
         self.sampled_step = Some((self.y, table));
         true
@@ -197,7 +229,7 @@ impl RoadDrive for ExternalDrive {
             .sampled_step
             .as_ref()
             .expect("prepare_samples_within came first");
-        view_of(suspension, wk, self.coupling, &table.apply(sigma_s, y0))
+        Self::view_of(suspension, wk, self.coupling, &table.apply(sigma_s, y0))
     }
 
     fn derivative_views<'a>(
@@ -208,13 +240,13 @@ impl RoadDrive for ExternalDrive {
         inputs: &Inputs,
     ) -> (View<'a>, View<'a>) {
         let mut y = self.y;
-        set_chains(&mut y, self.coupling, inputs);
-        let m = external_generator(suspension, wk, self.coupling);
+        Self::set_chains(&mut y, self.coupling, inputs);
+        let m = Self::generator(suspension, wk, self.coupling);
         let first = m * y;
         let second = m * first;
         (
-            view_of(suspension, wk, self.coupling, &first),
-            view_of(suspension, wk, self.coupling, &second),
+            Self::view_of(suspension, wk, self.coupling, &first),
+            Self::view_of(suspension, wk, self.coupling, &second),
         )
     }
 

@@ -9,8 +9,8 @@ use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParamet
 use super::super::road::{RoadProfile, RoadWalker};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::drive::{keyed, set_ports, view_in, with_ports, Keyed, RoadDrive};
-use super::{Inputs, RoadSource};
-use nalgebra::{SMatrix, SVector};
+use super::Inputs;
+use nalgebra::{Const, DimMin, SMatrix, SVector};
 use std::f64::consts::TAU;
 use std::sync::Arc;
 
@@ -19,20 +19,20 @@ use std::sync::Arc;
 /// `θ = 2π (x - start) / L`, `ξ` the held noise, `hb` half the bump height (0 outside the
 /// bump), `u` the actuator force's chain, `a_top`, `j_top` the top mount's (external body)
 /// and `w` the Wk filter states.
-const GENERATED_STATES: usize = 14 + WK_STATES;
+///
+/// The plain layout, without the ports' chains, is `[X, zn, bc, bs, ξ, hb, w]`: a run starts
+/// plain unless its body is external, and becomes ported the first time an actuator force is
+/// given, so the common step stays small.
+pub(crate) type PlainGenerated = GeneratedDrive<{ 9 + WK_STATES }, 9>;
+/// The ported layout.
+pub(crate) type PortedGenerated = GeneratedDrive<{ 14 + WK_STATES }, 14>;
 const GENERATED_ACTUATOR: usize = 9;
 const GENERATED_TOP_ACCELERATION: usize = 12;
-const GENERATED_WK: usize = 14;
 const ROAD_NOISE: usize = 4;
 const BUMP_COS: usize = 5;
 const BUMP_SIN: usize = 6;
 const NOISE_INPUT: usize = 7;
 const BUMP_HALF_HEIGHT: usize = 8;
-
-/// [`JumpResponse`] of the generated-road system.
-type GeneratedJumpResponse = JumpResponse<GENERATED_STATES, STATES, GENERATED_WK>;
-/// [`TransitionTable`] of the generated-road system.
-type GeneratedTable = TransitionTable<GENERATED_STATES, STATES, GENERATED_WK>;
 
 /// Where the wheel is relative to the bump.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -44,24 +44,25 @@ enum BumpZone {
 
 /// The quarter car on the generated road.
 #[derive(Debug, Clone)]
-pub(crate) struct GeneratedDrive {
+pub(crate) struct GeneratedDrive<const N: usize, const WK: usize> {
     profile: RoadProfile,
     bump: BumpParameters,
     walker: RoadWalker,
     /// How far into the current cell the wheel is, m.
     s_m: f64,
     zone: BumpZone,
-    ports: Ports,
-    y: SVector<f64, GENERATED_STATES>,
-    cache: TransitionCache<GENERATED_STATES>,
+    /// Where the ports sit (`None` in the plain layout).
+    ports: Option<Ports>,
+    y: SVector<f64, N>,
+    cache: TransitionCache<N>,
     /// The response to a noise jump within a step, for the last (step, speed) that split.
-    noise_response: Keyed<GeneratedJumpResponse>,
+    noise_response: Keyed<JumpResponse<N, STATES, WK>>,
     /// The noise jumps inside the last step: (time into the step, s; Δξ).
     jumps: Vec<(f64, f64)>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
-    sample_table: Keyed<GeneratedTable>,
+    sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     /// The start state of a step with samples inside, with its table.
-    sampled_step: Option<(SVector<f64, GENERATED_STATES>, Arc<GeneratedTable>)>,
+    sampled_step: Option<(SVector<f64, N>, Arc<TransitionTable<N, STATES, WK>>)>,
 }
 
 /// The generated road `zg = zn + hb - bc` of a generated-road state (or its derivative).
@@ -88,21 +89,69 @@ fn event_tolerance_m(cell_length_m: f64) -> f64 {
     1e-9 * cell_length_m
 }
 
-impl GeneratedDrive {
+impl PlainGenerated {
+    /// In static equilibrium on the road under the wheel at `road.offset`, own body.
+    pub(super) fn new(road: RoadParameters, bump: BumpParameters) -> Self {
+        Self::at_rest(road, bump, None)
+    }
+
+    /// The same state in the ported layout (the ports' chains 0).
+    pub(super) fn ported(&self) -> PortedGenerated {
+        let y = self.y.as_slice();
+        let mut ported = PortedGenerated {
+            ports: PortedGenerated::layout(false),
+            profile: self.profile.clone(),
+            bump: self.bump,
+            walker: self.walker.clone(),
+            s_m: self.s_m,
+            zone: self.zone,
+            y: SVector::zeros(),
+            cache: TransitionCache::default(),
+            noise_response: None,
+            jumps: Vec::with_capacity(8),
+            sample_table: None,
+            sampled_step: None,
+        };
+        ported.y.as_mut_slice()[..GENERATED_ACTUATOR].copy_from_slice(&y[..GENERATED_ACTUATOR]);
+        ported.y.as_mut_slice()[14..].copy_from_slice(&y[9..]);
+        ported
+    }
+}
+
+impl PortedGenerated {
+    /// In static equilibrium on the road under the wheel at `road.offset`, under an external
+    /// body when `external_body`.
+    pub(super) fn new(road: RoadParameters, bump: BumpParameters, external_body: bool) -> Self {
+        Self::at_rest(road, bump, Self::layout(external_body))
+    }
+
+    fn layout(external_body: bool) -> Option<Ports> {
+        Some(Ports {
+            actuator: GENERATED_ACTUATOR,
+            top_acceleration: GENERATED_TOP_ACCELERATION,
+            external_body,
+        })
+    }
+}
+
+impl<const N: usize, const WK: usize> GeneratedDrive<N, WK>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
     /// The view of a generated-road state (or of its time derivative).
     fn view_of<'a>(
         &self,
         suspension: &'a SuspensionParameters,
         wk: &'a WkFilter,
-        y: &SVector<f64, GENERATED_STATES>,
+        y: &SVector<f64, N>,
     ) -> View<'a> {
         let road = generated_road(y.as_slice());
-        let view = view_in(suspension, wk, y.as_slice(), GENERATED_WK, road, 0.0);
-        with_ports(view, y.as_slice(), &self.ports)
+        let view = view_in(suspension, wk, y.as_slice(), WK, road, 0.0);
+        with_ports(view, y.as_slice(), self.ports.as_ref())
     }
 
     /// In static equilibrium on the road under the wheel at `road.offset`.
-    pub(super) fn new(road: RoadParameters, bump: BumpParameters, external_body: bool) -> Self {
+    fn at_rest(road: RoadParameters, bump: BumpParameters, ports: Option<Ports>) -> Self {
         let profile = RoadProfile::new(road);
         let dx = road.cell_length_m;
         let tolerance = event_tolerance_m(dx);
@@ -113,7 +162,7 @@ impl GeneratedDrive {
         }
         let walker = RoadWalker::at_cell(&profile, cell);
         let position = cell as f64 * dx + s;
-        let mut y = SVector::<f64, GENERATED_STATES>::zeros();
+        let mut y = SVector::<f64, N>::zeros();
         y[ROAD_NOISE] = profile.value_in_cell(walker.z_start_m, walker.xi, s);
         y[NOISE_INPUT] = walker.xi;
         let zone = if !bump.is_active() || position >= bump.start_m + bump.length_m - tolerance {
@@ -132,11 +181,7 @@ impl GeneratedDrive {
         y[BODY_DISPLACEMENT] = zg0;
         y[WHEEL_DISPLACEMENT] = zg0;
         Self {
-            ports: Ports {
-                actuator: GENERATED_ACTUATOR,
-                top_acceleration: GENERATED_TOP_ACCELERATION,
-                external_body,
-            },
+            ports,
             profile,
             bump,
             walker,
@@ -159,19 +204,19 @@ impl GeneratedDrive {
     fn generator(
         profile: &RoadProfile,
         bump: &BumpParameters,
-        ports: &Ports,
+        ports: &Option<Ports>,
         suspension: &SuspensionParameters,
         wk: &WkFilter,
         speed: f64,
-    ) -> SMatrix<f64, GENERATED_STATES, GENERATED_STATES> {
+    ) -> SMatrix<f64, N, N> {
         let mut m = SMatrix::zeros();
         suspension.write_augmented_rows(
             &mut m,
             &[(ROAD_NOISE, 1.0), (BUMP_HALF_HEIGHT, 1.0), (BUMP_COS, -1.0)],
-            Some(ports),
+            ports.as_ref(),
         );
-        let acceleration_row = suspension.body_acceleration_row(Some(ports));
-        wk.write_rows(&mut m, GENERATED_WK, &acceleration_row);
+        let acceleration_row = suspension.body_acceleration_row(ports.as_ref());
+        wk.write_rows(&mut m, WK, &acceleration_row);
         // Along the road at speed u: d/dt = u d/dx.
         m[(ROAD_NOISE, ROAD_NOISE)] = -profile.decay_per_m * speed;
         m[(ROAD_NOISE, NOISE_INPUT)] = profile.noise_gain * speed;
@@ -192,7 +237,7 @@ impl GeneratedDrive {
     ) {
         let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
         self.cache
-            .propagate::<STATES, GENERATED_WK>(&mut self.y, duration_s, speed, || {
+            .propagate::<STATES, WK>(&mut self.y, duration_s, speed, || {
                 Self::generator(profile, bump, ports, suspension, wk, speed)
             });
     }
@@ -350,9 +395,10 @@ impl GeneratedDrive {
     }
 }
 
-impl RoadDrive for GeneratedDrive {
-    const SOURCE: RoadSource = RoadSource::Generated;
-
+impl<const N: usize, const WK: usize> RoadDrive for GeneratedDrive<N, WK>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
     fn state(&self) -> &[f64] {
         self.y.as_slice()
     }
@@ -362,19 +408,21 @@ impl RoadDrive for GeneratedDrive {
     }
 
     fn wk_first(&self) -> usize {
-        GENERATED_WK
+        WK
     }
 
     fn road_of(&self, y: &[f64]) -> f64 {
         generated_road(y)
     }
 
-    fn ports(&self) -> Ports {
+    fn ports(&self) -> Option<Ports> {
         self.ports
     }
 
     fn set_input(&mut self, inputs: &Inputs) {
-        set_ports(self.y.as_mut_slice(), &self.ports, inputs);
+        if let Some(ports) = &self.ports {
+            set_ports(self.y.as_mut_slice(), ports, inputs);
+        }
     }
 
     fn cells_in(&self, step_s: f64, speed_m_per_s: f64) -> f64 {
@@ -454,7 +502,9 @@ impl RoadDrive for GeneratedDrive {
             speed_m_per_s,
         );
         let mut y = self.y;
-        set_ports(y.as_mut_slice(), &self.ports, inputs);
+        if let Some(ports) = &self.ports {
+            set_ports(y.as_mut_slice(), ports, inputs);
+        }
         let first = m * y;
         let second = m * first;
         (

@@ -14,8 +14,8 @@ use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
 use super::suspension::BODY_VELOCITY;
 use drive::{view_in, with_drive, with_ports, Drive, RoadDrive};
-use external::ExternalDrive;
-use generated::GeneratedDrive;
+use external::{PlainExternal, PortedExternal};
+use generated::{PlainGenerated, PortedGenerated};
 
 /// Where the road displacement under the tire comes from (`roadSource`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -82,6 +82,15 @@ impl Ramp {
             ..Self::default()
         }
     }
+
+    /// The same input seen from `t_s` into the step.
+    pub fn at(&self, t_s: f64) -> Self {
+        Self {
+            value: self.value + self.rate * t_s + 0.5 * self.acceleration * t_s * t_s,
+            rate: self.rate + self.acceleration * t_s,
+            acceleration: self.acceleration,
+        }
+    }
 }
 
 /// The inputs over one step; each drive reads those of its coupling.
@@ -98,6 +107,16 @@ pub struct Inputs {
 }
 
 impl Inputs {
+    /// The same inputs seen from `t_s` into the step.
+    pub fn at(&self, t_s: f64) -> Self {
+        Self {
+            zg_m: self.zg_m.at(t_s),
+            road_velocity_m_per_s: self.road_velocity_m_per_s.at(t_s),
+            top_velocity_m_per_s: self.top_velocity_m_per_s.at(t_s),
+            actuator_force_n: self.actuator_force_n.at(t_s),
+        }
+    }
+
     /// `zg` held over the step, every other input 0.
     pub fn held(zg_m: f64) -> Self {
         Self {
@@ -164,7 +183,11 @@ impl Simulation {
         sampling: SamplingPlan,
         coupling: Coupling,
     ) -> Self {
-        let drive = Drive::External(ExternalDrive::new(zg0_m, coupling));
+        let drive = if coupling == Coupling::default() {
+            Drive::External(PlainExternal::new(zg0_m))
+        } else {
+            Drive::ExternalPorted(Box::new(PortedExternal::new(zg0_m, coupling)))
+        };
         Self::start(suspension, offset_m, start_s, sampling, drive)
     }
 
@@ -189,7 +212,11 @@ impl Simulation {
         sampling: SamplingPlan,
         external_body: bool,
     ) -> Self {
-        let drive = Drive::Generated(Box::new(GeneratedDrive::new(road, bump, external_body)));
+        let drive = if external_body {
+            Drive::GeneratedPorted(Box::new(PortedGenerated::new(road, bump, true)))
+        } else {
+            Drive::Generated(Box::new(PlainGenerated::new(road, bump)))
+        };
         Self::start(suspension, road.offset_m, start_s, sampling, drive)
     }
 
@@ -251,15 +278,18 @@ impl Simulation {
     /// on the statistics grid inside the step are taken at their times; returns first lift-off
     /// or limit hits.
     pub fn step(&mut self, step_s: f64, speed_m_per_s: f64, input: Inputs) -> Events {
+        if needs_ports(&input) && !self.drive.is_ported() {
+            self.drive = self.drive.ported();
+        }
         let pieces = self.sub_steps(step_s, speed_m_per_s);
         if pieces <= 1 {
             return self.step_whole(step_s, speed_m_per_s, input);
         }
-        // Equal pieces share one cached transition; the generated road needs no input.
+        // Equal pieces share one cached transition; each starts where the ramped inputs are.
         let piece_s = step_s / pieces as f64;
         let mut events = Events::default();
-        for _ in 0..pieces {
-            let piece = self.step_whole(piece_s, speed_m_per_s, input);
+        for k in 0..pieces {
+            let piece = self.step_whole(piece_s, speed_m_per_s, input.at(k as f64 * piece_s));
             events.first_lift_off_s = events.first_lift_off_s.or(piece.first_lift_off_s);
             events.first_limit_hit_s = events.first_limit_hit_s.or(piece.first_limit_hit_s);
         }
@@ -434,7 +464,7 @@ impl Simulation {
         with_drive!(&self.drive, d => {
             let y = d.state();
             let view = view_in(&self.suspension, &self.wk, y, d.wk_first(), d.road_of(y), 0.0);
-            observe(&with_ports(view, y, &d.ports()))
+            observe(&with_ports(view, y, d.ports().as_ref()))
         })
     }
 
@@ -458,10 +488,10 @@ impl Simulation {
             let y = d.state();
             let road = d.road_now(inputs);
             let mut view = view_in(&self.suspension, &self.wk, y, d.wk_first(), road, position);
-            let ports = d.ports();
+            let external_body = d.ports().is_some_and(|ports| ports.external_body);
             view.actuator_n = inputs.actuator_force_n.value;
-            view.body_outputs = !ports.external_body;
-            if ports.external_body {
+            view.body_outputs = !external_body;
+            if external_body {
                 view.x[BODY_VELOCITY] = inputs.top_velocity_m_per_s.value;
             }
             view
@@ -482,8 +512,13 @@ impl Simulation {
     /// derivatives.
     pub fn derivative_views(&self, speed_m_per_s: f64, input: &Inputs) -> (View<'_>, View<'_>) {
         let (p, wk) = (&self.suspension, &self.wk);
-        let (first, second) =
-            with_drive!(&self.drive, d => d.derivative_views(p, wk, speed_m_per_s, input));
+        let (first, second) = if needs_ports(input) && !self.drive.is_ported() {
+            // An actuator force given since the last step: the derivatives see it.
+            let ported = self.drive.ported();
+            with_drive!(&ported, d => d.derivative_views(p, wk, speed_m_per_s, input))
+        } else {
+            with_drive!(&self.drive, d => d.derivative_views(p, wk, speed_m_per_s, input))
+        };
         (
             View {
                 road_position_m: speed_m_per_s,
@@ -498,6 +533,7 @@ impl Simulation {
         w.f64s(&[self.distance_m, self.time_s, self.time_compensation_s]);
         self.statistics.encode(w);
         w.u8(self.road_source().code());
+        w.u8(u8::from(self.drive.is_ported()));
         with_drive!(&self.drive, d => d.encode(w));
     }
 
@@ -530,7 +566,16 @@ impl Simulation {
             ));
         }
         // Read into a copy: `self` changes only if every field reads back.
-        let mut drive = self.drive.clone();
+        let mut drive = match (r.bool("the layout flag")?, self.drive.is_ported()) {
+            (true, _) => self.drive.ported(),
+            (false, false) => self.drive.clone(),
+            (false, true) => {
+                return Err(
+                    "the state has no ports, but this instance's coupling needs them (corrupt)"
+                        .into(),
+                )
+            }
+        };
         let position_m = self.offset_m + distance;
         with_drive!(&mut drive, d => d.decode(r, position_m))?;
         self.distance_m = distance;
@@ -540,6 +585,13 @@ impl Simulation {
         self.drive = drive;
         Ok(())
     }
+}
+
+/// Whether the inputs need the ports' chains: an actuator force (an external body or the road
+/// velocity is known from the start, and their drives are ported from it).
+#[inline]
+fn needs_ports(inputs: &Inputs) -> bool {
+    inputs.actuator_force_n != Ramp::default()
 }
 
 /// The linear outputs of a view, each by its function in [`super::outputs`].
