@@ -69,6 +69,20 @@ ensure_libtbb() {
   fi
 }
 
+# The OSP quarter-truck tests compile the 20-sim FMUs' C sources.
+ensure_cc() {
+  if command -v cc >/dev/null 2>&1; then
+    return
+  fi
+  if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+    say "installing a C compiler (Debian gcc) for the OSP quarter-truck FMUs"
+    (apt-get install -y -qq gcc >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq gcc >/dev/null))
+  else
+    say "error: a C compiler (cc) is needed to build OSP's quarter-truck FMUs for the tests"
+    exit 1
+  fi
+}
+
 PYTHON="$ROOT/.venv/bin/python"
 FMU="$ROOT/target/fmu/QuarterCar.fmu"
 # The packaged binary: built by cargo-zigbuild against glibc 2.17 (see scripts/build-fmu). The

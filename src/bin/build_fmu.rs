@@ -51,6 +51,41 @@ fn variable_table() -> String {
     rows
 }
 
+/// The physical ports, as the Open Simulation Platform's `LinearMechanicalPort`s: (port, the
+/// force it gives, the velocity it takes). Power flows as force times velocity at each.
+const OSP_PORTS: [(&str, &str, &str); 2] = [
+    // The strut's force on the body; the body's velocity at the top mount (body.source = 2).
+    ("strut", "strut.force", "strut.topVelocity"),
+    // The tire's dynamic load on the ground; the ground's vertical velocity (roadSource = 3).
+    ("road", "tireDynamicLoad", "road.velocity"),
+];
+
+/// `QuarterCar_OspModelDescription.xml`: the ports, with the units the contract gives their
+/// variables (a port naming a variable the contract lacks stops the packaging).
+fn osp_model_description() -> String {
+    let unit_of = |name: &str| {
+        VARIABLES
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.unit)
+            .unwrap_or_else(|| {
+                eprintln!("build-fmu: the OSP port variable {name} is not in the contract");
+                std::process::exit(1);
+            })
+    };
+    let mut groups = String::new();
+    for (port, force, velocity) in OSP_PORTS {
+        groups.push_str(&format!(
+            "        <LinearMechanicalPort name=\"{port}\">\n            <Force name=\"{port}.force\">\n                <Variable ref=\"{force}\" unit=\"{}\"/>\n            </Force>\n            <LinearVelocity name=\"{port}.velocity\">\n                <Variable ref=\"{velocity}\" unit=\"{}\"/>\n            </LinearVelocity>\n        </LinearMechanicalPort>\n",
+            unit_of(force),
+            unit_of(velocity)
+        ));
+    }
+    format!(
+        "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<OspModelDescription xmlns=\"https://open-simulation-platform.com/OspModelDescription/1.0.1\" version=\"1.0\">\n    <UnitDefinitions>\n        <Unit name=\"m/s\">\n            <BaseUnit kg=\"0\" m=\"1\" s=\"-1\" A=\"0\" K=\"0\" mol=\"0\" cd=\"0\" rad=\"0\" factor=\"1.0\" offset=\"0.0\"/>\n        </Unit>\n        <Unit name=\"N\">\n            <BaseUnit kg=\"1\" m=\"1\" s=\"-2\" A=\"0\" K=\"0\" mol=\"0\" cd=\"0\" rad=\"0\" factor=\"1.0\" offset=\"0.0\"/>\n        </Unit>\n    </UnitDefinitions>\n    <VariableGroups>\n{groups}    </VariableGroups>\n</OspModelDescription>\n"
+    )
+}
+
 fn documentation() -> String {
     DOCUMENTATION_TEMPLATE
         .replace("@GUID@", contract::GUID)
@@ -106,6 +141,15 @@ fn main() {
             });
     }
     zip.finish().expect("finish the zip archive");
+    // libcosim reads `<name>_OspModelDescription.xml` beside the FMU.
+    let osp = output.with_file_name(format!(
+        "{}_OspModelDescription.xml",
+        contract::MODEL_IDENTIFIER
+    ));
+    std::fs::write(&osp, osp_model_description()).unwrap_or_else(|e| {
+        eprintln!("build-fmu: cannot write {}: {e}", osp.display());
+        std::process::exit(1);
+    });
     println!(
         "build-fmu: wrote {} (GUID {}, {} bytes of binary)",
         output.display(),
