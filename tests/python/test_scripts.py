@@ -61,3 +61,16 @@ def test_sweep_in_one_step_per_design_equals_the_step_by_step_sweep(tmp_path):
         for name in sweep.OUTPUTS:
             assert abs(a[name] - b[name]) <= 1e-9 * abs(b[name]), (name, a[name], b[name])
         assert a["stats.bodyAcceleration.rms"] > 0
+
+
+def test_skyhook_damps_the_body_and_writes_its_report(tmp_path):
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import skyhook
+
+    results = skyhook.main(["--fmu", str(FMU_PATH), "--out", str(tmp_path), "--duration", "3", "--gains", "0", "2000"])
+    passive, active = results[0.0], results[2000.0]
+    # Skyhook damps the body's resonance: less body acceleration, less suspension travel.
+    assert active["stats.bodyAcceleration.rms"] < 0.97 * passive["stats.bodyAcceleration.rms"]
+    assert active["stats.suspensionDeflection.rms"] < passive["stats.suspensionDeflection.rms"]
+    assert "| 2000 |" in (tmp_path / "skyhook.md").read_text()
+    assert (tmp_path / "skyhook.png").stat().st_size > 1000
