@@ -86,7 +86,6 @@ static void *make(struct api *a, const char *guid, int road_source, double speed
     return c;
 }
 
-/* Seconds for `steps` steps of h with the importer's pattern. */
 /* Seconds for `steps` steps of h with the importer's pattern; the input is set to
  * `input + wobble * (k mod 8)` before step k. */
 static double drive_varying(set_real_t set_real, do_step_t do_step, get_real_t get_real, void *c,
@@ -182,17 +181,33 @@ int main(int argc, char **argv) {
             printf("%-42s %9.1f ns  (per step; no target)\n", name, 1e9 * median(times, runs));
         }
     }
-    /* A master that changes the speed at every step (a drive cycle): each new speed needs
-     * new transition matrices. Not a target; shown so that the cost is known. */
+    /* A master that changes the speed at every step (a drive cycle, a longitudinal model):
+     * beside the same run at a constant speed, alternated in one process. Target: at most 3x
+     * (issue "live speed"); each speed is held over its step and stepped exactly. The speeds
+     * wander over 17 to 30 m/s, all different. */
     {
-        double times[64];
-        const long n = 2000;
+        double live[64], held[64];
+        const long n = 100000;
         for (int r = 0; r < runs; r++) {
             void *c = make(&a, guid, 2, 17.0);
-            times[r] = drive_varying(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, 1e-6, 0, n, h, &sink) / n;
+            double out[3];
+            double t0 = now();
+            for (long k = 0; k < n; k++) {
+                double speed = 17.0 + 1.3e-4 * (double)k;
+                a.set_real(c, &(unsigned){VR_SPEED}, 1, &speed);
+                if (a.do_step(c, (double)k * h, h, 1) != 0) { fprintf(stderr, "step failed\n"); exit(2); }
+                a.get_real(c, OUTPUTS, 3, out);
+                sink += out[0] + out[1] + out[2];
+            }
+            live[r] = (now() - t0) / n;
+            a.free_instance(c);
+            c = make(&a, guid, 2, 17.0);
+            held[r] = drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, n, h, &sink) / n;
             a.free_instance(c);
         }
-        printf("%-42s %9.1f us  (per step; no target)\n", "generated road, speed changed every step", 1e6 * median(times, runs));
+        double l = median(live, runs), k = median(held, runs);
+        printf("%-42s %9.1f ns  vs %.1f ns at one speed: %.2fx (target <= 3x)\n",
+               "generated road, speed changed every step", 1e9 * l, 1e9 * k, l / k);
     }
     /* Instantiate to initialized. */
     {

@@ -14,7 +14,7 @@ pub const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
 /// First bytes of a serialized state.
 const SERIAL_MAGIC: &[u8; 8] = b"QCARSTAT";
 /// Version of the serialized layout; bumped whenever the payload changes.
-pub const SERIAL_FORMAT_VERSION: u32 = 2;
+pub const SERIAL_FORMAT_VERSION: u32 = 3;
 
 /// Everything that determines an instance's future. `repr(C)` keeps the mark first.
 #[derive(Debug, Clone)]

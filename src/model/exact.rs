@@ -99,7 +99,7 @@ where
 /// `e^{S}` for a scaled generator `S = M τ` with the block structure of
 /// [`TransitionCache::propagate`] (`A = driven` suspension states, `L = leading`): the leading
 /// block is exponentiated on its own, and the entries the structure makes zero are exactly 0.
-fn structured_exp<const N: usize>(
+pub(crate) fn structured_exp<const N: usize>(
     scaled: &SMatrix<f64, N, N>,
     driven: usize,
     leading: usize,

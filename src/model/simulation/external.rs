@@ -210,7 +210,9 @@ where
         step_s: f64,
         speed_m_per_s: f64,
     ) -> bool {
-        let key = (step_s.to_bits(), speed_m_per_s.to_bits());
+        // The external road's dynamics do not depend on the speed: one table for every speed.
+        let _ = speed_m_per_s;
+        let key = (step_s.to_bits(), 0);
         let coupling = self.coupling;
         let table = Arc::clone(keyed(&mut self.sample_table, key, || {
             TransitionTable::new(&Self::generator(suspension, wk, coupling), step_s)

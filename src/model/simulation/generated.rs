@@ -9,6 +9,7 @@ use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParamet
 use super::super::road::{RoadProfile, RoadWalker};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::drive::{keyed, set_ports, view_in, with_ports, Keyed, RoadDrive};
+use super::plant::Plant;
 use super::Inputs;
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use std::f64::consts::TAU;
@@ -63,6 +64,14 @@ pub(crate) struct GeneratedDrive<const N: usize, const WK: usize> {
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     /// The start state of a step with samples inside, with its table.
     sampled_step: Option<(SVector<f64, N>, Arc<TransitionTable<N, STATES, WK>>)>,
+    /// The speed-independent plant, for steps at a speed just changed (plain layout).
+    plant: Option<Box<Plant>>,
+    /// The bits of the speed of the last step.
+    last_speed_bits: u64,
+    /// The coming step has samples inside, read from tables of its (step, speed).
+    prepared: bool,
+    /// Whether a changed speed may take the plant's resolvent (else its own exponential).
+    pub(super) live_speed: bool,
 }
 
 /// The generated road `zg = zn + hb - bc` of a generated-road state (or its derivative).
@@ -111,6 +120,10 @@ impl PlainGenerated {
             jumps: Vec::with_capacity(8),
             sample_table: None,
             sampled_step: None,
+            plant: None,
+            last_speed_bits: 0,
+            prepared: false,
+            live_speed: true,
         };
         ported.y.as_mut_slice()[..GENERATED_ACTUATOR].copy_from_slice(&y[..GENERATED_ACTUATOR]);
         ported.y.as_mut_slice()[14..].copy_from_slice(&y[9..]);
@@ -137,6 +150,7 @@ impl PortedGenerated {
 impl<const N: usize, const WK: usize> GeneratedDrive<N, WK>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    Self: LiveSpeed,
 {
     /// The view of a generated-road state (or of its time derivative).
     fn view_of<'a>(
@@ -193,6 +207,10 @@ where
             jumps: Vec::with_capacity(8),
             sample_table: None,
             sampled_step: None,
+            plant: None,
+            last_speed_bits: 0,
+            prepared: false,
+            live_speed: true,
         }
     }
 
@@ -279,6 +297,9 @@ where
         step_s: f64,
     ) {
         self.jumps.clear();
+        if self.try_live_speed(suspension, wk, speed, step_s) {
+            return;
+        }
         match self.shape(speed, step_s) {
             StepShape::InsideCell => {
                 self.propagate(suspension, wk, step_s, speed);
@@ -398,6 +419,7 @@ where
 impl<const N: usize, const WK: usize> RoadDrive for GeneratedDrive<N, WK>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    Self: LiveSpeed,
 {
     fn state(&self) -> &[f64] {
         self.y.as_slice()
@@ -440,6 +462,7 @@ where
     }
 
     fn forget_tables(&mut self) {
+        self.plant = None;
         self.cache.clear();
         self.noise_response = None;
         self.sample_table = None;
@@ -463,6 +486,7 @@ where
             TransitionTable::new(&generator, step_s)
         }));
         self.sampled_step = Some((self.y, table));
+        self.prepared = true;
         true
     }
 
@@ -522,6 +546,7 @@ where
             self.walker.shadow_m(),
             self.s_m,
         ]);
+        w.i64(self.last_speed_bits as i64);
         w.u8(match self.zone {
             BumpZone::Before => 0,
             BumpZone::Inside => 1,
@@ -553,6 +578,7 @@ where
         }
         d.walker = RoadWalker::restore(&d.profile, cell, z_start, xi, shadow);
         d.s_m = s;
+        d.last_speed_bits = r.i64("the speed of the last step")? as u64;
         d.zone = match r.u8("the bump zone")? {
             0 => BumpZone::Before,
             1 => BumpZone::Inside,
@@ -561,5 +587,108 @@ where
         };
         d.forget_tables();
         Ok(())
+    }
+}
+
+/// A step at a speed changed since the last one, without the matrix exponential of that speed.
+pub(crate) trait LiveSpeed {
+    /// Takes the step from the speed-independent plant if it can (the speed changed, no table
+    /// of this (step, speed) is cached, the step stays in a cell or crosses cells, no samples
+    /// inside); true if it did.
+    fn try_live_speed(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        speed: f64,
+        step_s: f64,
+    ) -> bool;
+}
+
+impl LiveSpeed for PortedGenerated {
+    fn try_live_speed(&mut self, _: &SuspensionParameters, _: &WkFilter, _: f64, _: f64) -> bool {
+        // The ported layout always takes the exponential (a plant with the ports' chains).
+        self.prepared = false;
+        false
+    }
+}
+
+impl LiveSpeed for PlainGenerated {
+    fn try_live_speed(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        speed: f64,
+        step_s: f64,
+    ) -> bool {
+        // The path depends on the state alone (the speed of the last step is saved with it), so
+        // a restored state continues bit for bit.
+        let changed =
+            std::mem::replace(&mut self.last_speed_bits, speed.to_bits()) != speed.to_bits();
+        let prepared = std::mem::take(&mut self.prepared);
+        if !changed || prepared || !self.live_speed || speed <= 0.0 {
+            return false;
+        }
+        if !matches!(
+            self.shape(speed, step_s),
+            StepShape::InsideCell | StepShape::CrossesCells
+        ) {
+            return false;
+        }
+        let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
+        let plant = self.plant.get_or_insert_with(|| {
+            Box::new(Plant::new(&Self::generator(
+                profile, bump, ports, suspension, wk, 0.0,
+            )))
+        });
+        // The road's rates at this speed, and the noise jumps of the cells crossed.
+        let dx = profile.parameters.cell_length_m;
+        let tolerance = event_tolerance_m(dx);
+        let lambda = profile.decay_per_m * speed;
+        let level_per_xi = profile.noise_gain / profile.decay_per_m;
+        let omega = if bump.is_active() {
+            TAU * speed / bump.length_m
+        } else {
+            0.0
+        };
+        let travel = speed * step_s;
+        let mut crossing = dx - self.s_m;
+        // A copy of the walker for the cells crossed (the step may still fall back), only if
+        // the step crosses any.
+        let mut walker = (crossing <= travel - tolerance).then(|| self.walker.clone());
+        let mut jumps = Vec::new();
+        let mut crossings = 0u64;
+        let ends_on_boundary = loop {
+            if crossing > travel - tolerance {
+                break crossing <= travel + tolerance;
+            }
+            let Some(walker) = walker.as_mut() else {
+                return false;
+            };
+            let old_xi = walker.xi;
+            walker.advance(profile);
+            crossings += 1;
+            let at_s = crossing / speed;
+            jumps.push((
+                (step_s - at_s).max(0.0),
+                (walker.xi - old_xi) * level_per_xi,
+            ));
+            crossing += dx;
+        };
+        let level = level_per_xi * self.y[NOISE_INPUT];
+        if !plant.advance(&mut self.y, step_s, lambda, level, omega, &jumps) {
+            return false;
+        }
+        if let Some(walker) = walker {
+            self.walker = walker;
+        }
+        if ends_on_boundary {
+            self.walker.advance(profile);
+            self.s_m = 0.0;
+            self.y[ROAD_NOISE] = self.walker.z_start_m;
+        } else {
+            self.s_m = (self.s_m + travel - crossings as f64 * dx).clamp(0.0, dx);
+        }
+        self.y[NOISE_INPUT] = self.walker.xi;
+        true
     }
 }

@@ -6,6 +6,7 @@
 mod drive;
 mod external;
 mod generated;
+mod plant;
 
 use super::codec::{Reader, Writer};
 use super::comfort::WkFilter;
@@ -242,6 +243,17 @@ impl Simulation {
             simulation.take_sample(&mut Events::default());
         }
         simulation
+    }
+
+    /// Whether a speed changed since the last step may be stepped without the matrix
+    /// exponential of that speed (the default; both are exact, see `plant.rs`). Off, every new
+    /// speed takes its exponential: for tests and benchmarks.
+    pub fn set_live_speed(&mut self, enabled: bool) {
+        match &mut self.drive {
+            Drive::Generated(d) => d.live_speed = enabled,
+            Drive::GeneratedPorted(d) => d.live_speed = enabled,
+            Drive::External(_) | Drive::ExternalPorted(_) => {}
+        }
     }
 
     /// Which road drives the tire.

@@ -1,0 +1,64 @@
+//! A speed changed every step on the generated road: the step from the speed-independent
+//! plant and its resolvent (src/model/simulation/plant.rs) against the matrix exponential of
+//! every speed, over cell crossings and the bump, for uneven steps.
+
+use quartercar::model::{
+    BumpParameters, Inputs, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
+};
+use rand_chacha::rand_core::{RngCore, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// A uniform number in `[lo, hi)`.
+fn uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
+    lo + (hi - lo) * (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+}
+
+fn run(live: bool, seed: u64, steps: &[f64]) -> Vec<[f64; 7]> {
+    let suspension = SuspensionParameters::PAPER;
+    let mut sim = Simulation::generated(
+        suspension,
+        RoadParameters::PAPER,
+        BumpParameters::PAPER,
+        0.0,
+        SamplingPlan::paper(&suspension),
+    );
+    sim.set_live_speed(live);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut rows = Vec::new();
+    for _ in 0..2500 {
+        let h = steps[(rng.next_u64() % steps.len() as u64) as usize];
+        let speed = uniform(&mut rng, 5.0, 35.0);
+        sim.step(h, speed, Inputs::held(0.0));
+        let o = sim.outputs(0.0);
+        rows.push([
+            o.z1,
+            o.z2,
+            o.v1,
+            o.v2,
+            o.road_displacement,
+            o.body_acceleration,
+            o.weighted_acceleration,
+        ]);
+    }
+    rows
+}
+
+#[test]
+fn live_speed_steps_equal_the_exponential_of_every_speed() {
+    // Scales: displacements 1 cm, velocities 0.1 m/s, accelerations 1 m/s².
+    let scale = [0.01, 0.01, 0.1, 0.1, 0.01, 1.0, 1.0];
+    // One step length (the plant's tables then serve every step), and uneven ones (samples
+    // inside steps, new tables).
+    for (seed, steps) in [(1, &[0.001][..]), (2, &[0.001, 0.002, 0.0007][..])] {
+        let (live, exponential) = (run(true, seed, steps), run(false, seed, steps));
+        let mut worst = 0.0f64;
+        for (a, b) in live.iter().zip(&exponential) {
+            for k in 0..7 {
+                worst = worst.max((a[k] - b[k]).abs() / scale[k]);
+            }
+        }
+        assert!(worst <= 1e-9, "seed {seed}: {worst:e} of scale");
+        // The run went over the bump (20 m to 30 m) and many cells.
+        assert!(live.iter().any(|r| r[4] > 0.004));
+    }
+}
