@@ -107,24 +107,14 @@ impl PlainGenerated {
     /// The same state in the ported layout (the ports' chains 0).
     pub(super) fn ported(&self) -> PortedGenerated {
         let y = self.y.as_slice();
-        let mut ported = PortedGenerated {
-            ports: PortedGenerated::layout(false),
-            profile: self.profile.clone(),
-            bump: self.bump,
-            walker: self.walker.clone(),
-            s_m: self.s_m,
-            zone: self.zone,
-            y: SVector::zeros(),
-            cache: TransitionCache::default(),
-            noise_response: None,
-            jumps: Vec::with_capacity(8),
-            sample_table: None,
-            sampled_step: None,
-            plant: None,
-            last_speed_bits: 0,
-            prepared: false,
-            live_speed: true,
-        };
+        let mut ported = PortedGenerated::assemble(
+            self.profile.clone(),
+            self.bump,
+            self.walker.clone(),
+            (self.s_m, self.zone),
+            PortedGenerated::layout(false),
+        );
+        ported.live_speed = self.live_speed;
         ported.y.as_mut_slice()[..GENERATED_ACTUATOR].copy_from_slice(&y[..GENERATED_ACTUATOR]);
         ported.y.as_mut_slice()[14..].copy_from_slice(&y[9..]);
         ported
@@ -194,14 +184,27 @@ where
         let zg0 = generated_road(y.as_slice());
         y[BODY_DISPLACEMENT] = zg0;
         y[WHEEL_DISPLACEMENT] = zg0;
+        let mut drive = Self::assemble(profile, bump, walker, (s, zone), ports);
+        drive.y = y;
+        drive
+    }
+
+    /// A drive at `position` (in the cell, m; zone) with a zero state and empty tables.
+    fn assemble(
+        profile: RoadProfile,
+        bump: BumpParameters,
+        walker: RoadWalker,
+        position: (f64, BumpZone),
+        ports: Option<Ports>,
+    ) -> Self {
         Self {
             ports,
             profile,
             bump,
             walker,
-            s_m: s,
-            zone,
-            y,
+            s_m: position.0,
+            zone: position.1,
+            y: SVector::zeros(),
             cache: TransitionCache::default(),
             noise_response: None,
             jumps: Vec::with_capacity(8),
