@@ -9,6 +9,7 @@ use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParamet
 use super::super::road::{RoadProfile, RoadWalker};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::drive::{keyed, set_ports, view_in, with_ports, Keyed, RoadDrive};
+use super::live_speed::LiveSpeed;
 use super::plant::Plant;
 use super::Inputs;
 use nalgebra::{Const, DimMin, SMatrix, SVector};
@@ -29,10 +30,10 @@ pub(crate) type PlainGenerated = GeneratedDrive<{ 9 + WK_STATES }, 9>;
 pub(crate) type PortedGenerated = GeneratedDrive<{ 14 + WK_STATES }, 14>;
 const GENERATED_ACTUATOR: usize = 9;
 const GENERATED_TOP_ACCELERATION: usize = 12;
-const ROAD_NOISE: usize = 4;
+pub(super) const ROAD_NOISE: usize = 4;
 const BUMP_COS: usize = 5;
 const BUMP_SIN: usize = 6;
-const NOISE_INPUT: usize = 7;
+pub(super) const NOISE_INPUT: usize = 7;
 const BUMP_HALF_HEIGHT: usize = 8;
 
 /// Where the wheel is relative to the bump.
@@ -46,30 +47,30 @@ enum BumpZone {
 /// The quarter car on the generated road.
 #[derive(Debug, Clone)]
 pub(crate) struct GeneratedDrive<const N: usize, const WK: usize> {
-    profile: RoadProfile,
-    bump: BumpParameters,
-    walker: RoadWalker,
+    pub(super) profile: RoadProfile,
+    pub(super) bump: BumpParameters,
+    pub(super) walker: RoadWalker,
     /// How far into the current cell the wheel is, m.
-    s_m: f64,
+    pub(super) s_m: f64,
     zone: BumpZone,
     /// Where the ports sit (`None` in the plain layout).
-    ports: Option<Ports>,
-    y: SVector<f64, N>,
+    pub(super) ports: Option<Ports>,
+    pub(super) y: SVector<f64, N>,
     cache: TransitionCache<N>,
     /// The response to a noise jump within a step, for the last (step, speed) that split.
-    noise_response: Keyed<JumpResponse<N, STATES, WK>>,
+    pub(super) noise_response: Keyed<JumpResponse<N, STATES, WK>>,
     /// The noise jumps inside the last step: (time into the step, s; Δξ).
-    jumps: Vec<(f64, f64)>,
+    pub(super) jumps: Vec<(f64, f64)>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
-    sample_table: Keyed<TransitionTable<N, STATES, WK>>,
+    pub(super) sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     /// The start state of a step with samples inside, with its table.
-    sampled_step: Option<(SVector<f64, N>, Arc<TransitionTable<N, STATES, WK>>)>,
+    pub(super) sampled_step: Option<(SVector<f64, N>, Arc<TransitionTable<N, STATES, WK>>)>,
     /// The speed-independent plant, for steps at a speed just changed (plain layout).
-    plant: Option<Box<Plant>>,
+    pub(super) plant: Option<Box<Plant>>,
     /// The bits of the speed of the last step.
-    last_speed_bits: u64,
+    pub(super) last_speed_bits: u64,
     /// The coming step has samples inside, read from tables of its (step, speed).
-    prepared: bool,
+    pub(super) prepared: bool,
     /// Whether a changed speed may take the plant's resolvent (else its own exponential).
     pub(super) live_speed: bool,
 }
@@ -81,7 +82,7 @@ fn generated_road(y: &[f64]) -> f64 {
 
 /// How a step meets the road's events.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum StepShape {
+pub(super) enum StepShape {
     /// It stays inside the current cell, away from the bump's edges.
     InsideCell,
     /// It crosses cell boundaries inside it, and no bump edge.
@@ -94,7 +95,7 @@ enum StepShape {
 
 /// Positions closer than this to a cell boundary or bump edge count as on it (rounding of the
 /// accumulated position is far smaller; a sliver step would only cost a matrix exponential).
-fn event_tolerance_m(cell_length_m: f64) -> f64 {
+pub(super) fn event_tolerance_m(cell_length_m: f64) -> f64 {
     1e-9 * cell_length_m
 }
 
@@ -222,7 +223,7 @@ where
     }
 
     /// The generator matrix of suspension, road filter and bump phase at `speed`.
-    fn generator(
+    pub(super) fn generator(
         profile: &RoadProfile,
         bump: &BumpParameters,
         ports: &Option<Ports>,
@@ -264,7 +265,7 @@ where
     }
 
     /// How a step of `step_s` at `speed` meets the cell boundaries and the bump's edges.
-    fn shape(&self, speed: f64, step_s: f64) -> StepShape {
+    pub(super) fn shape(&self, speed: f64, step_s: f64) -> StepShape {
         let dx = self.profile.parameters.cell_length_m;
         let tolerance = event_tolerance_m(dx);
         let travel = speed * step_s;
@@ -590,108 +591,5 @@ where
         };
         d.forget_tables();
         Ok(())
-    }
-}
-
-/// A step at a speed changed since the last one, without the matrix exponential of that speed.
-pub(crate) trait LiveSpeed {
-    /// Takes the step from the speed-independent plant if it can (the speed changed, no table
-    /// of this (step, speed) is cached, the step stays in a cell or crosses cells, no samples
-    /// inside); true if it did.
-    fn try_live_speed(
-        &mut self,
-        suspension: &SuspensionParameters,
-        wk: &WkFilter,
-        speed: f64,
-        step_s: f64,
-    ) -> bool;
-}
-
-impl LiveSpeed for PortedGenerated {
-    fn try_live_speed(&mut self, _: &SuspensionParameters, _: &WkFilter, _: f64, _: f64) -> bool {
-        // The ported layout always takes the exponential (a plant with the ports' chains).
-        self.prepared = false;
-        false
-    }
-}
-
-impl LiveSpeed for PlainGenerated {
-    fn try_live_speed(
-        &mut self,
-        suspension: &SuspensionParameters,
-        wk: &WkFilter,
-        speed: f64,
-        step_s: f64,
-    ) -> bool {
-        // The path depends on the state alone (the speed of the last step is saved with it), so
-        // a restored state continues bit for bit.
-        let changed =
-            std::mem::replace(&mut self.last_speed_bits, speed.to_bits()) != speed.to_bits();
-        let prepared = std::mem::take(&mut self.prepared);
-        if !changed || prepared || !self.live_speed || speed <= 0.0 {
-            return false;
-        }
-        if !matches!(
-            self.shape(speed, step_s),
-            StepShape::InsideCell | StepShape::CrossesCells
-        ) {
-            return false;
-        }
-        let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
-        let plant = self.plant.get_or_insert_with(|| {
-            Box::new(Plant::new(&Self::generator(
-                profile, bump, ports, suspension, wk, 0.0,
-            )))
-        });
-        // The road's rates at this speed, and the noise jumps of the cells crossed.
-        let dx = profile.parameters.cell_length_m;
-        let tolerance = event_tolerance_m(dx);
-        let lambda = profile.decay_per_m * speed;
-        let level_per_xi = profile.noise_gain / profile.decay_per_m;
-        let omega = if bump.is_active() {
-            TAU * speed / bump.length_m
-        } else {
-            0.0
-        };
-        let travel = speed * step_s;
-        let mut crossing = dx - self.s_m;
-        // A copy of the walker for the cells crossed (the step may still fall back), only if
-        // the step crosses any.
-        let mut walker = (crossing <= travel - tolerance).then(|| self.walker.clone());
-        let mut jumps = Vec::new();
-        let mut crossings = 0u64;
-        let ends_on_boundary = loop {
-            if crossing > travel - tolerance {
-                break crossing <= travel + tolerance;
-            }
-            let Some(walker) = walker.as_mut() else {
-                return false;
-            };
-            let old_xi = walker.xi;
-            walker.advance(profile);
-            crossings += 1;
-            let at_s = crossing / speed;
-            jumps.push((
-                (step_s - at_s).max(0.0),
-                (walker.xi - old_xi) * level_per_xi,
-            ));
-            crossing += dx;
-        };
-        let level = level_per_xi * self.y[NOISE_INPUT];
-        if !plant.advance(&mut self.y, step_s, lambda, level, omega, &jumps) {
-            return false;
-        }
-        if let Some(walker) = walker {
-            self.walker = walker;
-        }
-        if ends_on_boundary {
-            self.walker.advance(profile);
-            self.s_m = 0.0;
-            self.y[ROAD_NOISE] = self.walker.z_start_m;
-        } else {
-            self.s_m = (self.s_m + travel - crossings as f64 * dx).clamp(0.0, dx);
-        }
-        self.y[NOISE_INPUT] = self.walker.xi;
-        true
     }
 }

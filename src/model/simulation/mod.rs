@@ -6,7 +6,9 @@
 mod drive;
 mod external;
 mod generated;
+mod live_speed;
 mod plant;
+mod values;
 
 use super::codec::{Reader, Writer};
 use super::comfort::WkFilter;
@@ -17,6 +19,7 @@ use super::suspension::BODY_VELOCITY;
 use drive::{view_in, with_drive, with_ports, Drive, RoadDrive};
 use external::{PlainExternal, PortedExternal};
 use generated::{PlainGenerated, PortedGenerated};
+pub use values::{Coupling, Inputs, Outputs, Ramp};
 
 /// Where the road displacement under the tire comes from (`roadSource`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,105 +38,6 @@ impl RoadSource {
             RoadSource::Generated => 2,
         }
     }
-}
-
-/// What the statistics sample, and a snapshot for tests: the "state" outputs at one instant
-/// (each computed by its function in [`super::outputs`]).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Outputs {
-    /// `z2''`, m/s².
-    pub body_acceleration: f64,
-    /// `z2 - z1`, m.
-    pub suspension_deflection: f64,
-    /// `kw (z1 - zg)`, N.
-    pub tire_dynamic_load: f64,
-    /// The `zg` in effect, m.
-    pub road_displacement: f64,
-    /// Wheel displacement, m.
-    pub z1: f64,
-    /// Body displacement, m.
-    pub z2: f64,
-    /// Wheel velocity, m/s.
-    pub v1: f64,
-    /// Body velocity, m/s.
-    pub v2: f64,
-    /// `road.offset` plus the distance travelled, m.
-    pub road_position: f64,
-    /// Wk-weighted body acceleration, m/s².
-    pub weighted_acceleration: f64,
-}
-
-/// An input over one step: `x(t) = value + rate t + acceleration t² / 2` (held when the rate
-/// and acceleration are 0), in the input's unit.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Ramp {
-    /// The value at the start of the step.
-    pub value: f64,
-    /// Its first time derivative, per second.
-    pub rate: f64,
-    /// Its second time derivative, per second squared.
-    pub acceleration: f64,
-}
-
-impl Ramp {
-    /// `value` held over the step.
-    pub fn held(value: f64) -> Self {
-        Self {
-            value,
-            ..Self::default()
-        }
-    }
-
-    /// The same input seen from `t_s` into the step.
-    pub fn at(&self, t_s: f64) -> Self {
-        Self {
-            value: self.value + self.rate * t_s + 0.5 * self.acceleration * t_s * t_s,
-            rate: self.rate + self.acceleration * t_s,
-            acceleration: self.acceleration,
-        }
-    }
-}
-
-/// The inputs over one step; each drive reads those of its coupling.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Inputs {
-    /// `zg`, m (`roadSource` 1).
-    pub zg_m: Ramp,
-    /// `road.velocity`, m/s (`roadSource` 3).
-    pub road_velocity_m_per_s: Ramp,
-    /// `strut.topVelocity`, m/s (`body.source` 2).
-    pub top_velocity_m_per_s: Ramp,
-    /// `actuator.force`, N.
-    pub actuator_force_n: Ramp,
-}
-
-impl Inputs {
-    /// The same inputs seen from `t_s` into the step.
-    pub fn at(&self, t_s: f64) -> Self {
-        Self {
-            zg_m: self.zg_m.at(t_s),
-            road_velocity_m_per_s: self.road_velocity_m_per_s.at(t_s),
-            top_velocity_m_per_s: self.top_velocity_m_per_s.at(t_s),
-            actuator_force_n: self.actuator_force_n.at(t_s),
-        }
-    }
-
-    /// `zg` held over the step, every other input 0.
-    pub fn held(zg_m: f64) -> Self {
-        Self {
-            zg_m: Ramp::held(zg_m),
-            ..Self::default()
-        }
-    }
-}
-
-/// How the quarter car couples with its surroundings, beyond the road source.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Coupling {
-    /// The external road is the integral of `road.velocity` (`roadSource` 3), not `zg`.
-    pub road_velocity_input: bool,
-    /// An external body moves the strut's top mount (`body.source` 2).
-    pub external_body: bool,
 }
 
 /// The most (noise jump, sample) pairs one piece of a step superposes; see
