@@ -3,7 +3,7 @@
 //! every speed, over cell crossings and the bump, for uneven steps.
 
 use quartercar::model::{
-    BumpParameters, Inputs, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
+    BumpParameters, Inputs, Ramp, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
 };
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -13,14 +13,27 @@ fn uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
     lo + (hi - lo) * (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64
 }
 
+/// The layouts: plain, ported by an actuator force, ported by an external body.
+#[derive(Clone, Copy, PartialEq)]
+enum Coupled {
+    Plain,
+    Actuator,
+    ExternalBody,
+}
+
 fn run(live: bool, seed: u64, steps: &[f64]) -> Vec<[f64; 7]> {
+    run_coupled(live, seed, steps, Coupled::Plain)
+}
+
+fn run_coupled(live: bool, seed: u64, steps: &[f64], coupled: Coupled) -> Vec<[f64; 7]> {
     let suspension = SuspensionParameters::PAPER;
-    let mut sim = Simulation::generated(
+    let mut sim = Simulation::generated_coupled(
         suspension,
         RoadParameters::PAPER,
         BumpParameters::PAPER,
         0.0,
         SamplingPlan::paper(&suspension),
+        coupled == Coupled::ExternalBody,
     );
     sim.set_live_speed(live);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -28,7 +41,22 @@ fn run(live: bool, seed: u64, steps: &[f64]) -> Vec<[f64; 7]> {
     for _ in 0..2500 {
         let h = steps[(rng.next_u64() % steps.len() as u64) as usize];
         let speed = uniform(&mut rng, 5.0, 35.0);
-        sim.step(h, speed, Inputs::held(0.0));
+        let mut inputs = Inputs::held(0.0);
+        if coupled != Coupled::Plain {
+            inputs.actuator_force_n = Ramp {
+                value: uniform(&mut rng, -300.0, 300.0),
+                rate: uniform(&mut rng, -1e4, 1e4),
+                acceleration: uniform(&mut rng, -1e6, 1e6),
+            };
+        }
+        if coupled == Coupled::ExternalBody {
+            inputs.top_velocity_m_per_s = Ramp {
+                value: uniform(&mut rng, -0.2, 0.2),
+                rate: uniform(&mut rng, -5.0, 5.0),
+                acceleration: uniform(&mut rng, -100.0, 100.0),
+            };
+        }
+        sim.step(h, speed, inputs);
         let o = sim.outputs(0.0);
         rows.push([
             o.z1,
@@ -60,5 +88,26 @@ fn live_speed_steps_equal_the_exponential_of_every_speed() {
         assert!(worst <= 1e-9, "seed {seed}: {worst:e} of scale");
         // The run went over the bump (20 m to 30 m) and many cells.
         assert!(live.iter().any(|r| r[4] > 0.004));
+    }
+}
+
+#[test]
+fn live_speed_steps_with_the_ports_equal_the_exponential_of_every_speed() {
+    // An actuator force ramped over each step (the ported layout), and an external body whose
+    // top mount moves with its ramped velocity.
+    let scale = [0.01, 0.01, 0.1, 0.1, 0.01, 1.0, 1.0];
+    for coupled in [Coupled::Actuator, Coupled::ExternalBody] {
+        let steps = [0.001];
+        let (live, exponential) = (
+            run_coupled(true, 3, &steps, coupled),
+            run_coupled(false, 3, &steps, coupled),
+        );
+        let mut worst = 0.0f64;
+        for (a, b) in live.iter().zip(&exponential) {
+            for k in 0..7 {
+                worst = worst.max((a[k] - b[k]).abs() / scale[k]);
+            }
+        }
+        assert!(worst <= 1e-9, "{worst:e} of scale");
     }
 }

@@ -10,7 +10,7 @@ use super::super::road::{RoadProfile, RoadWalker};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::drive::{keyed, set_ports, view_in, with_ports, Keyed, RoadDrive};
 use super::live_speed::LiveSpeed;
-use super::plant::Plant;
+use super::plant::LivePlant;
 use super::Inputs;
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use std::f64::consts::TAU;
@@ -66,7 +66,7 @@ pub(crate) struct GeneratedDrive<const N: usize, const WK: usize> {
     /// The start state of a step with samples inside, with its table.
     pub(super) sampled_step: Option<(SVector<f64, N>, Arc<TransitionTable<N, STATES, WK>>)>,
     /// The speed-independent plant, for steps at a speed just changed (plain layout).
-    pub(super) plant: Option<Box<Plant>>,
+    pub(super) plant: Option<Box<dyn LivePlant>>,
     /// The bits of the speed of the last step.
     pub(super) last_speed_bits: u64,
     /// The coming step has samples inside, read from tables of its (step, speed).

@@ -1,13 +1,15 @@
 //! Which steps on the generated road take the speed-independent plant (`plant.rs`) instead of
-//! the matrix exponential of their speed: a speed changed since the last step, in the plain
-//! layout, a step that stays in a cell or crosses cells, no samples inside.
+//! the matrix exponential of their speed: a speed changed since the last step, a step that
+//! stays in a cell or crosses cells, no samples inside; in either layout.
 
 use super::super::comfort::WkFilter;
 use super::super::parameters::SuspensionParameters;
 use super::generated::{
-    event_tolerance_m, PlainGenerated, PortedGenerated, StepShape, NOISE_INPUT, ROAD_NOISE,
+    event_tolerance_m, GeneratedDrive, PlainGenerated, PortedGenerated, StepShape, NOISE_INPUT,
+    ROAD_NOISE,
 };
-use super::plant::Plant;
+use super::plant::{LivePlant, PlainPlant, PortedPlant};
+use nalgebra::{Const, DimMin};
 use std::f64::consts::TAU;
 
 /// A step at a speed changed since the last one, without the matrix exponential of that speed.
@@ -24,15 +26,11 @@ pub(crate) trait LiveSpeed {
     ) -> bool;
 }
 
-impl LiveSpeed for PortedGenerated {
-    fn try_live_speed(&mut self, _: &SuspensionParameters, _: &WkFilter, _: f64, _: f64) -> bool {
-        // The ported layout always takes the exponential (a plant with the ports' chains).
-        self.prepared = false;
-        false
-    }
-}
-
-impl LiveSpeed for PlainGenerated {
+impl<const N: usize, const WK: usize> LiveSpeed for GeneratedDrive<N, WK>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    Self: PlantOf,
+{
     fn try_live_speed(
         &mut self,
         suspension: &SuspensionParameters,
@@ -56,9 +54,8 @@ impl LiveSpeed for PlainGenerated {
         }
         let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
         let plant = self.plant.get_or_insert_with(|| {
-            Box::new(Plant::new(&Self::generator(
-                profile, bump, ports, suspension, wk, 0.0,
-            )))
+            let generator = Self::generator(profile, bump, ports, suspension, wk, 0.0);
+            Self::plant(|r, c| generator[(r, c)])
         });
         // The road's rates at this speed, and the noise jumps of the cells crossed.
         let dx = profile.parameters.cell_length_m;
@@ -95,7 +92,7 @@ impl LiveSpeed for PlainGenerated {
             crossing += dx;
         };
         let level = level_per_xi * self.y[NOISE_INPUT];
-        if !plant.advance(&mut self.y, step_s, lambda, level, omega, &jumps) {
+        if !plant.advance(self.y.as_mut_slice(), step_s, lambda, level, omega, &jumps) {
             return false;
         }
         if let Some(walker) = walker {
@@ -110,5 +107,23 @@ impl LiveSpeed for PlainGenerated {
         }
         self.y[NOISE_INPUT] = self.walker.xi;
         true
+    }
+}
+
+/// The plant of a drive's layout.
+pub(crate) trait PlantOf {
+    /// The plant of the generator `m(row, column)` in this layout.
+    fn plant(m: impl Fn(usize, usize) -> f64) -> Box<dyn LivePlant>;
+}
+
+impl PlantOf for PlainGenerated {
+    fn plant(m: impl Fn(usize, usize) -> f64) -> Box<dyn LivePlant> {
+        Box::new(PlainPlant::new(m))
+    }
+}
+
+impl PlantOf for PortedGenerated {
+    fn plant(m: impl Fn(usize, usize) -> f64) -> Box<dyn LivePlant> {
+        Box::new(PortedPlant::new(m))
     }
 }

@@ -20,25 +20,67 @@
 //! takes the matrix exponential instead.
 
 use super::super::exact::{structured_exp, ColumnTable};
-use nalgebra::{Complex, SMatrix, SVector};
+use nalgebra::{Complex, Const, DMatrix, DimMin, SMatrix, SVector};
 use std::ops::{Add, Div, Mul, Sub};
 
-/// Plant states: the suspension `X` and the Wk filter.
-const P: usize = 12;
-/// The plant with the road as one held input (index 4): `[X, zg, w]`.
-const AUGMENTED: usize = P + 1;
-/// The road input's index in the augmented plant.
+/// The road input's index in the augmented plant `[X, zg, chains, w]`.
 const INPUT: usize = 4;
-/// The generated road's plain layout: `[X, zn, bc, bs, ξ, hb, w]`.
-const LAYOUT: usize = 9 + 8;
+/// The Wk filter's states, last in the plant.
+const WK: usize = 8;
 /// `|s - μ| h` below this for an eigenvalue `μ` of `A`: the exponential is taken instead.
 const SEPARATION: f64 = 1e-4;
 
-type Matrix = SMatrix<f64, P, P>;
-type Vector = SVector<f64, P>;
+/// The plain layout's plant, `[X, w]` (and its augmented form).
+pub(crate) type PlainPlant = Plant<12, 13>;
+/// The ported layout's plant, `[X, u, u', u'', a_top, j_top, w]`.
+pub(crate) type PortedPlant = Plant<17, 18>;
 
-/// The generated-road state index of plant state `i` (`X` stays, the Wk filter follows the
-/// five road states).
+/// The plant of a generated-road drive, for the drive (its size is the drive's layout's).
+pub(crate) trait LivePlant: std::fmt::Debug + Send + Sync {
+    /// [`Plant::advance`].
+    fn advance(
+        &mut self,
+        y: &mut [f64],
+        h: f64,
+        lambda: f64,
+        level_m: f64,
+        omega: f64,
+        jumps: &[(f64, f64)],
+    ) -> bool;
+
+    /// A copy (saved states copy their drive).
+    fn boxed_clone(&self) -> Box<dyn LivePlant>;
+}
+
+impl Clone for Box<dyn LivePlant> {
+    fn clone(&self) -> Self {
+        self.boxed_clone()
+    }
+}
+
+impl<const P: usize, const AUG: usize> LivePlant for Plant<P, AUG>
+where
+    Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
+{
+    fn advance(
+        &mut self,
+        y: &mut [f64],
+        h: f64,
+        lambda: f64,
+        level_m: f64,
+        omega: f64,
+        jumps: &[(f64, f64)],
+    ) -> bool {
+        Plant::advance(self, y, h, lambda, level_m, omega, jumps)
+    }
+
+    fn boxed_clone(&self) -> Box<dyn LivePlant> {
+        Box::new(self.clone())
+    }
+}
+
+/// The generated-road state index of plant state `i` (`X` stays, the rest follows the five
+/// road states).
 fn layout_index(i: usize) -> usize {
     if i < 4 {
         i
@@ -58,47 +100,55 @@ fn augmented_index(i: usize) -> usize {
 
 /// The plant of one parameter set, with the tables of the last step length.
 #[derive(Debug, Clone)]
-pub(crate) struct Plant {
-    a: Matrix,
-    b: Vector,
+pub(crate) struct Plant<const P: usize, const AUG: usize> {
+    a: SMatrix<f64, P, P>,
+    b: SVector<f64, P>,
     /// `A` by rows, for the solves.
     rows: [[f64; P]; P],
     /// Whether `A` has the block structure the solves rely on (else every step takes the
     /// exponential).
     usable: bool,
-    eigenvalues: [Complex<f64>; P],
-    step: Option<Box<PlantStep>>,
+    eigenvalues: Vec<Complex<f64>>,
+    step: Option<Box<PlantStep<P, AUG>>>,
 }
 
 /// What a step length `h` needs, speed independent.
 #[derive(Debug, Clone)]
-struct PlantStep {
+struct PlantStep<const P: usize, const AUG: usize> {
     key: u64,
     h: f64,
-    phi: Matrix,
-    gamma_b: Vector,
-    phi_b: Vector,
+    phi: SMatrix<f64, P, P>,
+    gamma_b: SVector<f64, P>,
+    phi_b: SVector<f64, P>,
     /// `e^{G σ} e_input` of the augmented plant `G`, `0 ≤ σ ≤ h`: `Γ(σ) b` (None: too stiff
     /// for a table; crossings then take the exponential).
-    jump: Option<ColumnTable<AUGMENTED>>,
+    jump: Option<ColumnTable<AUG>>,
 }
 
-impl Plant {
-    /// The plant of the generated road's generator `m` (plain layout; any speed).
-    pub(super) fn new(m: &SMatrix<f64, LAYOUT, LAYOUT>) -> Self {
-        let a = Matrix::from_fn(|r, c| m[(layout_index(r), layout_index(c))]);
+impl<const P: usize, const AUG: usize> Plant<P, AUG>
+where
+    Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
+{
+    /// The states of the ports' chains, between `X` and the Wk filter.
+    const CHAINS: std::ops::Range<usize> = 4..P - WK;
+
+    /// The plant of a generated-road generator `m(row, column)` at any speed, in the layout
+    /// `[X, zn, bc, bs, ξ, hb, chains, w]`.
+    pub(super) fn new(m: impl Fn(usize, usize) -> f64) -> Self {
+        let a = SMatrix::<f64, P, P>::from_fn(|r, c| m(layout_index(r), layout_index(c)));
         // zg = zn + hb - bc enters through the column of zn (index 4).
-        let b = Vector::from_fn(|r, _| m[(layout_index(r), 4)]);
+        let b = SVector::<f64, P>::from_fn(|r, _| m(layout_index(r), 4));
         let rows = std::array::from_fn(|r| std::array::from_fn(|c| a[(r, c)]));
-        let mut eigenvalues = [Complex::new(0.0, 0.0); P];
-        for (slot, value) in eigenvalues.iter_mut().zip(a.complex_eigenvalues().iter()) {
-            *slot = *value;
-        }
+        let eigenvalues = DMatrix::from_fn(P, P, |r, c| a[(r, c)])
+            .complex_eigenvalues()
+            .iter()
+            .copied()
+            .collect();
         Self {
             a,
             b,
             rows,
-            usable: solvable_structure(&a),
+            usable: solvable_structure(&rows, Self::CHAINS),
             eigenvalues,
             step: None,
         }
@@ -125,8 +175,8 @@ impl Plant {
 
     #[cold]
     #[inline(never)]
-    fn build_step(&self, h: f64) -> PlantStep {
-        let mut g = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
+    fn build_step(&self, h: f64) -> PlantStep<P, AUG> {
+        let mut g = SMatrix::<f64, AUG, AUG>::zeros();
         for r in 0..P {
             for c in 0..P {
                 g[(augmented_index(r), augmented_index(c))] = self.a[(r, c)];
@@ -135,9 +185,10 @@ impl Plant {
         }
         // The exponential of the whole augmented plant: Φ(h) and Γ(h) b in one, the leading
         // block [X, zg] on its own (the filter's norm costs the suspension no accuracy).
-        let t = structured_exp(&(g * h), INPUT, INPUT + 1);
-        let phi = Matrix::from_fn(|r, c| t[(augmented_index(r), augmented_index(c))]);
-        let gamma_b = Vector::from_fn(|r, _| t[(augmented_index(r), INPUT)]);
+        // (The chains drive X and are driven by nothing: they lead with the road input.)
+        let t = structured_exp(&(g * h), INPUT, AUG - WK);
+        let phi = SMatrix::<f64, P, P>::from_fn(|r, c| t[(augmented_index(r), augmented_index(c))]);
+        let gamma_b = SVector::<f64, P>::from_fn(|r, _| t[(augmented_index(r), INPUT)]);
         let phi_b = phi * self.b;
         PlantStep {
             key: h.to_bits(),
@@ -155,7 +206,7 @@ impl Plant {
     /// False, with nothing done, where the resolvent would lose digits.
     pub(super) fn advance(
         &mut self,
-        y: &mut SVector<f64, LAYOUT>,
+        y: &mut [f64],
         h: f64,
         lambda: f64,
         level_m: f64,
@@ -180,7 +231,7 @@ impl Plant {
         if !jumps.is_empty() && step.jump.is_none() {
             return false;
         }
-        let x0 = Vector::from_fn(|r, _| y[layout_index(r)]);
+        let x0 = SVector::<f64, P>::from_fn(|r, _| y[layout_index(r)]);
         let transient = y[4] - level_m;
         let decay = (s * h).exp();
         // Every solve first: `y` changes only once all have succeeded.
@@ -190,7 +241,7 @@ impl Plant {
         };
         let mut x = step.phi * x0
             + step.gamma_b * (level_m + y[8])
-            + Vector::from(noise_response) * transient;
+            + SVector::<f64, P>::from(noise_response) * transient;
         let mut turned = phasor;
         if bumping {
             let rotation = Complex::new(0.0, omega * step.h).exp();
@@ -210,15 +261,15 @@ impl Plant {
         if let Some(table) = &step.jump {
             for &(sigma, jump) in jumps {
                 // Γ(σ) b from the table, Φ(σ) b = b + A Γ(σ) b.
-                let mut column = SVector::<f64, AUGMENTED>::zeros();
+                let mut column = SVector::<f64, AUG>::zeros();
                 table.add_column(sigma, 1.0, &mut column);
-                let gamma = Vector::from_fn(|r, _| column[augmented_index(r)]);
+                let gamma = SVector::<f64, P>::from_fn(|r, _| column[augmented_index(r)]);
                 let phi_b = *b + *a * gamma;
                 let rhs = *b * (s * sigma).exp() - phi_b;
                 let Some(e) = this.solve(s, rhs.into()) else {
                     return false;
                 };
-                x += (gamma - Vector::from(e)) * jump;
+                x += (gamma - SVector::<f64, P>::from(e)) * jump;
                 noise_end += jump * (1.0 - (s * sigma).exp());
             }
         }
@@ -252,32 +303,55 @@ impl Scalar for Complex<f64> {
     }
 }
 
-/// The diagonal blocks of the plant's `A`: the suspension `X`, then the Wk filter's four
-/// second-order sections; `A` is block lower triangular over them.
-const BLOCKS: [usize; 6] = [0, 4, 6, 8, 10, 12];
-
-/// Whether `A` has the structure the solves rely on: block lower triangular over [`BLOCKS`]
-/// (nothing drives back), and the suspension's rows 1 and 3 the kinematics `z2' = v2`,
-/// `z1' = v1` of `X = [v2, z2, v1, z1]`.
-fn solvable_structure(a: &Matrix) -> bool {
-    let lower = BLOCKS.windows(2).all(|block| {
-        let (first, end) = (block[0], block[1]);
-        (first..end).all(|r| (end..P).all(|c| a[(r, c)] == 0.0))
-    });
+/// Whether `A` has the structure the solves rely on, solved in the order chains, `X`, then the
+/// Wk filter's four second-order sections: the chains strictly upper triangular and driven by
+/// nothing else; `X` driven by itself and the chains, its rows 1 and 3 the kinematics
+/// `z2' = v2`, `z1' = v1` of `X = [v2, z2, v1, z1]`; each section by what comes before it.
+fn solvable_structure<const P: usize>(
+    rows: &[[f64; P]; P],
+    chains: std::ops::Range<usize>,
+) -> bool {
+    let chained = chains
+        .clone()
+        .all(|r| (0..P).all(|c| rows[r][c] == 0.0 || (chains.contains(&c) && c > r)));
+    let suspension = (0..4).all(|r| (chains.end..P).all(|c| rows[r][c] == 0.0));
     let kinematics = (0..P).all(|c| {
-        a[(1, c)] == f64::from(u8::from(c == 0)) && a[(3, c)] == f64::from(u8::from(c == 2))
+        rows[1][c] == f64::from(u8::from(c == 0)) && rows[3][c] == f64::from(u8::from(c == 2))
     });
-    lower && kinematics
+    let sections = (chains.end..P)
+        .step_by(2)
+        .all(|first| (first..first + 2).all(|r| (first + 2..P).all(|c| rows[r][c] == 0.0)));
+    P == chains.end + WK && chained && suspension && kinematics && sections
 }
 
-impl Plant {
-    /// `(s I - A)^{-1} w` by forward substitution over [`BLOCKS`], each block by Cramer's
-    /// rule (its determinant is the product of `s` less the block's eigenvalues, kept clear of
-    /// 0 by [`Self::separated`]); None if a determinant vanishes.
+impl<const P: usize, const AUG: usize> Plant<P, AUG>
+where
+    Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
+{
+    /// `(s I - A)^{-1} w` by substitution over the blocks of [`solvable_structure`]: the
+    /// chains backwards (their diagonal is `s`), `X` and each section by Cramer's rule (the
+    /// determinants are products of `s` less the blocks' eigenvalues, kept clear of 0 by
+    /// [`Self::separated`]); None if one vanishes.
     #[inline]
     fn solve<T: Scalar>(&self, s: T, w: [T; P]) -> Option<[T; P]> {
         let rows = &self.rows;
         let mut z = w;
+        if !Self::CHAINS.is_empty() && s.size() == 0.0 {
+            return None;
+        }
+        for r in Self::CHAINS.rev() {
+            let mut sum = w[r];
+            for c in r + 1..Self::CHAINS.end {
+                sum = sum + T::from(rows[r][c]) * z[c];
+            }
+            z[r] = sum / s;
+        }
+        // What the chains give the suspension's rows 0 and 2.
+        let (mut w0, mut w2) = (w[0], w[2]);
+        for c in Self::CHAINS {
+            w0 = w0 + T::from(rows[0][c]) * z[c];
+            w2 = w2 + T::from(rows[2][c]) * z[c];
+        }
         // X: rows 1 and 3 say z0 = s z1 - w1 and z2 = s z3 - w3 (X = [z2', z2, z1', z1]);
         // rows 0 and 2 are then two equations in z1 and z3, by Cramer's rule with the
         // characteristic polynomial of the suspension as determinant.
@@ -286,8 +360,8 @@ impl Plant {
         let p13 = T::from(0.0) - a(0, 2) * s - a(0, 3);
         let p31 = T::from(0.0) - a(2, 0) * s - a(2, 1);
         let p33 = (s - a(2, 2)) * s - a(2, 3);
-        let q1 = w[0] + (s - a(0, 0)) * w[1] - a(0, 2) * w[3];
-        let q3 = w[2] - a(2, 0) * w[1] + (s - a(2, 2)) * w[3];
+        let q1 = w0 + (s - a(0, 0)) * w[1] - a(0, 2) * w[3];
+        let q3 = w2 - a(2, 0) * w[1] + (s - a(2, 2)) * w[3];
         let determinant = p11 * p33 - p13 * p31;
         if determinant.size() == 0.0 {
             return None;
@@ -296,7 +370,7 @@ impl Plant {
         z[3] = (p11 * q3 - q1 * p31) / determinant;
         z[0] = s * z[1] - w[1];
         z[2] = s * z[3] - w[3];
-        for first in (4..P).step_by(2) {
+        for first in (Self::CHAINS.end..P).step_by(2) {
             let (mut v0, mut v1) = (z[first], z[first + 1]);
             for c in 0..first {
                 v0 = v0 + T::from(rows[first][c]) * z[c];
