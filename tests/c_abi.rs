@@ -221,7 +221,7 @@ fn null_pointers_are_refused() {
 #[test]
 fn bad_values_are_refused_by_name_and_value_and_the_previous_value_kept() {
     let fmu = Fmu::new();
-    let cases: [(u32, f64, &[&str]); 9] = [
+    let cases: [(u32, f64, &[&str]); 12] = [
         (vr::M1, f64::NAN, &["m1", "NaN"]),
         (vr::M2, -435.0, &["m2", "-435"]),
         (vr::KW, 0.0, &["kw", "0"]),
@@ -231,6 +231,17 @@ fn bad_values_are_refused_by_name_and_value_and_the_previous_value_kept() {
         (vr::ROAD_DX, 0.0, &["road.dx"]),
         (vr::SPEED, -3.0, &["speed", "-3"]),
         (vr::ZG, f64::NAN, &["zg", "NaN"]),
+        (vr::ROAD_VELOCITY, f64::NAN, &["road.velocity", "NaN"]),
+        (
+            vr::STRUT_TOP_VELOCITY,
+            f64::INFINITY,
+            &["strut.topVelocity", "inf"],
+        ),
+        (
+            vr::ACTUATOR_FORCE,
+            f64::NEG_INFINITY,
+            &["actuator.force", "-inf"],
+        ),
     ];
     assert_eq!((api().fmi2EnterInitializationMode)(fmu.component), OK);
     for (reference, value, needles) in cases {

@@ -112,19 +112,28 @@ def test_corrupt_truncated_and_foreign_states_are_refused(make_instance):
     fmu.step(0.01)
 
 
-def test_directional_derivatives_are_exact_and_agree_with_the_model_structure(make_instance, model_description):
-    fmu = make_instance({"roadSource": 1, "zg": 0.003, **NONDEFAULT})
+INPUT_DELTAS = [("zg", 1e-4), ("speed", 1e-3), ("road.velocity", 1e-3), ("strut.topVelocity", 1e-3), ("actuator.force", 1.0)]
+
+
+@pytest.mark.parametrize("body_source", [1, 2])
+def test_directional_derivatives_are_exact_and_agree_with_the_model_structure(make_instance, model_description, body_source):
+    fmu = make_instance({"roadSource": 1, "zg": 0.003, "body.source": body_source, "strut.topVelocity": 0.02, "actuator.force": 50.0, **NONDEFAULT})
     record(fmu, 50, 0.01)
     vr = fmu.vr
     outputs = [v for v in model_description.modelVariables if v.causality == "output" and v.type == "Real"]
-    inputs = [vr("zg"), vr("speed")]
+    inputs = [vr(name) for name, _ in INPUT_DELTAS]
     declared = {u.variable.name: {d.name for d in u.dependencies} for u in model_description.outputs}
-    jacobian = np.array([fmu.slave.getDirectionalDerivative([o.valueReference], inputs, [1.0, 0.0]) + fmu.slave.getDirectionalDerivative([o.valueReference], inputs, [0.0, 1.0]) for o in outputs])
-    assert jacobian[[o.name for o in outputs].index("tireDynamicLoad"), 0] == -NONDEFAULT["kw"]
-    assert jacobian[[o.name for o in outputs].index("roadDisplacement"), 0] == 1.0
-    # Finite differences in each input (outputs are linear in zg; analytic values smooth in speed).
+    unit = np.eye(len(inputs))
+    jacobian = np.array([[fmu.slave.getDirectionalDerivative([o.valueReference], inputs, list(unit[k]))[0] for k in range(len(inputs))] for o in outputs])
+    row = {o.name: i for i, o in enumerate(outputs)}
+    assert jacobian[row["tireDynamicLoad"], 0] == -NONDEFAULT["kw"]
+    assert jacobian[row["roadDisplacement"], 0] == 1.0
+    assert jacobian[row["strut.force"], 4] == 1.0
+    assert jacobian[row["strut.force"], 3] == (-NONDEFAULT["c"] if body_source == 2 else 0.0)
+    # Finite differences in each input (outputs are linear in the inputs but the speed;
+    # analytic values smooth in speed).
     base = np.array([fmu.get(o.name) for o in outputs])
-    for column, (name, delta) in enumerate([("zg", 1e-4), ("speed", 1e-3)]):
+    for column, (name, delta) in enumerate(INPUT_DELTAS):
         value = fmu.get(name)
         fmu.set_by_name(name, value + delta)
         plus = np.array([fmu.get(o.name) for o in outputs])
@@ -134,12 +143,12 @@ def test_directional_derivatives_are_exact_and_agree_with_the_model_structure(ma
         numeric = (plus - minus) / (2 * delta)
         scale = np.maximum(np.abs(numeric), np.abs(base) * 1e-6) + 1e-12
         assert np.all(np.abs(jacobian[:, column] - numeric) <= 1e-5 * scale + 1e-9), name
-        for row, output in enumerate(outputs):
-            if jacobian[row, column] != 0.0:
+        for r, output in enumerate(outputs):
+            if jacobian[r, column] != 0.0:
                 assert name in declared[output.name], f"{output.name} depends on {name} but ModelStructure does not say so"
     # A seed vector combines the columns.
-    combined = fmu.slave.getDirectionalDerivative([vr("tireDynamicLoad"), vr("analytic.tireDynamicLoadRms")], inputs, [2.0, 0.5])
-    assert combined[0] == pytest.approx(2.0 * jacobian[[o.name for o in outputs].index("tireDynamicLoad"), 0])
+    combined = fmu.slave.getDirectionalDerivative([vr("tireDynamicLoad"), vr("analytic.tireDynamicLoadRms")], inputs[:2], [2.0, 0.5])
+    assert combined[0] == pytest.approx(2.0 * jacobian[row["tireDynamicLoad"], 0])
     # The generated road ignores the input zg.
     generated = make_instance()
     assert generated.slave.getDirectionalDerivative([vr("tireDynamicLoad")], [vr("zg")], [1.0]) == [0.0]

@@ -235,3 +235,46 @@ def test_an_actuator_on_the_generated_road_superposes_on_the_passive_run(make_in
             active.set(actuator__force=u)
             active.step(h)
     assert [active.get(n) for n in ("z1", "z2", "strut.force")] == end
+
+
+def test_output_derivatives_follow_the_ramped_ports(make_instance):
+    """Exact output derivatives with an external body and an actuator, their inputs ramped:
+    against finite differences of tiny steps that ramp the same way."""
+    p = NONDEFAULT
+    fmu = make_instance({**p, "roadSource": 1, "body.source": 2, "zg": 0.004})
+    names = ["strut.force", "strut.topDisplacement", "z1", "v1", "tireDynamicLoad", "v2"]
+    refs = [fmu.vr(n) for n in names]
+    ramps = {"strut.topVelocity": (0.05, 2.0, -30.0), "actuator.force": (120.0, 4000.0, -2e5)}
+
+    def set_inputs():
+        fmu.set_values({name: value for name, (value, _, _) in ramps.items()})
+        for name, (_, rate, acceleration) in ramps.items():
+            fmu.slave.setRealInputDerivatives([fmu.vr(name)] * 2, [1, 2], [rate, acceleration])
+
+    for _ in range(100):
+        set_inputs()
+        fmu.step(0.002)
+    set_inputs()
+    first = np.array(fmu.slave.getRealOutputDerivatives(refs, [1] * len(refs)))
+    second = np.array(fmu.slave.getRealOutputDerivatives(refs, [2] * len(refs)))
+    state = fmu.slave.getFMUstate()
+    t0 = fmu.time
+    y0 = np.array(fmu.get_reals(names))
+
+    def ahead(h):
+        fmu.slave.setFMUstate(state)
+        fmu.time = t0
+        set_inputs()
+        fmu.step(h)
+        # The inputs where the ramps have taken them (the outputs feed through them).
+        fmu.set_values({name: value + rate * h + acceleration * h * h / 2 for name, (value, rate, acceleration) in ramps.items()})
+        return np.array(fmu.get_reals(names))
+
+    h = 2e-6
+    y1, y2 = ahead(h), ahead(2 * h)
+    d1 = (-3 * y0 + 4 * y1 - y2) / (2 * h)
+    d2 = (y0 - 2 * y1 + y2) / h**2
+    assert np.all(np.abs(first - d1) <= 1e-4 * (np.abs(first) + 1e-6) + 1e-9 * np.abs(second)), (first, d1)
+    assert np.all(np.abs(second - d2) <= 2e-2 * (np.abs(second) + 1e-3)), (second, d2)
+    # v2 is the top mount's velocity: its rate is the ramp's.
+    assert first[names.index("v2")] == pytest.approx(2.0, rel=1e-12)
