@@ -185,7 +185,9 @@ int main(int argc, char **argv) {
      * beside the same run at a constant speed, alternated in one process. Target: at most 3x
      * (issue "live speed"); each speed is held over its step and stepped exactly. The speeds
      * wander over 17 to 30 m/s, all different. */
-    {
+    for (int pass = 0; pass < 2; pass++) {
+        /* h = 1 ms, and 2 ms: a step that does not divide stats.interval, samples inside. */
+        const double step_s = pass == 0 ? h : 2e-3;
         double live[64], held[64];
         const long n = 100000;
         for (int r = 0; r < runs; r++) {
@@ -195,19 +197,20 @@ int main(int argc, char **argv) {
             for (long k = 0; k < n; k++) {
                 double speed = 17.0 + 1.3e-4 * (double)k;
                 a.set_real(c, &(unsigned){VR_SPEED}, 1, &speed);
-                if (a.do_step(c, (double)k * h, h, 1) != 0) { fprintf(stderr, "step failed\n"); exit(2); }
+                if (a.do_step(c, (double)k * step_s, step_s, 1) != 0) { fprintf(stderr, "step failed\n"); exit(2); }
                 a.get_real(c, OUTPUTS, 3, out);
                 sink += out[0] + out[1] + out[2];
             }
             live[r] = (now() - t0) / n;
             a.free_instance(c);
             c = make(&a, guid, 2, 17.0);
-            held[r] = drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, n, h, &sink) / n;
+            held[r] = drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 17.0, n, step_s, &sink) / n;
             a.free_instance(c);
         }
         double l = median(live, runs), k = median(held, runs);
-        printf("%-42s %9.1f ns  vs %.1f ns at one speed: %.2fx (target <= 3x)\n",
-               "generated road, speed changed every step", 1e9 * l, 1e9 * k, l / k);
+        char name[64];
+        snprintf(name, sizeof name, "speed changed every step, h = %g ms", 1e3 * step_s);
+        printf("%-42s %9.1f ns  vs %.1f ns at one speed: %.2fx (target <= 3x)\n", name, 1e9 * l, 1e9 * k, l / k);
     }
     /* Instantiate to initialized. */
     {

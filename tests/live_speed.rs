@@ -21,11 +21,11 @@ enum Coupled {
     ExternalBody,
 }
 
-fn run(live: bool, seed: u64, steps: &[f64]) -> Vec<[f64; 7]> {
+fn run(live: bool, seed: u64, steps: &[f64]) -> Vec<[f64; 11]> {
     run_coupled(live, seed, steps, Coupled::Plain)
 }
 
-fn run_coupled(live: bool, seed: u64, steps: &[f64], coupled: Coupled) -> Vec<[f64; 7]> {
+fn run_coupled(live: bool, seed: u64, steps: &[f64], coupled: Coupled) -> Vec<[f64; 11]> {
     let suspension = SuspensionParameters::PAPER;
     let mut sim = Simulation::generated_coupled(
         suspension,
@@ -58,7 +58,13 @@ fn run_coupled(live: bool, seed: u64, steps: &[f64], coupled: Coupled) -> Vec<[f
         }
         sim.step(h, speed, inputs);
         let o = sim.outputs(0.0);
+        let stats = sim.statistics();
+        // The statistics read the samples that fall inside the steps.
         rows.push([
+            stats.body_acceleration.rms(),
+            stats.tire_dynamic_load.rms(),
+            stats.weighted_rms(),
+            stats.suspension_deflection.max_abs(),
             o.z1,
             o.z2,
             o.v1,
@@ -73,21 +79,21 @@ fn run_coupled(live: bool, seed: u64, steps: &[f64], coupled: Coupled) -> Vec<[f
 
 #[test]
 fn live_speed_steps_equal_the_exponential_of_every_speed() {
-    // Scales: displacements 1 cm, velocities 0.1 m/s, accelerations 1 m/s².
-    let scale = [0.01, 0.01, 0.1, 0.1, 0.01, 1.0, 1.0];
+    // Scales: the statistics' units, displacements 1 cm, velocities 0.1 m/s, accelerations 1 m/s².
+    let scale = [1.0, 1000.0, 1.0, 0.01, 0.01, 0.01, 0.1, 0.1, 0.01, 1.0, 1.0];
     // One step length (the plant's tables then serve every step), and uneven ones (samples
     // inside steps, new tables).
     for (seed, steps) in [(1, &[0.001][..]), (2, &[0.001, 0.002, 0.0007][..])] {
         let (live, exponential) = (run(true, seed, steps), run(false, seed, steps));
         let mut worst = 0.0f64;
         for (a, b) in live.iter().zip(&exponential) {
-            for k in 0..7 {
+            for k in 0..11 {
                 worst = worst.max((a[k] - b[k]).abs() / scale[k]);
             }
         }
         assert!(worst <= 1e-9, "seed {seed}: {worst:e} of scale");
         // The run went over the bump (20 m to 30 m) and many cells.
-        assert!(live.iter().any(|r| r[4] > 0.004));
+        assert!(live.iter().any(|r| r[8] > 0.004));
     }
 }
 
@@ -95,7 +101,7 @@ fn live_speed_steps_equal_the_exponential_of_every_speed() {
 fn live_speed_steps_with_the_ports_equal_the_exponential_of_every_speed() {
     // An actuator force ramped over each step (the ported layout), and an external body whose
     // top mount moves with its ramped velocity.
-    let scale = [0.01, 0.01, 0.1, 0.1, 0.01, 1.0, 1.0];
+    let scale = [1.0, 1000.0, 1.0, 0.01, 0.01, 0.01, 0.1, 0.1, 0.01, 1.0, 1.0];
     for coupled in [Coupled::Actuator, Coupled::ExternalBody] {
         let steps = [0.001];
         let (live, exponential) = (
@@ -104,7 +110,7 @@ fn live_speed_steps_with_the_ports_equal_the_exponential_of_every_speed() {
         );
         let mut worst = 0.0f64;
         for (a, b) in live.iter().zip(&exponential) {
-            for k in 0..7 {
+            for k in 0..11 {
                 worst = worst.max((a[k] - b[k]).abs() / scale[k]);
             }
         }

@@ -9,8 +9,8 @@ use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParamet
 use super::super::road::{RoadProfile, RoadWalker};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::drive::{keyed, set_ports, view_in, with_ports, Keyed, RoadDrive};
-use super::live_speed::LiveSpeed;
-use super::plant::LivePlant;
+use super::live_speed::{LivePlan, PlantOf};
+use super::plant::{LivePlant, LiveRoad};
 use super::Inputs;
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use std::f64::consts::TAU;
@@ -71,6 +71,10 @@ pub(crate) struct GeneratedDrive<const N: usize, const WK: usize> {
     pub(super) last_speed_bits: u64,
     /// The coming step has samples inside, read from tables of its (step, speed).
     pub(super) prepared: bool,
+    /// The plan of the coming step, made when its samples were prepared.
+    pub(super) live_pending: Option<Box<LivePlan>>,
+    /// The start state and road of the last step the plant took, for samples inside it.
+    pub(super) live_sampled: Option<Box<(SVector<f64, N>, LiveRoad)>>,
     /// Whether a changed speed may take the plant's resolvent (else its own exponential).
     pub(super) live_speed: bool,
 }
@@ -97,6 +101,29 @@ pub(super) enum StepShape {
 /// accumulated position is far smaller; a sliver step would only cost a matrix exponential).
 pub(super) fn event_tolerance_m(cell_length_m: f64) -> f64 {
     1e-9 * cell_length_m
+}
+
+impl<const N: usize, const WK: usize> GeneratedDrive<N, WK>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    Self: PlantOf,
+{
+    /// The table that carries this state to the samples inside a step of `step_s` at `speed`.
+    fn build_sample_table(
+        &mut self,
+        suspension: &SuspensionParameters,
+        wk: &WkFilter,
+        step_s: f64,
+        speed: f64,
+    ) {
+        let key = (step_s.to_bits(), speed.to_bits());
+        let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
+        let table = Arc::clone(keyed(&mut self.sample_table, key, || {
+            let generator = Self::generator(profile, bump, ports, suspension, wk, speed);
+            TransitionTable::new(&generator, step_s)
+        }));
+        self.sampled_step = Some((self.y, table));
+    }
 }
 
 impl PlainGenerated {
@@ -141,7 +168,7 @@ impl PortedGenerated {
 impl<const N: usize, const WK: usize> GeneratedDrive<N, WK>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
-    Self: LiveSpeed,
+    Self: PlantOf,
 {
     /// The view of a generated-road state (or of its time derivative).
     fn view_of<'a>(
@@ -214,6 +241,8 @@ where
             plant: None,
             last_speed_bits: 0,
             prepared: false,
+            live_pending: None,
+            live_sampled: None,
             live_speed: true,
         }
     }
@@ -301,8 +330,27 @@ where
         step_s: f64,
     ) {
         self.jumps.clear();
-        if self.try_live_speed(suspension, wk, speed, step_s) {
-            return;
+        if self.live_sampled.is_some() {
+            self.live_sampled = None;
+        }
+        let prepared = std::mem::take(&mut self.prepared);
+        let pending = self.live_pending.take();
+        let sampled = pending.is_some();
+        let plan = match pending {
+            Some(plan) => Some(*plan),
+            None if !prepared => self.plan_live(suspension, wk, speed, step_s, false),
+            None => None,
+        };
+        self.last_speed_bits = speed.to_bits();
+        if let Some(plan) = plan {
+            if self.take_live(plan, speed, step_s, sampled) {
+                return;
+            }
+            if sampled {
+                // The plant could not after all: the samples come from the tables of the
+                // exponential, as for any other speed.
+                self.build_sample_table(suspension, wk, step_s, speed);
+            }
         }
         match self.shape(speed, step_s) {
             StepShape::InsideCell => {
@@ -423,7 +471,7 @@ where
 impl<const N: usize, const WK: usize> RoadDrive for GeneratedDrive<N, WK>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
-    Self: LiveSpeed,
+    Self: PlantOf,
 {
     fn state(&self) -> &[f64] {
         self.y.as_slice()
@@ -483,13 +531,14 @@ where
         if self.shape(speed_m_per_s, step_s) == StepShape::MeetsBumpEdge {
             return false;
         }
-        let key = (step_s.to_bits(), speed_m_per_s.to_bits());
-        let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
-        let table = Arc::clone(keyed(&mut self.sample_table, key, || {
-            let generator = Self::generator(profile, bump, ports, suspension, wk, speed_m_per_s);
-            TransitionTable::new(&generator, step_s)
-        }));
-        self.sampled_step = Some((self.y, table));
+        self.live_pending = None;
+        if let Some(plan) = self.plan_live(suspension, wk, speed_m_per_s, step_s, true) {
+            // The plant takes the step and reads its samples: no table of this speed.
+            self.live_pending = Some(Box::new(plan));
+            self.sampled_step = None;
+            return true;
+        }
+        self.build_sample_table(suspension, wk, step_s, speed_m_per_s);
         self.prepared = true;
         true
     }
@@ -500,6 +549,11 @@ where
         wk: &'a WkFilter,
         sigma_s: f64,
     ) -> View<'a> {
+        if self.live_sampled.is_some() {
+            if let Some(y) = self.live_state_at(sigma_s) {
+                return self.view_of(suspension, wk, &y);
+            }
+        }
         let (y0, table) = self
             .sampled_step
             .as_ref()

@@ -19,7 +19,7 @@
 //! rounding's reach of an eigenvalue of `A` (the resolvent would cancel digits) the caller
 //! takes the matrix exponential instead.
 
-use super::super::exact::{structured_exp, ColumnTable};
+use super::super::exact::{structured_exp, ColumnTable, TransitionTable};
 use nalgebra::{Complex, Const, DMatrix, DimMin, SMatrix, SVector};
 use std::ops::{Add, Div, Mul, Sub};
 
@@ -31,22 +31,23 @@ const WK: usize = 8;
 const SEPARATION: f64 = 1e-4;
 
 /// The plain layout's plant, `[X, w]` (and its augmented form).
-pub(crate) type PlainPlant = Plant<12, 13>;
+pub(crate) type PlainPlant = Plant<12, 13, 4>;
 /// The ported layout's plant, `[X, u, u', u'', a_top, j_top, w]`.
-pub(crate) type PortedPlant = Plant<17, 18>;
+pub(crate) type PortedPlant = Plant<17, 18, 9>;
 
 /// The plant of a generated-road drive, for the drive (its size is the drive's layout's).
 pub(crate) trait LivePlant: std::fmt::Debug + Send + Sync {
+    /// [`Plant::ready`].
+    fn ready(&mut self, h: f64, lambda: f64, omega: f64, bumping: bool, crossing: bool) -> bool;
+
     /// [`Plant::advance`].
-    fn advance(
-        &mut self,
-        y: &mut [f64],
-        h: f64,
-        lambda: f64,
-        level_m: f64,
-        omega: f64,
-        jumps: &[(f64, f64)],
-    ) -> bool;
+    fn advance(&self, y: &mut [f64], road: &LiveRoad) -> bool;
+
+    /// [`Plant::prepare_samples`].
+    fn prepare_samples(&mut self) -> bool;
+
+    /// [`Plant::sample`].
+    fn sample(&self, y0: &[f64], sigma_s: f64, road: &LiveRoad, y: &mut [f64]) -> bool;
 
     /// A copy (saved states copy their drive).
     fn boxed_clone(&self) -> Box<dyn LivePlant>;
@@ -58,20 +59,25 @@ impl Clone for Box<dyn LivePlant> {
     }
 }
 
-impl<const P: usize, const AUG: usize> LivePlant for Plant<P, AUG>
+impl<const P: usize, const AUG: usize, const CH: usize> LivePlant for Plant<P, AUG, CH>
 where
+    Const<P>: DimMin<Const<P>, Output = Const<P>>,
     Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
 {
-    fn advance(
-        &mut self,
-        y: &mut [f64],
-        h: f64,
-        lambda: f64,
-        level_m: f64,
-        omega: f64,
-        jumps: &[(f64, f64)],
-    ) -> bool {
-        Plant::advance(self, y, h, lambda, level_m, omega, jumps)
+    fn ready(&mut self, h: f64, lambda: f64, omega: f64, bumping: bool, crossing: bool) -> bool {
+        Plant::ready(self, h, lambda, omega, bumping, crossing)
+    }
+
+    fn advance(&self, y: &mut [f64], road: &LiveRoad) -> bool {
+        Plant::advance(self, y, road)
+    }
+
+    fn prepare_samples(&mut self) -> bool {
+        Plant::prepare_samples(self)
+    }
+
+    fn sample(&self, y0: &[f64], sigma_s: f64, road: &LiveRoad, y: &mut [f64]) -> bool {
+        Plant::sample(self, y0, sigma_s, road, y)
     }
 
     fn boxed_clone(&self) -> Box<dyn LivePlant> {
@@ -100,7 +106,7 @@ fn augmented_index(i: usize) -> usize {
 
 /// The plant of one parameter set, with the tables of the last step length.
 #[derive(Debug, Clone)]
-pub(crate) struct Plant<const P: usize, const AUG: usize> {
+pub(crate) struct Plant<const P: usize, const AUG: usize, const CH: usize> {
     a: SMatrix<f64, P, P>,
     b: SVector<f64, P>,
     /// `A` by rows, for the solves.
@@ -109,12 +115,12 @@ pub(crate) struct Plant<const P: usize, const AUG: usize> {
     /// exponential).
     usable: bool,
     eigenvalues: Vec<Complex<f64>>,
-    step: Option<Box<PlantStep<P, AUG>>>,
+    step: Option<Box<PlantStep<P, AUG, CH>>>,
 }
 
 /// What a step length `h` needs, speed independent.
 #[derive(Debug, Clone)]
-struct PlantStep<const P: usize, const AUG: usize> {
+struct PlantStep<const P: usize, const AUG: usize, const CH: usize> {
     key: u64,
     h: f64,
     phi: SMatrix<f64, P, P>,
@@ -123,10 +129,13 @@ struct PlantStep<const P: usize, const AUG: usize> {
     /// `e^{G σ} e_input` of the augmented plant `G`, `0 ≤ σ ≤ h`: `Γ(σ) b` (None: too stiff
     /// for a table; crossings then take the exponential).
     jump: Option<ColumnTable<AUG>>,
+    /// `e^{A σ}` for samples inside the step, built when a step first has one.
+    samples: Option<Box<TransitionTable<P, 4, CH>>>,
 }
 
-impl<const P: usize, const AUG: usize> Plant<P, AUG>
+impl<const P: usize, const AUG: usize, const CH: usize> Plant<P, AUG, CH>
 where
+    Const<P>: DimMin<Const<P>, Output = Const<P>>,
     Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
 {
     /// The states of the ports' chains, between `X` and the Wk filter.
@@ -175,7 +184,7 @@ where
 
     #[cold]
     #[inline(never)]
-    fn build_step(&self, h: f64) -> PlantStep<P, AUG> {
+    fn build_step(&self, h: f64) -> PlantStep<P, AUG, CH> {
         let mut g = SMatrix::<f64, AUG, AUG>::zeros();
         for r in 0..P {
             for c in 0..P {
@@ -197,90 +206,160 @@ where
             gamma_b,
             phi_b,
             jump: ColumnTable::new(&g, INPUT, h),
+            samples: None,
         }
     }
 
-    /// Advances the generated road's state `y` (plain layout) by `h`: the plant exactly, the
-    /// noise with rate `lambda` (1/s) towards `level_m` (z∞ of the noise held at the start),
-    /// the bump's phasor at `omega` (rad/s), with the noise jumps `(σ before the end, Δz)`.
-    /// False, with nothing done, where the resolvent would lose digits.
-    pub(super) fn advance(
+    /// Whether a step of `h` with the road's rate `lambda`, the bump at `omega` (when
+    /// `bumping`) and noise jumps (when `crossing`) can be taken here without losing digits;
+    /// builds the tables of `h`.
+    pub(super) fn ready(
         &mut self,
-        y: &mut [f64],
         h: f64,
         lambda: f64,
-        level_m: f64,
         omega: f64,
-        jumps: &[(f64, f64)],
+        bumping: bool,
+        crossing: bool,
     ) -> bool {
-        if !self.usable {
-            return false;
-        }
-        let s = -lambda;
-        let phasor = Complex::new(y[5], y[6]);
-        let bumping = phasor != Complex::new(0.0, 0.0);
-        if !self.separated(Complex::new(s, 0.0), h)
+        if !self.usable
+            || !self.separated(Complex::new(-lambda, 0.0), h)
             || (bumping && !self.separated(Complex::new(0.0, omega), h))
         {
             return false;
         }
         self.ensure_step(h);
-        let this = &*self;
-        let (a, b) = (&this.a, &this.b);
-        let step = this.step.as_deref().expect("ensured just above");
-        if !jumps.is_empty() && step.jump.is_none() {
-            return false;
-        }
+        let step = self.step.as_deref().expect("ensured just above");
+        !crossing || step.jump.is_some()
+    }
+
+    /// Advances the generated road's state `y` (layout `[X, zn, bc, bs, ξ, hb, chains, w]`) by
+    /// the step `h` of the last [`Self::ready`] that said yes; false (nothing done) if a solve
+    /// failed.
+    pub(super) fn advance(&self, y: &mut [f64], road: &LiveRoad) -> bool {
+        let step = self.step.as_deref().expect("ready came first");
         let x0 = SVector::<f64, P>::from_fn(|r, _| y[layout_index(r)]);
-        let transient = y[4] - level_m;
-        let decay = (s * h).exp();
-        // Every solve first: `y` changes only once all have succeeded.
-        let rhs = *b * decay - step.phi_b;
-        let Some(noise_response) = this.solve(s, rhs.into()) else {
+        self.evaluate(y, step.h, step.phi * x0, step.gamma_b, step.phi_b, road)
+    }
+
+    /// Readies the table of `e^{A σ}` over the step of the last [`Self::ready`], for the
+    /// samples inside it; false if the step has no tables.
+    pub(super) fn prepare_samples(&mut self) -> bool {
+        let a = self.a;
+        let Some(step) = self.step.as_deref_mut() else {
             return false;
         };
-        let mut x = step.phi * x0
-            + step.gamma_b * (level_m + y[8])
+        if step.samples.is_none() {
+            step.samples = Some(Box::new(TransitionTable::new(&a, step.h)));
+        }
+        step.jump.is_some()
+    }
+
+    /// The state `sigma_s` into the step from `y0` (the step of the last [`Self::ready`] and
+    /// [`Self::prepare_samples`]), into `y`; false if a table or a solve failed.
+    pub(super) fn sample(&self, y0: &[f64], sigma_s: f64, road: &LiveRoad, y: &mut [f64]) -> bool {
+        let Some(step) = self.step.as_deref() else {
+            return false;
+        };
+        let (Some(jump), Some(table)) = (&step.jump, &step.samples) else {
+            return false;
+        };
+        let x0 = SVector::<f64, P>::from_fn(|r, _| y0[layout_index(r)]);
+        let phi_x0 = table.apply(sigma_s, &x0);
+        let gamma_b = gamma_at(jump, sigma_s);
+        let phi_b = self.b + self.a * gamma_b;
+        y.copy_from_slice(y0);
+        self.evaluate(y, sigma_s, phi_x0, gamma_b, phi_b, road)
+    }
+
+    /// `y` (the step's start state) becomes the state `sigma_s` into the step, given
+    /// `Φ(σ) x0`, `Γ(σ) b` and `Φ(σ) b`; every solve first, so `y` changes only if all succeed.
+    fn evaluate(
+        &self,
+        y: &mut [f64],
+        sigma_s: f64,
+        phi_x0: SVector<f64, P>,
+        gamma_b: SVector<f64, P>,
+        phi_b: SVector<f64, P>,
+        road: &LiveRoad,
+    ) -> bool {
+        let (a, b) = (&self.a, &self.b);
+        let s = -road.lambda;
+        let phasor = Complex::new(y[5], y[6]);
+        let transient = y[4] - road.level_m;
+        let decay = (s * sigma_s).exp();
+        let rhs = *b * decay - phi_b;
+        let Some(noise_response) = self.solve(s, rhs.into()) else {
+            return false;
+        };
+        let mut x = phi_x0
+            + gamma_b * (road.level_m + y[8])
             + SVector::<f64, P>::from(noise_response) * transient;
         let mut turned = phasor;
-        if bumping {
-            let rotation = Complex::new(0.0, omega * step.h).exp();
-            let rhs: [Complex<f64>; P] = std::array::from_fn(|i| {
-                Complex::from(b[i]) * rotation - Complex::from(step.phi_b[i])
-            });
-            let Some(e) = this.solve(Complex::new(0.0, omega), rhs) else {
+        if phasor != Complex::new(0.0, 0.0) {
+            let rotation = Complex::new(0.0, road.omega * sigma_s).exp();
+            let rhs: [Complex<f64>; P] =
+                std::array::from_fn(|i| Complex::from(b[i]) * rotation - Complex::from(phi_b[i]));
+            let Some(e) = self.solve(Complex::new(0.0, road.omega), rhs) else {
                 return false;
             };
-            // -Re[β E(iω, h)].
+            // -Re[β E(iω, σ)].
             for (x, e) in x.iter_mut().zip(e) {
                 *x -= (phasor * e).re;
             }
             turned = phasor * rotation;
         }
-        let mut noise_end = level_m + transient * decay;
-        if let Some(table) = &step.jump {
-            for &(sigma, jump) in jumps {
-                // Γ(σ) b from the table, Φ(σ) b = b + A Γ(σ) b.
-                let mut column = SVector::<f64, AUG>::zeros();
-                table.add_column(sigma, 1.0, &mut column);
-                let gamma = SVector::<f64, P>::from_fn(|r, _| column[augmented_index(r)]);
-                let phi_b = *b + *a * gamma;
-                let rhs = *b * (s * sigma).exp() - phi_b;
-                let Some(e) = this.solve(s, rhs.into()) else {
-                    return false;
-                };
-                x += (gamma - SVector::<f64, P>::from(e)) * jump;
-                noise_end += jump * (1.0 - (s * sigma).exp());
-            }
+        let mut noise = road.level_m + transient * decay;
+        let mut xi = y[7];
+        for &(at_s, xi_jump) in road.jumps.iter().filter(|(at_s, _)| *at_s < sigma_s) {
+            let Some(table) = &self.step.as_deref().and_then(|step| step.jump.as_ref()) else {
+                return false;
+            };
+            // A jump Δz of the noise's level at τ: Δz (Γ(σ - τ) b - E(s, σ - τ)).
+            let since = sigma_s - at_s;
+            let jump = xi_jump * road.level_per_xi;
+            let gamma = gamma_at(table, since);
+            let rhs = *b * (s * since).exp() - (*b + *a * gamma);
+            let Some(e) = self.solve(s, rhs.into()) else {
+                return false;
+            };
+            x += (gamma - SVector::<f64, P>::from(e)) * jump;
+            noise += jump * (1.0 - (s * since).exp());
+            xi += xi_jump;
         }
         for r in 0..P {
             y[layout_index(r)] = x[r];
         }
-        y[4] = noise_end;
+        y[4] = noise;
         y[5] = turned.re;
         y[6] = turned.im;
+        y[7] = xi;
         true
     }
+}
+
+/// The road over a step at one speed: the noise filter's rate `lambda` (1/s) towards
+/// `level_m` (z∞ of the noise held at the start), the bump's rate `omega` (rad/s), and the
+/// noise jumps `(time into the step, s; Δξ)` with `level_per_xi` from `Δξ` to `Δz∞`.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct LiveRoad {
+    pub(crate) lambda: f64,
+    pub(crate) level_m: f64,
+    pub(crate) omega: f64,
+    pub(crate) level_per_xi: f64,
+    pub(crate) jumps: Vec<(f64, f64)>,
+}
+
+/// `Γ(σ) b` from the table of the augmented plant's input column.
+fn gamma_at<const P: usize, const AUG: usize>(
+    table: &ColumnTable<AUG>,
+    sigma_s: f64,
+) -> SVector<f64, P>
+where
+    Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
+{
+    let mut column = SVector::<f64, AUG>::zeros();
+    table.add_column(sigma_s, 1.0, &mut column);
+    SVector::<f64, P>::from_fn(|r, _| column[augmented_index(r)])
 }
 
 /// A real or complex number, with a size to choose pivots by.
@@ -324,8 +403,9 @@ fn solvable_structure<const P: usize>(
     P == chains.end + WK && chained && suspension && kinematics && sections
 }
 
-impl<const P: usize, const AUG: usize> Plant<P, AUG>
+impl<const P: usize, const AUG: usize, const CH: usize> Plant<P, AUG, CH>
 where
+    Const<P>: DimMin<Const<P>, Output = Const<P>>,
     Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
 {
     /// `(s I - A)^{-1} w` by substitution over the blocks of [`solvable_structure`]: the
