@@ -129,7 +129,7 @@ where
         step_s: f64,
         sampled: bool,
     ) -> bool {
-        let y0 = self.y;
+        let y0 = sampled.then_some(self.y);
         let Some(plant) = &self.plant else {
             return false;
         };
@@ -149,7 +149,7 @@ where
             self.s_m = (self.s_m + travel - plan.crossings as f64 * dx).clamp(0.0, dx);
         }
         self.y[NOISE_INPUT] = self.walker.xi;
-        if sampled {
+        if let Some(y0) = y0 {
             self.live_sampled = Some(Box::new((y0, plan.road)));
         }
         true

@@ -129,6 +129,11 @@ struct PlantStep<const P: usize, const AUG: usize, const CH: usize> {
     /// `e^{G σ} e_input` of the augmented plant `G`, `0 ≤ σ ≤ h`: `Γ(σ) b` (None: too stiff
     /// for a table; crossings then take the exponential).
     jump: Option<ColumnTable<AUG>>,
+    /// The eigenvalues of `A` whose imaginary part is within the separation of the real axis
+    /// (those a real `s` may come near), and those whose real part is within it of the
+    /// imaginary axis (for the bump's `iω`).
+    near_real: Vec<Complex<f64>>,
+    near_imaginary: Vec<Complex<f64>>,
     /// `e^{A σ}` for samples inside the step, built when a step first has one.
     samples: Option<Box<TransitionTable<P, 4, CH>>>,
 }
@@ -163,12 +168,12 @@ where
         }
     }
 
-    /// Whether `s` keeps clear of every eigenvalue of `A` over a span of `h`.
-    fn separated(&self, s: Complex<f64>, h: f64) -> bool {
+    /// Whether `s` keeps clear of every eigenvalue of `A` over a span of `h`, checked against
+    /// the eigenvalues the step marked as near the axis of `s` (the others are far by their
+    /// other part alone).
+    fn separated(&self, s: Complex<f64>, near: &[Complex<f64>], h: f64) -> bool {
         let least = (SEPARATION / h) * (SEPARATION / h);
-        self.eigenvalues
-            .iter()
-            .all(|mu| (s - mu).norm_sqr() >= least)
+        near.iter().all(|mu| (s - mu).norm_sqr() >= least)
     }
 
     /// The tables of step length `h`, built if the last step had another.
@@ -206,6 +211,18 @@ where
             gamma_b,
             phi_b,
             jump: ColumnTable::new(&g, INPUT, h),
+            near_real: self
+                .eigenvalues
+                .iter()
+                .filter(|mu| mu.im.abs() * h < SEPARATION)
+                .copied()
+                .collect(),
+            near_imaginary: self
+                .eigenvalues
+                .iter()
+                .filter(|mu| mu.re.abs() * h < SEPARATION)
+                .copied()
+                .collect(),
             samples: None,
         }
     }
@@ -221,14 +238,16 @@ where
         bumping: bool,
         crossing: bool,
     ) -> bool {
-        if !self.usable
-            || !self.separated(Complex::new(-lambda, 0.0), h)
-            || (bumping && !self.separated(Complex::new(0.0, omega), h))
-        {
+        if !self.usable {
             return false;
         }
         self.ensure_step(h);
         let step = self.step.as_deref().expect("ensured just above");
+        if !self.separated(Complex::new(-lambda, 0.0), &step.near_real, h)
+            || (bumping && !self.separated(Complex::new(0.0, omega), &step.near_imaginary, h))
+        {
+            return false;
+        }
         !crossing || step.jump.is_some()
     }
 
