@@ -5,9 +5,9 @@ use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::exact::{JumpResponse, TransitionCache, TransitionTable};
 use super::super::outputs::View;
-use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
+use super::super::parameters::{BumpParameters, SuspensionParameters};
 use super::super::road::{RoadProfile, RoadWalker};
-use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
+use super::super::suspension::{Ports, STATES};
 use super::drive::{keyed, set_ports, view_in, with_ports, Keyed, RoadDrive};
 use super::live_speed::{LivePlan, PlantOf};
 use super::plant::{LivePlant, LiveRoad};
@@ -28,17 +28,17 @@ use std::sync::Arc;
 pub(crate) type PlainGenerated = GeneratedDrive<{ 9 + WK_STATES }, 9>;
 /// The ported layout.
 pub(crate) type PortedGenerated = GeneratedDrive<{ 14 + WK_STATES }, 14>;
-const GENERATED_ACTUATOR: usize = 9;
-const GENERATED_TOP_ACCELERATION: usize = 12;
+pub(super) const GENERATED_ACTUATOR: usize = 9;
+pub(super) const GENERATED_TOP_ACCELERATION: usize = 12;
 pub(super) const ROAD_NOISE: usize = 4;
-const BUMP_COS: usize = 5;
-const BUMP_SIN: usize = 6;
+pub(super) const BUMP_COS: usize = 5;
+pub(super) const BUMP_SIN: usize = 6;
 pub(super) const NOISE_INPUT: usize = 7;
-const BUMP_HALF_HEIGHT: usize = 8;
+pub(super) const BUMP_HALF_HEIGHT: usize = 8;
 
 /// Where the wheel is relative to the bump.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum BumpZone {
+pub(super) enum BumpZone {
     Before,
     Inside,
     After,
@@ -52,11 +52,11 @@ pub(crate) struct GeneratedDrive<const N: usize, const WK: usize> {
     pub(super) walker: RoadWalker,
     /// How far into the current cell the wheel is, m.
     pub(super) s_m: f64,
-    zone: BumpZone,
+    pub(super) zone: BumpZone,
     /// Where the ports sit (`None` in the plain layout).
     pub(super) ports: Option<Ports>,
     pub(super) y: SVector<f64, N>,
-    cache: TransitionCache<N>,
+    pub(super) cache: TransitionCache<N>,
     /// The response to a noise jump within a step, for the last (step, speed) that split.
     pub(super) noise_response: Keyed<JumpResponse<N, STATES, WK>>,
     /// The noise jumps inside the last step: (time into the step, s; Δξ).
@@ -80,7 +80,7 @@ pub(crate) struct GeneratedDrive<const N: usize, const WK: usize> {
 }
 
 /// The generated road `zg = zn + hb - bc` of a generated-road state (or its derivative).
-fn generated_road(y: &[f64]) -> f64 {
+pub(super) fn generated_road(y: &[f64]) -> f64 {
     y[ROAD_NOISE] + y[BUMP_HALF_HEIGHT] - y[BUMP_COS]
 }
 
@@ -126,45 +126,6 @@ where
     }
 }
 
-impl PlainGenerated {
-    /// In static equilibrium on the road under the wheel at `road.offset`, own body.
-    pub(super) fn new(road: RoadParameters, bump: BumpParameters) -> Self {
-        Self::at_rest(road, bump, None)
-    }
-
-    /// The same state in the ported layout (the ports' chains 0).
-    pub(super) fn ported(&self) -> PortedGenerated {
-        let y = self.y.as_slice();
-        let mut ported = PortedGenerated::assemble(
-            self.profile.clone(),
-            self.bump,
-            self.walker.clone(),
-            (self.s_m, self.zone),
-            PortedGenerated::layout(false),
-        );
-        ported.live_speed = self.live_speed;
-        ported.y.as_mut_slice()[..GENERATED_ACTUATOR].copy_from_slice(&y[..GENERATED_ACTUATOR]);
-        ported.y.as_mut_slice()[14..].copy_from_slice(&y[9..]);
-        ported
-    }
-}
-
-impl PortedGenerated {
-    /// In static equilibrium on the road under the wheel at `road.offset`, under an external
-    /// body when `external_body`.
-    pub(super) fn new(road: RoadParameters, bump: BumpParameters, external_body: bool) -> Self {
-        Self::at_rest(road, bump, Self::layout(external_body))
-    }
-
-    fn layout(external_body: bool) -> Option<Ports> {
-        Some(Ports {
-            actuator: GENERATED_ACTUATOR,
-            top_acceleration: GENERATED_TOP_ACCELERATION,
-            external_body,
-        })
-    }
-}
-
 impl<const N: usize, const WK: usize> GeneratedDrive<N, WK>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
@@ -180,71 +141,6 @@ where
         let road = generated_road(y.as_slice());
         let view = view_in(suspension, wk, y.as_slice(), WK, road, 0.0);
         with_ports(view, y.as_slice(), self.ports.as_ref())
-    }
-
-    /// In static equilibrium on the road under the wheel at `road.offset`.
-    fn at_rest(road: RoadParameters, bump: BumpParameters, ports: Option<Ports>) -> Self {
-        let profile = RoadProfile::new(road);
-        let dx = road.cell_length_m;
-        let tolerance = event_tolerance_m(dx);
-        let (mut cell, mut s) = profile.locate(road.offset_m);
-        if s > dx - tolerance {
-            cell += 1;
-            s = 0.0;
-        }
-        let walker = RoadWalker::at_cell(&profile, cell);
-        let position = cell as f64 * dx + s;
-        let mut y = SVector::<f64, N>::zeros();
-        y[ROAD_NOISE] = profile.value_in_cell(walker.z_start_m, walker.xi, s);
-        y[NOISE_INPUT] = walker.xi;
-        let zone = if !bump.is_active() || position >= bump.start_m + bump.length_m - tolerance {
-            BumpZone::After
-        } else if position >= bump.start_m - tolerance {
-            let half = 0.5 * bump.height_m;
-            let phase = TAU * (position - bump.start_m).max(0.0) / bump.length_m;
-            y[BUMP_HALF_HEIGHT] = half;
-            y[BUMP_COS] = half * phase.cos();
-            y[BUMP_SIN] = half * phase.sin();
-            BumpZone::Inside
-        } else {
-            BumpZone::Before
-        };
-        let zg0 = generated_road(y.as_slice());
-        y[BODY_DISPLACEMENT] = zg0;
-        y[WHEEL_DISPLACEMENT] = zg0;
-        let mut drive = Self::assemble(profile, bump, walker, (s, zone), ports);
-        drive.y = y;
-        drive
-    }
-
-    /// A drive at `position` (in the cell, m; zone) with a zero state and empty tables.
-    fn assemble(
-        profile: RoadProfile,
-        bump: BumpParameters,
-        walker: RoadWalker,
-        position: (f64, BumpZone),
-        ports: Option<Ports>,
-    ) -> Self {
-        Self {
-            ports,
-            profile,
-            bump,
-            walker,
-            s_m: position.0,
-            zone: position.1,
-            y: SVector::zeros(),
-            cache: TransitionCache::default(),
-            noise_response: None,
-            jumps: Vec::with_capacity(8),
-            sample_table: None,
-            sampled_step: None,
-            plant: None,
-            last_speed_bits: 0,
-            prepared: false,
-            live_pending: None,
-            live_sampled: None,
-            live_speed: true,
-        }
     }
 
     fn position_m(&self) -> f64 {

@@ -6,6 +6,7 @@
 mod drive;
 mod external;
 mod generated;
+mod generated_start;
 mod live_speed;
 mod plant;
 mod values;
