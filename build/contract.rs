@@ -54,6 +54,16 @@ pub struct Unknown {
     pub dependencies_kind: Option<String>,
 }
 
+impl Unknown {
+    /// Whether `dependenciesKind`, where given, has one entry per dependency.
+    fn kinds_match(&self) -> bool {
+        match (&self.dependencies, &self.dependencies_kind) {
+            (Some(deps), Some(kinds)) => kinds.split_whitespace().count() == deps.len(),
+            _ => true,
+        }
+    }
+}
+
 #[derive(Debug, Default)]
 pub struct Contract {
     pub model_identifier: Option<String>,
@@ -98,18 +108,17 @@ fn parse_unknown(attrs: &BTreeMap<String, String>) -> Result<Unknown, String> {
                 .collect::<Result<Vec<_>, _>>()?,
         ),
     };
-    if let (Some(deps), Some(kinds)) = (&dependencies, attrs.get("dependenciesKind")) {
-        if kinds.split_whitespace().count() != deps.len() {
-            return Err(format!(
-                "Unknown {index}: dependenciesKind has not one entry per dependency"
-            ));
-        }
-    }
-    Ok(Unknown {
+    let unknown = Unknown {
         index,
         dependencies,
         dependencies_kind: attrs.get("dependenciesKind").cloned(),
-    })
+    };
+    if !unknown.kinds_match() {
+        return Err(format!(
+            "Unknown {index}: dependenciesKind has not one entry per dependency"
+        ));
+    }
+    Ok(unknown)
 }
 
 /// Reads the contract; malformed XML or an element in the wrong place is the error.
@@ -279,15 +288,11 @@ fn structure_from_names(contract: &mut Contract) -> Result<(), String> {
             ));
         }
     }
-    for u in &outputs {
-        if let (Some(deps), Some(kinds)) = (&u.dependencies, &u.dependencies_kind) {
-            if kinds.split_whitespace().count() != deps.len() {
-                return Err(format!(
-                    "{}: dependsOnKind has not one entry per dependency",
-                    contract.variables[u.index - 1].name
-                ));
-            }
-        }
+    if let Some(u) = outputs.iter().find(|u| !u.kinds_match()) {
+        return Err(format!(
+            "{}: dependsOnKind has not one entry per dependency",
+            contract.variables[u.index - 1].name
+        ));
     }
     contract.outputs = outputs;
     contract.initial_unknowns = initial_unknowns;

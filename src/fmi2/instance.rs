@@ -2,12 +2,11 @@
 //! Rust; the C ABI in `exports.rs` reaches it only through `boundary.rs`.
 
 use super::logging::{Category, Logger};
-use super::settings::Settings;
+use super::settings::{check_input, Settings};
 use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, vr, Causality, Quantity, ValueType, Variability, Variable};
 use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
-use crate::model::parameters::{require_finite, require_speed, ParameterError};
 use crate::model::{Events, Inputs, RoadParameters, Simulation, SuspensionParameters};
 
 /// The analytic stationary RMS, with the inputs it was computed for.
@@ -42,16 +41,6 @@ impl Failure {
 
 /// What an instance call returns.
 pub type CallResult = Result<fmi2Status, Failure>;
-
-/// The rules of the inputs: `speed` from 0 to 1000 m/s, everything finite.
-fn check_input(value_reference: u32, value: f64) -> Result<(), ParameterError> {
-    if value_reference == vr::SPEED {
-        require_speed(value)
-    } else {
-        let name = contract::find(value_reference, ValueType::Real).map_or("an input", |v| v.name);
-        require_finite(name, value)
-    }
-}
 
 /// The inputs that take derivatives (`fmi2SetRealInputDerivatives`), in the order of
 /// [`Instance::input_derivatives`].
@@ -277,17 +266,12 @@ impl Instance {
     #[inline]
     pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
         // The call a master makes every step: one valid input between steps.
-        if let (
-            [reference @ (vr::ZG
-            | vr::SPEED
-            | vr::ROAD_VELOCITY
-            | vr::STRUT_TOP_VELOCITY
-            | vr::ACTUATOR_FORCE)],
-            [value],
-            FmiState::StepComplete,
-        ) = (value_references, values, self.state)
+        if let ([reference], [value], FmiState::StepComplete) =
+            (value_references, values, self.state)
         {
-            if check_input(*reference, *value).is_ok() {
+            let input = contract::find(*reference, ValueType::Real)
+                .filter(|variable| variable.causality == Causality::Input);
+            if input.is_some_and(|input| check_input(input, *value).is_ok()) {
                 self.settings.set_real(*reference, *value);
                 return Ok(fmi2Status::fmi2OK);
             }
@@ -306,7 +290,7 @@ impl Instance {
             if variable.causality == Causality::Input {
                 // The inputs' own rules; checked here so that the common per-step call does
                 // not re-check every parameter.
-                check_input(value_reference, value)
+                check_input(variable, value)
                     .map_err(|e| Failure::error(format!("{e}; the previous value is kept")))?;
             } else {
                 parameters_changed = true;

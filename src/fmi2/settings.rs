@@ -1,7 +1,7 @@
 //! The values an importer sets (parameters and inputs), mapped from value references onto the
 //! model's parameter types, with the refusal rules of each variable.
 
-use crate::contract::{vr, Start, VARIABLES};
+use crate::contract::{vr, Causality, Start, Variable, VARIABLES};
 use crate::model::parameters::{
     require_at_least, require_finite, require_non_negative, require_speed,
 };
@@ -193,11 +193,10 @@ impl Settings {
         )?;
         require_finite("stats.start", self.stats_start_s)?;
         require_non_negative("suspension.travelLimit", self.travel_limit_m)?;
-        require_finite("zg", self.zg_m)?;
-        require_finite("road.velocity", self.road_velocity_m_per_s)?;
-        require_finite("strut.topVelocity", self.top_velocity_m_per_s)?;
-        require_finite("actuator.force", self.actuator_force_n)?;
-        require_speed(self.speed_m_per_s)
+        for input in VARIABLES.iter().filter(|v| v.causality == Causality::Input) {
+            check_input(input, self.real(input.value_reference).unwrap_or(f64::NAN))?;
+        }
+        Ok(())
     }
 
     /// Everything, including the checks across values (done at fmi2ExitInitializationMode).
@@ -248,6 +247,15 @@ impl Settings {
 
 // `real_slot` and `integer_slot`: value reference to field, from the contract's `field`s.
 include!(concat!(env!("OUT_DIR"), "/settings.rs"));
+
+/// The rules of an input (a Real): `speed` from 0 to 1000 m/s, every other one finite.
+pub fn check_input(input: &Variable, value: f64) -> Result<(), ParameterError> {
+    if input.value_reference == vr::SPEED {
+        require_speed(value)
+    } else {
+        require_finite(input.name, value)
+    }
+}
 
 fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> ParameterError {
     ParameterError {

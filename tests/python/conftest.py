@@ -13,6 +13,7 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
 from quartercar import Instance  # noqa: E402
+from reference import quarter_car_matrix  # noqa: E402
 FMU_PATH = pathlib.Path(os.environ.get("QUARTERCAR_FMU", ROOT / "target" / "fmu" / "QuarterCar.fmu"))
 
 
@@ -59,14 +60,7 @@ def exact_solution(params, zg_values, steps, initial_zg=None):
     from scipy.linalg import expm
 
     m1, m2, kw, ks, c = (params[k] for k in ("m1", "m2", "kw", "ks", "c"))
-    A = np.array(
-        [
-            [-c / m2, -ks / m2, c / m2, ks / m2],
-            [1, 0, 0, 0],
-            [c / m1, ks / m1, -c / m1, -(ks + kw) / m1],
-            [0, 0, 1, 0],
-        ]
-    )
+    A = quarter_car_matrix(params)
     B = np.array([0, 0, kw / m1, 0])
     M = np.zeros((5, 5))
     M[:4, :4] = A

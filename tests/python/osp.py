@@ -19,6 +19,8 @@ import zipfile
 import numpy as np
 from scipy.linalg import expm
 
+from reference import quarter_car_matrix
+
 FIXTURE = pathlib.Path(__file__).resolve().parents[1] / "fixtures" / "osp-quarter-truck"
 NAMES = ("chassis", "wheel", "ground")
 # The quarter truck's values (OspSystemStructure.xml), as QuarterCar parameters.
@@ -141,18 +143,6 @@ def ground_and_car(fmus, car_fmu, h, steps):
     system(folder, h, simulators, connections)
     observe = [("ground", "p.f"), ("car", "roadDisplacement"), ("car", "z2")]
     return run(folder, steps, observe)
-
-
-def quarter_car_matrix(p):
-    m1, m2, kw, ks, c = (p[k] for k in ("m1", "m2", "kw", "ks", "c"))
-    return np.array(
-        [
-            [-c / m2, -ks / m2, c / m2, ks / m2],
-            [1, 0, 0, 0],
-            [c / m1, ks / m1, -c / m1, -(ks + kw) / m1],
-            [0, 0, 1, 0],
-        ]
-    )
 
 
 def held_velocity_response(p, velocities, h):

@@ -11,6 +11,7 @@ import pytest
 from fmpy.validation import validate_fmu
 from scipy.linalg import expm
 
+from reference import quarter_car_matrix
 from conftest import NONDEFAULT
 
 OUTPUTS = ["bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "roadDisplacement", "z1", "z2", "v1", "v2", "roadPosition", "comfort.weightedAcceleration"]
@@ -189,7 +190,7 @@ def test_output_derivatives_equal_finite_differences_of_a_fine_run(make_instance
 def test_a_ramp_input_with_its_derivative_matches_the_exact_first_order_hold(make_instance):
     params = NONDEFAULT
     m1, m2, kw, ks, c = (params[k] for k in ("m1", "m2", "kw", "ks", "c"))
-    A = np.array([[-c / m2, -ks / m2, c / m2, ks / m2], [1, 0, 0, 0], [c / m1, ks / m1, -c / m1, -(ks + kw) / m1], [0, 0, 1, 0]])
+    A = quarter_car_matrix(params)
     M = np.zeros((6, 6))
     M[:4, :4] = A
     M[2, 4] = kw / m1

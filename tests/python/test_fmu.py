@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
+from reference import quarter_car_matrix
 from conftest import NONDEFAULT, PAPER, exact_solution
 
 FMI2_FUNCTIONS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate
@@ -212,7 +213,7 @@ def test_tunable_stiffness_changes_between_steps(make_instance):
     x = x_expected[-1]
     params.update(ks=25000.0, c=1500.0)
     m1, m2, kw, ks, c = (params[k] for k in ("m1", "m2", "kw", "ks", "c"))
-    A = np.array([[-c / m2, -ks / m2, c / m2, ks / m2], [1, 0, 0, 0], [c / m1, ks / m1, -c / m1, -(ks + kw) / m1], [0, 0, 1, 0]])
+    A = quarter_car_matrix(params)
     M = np.zeros((5, 5))
     M[:4, :4] = A
     M[2, 4] = kw / m1

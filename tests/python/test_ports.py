@@ -10,6 +10,7 @@ import pytest
 from scipy.linalg import expm
 
 from conftest import NONDEFAULT
+from reference import quarter_car_matrix
 
 G = 9.80665
 
@@ -18,14 +19,7 @@ def corner_matrices(p, external_body):
     """x = [z2', z2, z1', z1] (with an external body z2', z2 are the top mount's, moved by
     its input alone); the columns of B: how zg and the actuator force u enter x'."""
     m1, m2, kw, ks, c = (p[k] for k in ("m1", "m2", "kw", "ks", "c"))
-    A = np.array(
-        [
-            [-c / m2, -ks / m2, c / m2, ks / m2],
-            [1, 0, 0, 0],
-            [c / m1, ks / m1, -c / m1, -(ks + kw) / m1],
-            [0, 0, 1, 0],
-        ]
-    )
+    A = quarter_car_matrix(p)
     b_zg = np.array([0.0, 0.0, kw / m1, 0.0])
     b_u = np.array([1 / m2, 0.0, -1 / m1, 0.0])
     if external_body:

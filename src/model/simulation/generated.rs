@@ -226,9 +226,7 @@ where
         step_s: f64,
     ) {
         self.jumps.clear();
-        if self.live_sampled.is_some() {
-            self.live_sampled = None;
-        }
+        self.live_sampled = None;
         let prepared = std::mem::take(&mut self.prepared);
         let pending = self.live_pending.take();
         let sampled = pending.is_some();
