@@ -69,14 +69,23 @@ pub(crate) struct GeneratedDrive<const N: usize, const WK: usize> {
     pub(super) plant: Option<Box<dyn LivePlant>>,
     /// The bits of the speed of the last step.
     pub(super) last_speed_bits: u64,
-    /// The coming step has samples inside, read from tables of its (step, speed).
-    pub(super) prepared: bool,
-    /// The plan of the coming step, made when its samples were prepared.
-    pub(super) live_pending: Option<Box<LivePlan>>,
+    /// What the coming step's samples inside it were prepared for.
+    pub(super) coming: ComingStep,
     /// The start state and road of the last step the plant took, for samples inside it.
     pub(super) live_sampled: Option<Box<(SVector<f64, N>, LiveRoad)>>,
     /// Whether a changed speed may take the plant's resolvent (else its own exponential).
     pub(super) live_speed: bool,
+}
+
+/// How the coming step's samples inside it are read.
+#[derive(Debug, Clone)]
+pub(crate) enum ComingStep {
+    /// It has none (or they were not prepared).
+    Unsampled,
+    /// From the tables of the exponential of its (step, speed).
+    Tables,
+    /// From the plant, which takes the step as planned.
+    Live(Box<LivePlan>),
 }
 
 /// The generated road `zg = zn + hb - bc` of a generated-road state (or its derivative).
@@ -227,13 +236,12 @@ where
     ) {
         self.jumps.clear();
         self.live_sampled = None;
-        let prepared = std::mem::take(&mut self.prepared);
-        let pending = self.live_pending.take();
-        let sampled = pending.is_some();
-        let plan = match pending {
-            Some(plan) => Some(*plan),
-            None if !prepared => self.plan_live(suspension, wk, speed, step_s, false),
-            None => None,
+        let coming = std::mem::replace(&mut self.coming, ComingStep::Unsampled);
+        let sampled = matches!(coming, ComingStep::Live(_));
+        let plan = match coming {
+            ComingStep::Live(plan) => Some(*plan),
+            ComingStep::Unsampled => self.plan_live(suspension, wk, speed, step_s, false),
+            ComingStep::Tables => None,
         };
         self.last_speed_bits = speed.to_bits();
         if let Some(plan) = plan {
@@ -425,15 +433,14 @@ where
         if self.shape(speed_m_per_s, step_s) == StepShape::MeetsBumpEdge {
             return false;
         }
-        self.live_pending = None;
         if let Some(plan) = self.plan_live(suspension, wk, speed_m_per_s, step_s, true) {
             // The plant takes the step and reads its samples: no table of this speed.
-            self.live_pending = Some(Box::new(plan));
+            self.coming = ComingStep::Live(Box::new(plan));
             self.sampled_step = None;
             return true;
         }
         self.build_sample_table(suspension, wk, step_s, speed_m_per_s);
-        self.prepared = true;
+        self.coming = ComingStep::Tables;
         true
     }
 

@@ -7,9 +7,9 @@ use super::super::parameters::{BumpParameters, RoadParameters};
 use super::super::road::{RoadProfile, RoadWalker};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, WHEEL_DISPLACEMENT};
 use super::generated::{
-    event_tolerance_m, generated_road, BumpZone, GeneratedDrive, PlainGenerated, PortedGenerated,
-    BUMP_COS, BUMP_HALF_HEIGHT, BUMP_SIN, GENERATED_ACTUATOR, GENERATED_TOP_ACCELERATION,
-    NOISE_INPUT, ROAD_NOISE,
+    event_tolerance_m, generated_road, BumpZone, ComingStep, GeneratedDrive, PlainGenerated,
+    PortedGenerated, BUMP_COS, BUMP_HALF_HEIGHT, BUMP_SIN, GENERATED_ACTUATOR,
+    GENERATED_TOP_ACCELERATION, NOISE_INPUT, ROAD_NOISE,
 };
 use nalgebra::{Const, DimMin, SVector};
 use std::f64::consts::TAU;
@@ -115,8 +115,7 @@ where
             sampled_step: None,
             plant: None,
             last_speed_bits: 0,
-            prepared: false,
-            live_pending: None,
+            coming: ComingStep::Unsampled,
             live_sampled: None,
             live_speed: true,
         }
