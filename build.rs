@@ -1,12 +1,13 @@
-//! Reads the variable contract `modelDescription/modelDescription.xml`, refuses a malformed one
-//! with a clear build error, computes the GUID as a digest of it, and generates the Rust table
-//! of value references, start values and capability flags (`$OUT_DIR/contract.rs`).
+//! Reads each model's variable contract (`modelDescription/QuarterCar.xml`,
+//! `modelDescription/VehicleBody.xml`), refuses a malformed one with a clear build error,
+//! computes its GUID as a digest of it, and generates its Rust table of value references, start
+//! values and capability flags (`$OUT_DIR/<model>/contract.rs`), the enums of its outputs and
+//! the slots of its settings.
 
 use sha2::{Digest, Sha256};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-const CONTRACT: &str = "modelDescription/modelDescription.xml";
 const GUID_PLACEHOLDER: &str = "@GUID@";
 
 #[path = "build/contract.rs"]
@@ -14,31 +15,82 @@ mod contract;
 
 use contract::{check, packaged, parse, Contract, ScalarVariable};
 
+/// One model of the library: its contract and the module whose functions evaluate its outputs.
+struct Model {
+    /// The modelIdentifier: the generated files go to `$OUT_DIR/<name>/`.
+    name: &'static str,
+    /// The variable contract.
+    contract: &'static str,
+    /// The Rust module of the output functions (`outputs.rs` of the model's physics).
+    outputs_module: &'static str,
+}
+
+/// Every model this library serves; each contract is checked and generated alike.
+const MODELS: [Model; 2] = [
+    Model {
+        name: "QuarterCar",
+        contract: "modelDescription/QuarterCar.xml",
+        outputs_module: "crate::model::outputs",
+    },
+    Model {
+        name: "VehicleBody",
+        contract: "modelDescription/VehicleBody.xml",
+        outputs_module: "crate::model::vehicle_body::outputs",
+    },
+];
+
 fn main() {
-    println!("cargo:rerun-if-changed={CONTRACT}");
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=build/contract.rs");
-    let text = std::fs::read_to_string(CONTRACT)
-        .unwrap_or_else(|e| fail(&format!("cannot read {CONTRACT}: {e}")));
+    let out = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR is set by cargo"));
+    let mut log_categories: Option<Vec<String>> = None;
+    for model in &MODELS {
+        let contract = generate_model(model, &out.join(model.name));
+        // One logger serves every model: they declare the same categories.
+        match &log_categories {
+            Some(first) if *first != contract.log_categories => fail(&format!(
+                "{}: its LogCategories differ from {}'s; every model declares the same",
+                model.contract, MODELS[0].contract
+            )),
+            _ => log_categories = Some(contract.log_categories),
+        }
+    }
+}
+
+/// Checks one contract and writes its generated files into `dir`.
+fn generate_model(model: &Model, dir: &std::path::Path) -> Contract {
+    let path = model.contract;
+    println!("cargo:rerun-if-changed={path}");
+    let text =
+        std::fs::read_to_string(path).unwrap_or_else(|e| fail(&format!("cannot read {path}: {e}")));
     if text.matches(GUID_PLACEHOLDER).count() != 1 {
         fail(&format!(
-            "{CONTRACT}: the guid attribute must be exactly the placeholder {GUID_PLACEHOLDER}; the build computes it"
+            "{path}: the guid attribute must be exactly the placeholder {GUID_PLACEHOLDER}; the build computes it"
         ));
     }
-    let contract = parse(&text).unwrap_or_else(|e| fail(&format!("{CONTRACT}: {e}")));
+    let contract = parse(&text).unwrap_or_else(|e| fail(&format!("{path}: {e}")));
     if let Err(e) = check(&contract) {
-        fail(&format!("{CONTRACT}: {e}"));
+        fail(&format!("{path}: {e}"));
+    }
+    if contract.model_identifier.as_deref() != Some(model.name) {
+        fail(&format!(
+            "{path}: the modelIdentifier must be {}",
+            model.name
+        ));
     }
     let guid = guid_of(&text);
     let filled = packaged(&text.replace(GUID_PLACEHOLDER, &guid), &contract)
-        .unwrap_or_else(|e| fail(&format!("{CONTRACT}: {e}")));
+        .unwrap_or_else(|e| fail(&format!("{path}: {e}")));
     check_packaged(&contract, &filled);
-    let code = generate(&contract, &guid, &filled);
-    let out = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR is set by cargo"));
-    std::fs::write(out.join("contract.rs"), code).expect("write contract.rs");
-    std::fs::write(out.join("outputs.rs"), generate_outputs(&contract)).expect("write outputs.rs");
-    std::fs::write(out.join("settings.rs"), generate_slots(&contract)).expect("write settings.rs");
-    std::fs::write(out.join("modelDescription.xml"), filled).expect("write modelDescription.xml");
+    std::fs::create_dir_all(dir).expect("create the generated folder");
+    let write = |name: &str, code: String| {
+        std::fs::write(dir.join(name), code).unwrap_or_else(|e| fail(&format!("write {name}: {e}")))
+    };
+    write("contract.rs", generate(model, &contract, &guid, &filled));
+    write("outputs.rs", generate_outputs(model, &contract));
+    write("settings.rs", generate_slots(model, &contract));
+    write("modelDescription.xml", filled);
+    contract
 }
 
 /// The packaged text reads back as the same variables and ModelStructure, by index.
@@ -111,11 +163,12 @@ fn option_f64(value: &Option<String>) -> String {
     }
 }
 
-fn generate(contract: &Contract, guid: &str, filled: &str) -> String {
+fn generate(model: &Model, contract: &Contract, guid: &str, filled: &str) -> String {
     let mut code = String::new();
     let _ = writeln!(
         code,
-        "// Generated by build.rs from {CONTRACT}. Do not edit: change the contract instead.\n"
+        "// Generated by build.rs from {}. Do not edit: change the contract instead.\n",
+        model.contract
     );
     let _ = writeln!(code, "/// The GUID: a digest of the variable contract.");
     let _ = writeln!(code, "pub const GUID: &str = {guid:?};");
@@ -226,7 +279,25 @@ fn generate(contract: &Contract, guid: &str, filled: &str) -> String {
     let _ = writeln!(code, "        _ => None,\n    }}\n}}\n");
     let _ = writeln!(
         code,
-        "/// How the output with value reference `value_reference` is computed (`None`: not an output).\npub fn quantity(value_reference: u32) -> Option<Quantity> {{\n    use crate::model::outputs::{{Analytic, SampledInteger, SampledReal, Signal}};\n    Some(match value_reference {{"
+        "/// How an output is computed: its binding to the model, generated from its `quantity`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {{
+    /// Linear in the state and the inputs: has time derivatives and feedthrough.
+    State({0}::Signal),
+    /// A Real of the statistics, changing only at samples.
+    SampledReal({0}::SampledReal),
+    /// An Integer of the statistics, changing only at samples.
+    SampledInteger({0}::SampledInteger),
+    /// Of the stationary covariance: depends on the parameters and the inputs only.
+    Analytic({0}::Analytic),
+}}
+
+/// How the output with value reference `value_reference` is computed (`None`: not an output).
+pub fn quantity(value_reference: u32) -> Option<Quantity> {{
+    #[allow(unused_imports)]
+    use {0}::{{Analytic, SampledInteger, SampledReal, Signal}};
+    Some(match value_reference {{",
+        model.outputs_module
     );
     for v in outputs(contract) {
         let _ = writeln!(
@@ -238,7 +309,18 @@ fn generate(contract: &Contract, guid: &str, filled: &str) -> String {
             camel_name(&v.name)
         );
     }
-    let _ = writeln!(code, "        _ => return None,\n    }})\n}}");
+    let _ = writeln!(code, "        _ => return None,\n    }})\n}}\n");
+    let _ = writeln!(
+        code,
+        "/// The contract as one value, for the FMI layer that serves every model.
+pub static CONTRACT: Contract = Contract {{
+    model_identifier: MODEL_IDENTIFIER,
+    guid: GUID,
+    model_description_xml: MODEL_DESCRIPTION_XML,
+    variables: VARIABLES,
+    variable_index,
+}};"
+    );
     code
 }
 
@@ -282,13 +364,27 @@ fn snake_name(name: &str) -> String {
 
 /// Where `Settings` keeps each parameter and input: a `match` from value reference to field,
 /// one per base type, from the variables' `field` attributes.
-fn generate_slots(contract: &Contract) -> String {
+fn generate_slots(model: &Model, contract: &Contract) -> String {
     let mut code = String::new();
     let _ = writeln!(
         code,
-        "// Generated by build.rs from {CONTRACT}. Do not edit: change the contract instead.\n\nimpl Settings {{"
+        "// Generated by build.rs from {}. Do not edit: change the contract instead.\n\nimpl Settings {{",
+        model.contract
     );
     for (value_type, rust_type) in [("Real", "f64"), ("Integer", "i32")] {
+        let fields = contract
+            .variables
+            .iter()
+            .filter(|v| v.field.is_some() && v.value_type == value_type)
+            .count();
+        if fields == 0 {
+            let _ = writeln!(
+                code,
+                "    /// No settable {value_type}.\n    fn {}_slot(&mut self, _value_reference: u32) -> Option<&mut {rust_type}> {{\n        None\n    }}\n",
+                value_type.to_ascii_lowercase()
+            );
+            continue;
+        }
         let _ = writeln!(
             code,
             "    /// The field of the settable {value_type} `value_reference`.\n    fn {}_slot(&mut self, value_reference: u32) -> Option<&mut {rust_type}> {{\n        Some(match value_reference {{",
@@ -311,11 +407,12 @@ fn generate_slots(contract: &Contract) -> String {
 
 /// The enums of `src/model/outputs.rs`, one variant per output, each evaluated by the function
 /// of that module named after the variable.
-fn generate_outputs(contract: &Contract) -> String {
+fn generate_outputs(model: &Model, contract: &Contract) -> String {
     let mut code = String::new();
     let _ = writeln!(
         code,
-        "// Generated by build.rs from {CONTRACT}. Do not edit: change the contract instead.\n"
+        "// Generated by build.rs from {}. Do not edit: change the contract instead.\n",
+        model.contract
     );
     let groups = [
         (
@@ -364,6 +461,12 @@ fn generate_outputs(contract: &Contract) -> String {
             );
             let _ = writeln!(code, "    {},", camel_name(&v.name));
         }
+        // An empty enum's value is never computed: its argument goes unused.
+        let argument = if members.is_empty() {
+            format!("_{argument}")
+        } else {
+            argument.to_string()
+        };
         let _ = writeln!(code, "}}\n\nimpl {name} {{\n    /// Its value, by the function of the same name.\n    #[inline]\n    pub fn of(self, {argument}) -> {value} {{\n        match self {{");
         for v in &members {
             let _ = writeln!(

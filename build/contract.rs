@@ -380,8 +380,16 @@ pub fn check(contract: &Contract) -> Result<(), String> {
 
 /// The model identifier and the default experiment.
 fn check_identity(contract: &Contract) -> Result<(), String> {
-    if contract.model_identifier.as_deref() != Some("QuarterCar") {
-        return Err("CoSimulation modelIdentifier must be QuarterCar".into());
+    // build.rs checks that it names the model it is the contract of.
+    let identifier = contract.model_identifier.as_deref().unwrap_or_default();
+    if identifier.is_empty()
+        || !identifier
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_')
+    {
+        return Err(format!(
+            "CoSimulation modelIdentifier \"{identifier}\" must be a non-empty C identifier"
+        ));
     }
     if !contract.has_default_experiment {
         return Err("DefaultExperiment is missing".into());

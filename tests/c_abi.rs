@@ -6,7 +6,7 @@
 mod common;
 
 use common::*;
-use quartercar::contract::{self, vr};
+use quartercar::contract::quarter_car::{self as contract, vr};
 use std::ffi::{c_char, c_void, CStr, CString};
 
 #[test]

@@ -10,7 +10,7 @@ mod fuzzing;
 use common::*;
 use fuzzing::{Model as Reference, State, REALS};
 use proptest::prelude::*;
-use quartercar::contract::vr;
+use quartercar::contract::quarter_car::vr;
 use quartercar::model::Inputs;
 use std::ffi::c_void;
 

@@ -6,7 +6,7 @@
 #[allow(dead_code, unreachable_pub)]
 mod contract;
 
-const REAL: &str = include_str!("../modelDescription/modelDescription.xml");
+const REAL: &str = include_str!("../modelDescription/QuarterCar.xml");
 
 fn refusal(text: &str) -> String {
     match contract::parse(text).and_then(|c| contract::check(&c)) {

@@ -7,7 +7,7 @@ mod common;
 mod fuzzing;
 
 use common::*;
-use quartercar::contract::vr;
+use quartercar::contract::quarter_car::vr;
 use quartercar::model::codec::{Reader, Writer};
 use quartercar::model::{
     BumpParameters, Inputs, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,

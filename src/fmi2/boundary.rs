@@ -3,11 +3,15 @@
 //! a logged message, and catches any panic (returning `fmi2Fatal`) so that none crosses into
 //! the importer. No panic hook is installed: that would be process-wide.
 
-use super::instance::{CallResult, Failure, Instance, MAGIC};
+use super::component::Component;
+use super::instance::{CallResult, Failure, Instance};
 use super::logging::Category;
-use super::saved_state::{SavedState, STATE_MAGIC};
+use super::model::Model;
+use super::quarter_car::QuarterCar;
+use super::saved_state::SavedState;
 use super::state::{FmiState, Function};
 use super::types::{fmi2Component, fmi2Status};
+use super::vehicle_body::VehicleBody;
 use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -39,23 +43,34 @@ unsafe fn carries_mark(pointer: *mut std::ffi::c_void, mark: u64) -> bool {
 }
 
 /// The live instance behind `component`, or `None` for NULL, a misaligned pointer, or memory
-/// that does not carry an instance's mark.
+/// that does not carry an instance's mark. The mark says which model the instance is of: the
+/// one place where the models are told apart.
 ///
 /// # Safety
 /// `component` must be NULL or point to readable memory of at least 8 bytes.
-pub unsafe fn live_instance(component: fmi2Component) -> Option<*mut Instance> {
-    // SAFETY: forwarded contract.
-    unsafe { carries_mark(component, MAGIC) }.then_some(component as *mut Instance)
+pub unsafe fn live_instance(component: fmi2Component) -> Option<*mut dyn Component> {
+    // SAFETY: forwarded contract (each check reads the same first 8 bytes).
+    unsafe {
+        if carries_mark(component, QuarterCar::INSTANCE_MAGIC) {
+            Some(component as *mut Instance<QuarterCar> as *mut dyn Component)
+        } else if carries_mark(component, VehicleBody::INSTANCE_MAGIC) {
+            Some(component as *mut Instance<VehicleBody> as *mut dyn Component)
+        } else {
+            None
+        }
+    }
 }
 
-/// The saved state behind `state`, or `None` for NULL, a misaligned pointer, or memory that
-/// does not carry a saved state's mark.
+/// The saved state of model `M` behind `state`, or `None` for NULL, a misaligned pointer, or
+/// memory that does not carry the mark of a saved state of `M`.
 ///
 /// # Safety
 /// `state` must be NULL or point to readable memory of at least 8 bytes.
-pub unsafe fn live_saved_state(state: *mut std::ffi::c_void) -> Option<*mut SavedState> {
+pub unsafe fn live_saved_state<M: Model>(
+    state: *mut std::ffi::c_void,
+) -> Option<*mut SavedState<M>> {
     // SAFETY: forwarded contract.
-    unsafe { carries_mark(state, STATE_MAGIC) }.then_some(state as *mut SavedState)
+    unsafe { carries_mark(state, M::STATE_MAGIC) }.then_some(state as *mut SavedState<M>)
 }
 
 /// Runs `body` on the instance behind `component` if `function` is allowed in its state;
@@ -67,7 +82,7 @@ pub unsafe fn live_saved_state(state: *mut std::ffi::c_void) -> Option<*mut Save
 pub(crate) unsafe fn with_instance(
     component: fmi2Component,
     function: Function,
-    body: impl FnOnce(&mut Instance) -> CallResult,
+    body: impl FnOnce(&mut dyn Component) -> CallResult,
 ) -> fmi2Status {
     // SAFETY: forwarded contract; NULL and unmarked pointers are refused here.
     let Some(pointer) = (unsafe { live_instance(component) }) else {
@@ -77,8 +92,9 @@ pub(crate) unsafe fn with_instance(
         // SAFETY: `pointer` is a live instance; the importer does not call one instance from
         // two threads at once (FMI 2.0, section 2.1.5).
         let instance = unsafe { &mut *pointer };
-        if !function.allowed_in().contains(&instance.state) {
-            return Err(refuse_state(function, instance.state));
+        let state = instance.fmi_state();
+        if !function.allowed_in().contains(&state) {
+            return Err(refuse_state(function, state));
         }
         body(instance)
     }));
@@ -110,7 +126,11 @@ fn refuse_state(function: Function, state: FmiState) -> Failure {
 /// small).
 #[cold]
 #[inline(never)]
-fn report_failure(instance: &mut Instance, function: Function, failure: Failure) -> fmi2Status {
+fn report_failure(
+    instance: &mut dyn Component,
+    function: Function,
+    failure: Failure,
+) -> fmi2Status {
     let category = if failure.status >= fmi2Status::fmi2Error {
         Category::Error
     } else {
@@ -118,7 +138,7 @@ fn report_failure(instance: &mut Instance, function: Function, failure: Failure)
     };
     // Every refusal reads "<the C function>: <why>", whichever check fired.
     let message = format!("{}: {}", function.name(), failure.message);
-    instance.logger.log(failure.status, category, &message);
+    instance.logger().log(failure.status, category, &message);
     failure.status
 }
 
@@ -126,12 +146,12 @@ fn report_failure(instance: &mut Instance, function: Function, failure: Failure)
 #[cold]
 #[inline(never)]
 fn report_panic(
-    instance: &mut Instance,
+    instance: &mut dyn Component,
     function: Function,
     payload: Box<dyn Any + Send>,
 ) -> fmi2Status {
-    instance.state = FmiState::Fatal;
-    instance.logger.log(
+    instance.set_fatal();
+    instance.logger().log(
         fmi2Status::fmi2Fatal,
         Category::Error,
         &format!(

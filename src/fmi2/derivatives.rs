@@ -1,18 +1,16 @@
 //! The derivatives of an instance: interpolated inputs (`fmi2SetRealInputDerivatives`), exact
 //! output derivatives and directional derivatives of the outputs with respect to the inputs.
+//! The rules are here, once; the values are each model's.
 
-use super::instance::{CallResult, Failure, Instance, INTERPOLATED_INPUTS};
+use super::instance::{CallResult, Failure, Instance};
+use super::model::Model;
 use super::state::FmiState;
 use super::types::fmi2Status;
-use crate::contract::{self, vr, Causality, Quantity, ValueType};
-use crate::model::comfort::{WkFilter, WK_STATES};
-use crate::model::covariance::analytic_rms_speed_derivative;
-use crate::model::{Inputs, RoadSource, View};
+use crate::contract::{Causality, ValueType};
 
-impl Instance {
+impl<M: Model> Instance<M> {
     /// `fmi2SetRealInputDerivatives`: the first (order 1) and second (order 2) time
-    /// derivatives of `zg`, `road.velocity`, `strut.topVelocity` or `actuator.force` for the
-    /// next step, which then ramps the input exactly.
+    /// derivatives of an interpolated input for the next step, which then ramps it exactly.
     pub fn set_input_derivatives(
         &mut self,
         value_references: &[u32],
@@ -23,18 +21,21 @@ impl Instance {
         for ((&value_reference, &order), &value) in value_references.iter().zip(orders).zip(values)
         {
             let variable = self.variable(value_reference, ValueType::Real)?;
-            if value_reference == vr::SPEED {
-                return Err(Failure::error(
-                    "a derivative of speed is refused: the speed is held over each step (a ramp in speed has no closed-form exact step)",
-                ));
+            if let Some(why) = M::why_not_interpolated(value_reference) {
+                return Err(Failure::error(why));
             }
-            let Some(slot) = INTERPOLATED_INPUTS
+            let Some(slot) = M::INTERPOLATED_INPUTS
                 .iter()
                 .position(|&input| input == value_reference)
             else {
+                let names: Vec<&str> = M::INTERPOLATED_INPUTS
+                    .iter()
+                    .filter_map(|&input| M::CONTRACT.variable(input).map(|v| v.name))
+                    .collect();
                 return Err(Failure::error(format!(
-                    "{} is not an input that can be interpolated (zg, road.velocity, strut.topVelocity and actuator.force are)",
-                    variable.name
+                    "{} is not an input that can be interpolated ({} are)",
+                    variable.name,
+                    names.join(", ")
                 )));
             };
             if !(1..=2).contains(&order) {
@@ -62,16 +63,11 @@ impl Instance {
         orders: &[i32],
         values: &mut [f64],
     ) -> CallResult {
-        let speed = self.settings.speed_m_per_s;
-        let input = self.step_inputs();
         let simulation = self
             .simulation
             .as_ref()
             .ok_or_else(|| Failure::error("no outputs before initialization"))?;
-        let (first, second) = simulation.derivative_views(speed, &input);
-        for ((&value_reference, &order), value) in
-            value_references.iter().zip(orders).zip(values.iter_mut())
-        {
+        for (&value_reference, &order) in value_references.iter().zip(orders) {
             let variable = self.variable(value_reference, ValueType::Real)?;
             if variable.causality != Causality::Output {
                 return Err(Failure::error(format!(
@@ -85,20 +81,21 @@ impl Instance {
                     variable.name
                 )));
             }
-            let derivatives = if order == 1 { &first } else { &second };
-            // Statistics change only at samples and the analytic values only with the
-            // parameters and the speed: zero between them.
-            *value = match contract::quantity(value_reference) {
-                Some(Quantity::State(signal)) => signal.of(derivatives),
-                _ => 0.0,
-            };
         }
+        M::output_derivatives(
+            simulation,
+            &self.settings,
+            &self.input_derivatives,
+            value_references,
+            orders,
+            values,
+        );
         Ok(fmi2Status::fmi2OK)
     }
 
     /// `fmi2GetDirectionalDerivative`: `dv_unknown = J dv_known` with `J` the exact partial
     /// derivatives of the outputs (in initialization mode: the initial unknowns) with respect
-    /// to the inputs `zg` and `speed`.
+    /// to the inputs.
     pub fn directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -106,71 +103,28 @@ impl Instance {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> CallResult {
-        let mut seeds = Inputs::default();
-        let mut speed_seed = 0.0;
-        for (&known, &direction) in knowns.iter().zip(seed) {
-            let slot = match known {
-                vr::ZG => &mut seeds.zg_m.value,
-                vr::ROAD_VELOCITY => &mut seeds.road_velocity_m_per_s.value,
-                vr::STRUT_TOP_VELOCITY => &mut seeds.top_velocity_m_per_s.value,
-                vr::ACTUATOR_FORCE => &mut seeds.actuator_force_n.value,
-                vr::SPEED => &mut speed_seed,
-                other => {
-                    let name = contract::VARIABLES
-                        .iter()
-                        .find(|v| v.value_reference == other)
-                        .map_or(format!("value reference {other}"), |v| v.name.to_string());
-                    return Err(Failure::error(format!(
-                        "{name} is not a known here: directional derivatives are with respect to the inputs (zg, road.velocity, strut.topVelocity, actuator.force, speed)"
-                    )));
-                }
-            };
-            *slot += direction;
+        for &known in knowns {
+            let is_input = M::CONTRACT
+                .find(known, ValueType::Real)
+                .filter(|v| v.causality == Causality::Input);
+            if is_input.is_none() {
+                let name = M::CONTRACT
+                    .variable(known)
+                    .map_or(format!("value reference {known}"), |v| v.name.to_string());
+                let inputs: Vec<&str> = M::CONTRACT
+                    .variables
+                    .iter()
+                    .filter(|v| v.causality == Causality::Input)
+                    .map(|v| v.name)
+                    .collect();
+                return Err(Failure::error(format!(
+                    "{name} is not a known here: directional derivatives are with respect to the inputs ({})",
+                    inputs.join(", ")
+                )));
+            }
         }
         let initializing = self.state == FmiState::InitializationMode;
-        let coupling = self.settings.coupling();
-        let external_road = self.settings.road_source() == RoadSource::External;
-        // The state outputs are linear in (state, inputs): their directional derivative is the
-        // output evaluated on the seed. `zg` feeds through the road `zg` in effect (roadSource
-        // 1), and in initialization mode the equilibrium start z1 = z2 = zg (roadSource 1 and 3);
-        // the top velocity is the top mount's (external body); `road.velocity` only moves
-        // integrated states and feeds through nothing.
-        let zg_road = external_road && (initializing || !coupling.road_velocity_input);
-        let zg_start = if external_road && initializing {
-            seeds.zg_m.value
-        } else {
-            0.0
-        };
-        let wk = WkFilter::iso_2631();
-        let seed_view = View {
-            suspension: &self.settings.suspension,
-            wk: &wk,
-            x: [
-                if coupling.external_body {
-                    seeds.top_velocity_m_per_s.value
-                } else {
-                    0.0
-                },
-                zg_start,
-                0.0,
-                zg_start,
-            ],
-            w: [0.0; WK_STATES],
-            road_m: if zg_road { seeds.zg_m.value } else { 0.0 },
-            road_position_m: 0.0,
-            actuator_n: seeds.actuator_force_n.value,
-            body_outputs: !coupling.external_body,
-        };
-        let speed_derivative = if speed_seed != 0.0 && !coupling.external_body {
-            analytic_rms_speed_derivative(
-                &self.settings.suspension,
-                &self.settings.road(),
-                self.settings.speed_m_per_s,
-            )
-        } else {
-            None
-        };
-        for (&unknown, out) in unknowns.iter().zip(sensitivity.iter_mut()) {
+        for &unknown in unknowns {
             let variable = self.variable(unknown, ValueType::Real)?;
             let allowed = variable.causality == Causality::Output
                 || (initializing && variable.causality == Causality::CalculatedParameter);
@@ -180,21 +134,15 @@ impl Instance {
                     variable.name
                 )));
             }
-            *out = match contract::quantity(unknown) {
-                Some(Quantity::State(signal)) => signal.of(&seed_view),
-                Some(Quantity::Analytic(_)) if coupling.external_body => 0.0,
-                Some(Quantity::Analytic(analytic)) if speed_seed != 0.0 => {
-                    let d = speed_derivative.ok_or_else(|| {
-                        Failure::error(format!(
-                            "d {}/d speed does not exist at speed 0 (the RMS grows like the square root of the speed)",
-                            variable.name
-                        ))
-                    })?;
-                    analytic.of(&d) * speed_seed
-                }
-                _ => 0.0,
-            };
         }
+        M::directional_derivative(
+            &self.settings,
+            initializing,
+            knowns,
+            seed,
+            unknowns,
+            sensitivity,
+        )?;
         Ok(fmi2Status::fmi2OK)
     }
 }

@@ -1,16 +1,11 @@
-//! One FMU instance: its state machine, settings and simulation. Everything here is safe
-//! Rust; the C ABI in `exports.rs` reaches it only through `boundary.rs`.
+//! One FMU instance of any [`Model`]: its state machine, settings and simulation. Everything
+//! here is safe Rust; the C ABI in `exports/` reaches it only through `boundary.rs`.
 
 use super::logging::{Category, Logger};
-use super::settings::{check_input, Settings};
+use super::model::{InputDerivatives, Model, ModelSettings, Source};
 use super::state::FmiState;
 use super::types::fmi2Status;
-use crate::contract::{self, vr, Causality, Quantity, ValueType, Variability, Variable};
-use crate::model::covariance::{analytic_rms, StationaryRms as AnalyticRms};
-use crate::model::{Events, Inputs, RoadParameters, Simulation, SuspensionParameters};
-
-/// The analytic stationary RMS, with the inputs it was computed for.
-type AnalyticCache = Option<((SuspensionParameters, RoadParameters, u64), AnalyticRms)>;
+use crate::contract::{Causality, ValueType, Variability, Variable};
 
 /// A refused or failed call: the status to return and the message to log.
 #[derive(Debug, Clone, PartialEq)]
@@ -42,36 +37,22 @@ impl Failure {
 /// What an instance call returns.
 pub type CallResult = Result<fmi2Status, Failure>;
 
-/// The inputs that take derivatives (`fmi2SetRealInputDerivatives`), in the order of
-/// [`Instance::input_derivatives`].
-pub(super) const INTERPOLATED_INPUTS: [u32; 4] = [
-    vr::ZG,
-    vr::ROAD_VELOCITY,
-    vr::STRUT_TOP_VELOCITY,
-    vr::ACTUATOR_FORCE,
-];
-
-/// First and second time derivatives of each of [`INTERPOLATED_INPUTS`] for the next step.
-pub(super) type InputDerivatives = [[f64; 2]; INTERPOLATED_INPUTS.len()];
-
-/// Marks a live instance, so that a stray pointer is refused rather than used.
-pub const MAGIC: u64 = 0x5143_4152_464d_5532;
-
-/// One instance of QuarterCar. `repr(C)` keeps the mark first, where a check of a stray
-/// pointer reads it.
+/// One instance of model `M`. `repr(C)` keeps the mark (the model's
+/// [`Model::INSTANCE_MAGIC`]) first, where a check of a stray pointer reads it and where the
+/// boundary tells the models apart.
 #[derive(Debug)]
 #[repr(C)]
-pub struct Instance {
+pub struct Instance<M: Model> {
     pub(crate) magic: u64,
     pub(crate) logger: Logger,
     pub(crate) state: FmiState,
-    pub(super) settings: Settings,
+    pub(super) settings: M::Settings,
     /// Built at fmi2ExitInitializationMode; in initialization mode built on demand to answer
     /// fmi2Get* and rebuilt when a value changes.
-    pub(super) simulation: Option<Simulation>,
+    pub(super) simulation: Option<M::Simulation>,
     pub(super) simulation_is_stale: bool,
-    /// Computed when first read after a parameter or the speed changed.
-    analytic: AnalyticCache,
+    /// Values of the settings alone, computed when first read after they changed.
+    cache: M::Cache,
     pub(super) time_s: f64,
     pub(super) start_time_s: f64,
     pub(super) stop_time_s: Option<f64>,
@@ -80,21 +61,21 @@ pub struct Instance {
     pub(super) input_derivatives: InputDerivatives,
 }
 
-impl Instance {
+impl<M: Model> Instance<M> {
     /// A just-instantiated instance.
     pub fn new(logger: Logger) -> Self {
         Self {
-            magic: MAGIC,
+            magic: M::INSTANCE_MAGIC,
             logger,
             state: FmiState::Instantiated,
-            settings: Settings::default(),
+            settings: M::Settings::default(),
             simulation: None,
             simulation_is_stale: true,
-            analytic: None,
+            cache: M::Cache::default(),
             time_s: 0.0,
             start_time_s: 0.0,
             stop_time_s: None,
-            input_derivatives: [[0.0; 2]; INTERPOLATED_INPUTS.len()],
+            input_derivatives: InputDerivatives::default(),
         }
     }
 
@@ -112,13 +93,13 @@ impl Instance {
     /// `fmi2Reset`: back to the just-instantiated state; logging settings are kept.
     pub fn reset(&mut self) -> CallResult {
         self.state = FmiState::Instantiated;
-        self.settings = Settings::default();
+        self.settings = M::Settings::default();
         self.simulation = None;
         self.simulation_is_stale = true;
         self.time_s = 0.0;
         self.start_time_s = 0.0;
         self.stop_time_s = None;
-        self.input_derivatives = [[0.0; 2]; INTERPOLATED_INPUTS.len()];
+        self.input_derivatives = InputDerivatives::default();
         self.info("fmi2Reset: back to the instantiated state with the start values");
         Ok(fmi2Status::fmi2OK)
     }
@@ -157,23 +138,16 @@ impl Instance {
         self.settings
             .validate_all()
             .map_err(|e| Failure::error(format!("{e}; still in initialization mode")))?;
-        self.simulation = Some(self.settings.build_simulation(self.time_s));
+        self.simulation = Some(M::build(&self.settings, self.time_s));
         self.simulation_is_stale = false;
         self.state = FmiState::StepComplete;
-        self.info(&format!(
-            "fmi2ExitInitializationMode: initialized at t = {} s on the {} road",
-            self.time_s,
-            match self.settings.road_source {
-                1 => "external (zg)",
-                3 => "external (road.velocity)",
-                _ => "generated",
-            }
-        ));
-        if self.settings.coupling().external_body {
+        let (information, warning) = M::initialized(&self.settings, self.time_s);
+        self.info(&format!("fmi2ExitInitializationMode: {information}"));
+        if let Some(warning) = warning {
             self.logger.log(
                 fmi2Status::fmi2Warning,
                 Category::Warning,
-                "fmi2ExitInitializationMode: body.source = 2: the body is another FMU's, so bodyAcceleration, comfort.*, stats.bodyAcceleration.* and analytic.* read 0 here; the body FMU knows them",
+                &format!("fmi2ExitInitializationMode: {warning}"),
             );
         }
         Ok(fmi2Status::fmi2OK)
@@ -190,14 +164,11 @@ impl Instance {
         value_reference: u32,
         value_type: ValueType,
     ) -> Result<&'static Variable, Failure> {
-        if let Some(variable) = contract::find(value_reference, value_type) {
+        if let Some(variable) = M::CONTRACT.find(value_reference, value_type) {
             return Ok(variable);
         }
         Err(Failure::error(
-            match contract::VARIABLES
-                .iter()
-                .find(|v| v.value_reference == value_reference)
-            {
+            match M::CONTRACT.variable(value_reference) {
                 Some(other) => format!(
                     "value reference {value_reference} is {} of type {:?}, not {value_type:?}",
                     other.name, other.value_type
@@ -242,20 +213,18 @@ impl Instance {
 
     /// Accepts `candidate` as the new settings, keeping the simulation in step; parameters
     /// and inputs set before initialization ends change the initial outputs.
-    fn commit(&mut self, candidate: Settings, parameters_changed: bool) {
-        let suspension_changed = candidate.suspension != self.settings.suspension;
-        let zg_changed = candidate.zg_m != self.settings.zg_m;
-        self.settings = candidate;
+    fn commit(&mut self, candidate: M::Settings, parameters_changed: bool) {
+        let old = std::mem::replace(&mut self.settings, candidate);
         match self.state {
             FmiState::Instantiated | FmiState::InitializationMode => {
-                if parameters_changed || zg_changed {
+                if parameters_changed || M::changes_initial_state(&old, &candidate) {
                     self.simulation_is_stale = true;
                 }
             }
             _ => {
-                if suspension_changed {
+                if parameters_changed {
                     if let Some(simulation) = &mut self.simulation {
-                        simulation.set_suspension(candidate.suspension);
+                        M::retune(simulation, &old, &candidate);
                     }
                 }
             }
@@ -269,9 +238,10 @@ impl Instance {
         if let ([reference], [value], FmiState::StepComplete) =
             (value_references, values, self.state)
         {
-            let input = contract::find(*reference, ValueType::Real)
+            let input = M::CONTRACT
+                .find(*reference, ValueType::Real)
                 .filter(|variable| variable.causality == Causality::Input);
-            if input.is_some_and(|input| check_input(input, *value).is_ok()) {
+            if input.is_some_and(|input| M::Settings::check_input(input, *value).is_ok()) {
                 self.settings.set_real(*reference, *value);
                 return Ok(fmi2Status::fmi2OK);
             }
@@ -290,7 +260,7 @@ impl Instance {
             if variable.causality == Causality::Input {
                 // The inputs' own rules; checked here so that the common per-step call does
                 // not re-check every parameter.
-                check_input(variable, value)
+                M::Settings::check_input(variable, value)
                     .map_err(|e| Failure::error(format!("{e}; the previous value is kept")))?;
             } else {
                 parameters_changed = true;
@@ -333,41 +303,19 @@ impl Instance {
 
     /// The simulation whose outputs are current: in initialization mode it is rebuilt when a
     /// value changed since it was built.
-    pub(super) fn current_simulation(&mut self) -> Result<&Simulation, Failure> {
+    pub(super) fn current_simulation(&mut self) -> Result<(&M::Simulation, &M::Settings), Failure> {
         if self.state == FmiState::InitializationMode && self.simulation_is_stale {
             self.settings.validate_all().map_err(|e| {
                 Failure::error(format!("the initial outputs cannot be computed: {e}"))
             })?;
-            self.simulation = Some(self.settings.build_simulation(self.time_s));
+            self.simulation = Some(M::build(&self.settings, self.time_s));
             self.simulation_is_stale = false;
         }
-        self.simulation
+        let simulation = self
+            .simulation
             .as_ref()
-            .ok_or_else(|| Failure::error("no outputs before initialization mode"))
-    }
-
-    /// The analytic stationary RMS for the current parameters and speed (cached).
-    fn analytic(&mut self) -> AnalyticRms {
-        // With an external body the sprung mass is another FMU's: no stationary body response
-        // here, the values of speed 0 (all 0).
-        let speed = if self.settings.coupling().external_body {
-            0.0
-        } else {
-            self.settings.speed_m_per_s
-        };
-        let key = (
-            self.settings.suspension,
-            self.settings.road(),
-            speed.to_bits(),
-        );
-        match &self.analytic {
-            Some((cached, rms)) if *cached == key => *rms,
-            _ => {
-                let rms = analytic_rms(&key.0, &key.1, speed);
-                self.analytic = Some((key, rms));
-                rms
-            }
-        }
+            .ok_or_else(|| Failure::error("no outputs before initialization mode"))?;
+        Ok((simulation, &self.settings))
     }
 
     /// `fmi2GetReal`.
@@ -375,22 +323,7 @@ impl Instance {
     pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         // The call a master makes every step: state outputs after a step.
         if let (FmiState::StepComplete, Some(simulation)) = (self.state, &self.simulation) {
-            let view = simulation.view(&self.settings.inputs());
-            let mut all = true;
-            for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
-                match contract::quantity(value_reference) {
-                    Some(Quantity::State(signal)) => {
-                        *value = signal.of(&view);
-                        // A value that is not finite is refused, by the general path.
-                        all &= value.is_finite();
-                    }
-                    _ => {
-                        all = false;
-                        break;
-                    }
-                }
-            }
-            if all {
+            if M::state_outputs(simulation, &self.settings, value_references, values) {
                 return Ok(fmi2Status::fmi2OK);
             }
         }
@@ -401,21 +334,18 @@ impl Instance {
     #[inline(never)]
     fn get_real_checked(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
-            *value = match contract::quantity(value_reference) {
-                Some(Quantity::State(signal)) => {
-                    let inputs = self.settings.inputs();
-                    signal.of(&self.current_simulation()?.view(&inputs))
+            let variable = self.variable(value_reference, ValueType::Real)?;
+            *value = match M::source(value_reference) {
+                Source::Simulation => {
+                    let (simulation, settings) = self.current_simulation()?;
+                    M::simulated_real(simulation, settings, value_reference)
                 }
-                Some(Quantity::SampledReal(sampled)) => {
-                    sampled.of(self.current_simulation()?.statistics())
+                Source::Derived => {
+                    M::derived_real(&mut self.cache, &self.settings, value_reference)
                 }
-                Some(Quantity::Analytic(analytic)) => analytic.of(&self.analytic()),
-                Some(Quantity::SampledInteger(_)) | None => {
-                    let variable = self.variable(value_reference, ValueType::Real)?;
-                    self.settings.real(value_reference).ok_or_else(|| {
-                        Failure::error(format!("{} has no value here", variable.name))
-                    })?
-                }
+                Source::Settings => self.settings.real(value_reference).ok_or_else(|| {
+                    Failure::error(format!("{} has no value here", variable.name))
+                })?,
             };
         }
         match value_references
@@ -432,7 +362,9 @@ impl Instance {
     #[cold]
     #[inline(never)]
     fn not_finite(&self, value_reference: u32, value: f64) -> Failure {
-        let name = contract::find(value_reference, ValueType::Real).map_or("a Real", |v| v.name);
+        let name = M::CONTRACT
+            .find(value_reference, ValueType::Real)
+            .map_or("a Real", |v| v.name);
         Failure::error(format!(
             "{name} = {value} is not finite: the model's state has left the range of floating point (a restored state with extreme contents, or extreme inputs); reset the instance or restore a valid state"
         ))
@@ -441,35 +373,17 @@ impl Instance {
     /// `fmi2GetInteger`.
     pub fn get_integer(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
-            *value = match contract::quantity(value_reference) {
-                Some(Quantity::SampledInteger(sampled)) => {
-                    sampled.of(self.current_simulation()?.statistics())
+            let variable = self.variable(value_reference, ValueType::Integer)?;
+            *value = match M::source(value_reference) {
+                Source::Simulation => {
+                    M::simulated_integer(self.current_simulation()?.0, value_reference)
                 }
-                _ => {
-                    let variable = self.variable(value_reference, ValueType::Integer)?;
-                    self.settings.integer(value_reference).ok_or_else(|| {
-                        Failure::error(format!("{} has no value here", variable.name))
-                    })?
-                }
+                _ => self.settings.integer(value_reference).ok_or_else(|| {
+                    Failure::error(format!("{} has no value here", variable.name))
+                })?,
             };
         }
         Ok(fmi2Status::fmi2OK)
-    }
-
-    /// The inputs over the next step: as set, with the derivatives set for them.
-    pub(super) fn step_inputs(&self) -> Inputs {
-        let mut inputs = self.settings.inputs();
-        let ramps = [
-            &mut inputs.zg_m,
-            &mut inputs.road_velocity_m_per_s,
-            &mut inputs.top_velocity_m_per_s,
-            &mut inputs.actuator_force_n,
-        ];
-        for (ramp, [rate, acceleration]) in ramps.into_iter().zip(self.input_derivatives) {
-            ramp.rate = rate;
-            ramp.acceleration = acceleration;
-        }
-        inputs
     }
 
     /// `fmi2DoStep`: one exact step with the inputs held.
@@ -486,19 +400,18 @@ impl Instance {
         if !valid {
             return Err(self.refuse_step(communication_point_s, step_s, tolerance));
         }
-        let input = self.step_inputs();
         let simulation = self
             .simulation
             .as_mut()
             .ok_or_else(|| Failure::error("not initialized"))?;
-        let events = simulation.step(step_s, self.settings.speed_m_per_s, input);
-        if events != Events::default() {
+        let events = M::step(simulation, &self.settings, step_s, &self.input_derivatives);
+        if events != M::Events::default() {
             self.warn_about(events);
         }
         self.time_s = end_s;
-        // Input derivatives hold for one step: without new ones the next step holds zg.
-        self.input_derivatives = [[0.0; 2]; INTERPOLATED_INPUTS.len()];
-        Ok(if events == Events::default() {
+        // Input derivatives hold for one step: without new ones the next step holds the inputs.
+        self.input_derivatives = InputDerivatives::default();
+        Ok(if events == M::Events::default() {
             fmi2Status::fmi2OK
         } else {
             fmi2Status::fmi2Warning
@@ -527,22 +440,12 @@ impl Instance {
         })
     }
 
-    /// Logs the first lift-off and the first limit hit.
+    /// Logs what a step's events call for.
     #[cold]
-    fn warn_about(&self, events: Events) {
-        let settings = &self.settings;
-        let status = fmi2Status::fmi2Warning;
-        if let Some(at) = events.first_lift_off_s {
-            self.logger.log(status, Category::Warning, &format!(
-                "at t = {at} s the tire left the road for the first time: tireDynamicLoad exceeded tire.staticLoad = {} N, so the contact force would be negative and the linear model (paper assumption 3) no longer holds; tire.liftOffCount counts such episodes",
-                settings.suspension.static_tire_load_n()
-            ));
-        }
-        if let Some(at) = events.first_limit_hit_s {
-            self.logger.log(status, Category::Warning, &format!(
-                "at t = {at} s |suspensionDeflection| exceeded suspension.travelLimit = {} m for the first time; suspension.limitHits counts such episodes",
-                settings.travel_limit_m
-            ));
+    fn warn_about(&self, events: M::Events) {
+        for warning in M::warnings(events, &self.settings) {
+            self.logger
+                .log(fmi2Status::fmi2Warning, Category::Warning, &warning);
         }
     }
 }

@@ -3,7 +3,8 @@
 //! importers built on ctypes pass them to printf-style code unexpanded.
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
-use crate::contract::LOG_CATEGORIES;
+// build.rs checks that every model declares the same categories.
+use crate::contract::quarter_car::LOG_CATEGORIES;
 use std::ffi::CString;
 
 /// A log category declared in the model description.

@@ -1,6 +1,8 @@
-//! The FMI 2.0 Co-Simulation C ABI: the exported functions, the instance and its state
-//! machine, logging through the importer's callback, and the one boundary (`boundary.rs`)
-//! that checks pointers and catches panics. All `unsafe` code of the crate lives here.
+//! The FMI 2.0 Co-Simulation C ABI, written once for every model of the library: the exported
+//! functions, the instance and its state machine, logging through the importer's callback, and
+//! the one boundary (`boundary.rs`) that checks pointers and catches panics. All `unsafe` code
+//! of the crate lives here. Each model binds its physics to the layer through [`model::Model`]:
+//! `quarter_car/` and `vehicle_body.rs`.
 //!
 //! The rule for exports: a function that takes a pointer from the importer (an instance, a
 //! state, an array, a string) is `unsafe extern "C"`, with its safety contract in a comment;
@@ -9,11 +11,14 @@
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub mod boundary;
+pub mod component;
 pub mod derivatives;
 pub mod exports;
 pub mod instance;
 pub mod logging;
+pub mod model;
+pub mod quarter_car;
 pub mod saved_state;
-pub mod settings;
 pub mod state;
 pub mod types;
+pub mod vehicle_body;

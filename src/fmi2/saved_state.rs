@@ -1,29 +1,22 @@
 //! FMU state: get, set, and serialize with a checked byte format (magic, version, GUID,
 //! length, payload, CRC-32). Safe Rust; the pointer handling is in `exports.rs`.
 
-use super::instance::{CallResult, InputDerivatives, Instance};
-use super::settings::Settings;
+use super::instance::{CallResult, Instance};
+use super::model::{InputDerivatives, Model, ModelSettings};
 use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{self, Causality, ValueType};
 use crate::model::codec::{Reader, Writer};
-use crate::model::Simulation;
 
-/// Marks a live saved state.
-pub const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
-/// First bytes of a serialized state.
-const SERIAL_MAGIC: &[u8; 8] = b"QCARSTAT";
-/// Version of the serialized layout; bumped whenever the payload changes.
-pub const SERIAL_FORMAT_VERSION: u32 = 3;
-
-/// Everything that determines an instance's future. `repr(C)` keeps the mark first.
-#[derive(Debug, Clone)]
+/// Everything that determines an instance's future. `repr(C)` keeps the mark (the model's
+/// [`Model::STATE_MAGIC`]) first.
+#[derive(Debug)]
 #[repr(C)]
-pub struct SavedState {
+pub struct SavedState<M: Model> {
     pub(crate) magic: u64,
     state: FmiState,
-    settings: Settings,
-    simulation: Option<Simulation>,
+    settings: M::Settings,
+    simulation: Option<M::Simulation>,
     simulation_is_stale: bool,
     time_s: f64,
     start_time_s: f64,
@@ -55,14 +48,15 @@ fn state_from_code(code: u8) -> Result<FmiState, String> {
 
 /// The parameters and inputs, in the order of the contract: what a saved state holds of the
 /// settings. Walking the contract, a new parameter cannot be left out of a saved state.
-fn saved_settings() -> impl Iterator<Item = &'static contract::Variable> {
-    contract::VARIABLES
+fn saved_settings<M: Model>() -> impl Iterator<Item = &'static contract::Variable> {
+    M::CONTRACT
+        .variables
         .iter()
         .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
 }
 
-fn encode_settings(w: &mut Writer, s: &Settings) {
-    for v in saved_settings() {
+fn encode_settings<M: Model>(w: &mut Writer, s: &M::Settings) {
+    for v in saved_settings::<M>() {
         // Every parameter and input has a slot (tested); a missing one would be written as a
         // value that decoding refuses, never as a silently wrong number.
         match v.value_type {
@@ -72,9 +66,9 @@ fn encode_settings(w: &mut Writer, s: &Settings) {
     }
 }
 
-fn decode_settings(r: &mut Reader) -> Result<Settings, String> {
-    let mut s = Settings::default();
-    for v in saved_settings() {
+fn decode_settings<M: Model>(r: &mut Reader) -> Result<M::Settings, String> {
+    let mut s = M::Settings::default();
+    for v in saved_settings::<M>() {
         let stored = match v.value_type {
             ValueType::Integer => s.set_integer(v.value_reference, r.i32(v.name)?),
             _ => s.set_real(v.value_reference, r.finite(v.name)?),
@@ -87,7 +81,28 @@ fn decode_settings(r: &mut Reader) -> Result<Settings, String> {
     Ok(s)
 }
 
-impl SavedState {
+impl<M: Model> Clone for SavedState<M> {
+    fn clone(&self) -> Self {
+        Self {
+            magic: self.magic,
+            state: self.state,
+            settings: self.settings,
+            simulation: self.simulation.clone(),
+            simulation_is_stale: self.simulation_is_stale,
+            time_s: self.time_s,
+            start_time_s: self.start_time_s,
+            stop_time_s: self.stop_time_s,
+            input_derivatives: self.input_derivatives,
+        }
+    }
+}
+
+impl<M: Model> SavedState<M> {
+    /// The input derivatives a state holds: those of the model's interpolated inputs.
+    fn derivative_values() -> usize {
+        2 * M::INTERPOLATED_INPUTS.len()
+    }
+
     /// The serialized bytes: magic, format version, the GUID, the payload length, the
     /// payload, and a CRC-32 of everything before it.
     pub fn serialize(&self) -> Vec<u8> {
@@ -96,8 +111,8 @@ impl SavedState {
         payload.f64s(&[self.time_s, self.start_time_s]);
         payload.u8(u8::from(self.stop_time_s.is_some()));
         payload.f64(self.stop_time_s.unwrap_or(0.0));
-        encode_settings(&mut payload, &self.settings);
-        payload.f64s(self.input_derivatives.as_flattened());
+        encode_settings::<M>(&mut payload, &self.settings);
+        payload.f64s(&self.input_derivatives.as_flattened()[..Self::derivative_values()]);
         payload.u8(u8::from(self.simulation_is_stale));
         // A stale simulation (parameters changed since it was built, before initialization
         // ended) is rebuilt before anything reads it, so it is not saved: its settings may not
@@ -105,14 +120,14 @@ impl SavedState {
         match (&self.simulation, self.simulation_is_stale) {
             (Some(simulation), false) => {
                 payload.u8(1);
-                simulation.encode(&mut payload);
+                M::encode(simulation, &mut payload);
             }
             _ => payload.u8(0),
         }
         let mut bytes = Vec::with_capacity(payload.bytes.len() + 80);
-        bytes.extend_from_slice(SERIAL_MAGIC);
-        bytes.extend_from_slice(&SERIAL_FORMAT_VERSION.to_le_bytes());
-        let guid = contract::GUID.as_bytes();
+        bytes.extend_from_slice(M::SERIAL_MAGIC);
+        bytes.extend_from_slice(&M::SERIAL_FORMAT_VERSION.to_le_bytes());
+        let guid = M::CONTRACT.guid.as_bytes();
         bytes.extend_from_slice(&(guid.len() as u16).to_le_bytes());
         bytes.extend_from_slice(guid);
         bytes.extend_from_slice(&(payload.bytes.len() as u64).to_le_bytes());
@@ -123,18 +138,20 @@ impl SavedState {
     }
 
     /// Reads and checks serialized bytes; any mismatch is refused with the reason.
-    pub fn deserialize(bytes: &[u8]) -> Result<SavedState, String> {
-        let header = SERIAL_MAGIC.len() + 4 + 2;
-        if bytes.len() < header + 4 || &bytes[..8] != SERIAL_MAGIC {
+    pub fn deserialize(bytes: &[u8]) -> Result<SavedState<M>, String> {
+        let header = M::SERIAL_MAGIC.len() + 4 + 2;
+        if bytes.len() < header + 4 || &bytes[..8] != M::SERIAL_MAGIC {
             return Err(format!(
-                "these {} bytes are not a serialized QuarterCar state (wrong magic or too short)",
-                bytes.len()
+                "these {} bytes are not a serialized {} state (wrong magic or too short)",
+                bytes.len(),
+                M::CONTRACT.model_identifier
             ));
         }
         let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
-        if version != SERIAL_FORMAT_VERSION {
+        if version != M::SERIAL_FORMAT_VERSION {
             return Err(format!(
-                "the state has format version {version}; this FMU reads version {SERIAL_FORMAT_VERSION}"
+                "the state has format version {version}; this FMU reads version {}",
+                M::SERIAL_FORMAT_VERSION
             ));
         }
         let guid_length = usize::from(u16::from_le_bytes(
@@ -145,10 +162,10 @@ impl SavedState {
             return Err(format!("the state is truncated ({} bytes)", bytes.len()));
         }
         let guid = String::from_utf8_lossy(&bytes[header..after_guid]);
-        if guid != contract::GUID {
+        if guid != M::CONTRACT.guid {
             return Err(format!(
                 "the state comes from another FMU or build (GUID {guid}, this one is {})",
-                contract::GUID
+                M::CONTRACT.guid
             ));
         }
         let payload_length = u64::from_le_bytes(
@@ -187,9 +204,12 @@ impl SavedState {
                 "the state has no stop time but a stop-time field of {stop} (corrupt)"
             ));
         }
-        let settings = decode_settings(&mut r)?;
-        let mut input_derivatives: InputDerivatives = Default::default();
-        r.finite_into(input_derivatives.as_flattened_mut(), "an input derivative")?;
+        let settings = decode_settings::<M>(&mut r)?;
+        let mut input_derivatives = InputDerivatives::default();
+        r.finite_into(
+            &mut input_derivatives.as_flattened_mut()[..Self::derivative_values()],
+            "an input derivative",
+        )?;
         let simulation_is_stale = r.bool("the stale flag")?;
         let simulation = if r.bool("the simulation flag")? {
             if simulation_is_stale {
@@ -198,8 +218,8 @@ impl SavedState {
                 );
             }
             settings.validate_all().map_err(|e| e.to_string())?;
-            let mut simulation = settings.build_simulation(start_time_s);
-            simulation.decode(&mut r)?;
+            let mut simulation = M::build(&settings, start_time_s);
+            M::decode(&mut simulation, &mut r)?;
             Some(simulation)
         } else {
             None
@@ -211,7 +231,7 @@ impl SavedState {
             ));
         }
         Ok(SavedState {
-            magic: STATE_MAGIC,
+            magic: M::STATE_MAGIC,
             state,
             settings,
             simulation,
@@ -224,11 +244,11 @@ impl SavedState {
     }
 }
 
-impl Instance {
+impl<M: Model> Instance<M> {
     /// `fmi2GetFMUstate`: a copy of everything that determines the future.
-    pub fn save(&self) -> SavedState {
+    pub fn save(&self) -> SavedState<M> {
         SavedState {
-            magic: STATE_MAGIC,
+            magic: M::STATE_MAGIC,
             state: self.state,
             settings: self.settings,
             simulation: self.simulation.clone(),
@@ -241,7 +261,7 @@ impl Instance {
     }
 
     /// `fmi2SetFMUstate`: back to a saved state, bit for bit.
-    pub fn restore(&mut self, saved: &SavedState) -> CallResult {
+    pub fn restore(&mut self, saved: &SavedState<M>) -> CallResult {
         self.state = saved.state;
         self.settings = saved.settings;
         self.simulation = saved.simulation.clone();

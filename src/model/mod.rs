@@ -1,5 +1,7 @@
-//! The physics, in pure Rust with no FFI: validated parameters, the quarter-car state space,
-//! exact stepping by matrix exponential, and the ISO 8608 road generator.
+//! The physics, in pure Rust with no FFI. The quarter car (QuarterCar.fmu) is the files here:
+//! validated parameters, its state space, exact stepping by matrix exponential, and the ISO 8608
+//! road generator. The vehicle's rigid body (VehicleBody.fmu) is `vehicle_body/`; it shares the
+//! comfort filter, the statistics and the codec.
 
 #![forbid(unsafe_code)]
 
@@ -13,6 +15,7 @@ pub mod road;
 pub mod simulation;
 pub mod statistics;
 pub mod suspension;
+pub mod vehicle_body;
 
 pub use outputs::View;
 pub use parameters::{

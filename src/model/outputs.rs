@@ -222,4 +222,4 @@ pub fn analytic_weighted_rms(rms: &StationaryRms) -> f64 {
     rms.weighted_acceleration
 }
 
-include!(concat!(env!("OUT_DIR"), "/outputs.rs"));
+include!(concat!(env!("OUT_DIR"), "/QuarterCar/outputs.rs"));

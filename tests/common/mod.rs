@@ -3,7 +3,7 @@
 //! wrapper.
 #![allow(dead_code)]
 
-use quartercar::contract;
+use quartercar::contract::quarter_car as contract;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::sync::Mutex;
 

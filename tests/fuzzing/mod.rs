@@ -12,7 +12,8 @@
 
 use crate::common::*;
 use arbitrary::{Arbitrary, Unstructured};
-use quartercar::contract::{self, vr, ValueType};
+use quartercar::contract::quarter_car::{self as contract, vr};
+use quartercar::contract::{ValueType, Variable};
 use quartercar::model::{
     BumpParameters, Coupling, Inputs, RoadParameters, SamplingPlan, Simulation,
     SuspensionParameters,
@@ -53,7 +54,7 @@ fn error_count(fmu: &Fmu) -> usize {
 }
 
 /// The Real variables, in the order [`observe`] reads them.
-fn reals() -> impl Iterator<Item = &'static contract::Variable> {
+fn reals() -> impl Iterator<Item = &'static Variable> {
     contract::VARIABLES
         .iter()
         .filter(|v| v.value_type == ValueType::Real)
@@ -1025,7 +1026,7 @@ fn floor_boundary(text: &str, mut at: usize) -> usize {
 }
 
 /// The contract as in the repository (the GUID placeholder is part of it).
-pub const REAL_CONTRACT: &str = include_str!("../../modelDescription/modelDescription.xml");
+pub const REAL_CONTRACT: &str = include_str!("../../modelDescription/QuarterCar.xml");
 
 /// `build.rs`'s parser and checker, compiled here as they are there.
 #[path = "../../build/contract.rs"]

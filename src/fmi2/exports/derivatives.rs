@@ -1,7 +1,7 @@
 //! Directional derivatives, interpolated inputs and output derivatives.
 
 use crate::fmi2::boundary::{input_slice, output_slice, with_instance};
-use crate::fmi2::instance::Instance;
+use crate::fmi2::component::Component;
 use crate::fmi2::state::Function;
 use crate::fmi2::types::*;
 
@@ -20,7 +20,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     seed: *const fmi2Real,
     sensitivity: *mut fmi2Real,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays.
         let (unknowns, knowns, seed, sensitivity) = unsafe {
             (
@@ -48,7 +48,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays.
         let (vr, order, value) = unsafe {
             (
@@ -75,7 +75,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays.
         let (vr, order, value) = unsafe {
             (

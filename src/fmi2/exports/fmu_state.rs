@@ -1,9 +1,12 @@
-//! FMU state: get, set, free, serialize and deserialize.
+//! FMU state: get, set, free, serialize and deserialize. The exports reach the instance's
+//! model through [`Component`]; the functions generic over the model are below them.
 
 use crate::fmi2::boundary::{
     input_slice, live_saved_state, output_slice, output_value, with_instance,
 };
-use crate::fmi2::instance::{Failure, Instance};
+use crate::fmi2::component::Component;
+use crate::fmi2::instance::{CallResult, Failure, Instance};
+use crate::fmi2::model::Model;
 use crate::fmi2::saved_state::SavedState;
 use crate::fmi2::state::Function;
 use crate::fmi2::types::*;
@@ -12,29 +15,139 @@ use crate::fmi2::types::*;
 ///
 /// # Safety
 /// `state` must be a valid pointer to an `fmi2FMUstate` (checked non-NULL by the caller).
-unsafe fn store_state(state: *mut fmi2FMUstate, saved: SavedState) {
+unsafe fn store_state<M: Model>(state: *mut fmi2FMUstate, saved: SavedState<M>) {
     // SAFETY: `state` is writable; a previous value is reused only if it carries the mark.
     unsafe {
-        match live_saved_state(*state) {
+        match live_saved_state::<M>(*state) {
             Some(existing) => *existing = saved,
             None => *state = Box::into_raw(Box::new(saved)) as fmi2FMUstate,
         }
     }
 }
 
-/// The live saved state behind `state`, or a refusal.
+/// The live saved state of model `M` behind `state`, or a refusal.
 ///
 /// # Safety
 /// As for `live_saved_state`.
-unsafe fn saved_state<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, Failure> {
+unsafe fn saved_state<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a SavedState<M>, Failure> {
     // SAFETY: forwarded contract; the mark is checked first.
-    match unsafe { live_saved_state(state) } {
+    match unsafe { live_saved_state::<M>(state) } {
         // SAFETY: a live state of ours, not freed while the importer holds it.
         Some(pointer) => Ok(unsafe { &*pointer }),
-        None => Err(Failure::error(
-            "the FMU state is NULL or not one made by this FMU (fmi2GetFMUstate or fmi2DeSerializeFMUstate)",
-        )),
+        None => Err(Failure::error(format!(
+            "the FMU state is NULL or not one made by this FMU's {} (fmi2GetFMUstate or fmi2DeSerializeFMUstate)",
+            M::CONTRACT.model_identifier
+        ))),
     }
+}
+
+/// `fmi2GetFMUstate` of an instance of `M`.
+///
+/// # Safety
+/// `state` must point to an `fmi2FMUstate` (NULL or a previous state).
+pub(crate) unsafe fn get<M: Model>(instance: &Instance<M>, state: *mut fmi2FMUstate) -> CallResult {
+    // SAFETY: the importer's writable pointer.
+    let _ = unsafe { output_value(state, "FMUstate")? };
+    // SAFETY: checked non-NULL above.
+    unsafe { store_state(state, instance.save()) };
+    Ok(fmi2Status::fmi2OK)
+}
+
+/// `fmi2SetFMUstate` of an instance of `M`.
+///
+/// # Safety
+/// `state` must be NULL or point to at least 8 readable bytes.
+pub(crate) unsafe fn set<M: Model>(instance: &mut Instance<M>, state: fmi2FMUstate) -> CallResult {
+    // SAFETY: the importer's state pointer, mark-checked.
+    let saved = unsafe { saved_state::<M>(state)? }.clone();
+    instance.restore(&saved)
+}
+
+/// `fmi2FreeFMUstate` of a state of `M`.
+///
+/// # Safety
+/// `state` must point to an `fmi2FMUstate`.
+pub(crate) unsafe fn free<M: Model>(state: *mut fmi2FMUstate) -> CallResult {
+    // SAFETY: the importer's writable pointer.
+    let slot = unsafe { output_value(state, "FMUstate")? };
+    if slot.is_null() {
+        return Ok(fmi2Status::fmi2OK);
+    }
+    // SAFETY: the importer's state pointer, mark-checked.
+    match unsafe { live_saved_state::<M>(*slot) } {
+        // SAFETY: a live state of ours: the mark is cleared before its box is dropped.
+        Some(pointer) => unsafe {
+            (*pointer).magic = 0;
+            drop(Box::from_raw(pointer));
+        },
+        None => {
+            return Err(Failure::error(
+                "the FMU state to free is not one made by this FMU",
+            ))
+        }
+    }
+    *slot = std::ptr::null_mut();
+    Ok(fmi2Status::fmi2OK)
+}
+
+/// `fmi2SerializedFMUstateSize` of a state of `M`.
+///
+/// # Safety
+/// `state` must be a saved state; `size` writable.
+pub(crate) unsafe fn serialized_size<M: Model>(
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> CallResult {
+    // SAFETY: the importer's pointers, checked.
+    let (saved, size) = unsafe { (saved_state::<M>(state)?, output_value(size, "size")?) };
+    *size = saved.serialize().len();
+    Ok(fmi2Status::fmi2OK)
+}
+
+/// `fmi2SerializeFMUstate` of a state of `M`.
+///
+/// # Safety
+/// `state` must be a saved state; `bytes` must hold `size` bytes.
+pub(crate) unsafe fn serialize<M: Model>(
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> CallResult {
+    // SAFETY: the importer's state pointer, mark-checked.
+    let serialized = unsafe { saved_state::<M>(state)? }.serialize();
+    if size < serialized.len() {
+        return Err(Failure::error(format!(
+            "size = {size} refused: the state needs {} bytes (fmi2SerializedFMUstateSize)",
+            serialized.len()
+        )));
+    }
+    // SAFETY: the importer's buffer of `size` bytes.
+    let out = unsafe { output_slice(bytes as *mut u8, serialized.len(), "serializedState")? };
+    out.copy_from_slice(&serialized);
+    Ok(fmi2Status::fmi2OK)
+}
+
+/// `fmi2DeSerializeFMUstate` into a state of `M`.
+///
+/// # Safety
+/// `bytes` must hold `size` bytes; `state` must point to an `fmi2FMUstate`.
+pub(crate) unsafe fn deserialize<M: Model>(
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> CallResult {
+    // SAFETY: the importer's buffer and writable state pointer.
+    let (input, _) = unsafe {
+        (
+            input_slice(bytes as *const u8, size, "serializedState")?,
+            output_value(state, "FMUstate")?,
+        )
+    };
+    let saved = SavedState::<M>::deserialize(input)
+        .map_err(|e| Failure::error(format!("{e}; nothing changed")))?;
+    // SAFETY: checked non-NULL above.
+    unsafe { store_state(state, saved) };
+    Ok(fmi2Status::fmi2OK)
 }
 
 /// `fmi2GetFMUstate`: saves everything that determines the future.
@@ -43,13 +156,8 @@ unsafe fn saved_state<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, Failure
 /// `state` must point to an `fmi2FMUstate` (NULL or a previous state).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    let body = |instance: &mut Instance| {
-        // SAFETY: the importer's writable pointer.
-        let _ = unsafe { output_value(state, "FMUstate")? };
-        // SAFETY: checked non-NULL above.
-        unsafe { store_state(state, instance.save()) };
-        Ok(fmi2Status::fmi2OK)
-    };
+    // SAFETY: forwarded contract.
+    let body = |instance: &mut dyn Component| unsafe { instance.get_fmu_state(state) };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::GetFMUstate, body) }
 }
@@ -60,11 +168,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
 /// `state` must be a state from `fmi2GetFMUstate` or `fmi2DeSerializeFMUstate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    let body = |instance: &mut Instance| {
-        // SAFETY: the importer's state pointer, mark-checked.
-        let saved = unsafe { saved_state(state)? }.clone();
-        instance.restore(&saved)
-    };
+    // SAFETY: forwarded contract.
+    let body = |instance: &mut dyn Component| unsafe { instance.set_fmu_state(state) };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::SetFMUstate, body) }
 }
@@ -78,28 +183,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| {
-        // SAFETY: the importer's writable pointer.
-        let slot = unsafe { output_value(state, "FMUstate")? };
-        if slot.is_null() {
-            return Ok(fmi2Status::fmi2OK);
-        }
-        // SAFETY: the importer's state pointer, mark-checked.
-        match unsafe { live_saved_state(*slot) } {
-            // SAFETY: a live state of ours: the mark is cleared before its box is dropped.
-            Some(pointer) => unsafe {
-                (*pointer).magic = 0;
-                drop(Box::from_raw(pointer));
-            },
-            None => {
-                return Err(Failure::error(
-                    "the FMU state to free is not one made by this FMU",
-                ))
-            }
-        }
-        *slot = std::ptr::null_mut();
-        Ok(fmi2Status::fmi2OK)
-    };
+    // SAFETY: forwarded contract.
+    let body = |instance: &mut dyn Component| unsafe { instance.free_fmu_state(state) };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::FreeFMUstate, body) }
 }
@@ -114,12 +199,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| {
-        // SAFETY: the importer's pointers, checked.
-        let (saved, size) = unsafe { (saved_state(state)?, output_value(size, "size")?) };
-        *size = saved.serialize().len();
-        Ok(fmi2Status::fmi2OK)
-    };
+    // SAFETY: forwarded contract.
+    let body = |instance: &mut dyn Component| unsafe { instance.serialized_size(state, size) };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::SerializedFMUstateSize, body) }
 }
@@ -135,20 +216,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| {
-        // SAFETY: the importer's state pointer, mark-checked.
-        let serialized = unsafe { saved_state(state)? }.serialize();
-        if size < serialized.len() {
-            return Err(Failure::error(format!(
-                "size = {size} refused: the state needs {} bytes (fmi2SerializedFMUstateSize)",
-                serialized.len()
-            )));
-        }
-        // SAFETY: the importer's buffer of `size` bytes.
-        let out = unsafe { output_slice(bytes as *mut u8, serialized.len(), "serializedState")? };
-        out.copy_from_slice(&serialized);
-        Ok(fmi2Status::fmi2OK)
-    };
+    // SAFETY: forwarded contract.
+    let body = |instance: &mut dyn Component| unsafe { instance.serialize(state, bytes, size) };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::SerializeFMUstate, body) }
 }
@@ -165,20 +234,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| {
-        // SAFETY: the importer's buffer and writable state pointer.
-        let (input, _) = unsafe {
-            (
-                input_slice(bytes as *const u8, size, "serializedState")?,
-                output_value(state, "FMUstate")?,
-            )
-        };
-        let saved = SavedState::deserialize(input)
-            .map_err(|e| Failure::error(format!("{e}; nothing changed")))?;
-        // SAFETY: checked non-NULL above.
-        unsafe { store_state(state, saved) };
-        Ok(fmi2Status::fmi2OK)
-    };
+    // SAFETY: forwarded contract.
+    let body = |instance: &mut dyn Component| unsafe { instance.deserialize(bytes, size, state) };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::DeSerializeFMUstate, body) }
 }

@@ -3,7 +3,7 @@
 //! here; values, FMU state and derivatives in the submodules.
 
 mod derivatives;
-mod fmu_state;
+pub(crate) mod fmu_state;
 mod values;
 
 pub use derivatives::*;
@@ -11,11 +11,14 @@ pub use fmu_state::*;
 pub use values::*;
 
 use super::boundary::{input_slice, live_instance, output_value, with_instance};
+use super::component::Component;
 use super::instance::{Failure, Instance};
 use super::logging::{log_to, sanitize, Category, Logger};
+use super::model::Model;
+use super::quarter_car::QuarterCar;
 use super::state::Function;
 use super::types::*;
-use crate::contract::{self};
+use super::vehicle_body::VehicleBody;
 use std::ffi::CStr;
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -46,8 +49,20 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// `fmi2Instantiate`: NULL (with a logged reason) for a wrong GUID, a wrong `fmuType`, or
-/// missing arguments.
+/// A new instance of model `M`, as the importer's opaque pointer.
+fn instantiate<M: Model>(logger: Logger, name: &str) -> fmi2Component {
+    let instance = Box::new(Instance::<M>::new(logger));
+    instance.info(&format!(
+        "fmi2Instantiate: instance {name} of {} {} created",
+        M::CONTRACT.model_identifier,
+        M::CONTRACT.guid
+    ));
+    Box::into_raw(instance) as fmi2Component
+}
+
+/// `fmi2Instantiate`: an instance of the model whose GUID the importer passes (this library
+/// serves QuarterCar and VehicleBody); NULL, with a logged reason, for another GUID, a wrong
+/// `fmuType`, or missing arguments.
 ///
 /// # Safety
 /// Pointer arguments must be NULL or valid as FMI 2.0 describes them.
@@ -88,36 +103,37 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return early_error(
                 &name,
                 &format!(
-                    "fmi2Instantiate: fmuType = {fmu_type} refused: QuarterCar is a Co-Simulation FMU only (fmi2CoSimulation = 1)"
+                    "fmi2Instantiate: fmuType = {fmu_type} refused: this is a Co-Simulation FMU only (fmi2CoSimulation = 1)"
                 ),
             );
         }
         // SAFETY: as above.
-        match unsafe { string_argument(fmu_guid, "fmuGUID") } {
-            Ok(guid) if guid == contract::GUID => {}
-            Ok(guid) => {
-                return early_error(
-                    &name,
-                    &format!(
-                        "fmi2Instantiate: fmuGUID {guid} does not match this binary's {}: the modelDescription.xml is from another build",
-                        contract::GUID
-                    ),
-                )
-            }
+        let guid = match unsafe { string_argument(fmu_guid, "fmuGUID") } {
+            Ok(guid) => guid,
             Err(e) => return early_error(&name, &format!("fmi2Instantiate: {e}")),
+        };
+        let logger = || {
+            Logger::new(
+                functions.logger,
+                functions.component_environment,
+                &name,
+                logging_on != FMI2_FALSE,
+            )
+        };
+        if guid == QuarterCar::CONTRACT.guid {
+            instantiate::<QuarterCar>(logger(), &name)
+        } else if guid == VehicleBody::CONTRACT.guid {
+            instantiate::<VehicleBody>(logger(), &name)
+        } else {
+            early_error(
+                &name,
+                &format!(
+                    "fmi2Instantiate: fmuGUID {guid} does not match this binary's (QuarterCar {}, VehicleBody {}): the modelDescription.xml is from another build",
+                    QuarterCar::CONTRACT.guid,
+                    VehicleBody::CONTRACT.guid
+                ),
+            )
         }
-        let logger = Logger::new(
-            functions.logger,
-            functions.component_environment,
-            &name,
-            logging_on != FMI2_FALSE,
-        );
-        let instance = Box::new(Instance::new(logger));
-        instance.info(&format!(
-            "fmi2Instantiate: instance {name} of QuarterCar {} created",
-            contract::GUID
-        ));
-        Box::into_raw(instance) as fmi2Component
     }));
     outcome.unwrap_or(std::ptr::null_mut())
 }
@@ -136,7 +152,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
             // checking it reads memory already freed (the allocator may have reused it). The
             // standard forbids such calls; this only makes the common mistake fail loudly.
             unsafe {
-                (*pointer).magic = 0;
+                (*pointer).clear_mark();
                 drop(Box::from_raw(pointer));
             }
         }
@@ -154,7 +170,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     n_categories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's array of n_categories strings.
         let pointers = unsafe { input_slice(categories, n_categories, "categories")? };
         let mut names = Vec::with_capacity(pointers.len());
@@ -163,7 +179,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             names.push(unsafe { string_argument(pointer, "a category") }.map_err(Failure::error)?);
         }
         instance
-            .logger
+            .logger()
             .set_debug_logging(logging_on != FMI2_FALSE, &names)
             .map_err(Failure::error)?;
         Ok(fmi2Status::fmi2OK)
@@ -185,7 +201,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
         instance.setup_experiment(start_time, stop)
     };
@@ -199,7 +215,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    let body = Instance::enter_initialization_mode;
+    let body = |instance: &mut dyn Component| instance.enter_initialization_mode();
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::EnterInitializationMode, body) }
 }
@@ -210,7 +226,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    let body = Instance::exit_initialization_mode;
+    let body = |instance: &mut dyn Component| instance.exit_initialization_mode();
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::ExitInitializationMode, body) }
 }
@@ -221,7 +237,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    let body = Instance::terminate;
+    let body = |instance: &mut dyn Component| instance.terminate();
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::Terminate, body) }
 }
@@ -232,7 +248,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    let body = Instance::reset;
+    let body = |instance: &mut dyn Component| instance.reset();
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::Reset, body) }
 }
@@ -248,7 +264,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     communication_step_size: fmi2Real,
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         instance.do_step(current_communication_point, communication_step_size)
     };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
@@ -261,7 +277,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    let body = |_: &mut Instance| Ok(fmi2Status::fmi2OK);
+    let body = |_: &mut dyn Component| Ok(fmi2Status::fmi2OK);
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::CancelStep, body) }
 }
@@ -276,7 +292,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| {
+    let body = |_: &mut dyn Component| {
         // SAFETY: the importer's writable value.
         let _ = unsafe { output_value(value, "value")? };
         Err(Failure::discard(format!(
@@ -297,7 +313,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's writable value.
         let value = unsafe { output_value(value, "value")? };
         if kind == FMI2_LAST_SUCCESSFUL_TIME {
@@ -323,7 +339,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| {
+    let body = |_: &mut dyn Component| {
         // SAFETY: the importer's writable value.
         let _ = unsafe { output_value(value, "value")? };
         Err(Failure::discard(format!(
@@ -344,7 +360,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| {
+    let body = |_: &mut dyn Component| {
         // SAFETY: the importer's writable value.
         let value = unsafe { output_value(value, "value")? };
         if kind == FMI2_TERMINATED {
@@ -370,7 +386,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    let body = |_: &mut Instance| {
+    let body = |_: &mut dyn Component| {
         // SAFETY: the importer's writable value.
         let _ = unsafe { output_value(value, "value")? };
         Err(Failure::discard(format!(

@@ -2,7 +2,7 @@
 
 use crate::contract::ValueType;
 use crate::fmi2::boundary::{input_slice, output_slice, with_instance};
-use crate::fmi2::instance::Instance;
+use crate::fmi2::component::Component;
 use crate::fmi2::state::Function;
 use crate::fmi2::types::*;
 
@@ -17,7 +17,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, value) = unsafe {
             (
@@ -42,7 +42,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, value) = unsafe {
             (
@@ -67,7 +67,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, _) = unsafe {
             (
@@ -92,7 +92,7 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, _) = unsafe {
             (
@@ -117,7 +117,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, value) = unsafe {
             (
@@ -142,7 +142,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, value) = unsafe {
             (
@@ -167,7 +167,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, _) = unsafe {
             (
@@ -192,7 +192,7 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    let body = |instance: &mut Instance| {
+    let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
         let (vr, _) = unsafe {
             (

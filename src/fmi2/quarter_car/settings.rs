@@ -1,7 +1,9 @@
 //! The values an importer sets (parameters and inputs), mapped from value references onto the
 //! model's parameter types, with the refusal rules of each variable.
 
-use crate::contract::{vr, Causality, Start, Variable, VARIABLES};
+use crate::contract::quarter_car::{vr, CONTRACT, VARIABLES};
+use crate::contract::{Causality, Variable};
+use crate::fmi2::model::{with_start_values, ModelSettings};
 use crate::model::parameters::{
     require_at_least, require_finite, require_non_negative, require_speed,
 };
@@ -49,7 +51,7 @@ pub struct Settings {
 impl Default for Settings {
     /// The contract's start values.
     fn default() -> Self {
-        let mut settings = Settings {
+        let settings = Settings {
             suspension: SuspensionParameters::PAPER,
             road_source: 0,
             body_source: 0,
@@ -66,24 +68,12 @@ impl Default for Settings {
             top_velocity_m_per_s: 0.0,
             actuator_force_n: 0.0,
         };
-        for variable in VARIABLES {
-            match variable.start {
-                Some(Start::Real(value)) => {
-                    settings.set_real(variable.value_reference, value);
-                }
-                Some(Start::Integer(value)) => {
-                    settings.set_integer(variable.value_reference, value);
-                }
-                _ => {}
-            }
-        }
-        settings
+        with_start_values(settings, &CONTRACT)
     }
 }
 
-impl Settings {
-    /// The settable or calculated Real `value_reference`, if it is one.
-    pub fn real(&self, value_reference: u32) -> Option<f64> {
+impl ModelSettings for Settings {
+    fn real(&self, value_reference: u32) -> Option<f64> {
         match value_reference {
             vr::ROAD_GQ => return Some(self.road().gq_m3()),
             vr::TIRE_STATIC_LOAD => return Some(self.suspension.static_tire_load_n()),
@@ -94,14 +84,12 @@ impl Settings {
         copy.real_slot(value_reference).map(|v| *v)
     }
 
-    /// The settable Integer `value_reference`, if it is one.
-    pub fn integer(&self, value_reference: u32) -> Option<i32> {
+    fn integer(&self, value_reference: u32) -> Option<i32> {
         let mut copy = *self;
         copy.integer_slot(value_reference).map(|v| *v)
     }
 
-    /// Stores a Real without checking it; false if it is not a settable Real.
-    pub fn set_real(&mut self, value_reference: u32, value: f64) -> bool {
+    fn set_real(&mut self, value_reference: u32, value: f64) -> bool {
         match self.real_slot(value_reference) {
             Some(slot) => {
                 *slot = value;
@@ -111,8 +99,7 @@ impl Settings {
         }
     }
 
-    /// Stores an Integer without checking it; false if it is not a settable Integer.
-    pub fn set_integer(&mut self, value_reference: u32, value: i32) -> bool {
+    fn set_integer(&mut self, value_reference: u32, value: i32) -> bool {
         match self.integer_slot(value_reference) {
             Some(slot) => {
                 *slot = value;
@@ -122,44 +109,8 @@ impl Settings {
         }
     }
 
-    /// The road parameters in effect (class from `road.class` and `road.GqCustom`).
-    pub fn road(&self) -> RoadParameters {
-        RoadParameters {
-            class: RoadClass::from_selector(self.road_class, self.road_gq_custom_m3)
-                .unwrap_or(RoadClass::Iso(2)),
-            ..self.road
-        }
-    }
-
-    /// The road source in effect (the external road takes `zg` or `road.velocity`).
-    pub fn road_source(&self) -> RoadSource {
-        if self.road_source == 2 {
-            RoadSource::Generated
-        } else {
-            RoadSource::External
-        }
-    }
-
-    /// How the quarter car couples: `road.velocity` or `zg`, its own body or an external one.
-    pub fn coupling(&self) -> Coupling {
-        Coupling {
-            road_velocity_input: self.road_source == 3,
-            external_body: self.body_source == 2,
-        }
-    }
-
-    /// The inputs as set, held.
-    pub fn inputs(&self) -> Inputs {
-        Inputs {
-            zg_m: Ramp::held(self.zg_m),
-            road_velocity_m_per_s: Ramp::held(self.road_velocity_m_per_s),
-            top_velocity_m_per_s: Ramp::held(self.top_velocity_m_per_s),
-            actuator_force_n: Ramp::held(self.actuator_force_n),
-        }
-    }
-
     /// Every value in its own domain (what a single `fmi2Set*` may refuse).
-    pub fn validate_values(&self) -> Result<(), ParameterError> {
+    fn validate_values(&self) -> Result<(), ParameterError> {
         self.suspension.validate()?;
         if !(1..=3).contains(&self.road_source) {
             return Err(integer_refusal(
@@ -194,18 +145,65 @@ impl Settings {
         require_finite("stats.start", self.stats_start_s)?;
         require_non_negative("suspension.travelLimit", self.travel_limit_m)?;
         for input in VARIABLES.iter().filter(|v| v.causality == Causality::Input) {
-            check_input(input, self.real(input.value_reference).unwrap_or(f64::NAN))?;
+            Self::check_input(input, self.real(input.value_reference).unwrap_or(f64::NAN))?;
         }
         Ok(())
     }
 
     /// Everything, including the checks across values (done at fmi2ExitInitializationMode).
-    pub fn validate_all(&self) -> Result<(), ParameterError> {
+    fn validate_all(&self) -> Result<(), ParameterError> {
         self.validate_values()?;
         if self.road_source() == RoadSource::Generated {
             self.road().validate_rebuild_length()?;
         }
         Ok(())
+    }
+
+    /// The rules of an input (a Real): `speed` from 0 to 1000 m/s, every other one finite.
+    fn check_input(input: &Variable, value: f64) -> Result<(), ParameterError> {
+        if input.value_reference == vr::SPEED {
+            require_speed(value)
+        } else {
+            require_finite(input.name, value)
+        }
+    }
+}
+
+impl Settings {
+    /// The road parameters in effect (class from `road.class` and `road.GqCustom`).
+    pub fn road(&self) -> RoadParameters {
+        RoadParameters {
+            class: RoadClass::from_selector(self.road_class, self.road_gq_custom_m3)
+                .unwrap_or(RoadClass::Iso(2)),
+            ..self.road
+        }
+    }
+
+    /// The road source in effect (the external road takes `zg` or `road.velocity`).
+    pub fn road_source(&self) -> RoadSource {
+        if self.road_source == 2 {
+            RoadSource::Generated
+        } else {
+            RoadSource::External
+        }
+    }
+
+    /// How the quarter car couples: `road.velocity` or `zg`, its own body or an external one.
+    pub fn coupling(&self) -> Coupling {
+        Coupling {
+            road_velocity_input: self.road_source == 3,
+            external_body: self.body_source == 2,
+        }
+    }
+
+    /// The inputs as set, held.
+    pub fn inputs(&self) -> Inputs {
+        Inputs {
+            zg_m: Ramp::held(self.zg_m),
+            road_velocity_m_per_s: Ramp::held(self.road_velocity_m_per_s),
+            top_velocity_m_per_s: Ramp::held(self.top_velocity_m_per_s),
+            actuator_force_n: Ramp::held(self.actuator_force_n),
+        }
     }
 
     /// Where and how the statistics are sampled.
@@ -246,16 +244,7 @@ impl Settings {
 }
 
 // `real_slot` and `integer_slot`: value reference to field, from the contract's `field`s.
-include!(concat!(env!("OUT_DIR"), "/settings.rs"));
-
-/// The rules of an input (a Real): `speed` from 0 to 1000 m/s, every other one finite.
-pub fn check_input(input: &Variable, value: f64) -> Result<(), ParameterError> {
-    if input.value_reference == vr::SPEED {
-        require_speed(value)
-    } else {
-        require_finite(input.name, value)
-    }
-}
+include!(concat!(env!("OUT_DIR"), "/QuarterCar/settings.rs"));
 
 fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> ParameterError {
     ParameterError {
@@ -268,7 +257,7 @@ fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> Paramet
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::contract::{Causality, ValueType};
+    use crate::contract::ValueType;
 
     #[test]
     fn every_parameter_and_input_has_a_slot_and_calculated_parameters_a_value() {

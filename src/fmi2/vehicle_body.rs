@@ -1,0 +1,292 @@
+//! VehicleBody bound to the FMI layer: its settings and how each call of the layer reaches the
+//! body's physics in `src/model/vehicle_body/`.
+
+use super::instance::Failure;
+use super::model::{with_start_values, InputDerivatives, Model, ModelSettings, Source};
+use crate::contract::vehicle_body::{self as contract, vr, Quantity};
+use crate::contract::{Contract, Variable};
+use crate::model::codec::{Reader, Writer};
+use crate::model::comfort::WkFilter;
+use crate::model::parameters::{require_at_least, require_finite};
+use crate::model::vehicle_body::{seed_view, BodyParameters, BodySimulation, CORNERS};
+use crate::model::{ParameterError, Ramp};
+
+/// The rigid body of the 7-DOF vehicle, as an FMU.
+#[derive(Debug)]
+pub enum VehicleBody {}
+
+/// Every settable value of one instance, as last accepted.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// `mass`, `inertia.*`, `cg.toFrontAxle`, `wheelbase`, `track.*`, `seat.*`.
+    pub body: BodyParameters,
+    /// `stats.interval`, s.
+    pub stats_interval_s: f64,
+    /// `stats.start`, s.
+    pub stats_start_s: f64,
+    /// Input `frontLeft.force`, N.
+    pub front_left_force_n: f64,
+    /// Input `frontRight.force`, N.
+    pub front_right_force_n: f64,
+    /// Input `rearLeft.force`, N.
+    pub rear_left_force_n: f64,
+    /// Input `rearRight.force`, N.
+    pub rear_right_force_n: f64,
+}
+
+impl Default for Settings {
+    /// The contract's start values.
+    fn default() -> Self {
+        let settings = Settings {
+            body: BodyParameters::PAPER,
+            stats_interval_s: 0.0,
+            stats_start_s: 0.0,
+            front_left_force_n: 0.0,
+            front_right_force_n: 0.0,
+            rear_left_force_n: 0.0,
+            rear_right_force_n: 0.0,
+        };
+        with_start_values(settings, &contract::CONTRACT)
+    }
+}
+
+impl Settings {
+    /// The corner forces as set, N.
+    pub fn forces_n(&self) -> [f64; CORNERS] {
+        [
+            self.front_left_force_n,
+            self.front_right_force_n,
+            self.rear_left_force_n,
+            self.rear_right_force_n,
+        ]
+    }
+
+    /// The corner forces over the next step, with the derivatives set for them.
+    fn forces(&self, derivatives: &InputDerivatives) -> [Ramp; CORNERS] {
+        let values = self.forces_n();
+        std::array::from_fn(|i| Ramp {
+            value: values[i],
+            rate: derivatives[i][0],
+            acceleration: derivatives[i][1],
+        })
+    }
+}
+
+impl ModelSettings for Settings {
+    fn real(&self, value_reference: u32) -> Option<f64> {
+        match value_reference {
+            vr::SPRUNG_MASS_FRONT => return Some(self.body.front_corner_mass_kg()),
+            vr::SPRUNG_MASS_REAR => return Some(self.body.rear_corner_mass_kg()),
+            _ => {}
+        }
+        let mut copy = *self;
+        copy.real_slot(value_reference).map(|v| *v)
+    }
+
+    fn integer(&self, value_reference: u32) -> Option<i32> {
+        let mut copy = *self;
+        copy.integer_slot(value_reference).map(|v| *v)
+    }
+
+    fn set_real(&mut self, value_reference: u32, value: f64) -> bool {
+        self.real_slot(value_reference)
+            .map(|slot| *slot = value)
+            .is_some()
+    }
+
+    fn set_integer(&mut self, value_reference: u32, value: i32) -> bool {
+        self.integer_slot(value_reference)
+            .map(|slot| *slot = value)
+            .is_some()
+    }
+
+    fn validate_values(&self) -> Result<(), ParameterError> {
+        self.body.validate()?;
+        require_at_least(
+            "stats.interval",
+            self.stats_interval_s,
+            1e-6,
+            "a microsecond; shorter intervals would take millions of samples a second",
+        )?;
+        require_finite("stats.start", self.stats_start_s)?;
+        for input in contract::VARIABLES
+            .iter()
+            .filter(|v| v.causality == crate::contract::Causality::Input)
+        {
+            Self::check_input(input, self.real(input.value_reference).unwrap_or(f64::NAN))?;
+        }
+        Ok(())
+    }
+
+    /// Every input (a corner force) is finite.
+    fn check_input(input: &Variable, value: f64) -> Result<(), ParameterError> {
+        require_finite(input.name, value)
+    }
+}
+
+// `real_slot` and `integer_slot`: value reference to field, from the contract's `field`s.
+include!(concat!(env!("OUT_DIR"), "/VehicleBody/settings.rs"));
+
+impl Model for VehicleBody {
+    const CONTRACT: &'static Contract = &contract::CONTRACT;
+    const INSTANCE_MAGIC: u64 = 0x5642_4f44_464d_5532;
+    const STATE_MAGIC: u64 = 0x5642_4f44_5354_4154;
+    const SERIAL_MAGIC: &'static [u8; 8] = b"VBODSTAT";
+    const SERIAL_FORMAT_VERSION: u32 = 1;
+    /// In the order of [`Settings::forces_n`].
+    const INTERPOLATED_INPUTS: &'static [u32] = &[
+        vr::FRONT_LEFT_FORCE,
+        vr::FRONT_RIGHT_FORCE,
+        vr::REAR_LEFT_FORCE,
+        vr::REAR_RIGHT_FORCE,
+    ];
+
+    type Settings = Settings;
+    type Simulation = BodySimulation;
+    type Cache = ();
+    type Events = ();
+
+    fn build(settings: &Settings, start_s: f64) -> BodySimulation {
+        let plan = BodySimulation::plan(settings.stats_start_s, settings.stats_interval_s);
+        BodySimulation::new(settings.body, plan, start_s, &settings.forces_n())
+    }
+
+    fn changes_initial_state(old: &Settings, new: &Settings) -> bool {
+        // A comfort sample due at the start takes the forces then.
+        old.forces_n() != new.forces_n()
+    }
+
+    fn retune(_: &mut BodySimulation, _: &Settings, _: &Settings) {
+        // Every parameter is fixed.
+    }
+
+    fn initialized(_: &Settings, time_s: f64) -> (String, Option<&'static str>) {
+        (
+            format!("initialized at t = {time_s} s in static equilibrium"),
+            None,
+        )
+    }
+
+    #[inline]
+    fn step(
+        simulation: &mut BodySimulation,
+        settings: &Settings,
+        step_s: f64,
+        derivatives: &InputDerivatives,
+    ) {
+        simulation.step(step_s, &settings.forces(derivatives));
+    }
+
+    fn warnings(_: (), _: &Settings) -> Vec<String> {
+        Vec::new()
+    }
+
+    fn source(value_reference: u32) -> Source {
+        match contract::quantity(value_reference) {
+            Some(_) => Source::Simulation,
+            None => Source::Settings,
+        }
+    }
+
+    #[inline]
+    fn state_outputs(
+        simulation: &BodySimulation,
+        settings: &Settings,
+        value_references: &[u32],
+        values: &mut [f64],
+    ) -> bool {
+        let view = simulation.view(&settings.forces_n());
+        for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
+            match contract::quantity(value_reference) {
+                Some(Quantity::State(signal)) => {
+                    *value = signal.of(&view);
+                    if !value.is_finite() {
+                        return false;
+                    }
+                }
+                _ => return false,
+            }
+        }
+        true
+    }
+
+    fn simulated_real(
+        simulation: &BodySimulation,
+        settings: &Settings,
+        value_reference: u32,
+    ) -> f64 {
+        match contract::quantity(value_reference) {
+            Some(Quantity::State(signal)) => signal.of(&simulation.view(&settings.forces_n())),
+            Some(Quantity::SampledReal(sampled)) => sampled.of(simulation.statistics()),
+            _ => f64::NAN,
+        }
+    }
+
+    fn simulated_integer(simulation: &BodySimulation, value_reference: u32) -> i32 {
+        match contract::quantity(value_reference) {
+            Some(Quantity::SampledInteger(sampled)) => sampled.of(simulation.statistics()),
+            _ => 0,
+        }
+    }
+
+    fn derived_real(_: &mut (), _: &Settings, _: u32) -> f64 {
+        // No output of VehicleBody is of the parameters alone.
+        f64::NAN
+    }
+
+    fn output_derivatives(
+        simulation: &BodySimulation,
+        settings: &Settings,
+        derivatives: &InputDerivatives,
+        value_references: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) {
+        let (first, second) = simulation.derivative_views(&settings.forces(derivatives));
+        for ((&value_reference, &order), value) in
+            value_references.iter().zip(orders).zip(values.iter_mut())
+        {
+            let view = if order == 1 { &first } else { &second };
+            // The comfort statistics change only at samples: zero between them.
+            *value = match contract::quantity(value_reference) {
+                Some(Quantity::State(signal)) => signal.of(view),
+                _ => 0.0,
+            };
+        }
+    }
+
+    fn directional_derivative(
+        settings: &Settings,
+        _initializing: bool,
+        knowns: &[u32],
+        seed: &[f64],
+        unknowns: &[u32],
+        sensitivity: &mut [f64],
+    ) -> Result<(), Failure> {
+        // Only the accelerations feed through the forces, alike in every mode: the states
+        // start at rest whatever the forces.
+        let mut seed_n = [0.0; CORNERS];
+        for (&known, &direction) in knowns.iter().zip(seed) {
+            if let Some(corner) = Self::INTERPOLATED_INPUTS.iter().position(|&i| i == known) {
+                seed_n[corner] += direction;
+            }
+        }
+        let wk = WkFilter::iso_2631();
+        let view = seed_view(&settings.body, &wk, &seed_n);
+        for (&unknown, out) in unknowns.iter().zip(sensitivity.iter_mut()) {
+            *out = match contract::quantity(unknown) {
+                Some(Quantity::State(signal)) => signal.of(&view),
+                _ => 0.0,
+            };
+        }
+        Ok(())
+    }
+
+    fn encode(simulation: &BodySimulation, w: &mut Writer) {
+        simulation.encode(w);
+    }
+
+    fn decode(simulation: &mut BodySimulation, r: &mut Reader) -> Result<(), String> {
+        simulation.decode(r)
+    }
+}

@@ -1,0 +1,373 @@
+//! The vehicle's sprung body as a rigid body: heave, pitch and roll about the centre of
+//! gravity (small angles, linear), driven by the dynamic forces of its four struts. With four
+//! QuarterCar corners (`body.source` = 2) it makes the seven-degree-of-freedom vehicle the
+//! paper names but did not build.
+//!
+//! Axes: x forward of the centre of gravity, y to the left, z up. A point's vertical
+//! displacement is `heave + x pitch + y roll` (pitch nose up, roll left side up). States are
+//! deviations from static equilibrium: the forces are the struts' dynamic forces, gravity and
+//! the static loads excluded.
+//!
+//! The principal axes are taken through the centre of gravity, so the mass matrix is diagonal
+//! and each degree of freedom is a double integrator of its generalized force. With forces
+//! that are polynomials of degree 2 over a step (held, or ramped by their derivatives), the
+//! motion is a polynomial: the step is exact in closed form. The seat's ISO 2631-1 Wk filter
+//! is driven by the seat acceleration, itself such a polynomial, and is stepped exactly by the
+//! exponential of the filter augmented with the polynomial's chain.
+
+pub mod outputs;
+
+use super::codec::{Reader, Writer};
+use super::comfort::{WkFilter, WK_STATES};
+use super::parameters::{require_between, require_finite, require_positive, ParameterError};
+use super::simulation::Ramp;
+use super::statistics::{Events, Sample, SamplingPlan, Statistics};
+use nalgebra::{SMatrix, SVector};
+
+pub use outputs::View;
+
+/// The four corners, in the order of the contract's `frontLeft`, `frontRight`, `rearLeft`,
+/// `rearRight`.
+pub const CORNERS: usize = 4;
+
+/// Heave, pitch, roll.
+pub const DEGREES_OF_FREEDOM: usize = 3;
+
+/// The Wk filter augmented with the seat acceleration's chain `[a, a', a'']`.
+const AUGMENTED: usize = WK_STATES + 3;
+
+/// How many step lengths' transition matrices are kept.
+const CACHED_LENGTHS: usize = 4;
+
+/// A generalized vector: heave (m, N, ...), pitch (rad, N.m, ...), roll (rad, N.m, ...).
+pub type Generalized = [f64; DEGREES_OF_FREEDOM];
+
+/// The body's parameters (the contract's names in refusals).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyParameters {
+    /// `mass`, kg.
+    pub mass_kg: f64,
+    /// `inertia.pitch`, kg m².
+    pub pitch_inertia_kg_m2: f64,
+    /// `inertia.roll`, kg m².
+    pub roll_inertia_kg_m2: f64,
+    /// `cg.toFrontAxle` (a), m.
+    pub cg_to_front_axle_m: f64,
+    /// `wheelbase` (L), m.
+    pub wheelbase_m: f64,
+    /// `track.front`, m.
+    pub front_track_m: f64,
+    /// `track.rear`, m.
+    pub rear_track_m: f64,
+    /// `seat.x`, m.
+    pub seat_x_m: f64,
+    /// `seat.y`, m.
+    pub seat_y_m: f64,
+}
+
+impl BodyParameters {
+    /// The paper's vehicle, fully loaded (the contract's start values).
+    pub const PAPER: Self = Self {
+        mass_kg: 1450.0,
+        pitch_inertia_kg_m2: 1761.75,
+        roll_inertia_kg_m2: 600.0,
+        cg_to_front_axle_m: 0.9,
+        wheelbase_m: 2.25,
+        front_track_m: 1.32,
+        rear_track_m: 1.37,
+        seat_x_m: 0.0,
+        seat_y_m: 0.0,
+    };
+
+    /// Every parameter in its domain.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        require_positive("mass", self.mass_kg)?;
+        require_positive("inertia.pitch", self.pitch_inertia_kg_m2)?;
+        require_positive("inertia.roll", self.roll_inertia_kg_m2)?;
+        require_positive("wheelbase", self.wheelbase_m)?;
+        require_between(
+            "cg.toFrontAxle",
+            self.cg_to_front_axle_m,
+            (0.0, self.wheelbase_m),
+            "the centre of gravity lies between the axles (0 to wheelbase)",
+        )?;
+        require_positive("track.front", self.front_track_m)?;
+        require_positive("track.rear", self.rear_track_m)?;
+        require_finite("seat.x", self.seat_x_m)?;
+        require_finite("seat.y", self.seat_y_m)
+    }
+
+    /// Where each strut meets the body, `(x, y)` from the centre of gravity, m.
+    pub fn corner_positions(&self) -> [(f64, f64); CORNERS] {
+        let front = self.cg_to_front_axle_m;
+        let rear = front - self.wheelbase_m;
+        let (half_front, half_rear) = (0.5 * self.front_track_m, 0.5 * self.rear_track_m);
+        [
+            (front, half_front),
+            (front, -half_front),
+            (rear, half_rear),
+            (rear, -half_rear),
+        ]
+    }
+
+    /// The row that gives a point's vertical motion from the generalized one: `[1, x, y]`.
+    pub fn point_row((x, y): (f64, f64)) -> Generalized {
+        [1.0, x, y]
+    }
+
+    /// The seat's row.
+    pub fn seat_row(&self) -> Generalized {
+        Self::point_row((self.seat_x_m, self.seat_y_m))
+    }
+
+    /// The generalized accelerations (heave m/s², pitch and roll rad/s²) of upward corner
+    /// forces `forces_n`: the force and its moments over the mass and the inertias.
+    pub fn accelerations(&self, forces_n: &[f64; CORNERS]) -> Generalized {
+        let mut generalized = [0.0; DEGREES_OF_FREEDOM];
+        for (&force, position) in forces_n.iter().zip(self.corner_positions()) {
+            for (g, r) in generalized.iter_mut().zip(Self::point_row(position)) {
+                *g += r * force;
+            }
+        }
+        [
+            generalized[0] / self.mass_kg,
+            generalized[1] / self.pitch_inertia_kg_m2,
+            generalized[2] / self.roll_inertia_kg_m2,
+        ]
+    }
+
+    /// Each front corner's share of the mass, `m (L - a) / (2 L)`, kg.
+    pub fn front_corner_mass_kg(&self) -> f64 {
+        self.mass_kg * (self.wheelbase_m - self.cg_to_front_axle_m) / (2.0 * self.wheelbase_m)
+    }
+
+    /// Each rear corner's share of the mass, `m a / (2 L)`, kg.
+    pub fn rear_corner_mass_kg(&self) -> f64 {
+        self.mass_kg * self.cg_to_front_axle_m / (2.0 * self.wheelbase_m)
+    }
+}
+
+/// `Σ row_i v_i`.
+pub fn dot(row: &Generalized, v: &Generalized) -> f64 {
+    row.iter().zip(v).map(|(r, v)| r * v).sum()
+}
+
+/// The body in motion: its state, the seat's comfort filter and statistics.
+#[derive(Debug, Clone)]
+pub struct BodySimulation {
+    /// The parameters.
+    pub body: BodyParameters,
+    wk: WkFilter,
+    time_s: f64,
+    /// Heave (m), pitch and roll (rad).
+    position: Generalized,
+    /// Their rates.
+    velocity: Generalized,
+    /// The seat's Wk filter states.
+    w: SVector<f64, WK_STATES>,
+    statistics: Statistics,
+    /// `e^{M τ}` of the augmented filter, by the bits of `τ`.
+    transitions: Vec<(u64, SMatrix<f64, AUGMENTED, AUGMENTED>)>,
+}
+
+impl BodySimulation {
+    /// At rest in static equilibrium at `start_s`, the comfort sampled from `plan` (with
+    /// `forces_n` acting if a sample is due at the start).
+    pub fn new(
+        body: BodyParameters,
+        plan: SamplingPlan,
+        start_s: f64,
+        forces_n: &[f64; CORNERS],
+    ) -> Self {
+        let mut simulation = Self {
+            body,
+            wk: WkFilter::iso_2631(),
+            time_s: start_s,
+            position: [0.0; DEGREES_OF_FREEDOM],
+            velocity: [0.0; DEGREES_OF_FREEDOM],
+            w: SVector::zeros(),
+            statistics: Statistics::new(plan),
+            transitions: Vec::with_capacity(CACHED_LENGTHS),
+        };
+        simulation.statistics.skip_before(start_s);
+        if simulation.statistics.next_time_s() <= start_s + simulation.statistics.tolerance_s() {
+            simulation.take_sample(forces_n);
+        }
+        simulation
+    }
+
+    /// The sampling plan of the seat's comfort (no tire and no travel limit here).
+    pub fn plan(start_s: f64, interval_s: f64) -> SamplingPlan {
+        SamplingPlan {
+            start_s,
+            interval_s,
+            static_load_n: f64::INFINITY,
+            travel_limit_m: f64::INFINITY,
+            body_outputs: true,
+        }
+    }
+
+    /// The time, s.
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+
+    /// The comfort statistics of the seat (its acceleration is the statistics' body
+    /// acceleration).
+    pub fn statistics(&self) -> &Statistics {
+        &self.statistics
+    }
+
+    /// One exact step of `step_s` under corner forces ramped as `forces`, with the comfort
+    /// sampled at every sample time the step reaches.
+    pub fn step(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) {
+        let end_s = self.time_s + step_s;
+        let mut forces = *forces;
+        loop {
+            let sample_s = self.statistics.next_time_s();
+            let tolerance = self
+                .statistics
+                .tolerance_s()
+                .max(4.0 * f64::EPSILON * end_s.abs());
+            if sample_s > end_s + tolerance {
+                break;
+            }
+            let piece = (sample_s - self.time_s).max(0.0);
+            self.advance(piece, &forces);
+            forces = forces.map(|f| f.at(piece));
+            self.time_s = sample_s;
+            self.take_sample(&forces.map(|f| f.value));
+        }
+        self.advance((end_s - self.time_s).max(0.0), &forces);
+        self.time_s = end_s;
+    }
+
+    /// The generalized accelerations of the forces' value, rate and acceleration.
+    fn polynomial(&self, forces: &[Ramp; CORNERS]) -> [Generalized; 3] {
+        [
+            self.body.accelerations(&forces.map(|f| f.value)),
+            self.body.accelerations(&forces.map(|f| f.rate)),
+            self.body.accelerations(&forces.map(|f| f.acceleration)),
+        ]
+    }
+
+    /// Moves the state `duration_s` on: the rigid body in closed form, the filter by the
+    /// exponential of its augmented generator.
+    fn advance(&mut self, duration_s: f64, forces: &[Ramp; CORNERS]) {
+        if duration_s <= 0.0 {
+            return;
+        }
+        let t = duration_s;
+        let [a0, a1, a2] = self.polynomial(forces);
+        for i in 0..DEGREES_OF_FREEDOM {
+            self.position[i] += self.velocity[i] * t
+                + a0[i] * t * t / 2.0
+                + a1[i] * t * t * t / 6.0
+                + a2[i] * t * t * t * t / 24.0;
+            self.velocity[i] += a0[i] * t + a1[i] * t * t / 2.0 + a2[i] * t * t * t / 6.0;
+        }
+        let seat = self.body.seat_row();
+        let mut y = SVector::<f64, AUGMENTED>::zeros();
+        y.fixed_rows_mut::<WK_STATES>(0).copy_from(&self.w);
+        y[WK_STATES] = dot(&seat, &a0);
+        y[WK_STATES + 1] = dot(&seat, &a1);
+        y[WK_STATES + 2] = dot(&seat, &a2);
+        let y = self.transition(t) * y;
+        self.w = y.fixed_rows::<WK_STATES>(0).into_owned();
+    }
+
+    /// `e^{M τ}` for the augmented filter `[w; a; a'; a'']`: `w' = A w + B a`, `a' = a'`,
+    /// `a'' ' = 0`.
+    fn transition(&mut self, duration_s: f64) -> SMatrix<f64, AUGMENTED, AUGMENTED> {
+        let key = duration_s.to_bits();
+        if let Some((_, matrix)) = self.transitions.iter().find(|(k, _)| *k == key) {
+            return *matrix;
+        }
+        let mut generator = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
+        self.wk.write_rows(&mut generator, 0, &[(WK_STATES, 1.0)]);
+        generator[(WK_STATES, WK_STATES + 1)] = 1.0;
+        generator[(WK_STATES + 1, WK_STATES + 2)] = 1.0;
+        let matrix = (generator * duration_s).exp();
+        if self.transitions.len() == CACHED_LENGTHS {
+            self.transitions.remove(0);
+        }
+        self.transitions.push((key, matrix));
+        matrix
+    }
+
+    fn take_sample(&mut self, forces_n: &[f64; CORNERS]) {
+        let seat_acceleration = dot(&self.body.seat_row(), &self.body.accelerations(forces_n));
+        let sample = Sample {
+            body_acceleration: seat_acceleration,
+            suspension_deflection: 0.0,
+            tire_dynamic_load: 0.0,
+            weighted_acceleration: self.wk.output(self.w.as_slice()),
+        };
+        self.statistics.take(sample, &mut Events::default());
+    }
+
+    /// The outputs' view now, under forces `forces_n`.
+    pub fn view(&self, forces_n: &[f64; CORNERS]) -> View<'_> {
+        View {
+            body: &self.body,
+            wk: &self.wk,
+            position: self.position,
+            velocity: self.velocity,
+            acceleration: self.body.accelerations(forces_n),
+            w: self.w.into(),
+        }
+    }
+
+    /// The views of the first and second time derivatives, right-sided, under `forces`.
+    pub fn derivative_views(&self, forces: &[Ramp; CORNERS]) -> (View<'_>, View<'_>) {
+        let [a0, a1, a2] = self.polynomial(forces);
+        let seat = self.body.seat_row();
+        let (a, b) = (&self.wk.a, &self.wk.b);
+        let w1 = a * self.w + b * dot(&seat, &a0);
+        let w2 = a * w1 + b * dot(&seat, &a1);
+        let view = |position, velocity, acceleration, w: SVector<f64, WK_STATES>| View {
+            body: &self.body,
+            wk: &self.wk,
+            position,
+            velocity,
+            acceleration,
+            w: w.into(),
+        };
+        (view(self.velocity, a0, a1, w1), view(a0, a1, a2, w2))
+    }
+
+    /// Writes the state (the parameters follow from the settings).
+    pub fn encode(&self, w: &mut Writer) {
+        w.f64(self.time_s);
+        w.f64s(&self.position);
+        w.f64s(&self.velocity);
+        w.f64s(self.w.as_slice());
+        self.statistics.encode(w);
+    }
+
+    /// Reads what [`Self::encode`] wrote into a simulation built from the same settings.
+    pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
+        self.time_s = r.finite("the body's time")?;
+        r.finite_into(&mut self.position, "the body's position")?;
+        r.finite_into(&mut self.velocity, "the body's velocity")?;
+        r.finite_into(self.w.as_mut_slice(), "a comfort filter state")?;
+        self.statistics = Statistics::decode(self.statistics.plan, r)?;
+        Ok(())
+    }
+}
+
+/// A view of the directional derivative: the accelerations of corner forces `seed_n` alone.
+pub fn seed_view<'a>(
+    body: &'a BodyParameters,
+    wk: &'a WkFilter,
+    seed_n: &[f64; CORNERS],
+) -> View<'a> {
+    View {
+        body,
+        wk,
+        position: [0.0; DEGREES_OF_FREEDOM],
+        velocity: [0.0; DEGREES_OF_FREEDOM],
+        acceleration: body.accelerations(seed_n),
+        w: [0.0; WK_STATES],
+    }
+}
