@@ -10,7 +10,7 @@ import pytest
 from scipy.linalg import expm
 
 from conftest import NONDEFAULT
-from reference import quarter_car_matrix
+from reference import exact_step, quarter_car_matrix
 
 G = 9.80665
 
@@ -26,25 +26,6 @@ def corner_matrices(p, external_body):
         A[0, :] = 0.0
         b_u[0] = 0.0
     return A, b_zg, b_u
-
-
-def exact_step(A, x, h, couplings):
-    """x after h, with x' = A x + sum of b q(t) over the couplings (q, b): each input
-    q(t) = q0 + q1 t + q2 t^2 / 2 over the step, by one matrix exponential of the system
-    augmented with the inputs' Taylor chains."""
-    n = len(x)
-    size = n + 3 * len(couplings)
-    M = np.zeros((size, size))
-    M[:n, :n] = A
-    y = np.zeros(size)
-    y[:n] = x
-    for k, (chain, b) in enumerate(couplings):
-        first = n + 3 * k
-        M[first, first + 1] = 1.0
-        M[first + 1, first + 2] = 1.0
-        y[first : first + 3] = chain
-        M[:n, first] += b
-    return (expm(M * h) @ y)[:n]
 
 
 def outputs(p, x, zg, u, v_top=None):

@@ -7,6 +7,8 @@ import pytest
 import scipy.linalg
 import scipy.signal
 
+from reference import wk_transfer_function
+
 G = 9.80665
 STATS = [f"stats.{s}.{k}" for s in ("bodyAcceleration", "suspensionDeflection", "tireDynamicLoad") for k in ("mean", "std", "max", "rms")]
 
@@ -74,24 +76,6 @@ def test_samples_inside_steps_match_samples_at_step_ends(make_instance, road_sou
         inside, n_inside = final(h, n)
         assert n_inside == count, h
         assert np.max(np.abs(inside - aligned) / np.abs(aligned)) < 1e-9, h
-
-
-def wk_transfer_function():
-    """Wk of ISO 2631-1 as one scipy transfer function, from the standard's formulas."""
-    w = lambda f: 2 * np.pi * f  # noqa: E731
-    w1, w2, w3, w4, w5, w6 = w(0.4), w(100), w(12.5), w(12.5), w(2.37), w(3.35)
-    q1 = q2 = 1 / np.sqrt(2)
-    q4, q5, q6 = 0.63, 0.91, 0.91
-    sections = [
-        ([1, 0, 0], [1, w1 / q1, w1**2]),
-        ([w2**2], [1, w2 / q2, w2**2]),
-        ([1 / w3, 1], [1 / w4**2, 1 / (q4 * w4), 1]),
-        ([(2.37 / 3.35) ** 2 / w5**2, (2.37 / 3.35) ** 2 / (q5 * w5), (2.37 / 3.35) ** 2], [1 / w6**2, 1 / (q6 * w6), 1]),
-    ]
-    num, den = np.array([1.0]), np.array([1.0])
-    for n, d in sections:
-        num, den = np.polymul(num, n), np.polymul(den, d)
-    return num, den
 
 
 def test_wk_weighting_agrees_with_scipy(make_instance):

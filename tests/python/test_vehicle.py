@@ -1,0 +1,278 @@
+"""VehicleBody.fmu alone against the exact rigid-body solution, its capabilities and refusals,
+and the seven-degree-of-freedom vehicle it makes with four QuarterCar corners against an
+independent monolithic model (tests/python/vehicle.py): first order in the communication
+step with held inputs, second order when the master passes the coupling signals' derivatives."""
+
+import fmpy
+from fmpy.fmi1 import FMICallException
+import numpy as np
+import pytest
+from fmpy.validation import validate_fmu
+
+from conftest import FMU_PATH
+from quartercar import Instance
+from reference import exact_step, wk_state_space
+from vehicle import BODY, CORNERS, Vehicle, corner_displacements, corner_rows, inverse_inertia, monolithic
+
+BODY_FMU = FMU_PATH.with_name("VehicleBody.fmu")
+MOTION = ["heave", "pitch", "roll", "heaveVelocity", "pitchRate", "rollRate"]
+ACCELERATIONS = ["heaveAcceleration", "pitchAcceleration", "rollAcceleration"]
+
+
+@pytest.fixture
+def make_body():
+    made = []
+
+    def make(start_values=None, name="body", logging_on=False):
+        body = Instance.open(BODY_FMU, name=name, logging_on=logging_on)
+        made.append(body)
+        return body.initialize(start_values)
+
+    yield make
+    for body in made:
+        body.slave.fmi2FreeInstance(body.slave.component)
+
+
+@pytest.fixture
+def make_corner(make_instance):
+    return lambda values, name: make_instance(values, name=name)
+
+
+def test_fmpy_validation_reports_nothing_for_vehicle_body():
+    assert validate_fmu(str(BODY_FMU)) == []
+    md = fmpy.read_model_description(str(BODY_FMU))
+    assert md.coSimulation.modelIdentifier == "VehicleBody"
+    assert md.coSimulation.canInterpolateInputs and md.coSimulation.maxOutputDerivativeOrder == 2
+    assert md.coSimulation.canSerializeFMUstate and md.coSimulation.providesDirectionalDerivative
+
+
+def body_reference(body, seat):
+    """The rigid body with the seat's Wk filter as one linear system driven by the corner
+    forces: x = [heave, pitch, roll, rates, Wk states (a realization of the standard's
+    sections, not the FMU's)]; the seat acceleration is s . M^-1 G F."""
+    rows = corner_rows(body)
+    gain = inverse_inertia(body) @ rows.T  # generalized acceleration per corner force
+    seat_row = np.array([1.0, seat[0], seat[1]])
+    aw, bw, cw, dw = wk_state_space()
+    n = 6 + aw.shape[0]
+    A = np.zeros((n, n))
+    A[0:3, 3:6] = np.eye(3)
+    A[6:, 6:] = aw
+    columns = []
+    for i in range(4):
+        b = np.zeros(n)
+        b[3:6] = gain[:, i]
+        b[6:] = bw[:, 0] * (seat_row @ gain[:, i])
+        columns.append(b)
+    return A, columns, gain, seat_row, cw[0]
+
+
+@pytest.mark.parametrize("ramped", [False, True])
+def test_the_body_alone_is_the_exact_rigid_body(make_body, ramped):
+    """Random corner forces, held or ramped, over uneven steps: every output against scipy's
+    exponential of the rigid body and the seat's Wk filter, within 1e-9 of its scale; the
+    comfort measures against the exact weighted acceleration at each sample time."""
+    seat = (0.7, -0.4)
+    values = {"seat.x": seat[0], "seat.y": seat[1], "stats.interval": 0.004}
+    body = make_body(values)
+    A, columns, gain, seat_row, cw = body_reference(BODY, seat)
+    rows = corner_rows(BODY)
+    rng = np.random.default_rng(21)
+    x = np.zeros(len(A))
+    t, samples = 0.0, [0.0]  # the weighted acceleration at the sample at t = 0
+    next_sample = 0.004
+    for k in range(300):
+        h = rng.uniform(0.0005, 0.011)
+        chains = [(rng.uniform(-900, 900), rng.uniform(-3e4, 3e4) * ramped, rng.uniform(-1e6, 1e6) * ramped) for _ in range(4)]
+        body.set_values({f"{c}.force": f[0] for c, f in zip(CORNERS, chains)})
+        if ramped:
+            refs = [body.vr(f"{c}.force") for c in CORNERS]
+            body.slave.setRealInputDerivatives(refs * 2, [1] * 4 + [2] * 4, [f[1] for f in chains] + [f[2] for f in chains])
+        # Before the step: the outputs that feed through the forces see them as set.
+        forces = np.array([f[0] for f in chains])
+        accelerations = gain @ forces
+        got = body.get_reals(ACCELERATIONS + ["seat.acceleration"])
+        for value, exact, scale in zip(got, list(accelerations) + [seat_row @ accelerations], [1.0, 1.0, 1.0, 1.0]):
+            assert abs(value - exact) <= 1e-9 * scale
+        while next_sample <= t + h + 1e-12:
+            y = exact_step(A, x, next_sample - t, list(zip(chains, columns)))
+            samples.append(cw @ y[6:])
+            next_sample += 0.004
+        x = exact_step(A, x, h, list(zip(chains, columns)))
+        t += h
+        body.step(h)
+        # After the step the forces are still as set (held values at the step's start).
+        got = dict(zip(MOTION, body.get_reals(MOTION)))
+        for i, name in enumerate(MOTION):
+            assert abs(got[name] - x[i]) <= 1e-9 * (0.01 if i < 3 else 0.1), (k, name, got[name], x[i])
+        corners = body.get_reals([f"{c}.displacement" for c in CORNERS] + [f"{c}.velocity" for c in CORNERS])
+        assert np.allclose(corners[:4], rows @ x[0:3], rtol=0, atol=1e-11)
+        assert np.allclose(corners[4:], rows @ x[3:6], rtol=0, atol=1e-10)
+        assert abs(body.get("comfort.weightedAcceleration") - cw @ x[6:]) <= 1e-9
+    samples = np.array(samples)
+    assert body.get("stats.sampleCount") == len(samples)
+    assert body.get("comfort.weightedRms") == pytest.approx(np.sqrt(np.mean(samples**2)), rel=1e-9)
+    assert body.get("comfort.vdv") == pytest.approx(np.sum(samples**4 * 0.004) ** 0.25, rel=1e-9)
+    limits = [0.315, 0.63, 1.0, 1.6, 2.5]
+    assert body.get("comfort.class") == 1 + sum(body.get("comfort.weightedRms") >= v for v in limits)
+
+
+def test_the_body_s_derivatives_state_and_structure(make_body):
+    body = make_body({"seat.x": -0.5})
+    gain = inverse_inertia(BODY) @ corner_rows(BODY).T
+    refs = [body.vr(f"{c}.force") for c in CORNERS]
+    forces = np.array([300.0, -120.0, 80.0, 45.0])
+    rates = np.array([2e3, -5e3, 1e3, 0.0])
+    jerks = np.array([1e5, 0.0, -3e5, 2e4])
+
+    def set_inputs():
+        body.slave.setReal(refs, list(forces))
+        body.slave.setRealInputDerivatives(refs * 2, [1] * 4 + [2] * 4, list(rates) + list(jerks))
+
+    for _ in range(50):
+        set_inputs()
+        body.step(0.002)
+    set_inputs()
+    names = MOTION + ACCELERATIONS + ["frontLeft.velocity", "seat.acceleration", "comfort.weightedAcceleration"]
+    out = [body.vr(n) for n in names]
+    first = np.array(body.slave.getRealOutputDerivatives(out, [1] * len(out)))
+    second = np.array(body.slave.getRealOutputDerivatives(out, [2] * len(out)))
+    # Exact: the accelerations' rates are the forces' rates over the inertias.
+    assert np.allclose(first[6:9], gain @ rates, rtol=1e-12)
+    assert np.allclose(second[6:9], gain @ jerks, rtol=1e-12)
+    assert np.allclose(first[0:3], body.get_reals(MOTION[3:]), rtol=1e-12)
+    # Against finite differences of tiny steps that ramp the same way.
+    state = body.slave.getFMUstate()
+    t0 = body.time
+    y0 = np.array(body.get_reals(names))
+
+    def ahead(h):
+        body.slave.setFMUstate(state)
+        body.time = t0
+        set_inputs()
+        body.step(h)
+        body.slave.setReal(refs, list(forces + rates * h + jerks * h * h / 2))
+        return np.array(body.get_reals(names))
+
+    h = 1e-5
+    y1, y2 = ahead(h), ahead(2 * h)
+    d1 = (-3 * y0 + 4 * y1 - y2) / (2 * h)
+    d2 = (y0 - 2 * y1 + y2) / h**2
+    assert np.all(np.abs(first - d1) <= 1e-4 * (np.abs(first) + np.abs(second) * h + 1e-9)), (first, d1)
+    assert np.all(np.abs(second - d2) <= 1e-2 * (np.abs(second) + 1e-6)), (second, d2)
+    # Directional derivatives: the accelerations feed through the forces, nothing else does.
+    body.slave.setFMUstate(state)
+    body.time = t0
+    seed = [1.0, 0.0, 0.0, 0.0]
+    d = body.slave.getDirectionalDerivative(out, refs, seed)
+    expected_accelerations = gain[:, 0]
+    assert np.allclose(d[6:9], expected_accelerations, rtol=1e-12)
+    assert d[names.index("seat.acceleration")] == pytest.approx(np.array([1, -0.5, 0]) @ expected_accelerations, rel=1e-12)
+    assert all(d[i] == 0.0 for i in range(6)) and d[names.index("frontLeft.velocity")] == 0.0
+    # ModelStructure says the same.
+    md = fmpy.read_model_description(str(BODY_FMU))
+    index = {v.name: i + 1 for i, v in enumerate(md.modelVariables)}
+    deps = {u.variable.name: sorted(index[d.name] for d in u.dependencies) for u in md.outputs}
+    forces_index = sorted(index[f"{c}.force"] for c in CORNERS)
+    for name in ACCELERATIONS + ["seat.acceleration"]:
+        assert deps[name] == forces_index
+    for name in MOTION + [f"{c}.velocity" for c in CORNERS] + [f"{c}.displacement" for c in CORNERS]:
+        assert deps[name] == []
+    # A serialized state restores bit for bit, into another instance too.
+    other = make_body({"seat.x": -0.5}, name="other")
+    serialized = body.slave.serializeFMUstate(state)
+    restored = other.slave.deSerializeFMUstate(serialized)
+    other.slave.setFMUstate(restored)
+    other.time = t0
+    for fmu in (body, other):
+        set_inputs()
+        fmu.step(0.0037)
+    assert body.get_reals(names) == other.get_reals(names)
+    body.slave.freeFMUstate(state)
+    other.slave.freeFMUstate(restored)
+
+
+def test_the_body_refuses_bad_values_by_name(make_body):
+    body = Instance.open(BODY_FMU, name="strict")
+    body.slave.setupExperiment(startTime=0.0)
+    body.slave.enterInitializationMode()
+    for name, value, words in [
+        ("mass", -1.0, "mass = -1"),
+        ("inertia.roll", float("nan"), "inertia.roll = NaN"),
+        ("cg.toFrontAxle", 3.0, "cg.toFrontAxle = 3"),
+        ("seat.y", float("inf"), "seat.y = inf"),
+        ("frontLeft.force", float("nan"), "frontLeft.force = NaN"),
+    ]:
+        with pytest.raises(FMICallException):
+            body.set_values({name: value})
+        assert words in body.errors()[-1], body.errors()[-1]
+    with pytest.raises(FMICallException):
+        body.slave.setReal([body.vr("heave")], [1.0])
+    assert "heave cannot be set (it is an output)" in body.errors()[-1]
+    body.slave.exitInitializationMode()
+    ref = body.vr("rearRight.force")
+    with pytest.raises(FMICallException):
+        body.slave.setRealInputDerivatives([ref], [3], [1.0])
+    assert "order 3" in body.errors()[-1]
+    with pytest.raises(FMICallException):
+        body.slave.setRealInputDerivatives([body.vr("mass")], [1], [1.0])
+    assert "mass is not an input that can be interpolated (frontLeft.force, frontRight.force, rearLeft.force, rearRight.force are)" in body.errors()[-1]
+    with pytest.raises(FMICallException):
+        body.slave.doStep(0.0, -1.0)
+    assert "communicationStepSize = -1" in body.errors()[-1]
+    body.slave.fmi2FreeInstance(body.slave.component)
+
+
+def test_a_saved_quarter_car_state_is_refused_by_the_body(make_body, make_instance):
+    body = make_body()
+    car = make_instance()
+    state = car.slave.getFMUstate()
+    with pytest.raises(FMICallException):
+        body.slave.setFMUstate(state)
+    assert "not one made by this FMU's VehicleBody" in body.errors()[-1]
+    serialized = car.slave.serializeFMUstate(state)
+    with pytest.raises(FMICallException):
+        body.slave.deSerializeFMUstate(serialized)
+    assert "not a serialized VehicleBody state" in body.errors()[-1]
+    car.slave.freeFMUstate(state)
+
+
+def zg_schedule(seed, duration, hold=0.02):
+    """Random roads under each corner, held over `hold` (a multiple of every step tested),
+    0 over the first hold (the vehicle starts in equilibrium on a flat road)."""
+    rng = np.random.default_rng(seed)
+    table = rng.uniform(-0.01, 0.01, size=(int(np.ceil(duration / hold)) + 1, 4))
+    table[0] = 0.0
+    return lambda t: table[int(np.floor(t / hold + 1e-9))]
+
+
+def coupled_error(make_body, make_corner, h, derivatives, duration=2.0):
+    """Largest difference over `duration` between the co-simulated vehicle's top-mount
+    displacements and the monolithic model's, m."""
+    zg_of = zg_schedule(31, duration)
+    vehicle = Vehicle(make_body, make_corner, derivatives)
+    steps = int(round(duration / h))
+    times = np.arange(steps + 1) * h
+    exact = corner_displacements(monolithic(times, zg_of))
+    worst = 0.0
+    for k in range(steps):
+        vehicle.step(h, zg_of(times[k]))
+        worst = max(worst, np.max(np.abs(np.array(vehicle.displacements()) - exact[k + 1])))
+    return worst
+
+
+def test_the_coupled_vehicle_converges_to_the_monolithic_seven_dof_model(make_body, make_corner):
+    """Held inputs: first order in the communication step. With the coupling signals' exact
+    derivatives passed at consistent communication points, each input is the signal's Taylor
+    polynomial of degree 2 over the step, so the error is of third order (at least the
+    second the issue asks for)."""
+    steps = (0.004, 0.002, 0.001)
+    held = [coupled_error(make_body, make_corner, h, False) for h in steps]
+    ramped = [coupled_error(make_body, make_corner, h, True) for h in steps]
+    print(f"max top-mount displacement error at h = 4, 2, 1 ms: held {held}, with derivatives {ramped}")
+    for coarse, fine in zip(held, held[1:]):
+        assert 2 * 0.8 < coarse / fine < 2 * 1.25, held
+    for coarse, fine in zip(ramped, ramped[1:]):
+        assert 2**3 * 0.8 < coarse / fine < 2**3 * 1.25, ramped
+    # The scale: the top mounts move by centimetres.
+    assert held[-1] < 1e-4 and ramped[-1] < 1e-7, (held, ramped)

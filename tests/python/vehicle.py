@@ -1,0 +1,126 @@
+"""The seven-degree-of-freedom vehicle for the tests: an independent monolithic model written
+from the equations of motion (the rigid body on four quarter-car corners, one state space,
+scipy's matrix exponential), and a small test master that couples VehicleBody.fmu with four
+QuarterCar.fmu corners through their strut ports, as a co-simulation engine would."""
+
+import numpy as np
+from scipy.linalg import expm
+
+CORNERS = ["frontLeft", "frontRight", "rearLeft", "rearRight"]
+
+# The body's defaults (VehicleBody's contract) and the corners of scripts/systems/full-vehicle.
+BODY = {"mass": 1450.0, "inertia.pitch": 1761.75, "inertia.roll": 600.0, "cg.toFrontAxle": 0.9, "wheelbase": 2.25, "track.front": 1.32, "track.rear": 1.37}
+FRONT = {"m1": 32.5, "m2": 435.0, "kw": 192000.0, "ks": 17155.7, "c": 2165.5}
+REAR = {"m1": 32.5, "m2": 290.0, "kw": 192000.0, "ks": 11449.0, "c": 1458.0}
+CORNER_PARAMETERS = [FRONT, FRONT, REAR, REAR]
+
+
+def corner_rows(body):
+    """[1, x, y] of each strut's top mount: its vertical motion from (heave, pitch, roll)."""
+    a, wheelbase = body["cg.toFrontAxle"], body["wheelbase"]
+    tf, tr = body["track.front"] / 2, body["track.rear"] / 2
+    return np.array([[1, a, tf], [1, a, -tf], [1, a - wheelbase, tr], [1, a - wheelbase, -tr]], dtype=float)
+
+
+def inverse_inertia(body):
+    return np.diag([1 / body["mass"], 1 / body["inertia.pitch"], 1 / body["inertia.roll"]])
+
+
+def seven_dof(body=BODY, corners=CORNER_PARAMETERS):
+    """`x' = A x + B zg` of the whole vehicle, x = [heave, pitch, roll, their rates, then for
+    each corner z1, z1'], zg the four roads. Each strut pushes the body up and its wheel down
+    by F = -ks (z_top - z1) - c (v_top - v1), z_top = row . (heave, pitch, roll)."""
+    rows = corner_rows(body)
+    m_inv = inverse_inertia(body)
+    A = np.zeros((14, 14))
+    B = np.zeros((14, 4))
+    A[0:3, 3:6] = np.eye(3)
+    for i, p in enumerate(corners):
+        z1, v1 = 6 + 2 * i, 7 + 2 * i
+        ks, c, m1, kw = p["ks"], p["c"], p["m1"], p["kw"]
+        # F as a row over x.
+        force = np.zeros(14)
+        force[0:3] = -ks * rows[i]
+        force[3:6] = -c * rows[i]
+        force[z1] = ks
+        force[v1] = c
+        A[3:6, :] += np.outer(m_inv @ rows[i], force)
+        A[z1, v1] = 1.0
+        A[v1, :] += -force / m1
+        A[v1, z1] += -kw / m1
+        B[v1, i] = kw / m1
+    return A, B
+
+
+def monolithic(times, zg_of, body=BODY, corners=CORNER_PARAMETERS):
+    """The exact states at `times` (increasing, from 0) with the roads `zg_of(t)` piecewise
+    constant between consecutive times; from rest in static equilibrium on zg = 0."""
+    A, B = seven_dof(body, corners)
+    M = np.zeros((18, 18))
+    M[:14, :14] = A
+    M[:14, 14:] = B
+    x = np.zeros(14)
+    out = [x.copy()]
+    cache = {}
+    for t0, t1 in zip(times[:-1], times[1:]):
+        h = t1 - t0
+        key = round(h, 15)
+        if key not in cache:
+            cache[key] = expm(M * h)
+        E = cache[key]
+        x = E[:14, :14] @ x + E[:14, 14:] @ zg_of(t0)
+        out.append(x.copy())
+    return np.array(out)
+
+
+def corner_displacements(states, body=BODY):
+    """The body's displacement at the four top mounts, from the monolithic states."""
+    return states[:, 0:3] @ corner_rows(body).T
+
+
+class Vehicle:
+    """VehicleBody and four QuarterCar corners (body.source = 2, roadSource = 1) joined by a
+    test master: at each communication point the body's top-mount velocities go to the
+    corners, then the corners' strut forces (which feed through those velocities) to the
+    body; with `derivatives` the master also passes each coupling signal's first and second
+    time derivatives (the sender's exact output derivatives) as input derivatives."""
+
+    def __init__(self, make_body, make_corner, derivatives, body_values=None):
+        self.body = make_body(body_values or {})
+        self.corners = [make_corner({**p, "body.source": 2, "roadSource": 1}, name) for p, name in zip(CORNER_PARAMETERS, CORNERS)]
+        self.derivatives = derivatives
+        self.velocity_refs = [self.body.vr(f"{c}.velocity") for c in CORNERS]
+        self.force_refs = [self.body.vr(f"{c}.force") for c in CORNERS]
+
+    def exchange(self):
+        velocities = self.body.slave.getReal(self.velocity_refs)
+        for corner, v in zip(self.corners, velocities):
+            corner.slave.setReal([corner.vr("strut.topVelocity")], [v])
+        forces = [corner.slave.getReal([corner.vr("strut.force")])[0] for corner in self.corners]
+        self.body.slave.setReal(self.force_refs, forces)
+        if not self.derivatives:
+            return
+        # Each side's derivatives depend on the other's: two passes reach the fixed point (the
+        # body's jerk needs the forces' rates, which need the velocities' accelerations).
+        for _ in range(2):
+            d1 = self.body.slave.getRealOutputDerivatives(self.velocity_refs, [1] * 4)
+            d2 = self.body.slave.getRealOutputDerivatives(self.velocity_refs, [2] * 4)
+            for corner, a, j in zip(self.corners, d1, d2):
+                ref = corner.vr("strut.topVelocity")
+                corner.slave.setRealInputDerivatives([ref, ref], [1, 2], [a, j])
+            f1, f2 = [], []
+            for corner in self.corners:
+                ref = corner.vr("strut.force")
+                f1.append(corner.slave.getRealOutputDerivatives([ref], [1])[0])
+                f2.append(corner.slave.getRealOutputDerivatives([ref], [2])[0])
+            self.body.slave.setRealInputDerivatives(self.force_refs * 2, [1] * 4 + [2] * 4, f1 + f2)
+
+    def step(self, h, zg):
+        for corner, value in zip(self.corners, zg):
+            corner.slave.setReal([corner.vr("zg")], [float(value)])
+        self.exchange()
+        for fmu in [self.body, *self.corners]:
+            fmu.step(h)
+
+    def displacements(self):
+        return self.body.get_reals([f"{c}.displacement" for c in CORNERS])
