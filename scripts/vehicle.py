@@ -1,7 +1,14 @@
-"""A whole vehicle from four QuarterCar instances, described once as an SSP system structure
-(scripts/systems/vehicle/SystemStructure.ssd), run by libcosim and by Ecos. Writes a CSV per
-engine and a PNG of the four corners, and checks that the rear wheels see the front wheels'
-road one wheelbase later."""
+"""Two vehicles, each run by libcosim and by Ecos, with a CSV per engine and a PNG in
+out/vehicle/:
+
+- four independent QuarterCar corners (scripts/systems/vehicle/SystemStructure.ssd), checking
+  that the rear wheels see the front wheels' road one wheelbase later;
+- the seven-degree-of-freedom vehicle (scripts/systems/full-vehicle/): VehicleBody on four
+  QuarterCar corners with body.source = 2, joined through their strut ports. libcosim reads its
+  OspSystemStructure.xml (the ports' VariableGroupConnections), Ecos its SSP
+  SystemStructure.ssd (the same connections, one by one). Plotted: heave, pitch, roll, the
+  seat's comfort, and the front left body acceleration of the coupled vehicle against the lone
+  quarter car."""
 
 import argparse
 import csv
@@ -15,6 +22,17 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SYSTEM = ROOT / "scripts" / "systems" / "vehicle" / "SystemStructure.ssd"
+FULL_VEHICLE = ROOT / "scripts" / "systems" / "full-vehicle"
+BODY_SIGNALS = [
+    "heave", "pitch", "roll", "heaveAcceleration", "pitchAcceleration", "rollAcceleration",
+    "seat.acceleration", "comfort.weightedAcceleration", "comfort.weightedRms", "comfort.vdv",
+    "frontLeft.displacement", "frontLeft.velocity", "frontRight.velocity", "rearLeft.velocity", "rearRight.velocity",
+]
+CORNER_SIGNALS = ["strut.force", "strut.topDisplacement", "suspensionDeflection", "tireDynamicLoad", "roadDisplacement"]
+# The front left top mount, from the centre of gravity (VehicleBody's defaults).
+FRONT_LEFT = (0.9, 0.66)
+# The corners' dampers (scripts/systems/full-vehicle), N.s/m.
+DAMPING = {"frontLeft": 2165.5, "frontRight": 2165.5, "rearLeft": 1458.0, "rearRight": 1458.0}
 CORNERS = ["frontLeft", "frontRight", "rearLeft", "rearRight"]
 SIGNALS = ["roadDisplacement", "bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "roadPosition"]
 WHEELBASE = 2.25
@@ -83,41 +101,92 @@ def rear_sees_front(rows, step):
     return worst
 
 
-def write(rows, path):
+def full_vehicle_folder(fmu_dir):
+    """The full vehicle's system files beside copies of both FMUs and their OSP descriptions."""
+    folder = pathlib.Path(tempfile.mkdtemp(prefix="full-vehicle-"))
+    for name in ("SystemStructure.ssd", "OspSystemStructure.xml"):
+        shutil.copy(FULL_VEHICLE / name, folder / name)
+    for model in ("QuarterCar", "VehicleBody"):
+        shutil.copy(fmu_dir / f"{model}.fmu", folder / f"{model}.fmu")
+        shutil.copy(fmu_dir / f"{model}_OspModelDescription.xml", folder / f"{model}_OspModelDescription.xml")
+    return folder
+
+
+def full_vehicle_libcosim(fmu_dir, step, steps):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+    from quartercar import value_references
+
+    body_refs = value_references(fmu_dir / "VehicleBody.fmu")
+    corner_refs = value_references(fmu_dir / "QuarterCar.fmu")
+    folder = full_vehicle_folder(fmu_dir)
+    text = (folder / "OspSystemStructure.xml").read_text()
+    (folder / "OspSystemStructure.xml").write_text(text.replace("<BaseStepSize>0.001</BaseStepSize>", f"<BaseStepSize>{step!r}</BaseStepSize>"))
+    execution = CosimExecution.from_osp_config_file(osp_path=str(folder))
+    index = {info.name.decode(): info.index for info in execution.slave_infos()}
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    rows = []
+    for k in range(steps):
+        execution.step()
+        row = [(k + 1) * step]
+        row += observer.last_real_values(slave_index=index["body"], variable_references=[body_refs[s] for s in BODY_SIGNALS])
+        for corner in CORNERS:
+            row += observer.last_real_values(slave_index=index[corner], variable_references=[corner_refs[s] for s in CORNER_SIGNALS])
+        rows.append(row)
+    return np.array(rows)
+
+
+def full_vehicle_ecos(fmu_dir, step, steps):
+    from ecospy import EcosSimulation
+
+    simulation = EcosSimulation(ssp_path=str(full_vehicle_folder(fmu_dir)), step_size=step)
+    simulation.init(parameter_set="initialValues")
+    rows = []
+    for k in range(steps):
+        simulation.step()
+        row = [(k + 1) * step] + [simulation.get_real(f"body::{s}") for s in BODY_SIGNALS]
+        for corner in CORNERS:
+            row += [simulation.get_real(f"{corner}::{s}") for s in CORNER_SIGNALS]
+        rows.append(row)
+    simulation.terminate()
+    return np.array(rows)
+
+
+def full_column(rows, name, corner=None):
+    """A column of the full vehicle's rows: a body signal, or a corner's."""
+    if corner is None:
+        return rows[:, 1 + BODY_SIGNALS.index(name)]
+    return rows[:, 1 + len(BODY_SIGNALS) + CORNERS.index(corner) * len(CORNER_SIGNALS) + CORNER_SIGNALS.index(name)]
+
+
+def front_left_acceleration(rows):
+    """The body's vertical acceleration at the front left top mount."""
+    x, y = FRONT_LEFT
+    return full_column(rows, "heaveAcceleration") + x * full_column(rows, "pitchAcceleration") + y * full_column(rows, "rollAcceleration")
+
+
+def full_header():
+    return ["time"] + [f"body.{s}" for s in BODY_SIGNALS] + [f"{c}.{s}" for c in CORNERS for s in CORNER_SIGNALS]
+
+
+def write(rows, path, header=None):
     with open(path, "w", newline="") as handle:
         writer = csv.writer(handle)
-        writer.writerow(["time"] + [f"{c}.{s}" for c in CORNERS for s in SIGNALS])
+        writer.writerow(header or ["time"] + [f"{c}.{s}" for c in CORNERS for s in SIGNALS])
         for row in rows:
             writer.writerow([repr(float(v)) for v in row])
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "QuarterCar.fmu"))
-    parser.add_argument("--out", default="out/vehicle")
-    parser.add_argument("--stop", type=float, default=5.0)
-    parser.add_argument("--step", type=float, default=0.0025)
-    parser.add_argument("--engines", nargs="+", default=["libcosim", "ecos"])
-    args = parser.parse_args(argv)
-    out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    steps = int(round(args.stop / args.step))
-    results = {}
-    for engine in args.engines:
-        rows = (run_libcosim if engine == "libcosim" else run_ecos)(args.fmu, args.step, steps)
-        results[engine] = rows
-        write(rows, out / f"vehicle_{engine}.csv")
-        print(f"{engine}: {len(CORNERS)} corners, {steps} steps; rear road minus front road a wheelbase earlier: {rear_sees_front(rows, args.step):.2e} m")
-    if len(results) == 2:
-        a, b = results.values()
-        print(f"libcosim and Ecos differ by at most {np.max(np.abs(a[:, 1:] - b[:, 1:])):.2e} (any signal)")
-
+def plot_corners(rows, out):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rows = next(iter(results.values()))
     fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
     for corner in CORNERS:
         for ax, signal, scale, unit in zip(axes, ["roadDisplacement", "bodyAcceleration", "tireDynamicLoad"], [1e3, 1, 1], ["mm", "m/s2", "N"]):
@@ -130,7 +199,108 @@ def main(argv=None):
     fig.tight_layout()
     fig.savefig(out / "vehicle.png", dpi=110)
     plt.close(fig)
+
+
+def plot_full_vehicle(rows, lone, out):
+    """Heave, pitch and roll; the seat's comfort; the front left body acceleration of the
+    coupled vehicle against the lone quarter car's."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = rows[:, 0]
+    fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    axes[0].plot(t, full_column(rows, "heave") * 1e3, lw=0.8, label="heave (mm)")
+    axes[0].plot(t, full_column(rows, "pitch") * 1e3, lw=0.8, label="pitch (mrad)")
+    axes[0].plot(t, full_column(rows, "roll") * 1e3, lw=0.8, label="roll (mrad)")
+    axes[0].set_ylabel("body motion")
+    axes[1].plot(t, full_column(rows, "comfort.weightedAcceleration"), lw=0.6, label="seat aw(t), Wk weighted")
+    axes[1].plot(t, full_column(rows, "comfort.weightedRms"), lw=1.5, label="comfort.weightedRms")
+    axes[1].set_ylabel("seat (m/s2)")
+    axes[2].plot(t, front_left_acceleration(rows), lw=0.8, label="7-DOF vehicle, body at the front left strut")
+    axes[2].plot(lone[:, 0], column(lone, "frontLeft", "bodyAcceleration"), lw=0.8, alpha=0.8, label="lone quarter car (front left)")
+    axes[2].set_ylabel("front left body\nacceleration (m/s2)")
+    axes[3].plot(t, full_column(rows, "roadDisplacement", "frontLeft") * 1e3, lw=0.8, label="road under the front left wheel (mm)")
+    axes[3].plot(t, full_column(rows, "suspensionDeflection", "frontLeft") * 1e3, lw=0.8, label="front left suspension deflection (mm)")
+    axes[3].set_ylabel("front left corner")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper right")
+    axes[0].set_title(f"The seven-degree-of-freedom vehicle at {SPEED:g} m/s: VehicleBody on four QuarterCar corners")
+    axes[-1].set_xlabel("time (s)")
+    fig.tight_layout()
+    fig.savefig(out / "full_vehicle.png", dpi=110)
+    plt.close(fig)
+
+
+def run_full_vehicle(fmu_dir, step, steps, engines, out):
+    """The 7-DOF vehicle in each engine: CSVs, and the figures printed."""
+    results = {}
+    for engine in engines:
+        rows = (full_vehicle_libcosim if engine == "libcosim" else full_vehicle_ecos)(fmu_dir, step, steps)
+        results[engine] = rows
+        write(rows, out / f"full_vehicle_{engine}.csv", full_header())
+        print(
+            f"{engine}: 7-DOF vehicle, {steps} steps of {step} s: RMS heave {np.sqrt(np.mean(full_column(rows, 'heave') ** 2)) * 1e3:.3f} mm, "
+            f"pitch {np.sqrt(np.mean(full_column(rows, 'pitch') ** 2)) * 1e3:.3f} mrad, roll {np.sqrt(np.mean(full_column(rows, 'roll') ** 2)) * 1e3:.3f} mrad; "
+            f"seat comfort.weightedRms {full_column(rows, 'comfort.weightedRms')[-1]:.4f} m/s2"
+        )
+    return results
+
+
+def compare_engines(a, b):
+    """The largest difference between libcosim's (`a`) and Ecos's (`b`) runs of the 7-DOF
+    vehicle over each signal's scale. The engines read the outputs that feed through an input
+    at different moments: libcosim before the step's values are passed on, Ecos after. So the
+    body's accelerations (through the forces) are compared one exchange apart (Ecos's row k is
+    libcosim's row k + 1), and each strut.force (through its top velocity, by -c) with the top
+    velocity each engine had passed: Ecos's the body's velocity now, libcosim's a step ago."""
+    accelerations = [1 + BODY_SIGNALS.index(s) for s in ("heaveAcceleration", "pitchAcceleration", "rollAcceleration", "seat.acceleration")]
+    forces = [1 + len(BODY_SIGNALS) + i * len(CORNER_SIGNALS) + CORNER_SIGNALS.index("strut.force") for i in range(len(CORNERS))]
+    others = [i for i in range(1, a.shape[1]) if i not in accelerations + forces]
+    scale = np.maximum(np.max(np.abs(a), axis=0), 1e-12)
+    worst = np.max(np.abs(a[:, others] - b[:, others]) / scale[others])
+    worst = max(worst, np.max(np.abs(a[1:, accelerations] - b[:-1, accelerations]) / scale[accelerations]))
+    for corner, column_index in zip(CORNERS, forces):
+        velocity = full_column(a, f"{corner}.velocity")
+        before = np.concatenate([[0.0], velocity[:-1]])
+        expected = a[:, column_index] - DAMPING[corner] * (velocity - before)
+        worst = max(worst, np.max(np.abs(b[:, column_index] - expected)) / scale[column_index])
+    return worst
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "QuarterCar.fmu"), help="QuarterCar.fmu; VehicleBody.fmu is taken beside it")
+    parser.add_argument("--out", default="out/vehicle")
+    parser.add_argument("--stop", type=float, default=5.0)
+    # 1.25 ms: the wheelbase, 0.1125 s at 20 m/s, is a whole number of steps.
+    parser.add_argument("--step", type=float, default=0.00125)
+    parser.add_argument("--engines", nargs="+", default=["libcosim", "ecos"])
+    parser.add_argument("--systems", nargs="+", default=["corners", "full"], choices=["corners", "full"])
+    args = parser.parse_args(argv)
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    steps = int(round(args.stop / args.step))
+    results = {}
+    for engine in args.engines:
+        rows = (run_libcosim if engine == "libcosim" else run_ecos)(args.fmu, args.step, steps)
+        results[engine] = rows
+        write(rows, out / f"vehicle_{engine}.csv")
+        print(f"{engine}: {len(CORNERS)} independent corners, {steps} steps; rear road minus front road a wheelbase earlier: {rear_sees_front(rows, args.step):.2e} m")
+    if len(results) == 2:
+        a, b = results.values()
+        print(f"libcosim and Ecos differ by at most {np.max(np.abs(a[:, 1:] - b[:, 1:])):.2e} (any signal)")
+    plot_corners(next(iter(results.values())), out)
     print(f"wrote {out}/vehicle_*.csv and {out / 'vehicle.png'}")
+    if "full" in args.systems:
+        full = run_full_vehicle(pathlib.Path(args.fmu).parent, args.step, steps, args.engines, out)
+        if len(full) == 2:
+            print(f"7-DOF vehicle: libcosim and Ecos differ by at most {compare_engines(*full.values()):.1e} of each signal's scale")
+        plot_full_vehicle(next(iter(full.values())), next(iter(results.values())), out)
+        print(f"wrote {out}/full_vehicle_*.csv and {out / 'full_vehicle.png'}")
+        results["full"] = full
     return results
 
 

@@ -83,7 +83,22 @@ where
         leading: usize,
         generator: impl FnOnce() -> SMatrix<f64, N, N>,
     ) -> usize {
-        let transition = structured_exp(&(generator() * duration_s), driven, leading);
+        // Masters that keep their time in integer nanoseconds (libcosim) pass steps that
+        // differ from one another in the last bits: such a step is a cached one times
+        // `e^{M δ}` for the tiny difference `δ`, whose Taylor series to the third power is
+        // exact in floating point (`‖M δ‖` below 1e-6), instead of a new exponential. The
+        // product keeps the structure's zeros exactly.
+        let near = self.entries.iter().find(|(t, s, _)| {
+            *s == key.1 && (f64::from_bits(*t) - duration_s).abs() <= 1e-9 * duration_s
+        });
+        let transition = match near {
+            Some((t, _, cached)) => {
+                let small = generator() * (duration_s - f64::from_bits(*t));
+                let square = small * small;
+                cached * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
+            }
+            None => structured_exp(&(generator() * duration_s), driven, leading),
+        };
         if self.entries.len() < CAPACITY {
             self.entries.push((key.0, key.1, transition));
             self.entries.len() - 1

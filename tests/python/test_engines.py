@@ -141,7 +141,7 @@ def test_the_four_corner_vehicle_in_libcosim_and_ecos(tmp_path):
 
     engines = ["libcosim"] + (["ecos"] if ecos_available()[0] else [])
     step = 0.0025
-    results = vehicle.main(["--fmu", str(FMU_PATH), "--out", str(tmp_path), "--stop", "3", "--step", str(step), "--engines", *engines])
+    results = vehicle.main(["--fmu", str(FMU_PATH), "--out", str(tmp_path), "--stop", "3", "--step", str(step), "--engines", *engines, "--systems", "corners"])
     for engine, rows in results.items():
         # The rear wheels run in the front tracks: the same road one wheelbase later.
         assert vehicle.rear_sees_front(rows, step) < 1e-9 * 0.01, engine

@@ -1,9 +1,12 @@
 """VehicleBody.fmu alone against the exact rigid-body solution, its capabilities and refusals,
 and the seven-degree-of-freedom vehicle it makes with four QuarterCar corners against an
-independent monolithic model (tests/python/vehicle.py): first order in the communication
+independent monolithic model (tests/python/seven_dof.py): first order in the communication
 step with held inputs, second order when the master passes the coupling signals' derivatives."""
 
+import sys
+
 import fmpy
+import scipy.signal
 from fmpy.fmi1 import FMICallException
 import numpy as np
 import pytest
@@ -12,11 +15,13 @@ from fmpy.validation import validate_fmu
 from conftest import FMU_PATH
 from quartercar import Instance
 from reference import exact_step, wk_state_space
-from vehicle import BODY, CORNERS, Vehicle, corner_displacements, corner_rows, inverse_inertia, monolithic
+from seven_dof import BODY, CORNERS, Vehicle, corner_displacements, corner_rows, inverse_inertia, monolithic, seven_dof
 
 BODY_FMU = FMU_PATH.with_name("VehicleBody.fmu")
 MOTION = ["heave", "pitch", "roll", "heaveVelocity", "pitchRate", "rollRate"]
 ACCELERATIONS = ["heaveAcceleration", "pitchAcceleration", "rollAcceleration"]
+BODY_REFS = {v.name: v.valueReference for v in fmpy.read_model_description(str(BODY_FMU)).modelVariables}
+CORNER_REFS = {v.name: v.valueReference for v in fmpy.read_model_description(str(FMU_PATH)).modelVariables}
 
 
 @pytest.fixture
@@ -276,3 +281,86 @@ def test_the_coupled_vehicle_converges_to_the_monolithic_seven_dof_model(make_bo
         assert 2**3 * 0.8 < coarse / fine < 2**3 * 1.25, ramped
     # The scale: the top mounts move by centimetres.
     assert held[-1] < 1e-4 and ramped[-1] < 1e-7, (held, ramped)
+
+
+def one_track_run(h, duration, speed):
+    """The full vehicle of scripts/systems/full-vehicle in libcosim with every wheel on road
+    seed 1 (one track: no roll) at `speed`, the rear wheels a wheelbase behind: heave, pitch
+    and the road under the front wheels at each step."""
+    sys.path.insert(0, str(FMU_PATH.parents[2] / "scripts"))
+    import vehicle as script
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    folder = script.full_vehicle_folder(FMU_PATH.parent)
+    osp = folder / "OspSystemStructure.xml"
+    text = osp.read_text().replace('<InitialValue variable="road.seed"><Integer value="2"/>', '<InitialValue variable="road.seed"><Integer value="1"/>')
+    text = text.replace('<InitialValue variable="speed"><Real value="20.0"/>', f'<InitialValue variable="speed"><Real value="{speed!r}"/>')
+    osp.write_text(text.replace("<BaseStepSize>0.001</BaseStepSize>", f"<BaseStepSize>{h!r}</BaseStepSize>"))
+    execution = CosimExecution.from_osp_config_file(osp_path=str(folder))
+    index = {info.name.decode(): info.index for info in execution.slave_infos()}
+    steps = int(round(duration / h))
+    observer = CosimObserver.create_time_series(buffer_size=steps + 10)
+    execution.add_observer(observer=observer)
+    signals = [("body", BODY_REFS[n]) for n in ("heave", "pitch", "roll")] + [("frontLeft", CORNER_REFS["roadDisplacement"])]
+    for slave, ref in signals:
+        observer.start_time_series(slave_index=index[slave], value_reference=ref, variable_type=CosimVariableType.REAL)
+    execution.simulate_until(target_time=int(round(duration * 1e9)))
+    columns = []
+    for slave, ref in signals:
+        _, _, values = observer.time_series_real_samples(slave_index=index[slave], value_reference=ref, from_step=1, sample_count=steps)
+        columns.append(np.array(values))
+    return np.array(columns).T
+
+
+def test_wheelbase_filtering_notches_the_heave_and_peaks_the_pitch():
+    """On one track with the rear wheels a wheelbase L behind, the rear wheels repeat the
+    front wheels' road after L / u: the heave, excited by front and rear together, has notches
+    at f = (2k + 1) u / (2 L) where the two arrive in antiphase, and peaks between them near
+    k u / L; the pitch, excited by their difference, the other way round. Welch's estimate of
+    |heave / road|^2 from the co-simulated vehicle (libcosim) against the monolithic model's
+    frequency response."""
+    speed, wheelbase, h = 10.0, BODY["wheelbase"], 0.004
+    rows = one_track_run(h, 160.0, speed)
+    assert np.max(np.abs(rows[:, 2])) < 1e-12, "one track: no roll"
+    frequency, road = scipy.signal.welch(rows[:, 3], fs=1 / h, nperseg=4096)
+    estimates = {name: scipy.signal.welch(rows[:, i], fs=1 / h, nperseg=4096)[1] / road for i, name in enumerate(("heave", "pitch"))}
+    A, B = seven_dof()
+    delay = wheelbase / speed
+    model = {"heave": [], "pitch": []}
+    for f in frequency:
+        w = 2 * np.pi * f
+        x = np.linalg.solve(1j * w * np.eye(14) - A, B[:, 0] + B[:, 1] + (B[:, 2] + B[:, 3]) * np.exp(-1j * w * delay))
+        model["heave"].append(abs(x[0]) ** 2)
+        model["pitch"].append(abs(x[1]) ** 2)
+    band = (frequency > 0.5) & (frequency < 12.0)
+    for name in ("heave", "pitch"):
+        response = np.array(model[name])
+        agreement = np.median(np.abs(np.log(estimates[name][band] / response[band])))
+        print(f"{name}: median |log(Welch / model)| over 0.5-12 Hz = {agreement:.3f}")
+        assert agreement < 0.15, name
+    heave, pitch = estimates["heave"], estimates["pitch"]
+
+    def extreme(values, centre, lowest):
+        window = (frequency > 0.8 * centre) & (frequency < 1.2 * centre)
+        i = np.flatnonzero(window)[(np.argmin if lowest else np.argmax)(values[window])]
+        return frequency[i], values[i]
+
+    for k in range(3):
+        notch = (2 * k + 1) * speed / (2 * wheelbase)
+        # The monolithic model's notch, near the formula's (front and rear corners differ and
+        # heave couples with pitch, so not exactly at it), and the co-simulated one at it.
+        f_model, _ = extreme(np.array(model["heave"]), notch, lowest=True)
+        f_notch, depth = extreme(heave, notch, lowest=True)
+        print(f"k = {k}: heave notch at {f_notch:.2f} Hz, the model's at {f_model:.2f} Hz (u (2k+1) / 2L = {notch:.2f} Hz)")
+        assert abs(f_model - notch) < 0.06 * notch, (k, f_model, notch)
+        assert abs(f_notch - f_model) <= 2.5 * (frequency[1] - frequency[0]), (k, f_notch, f_model)
+        if k > 0:
+            between = k * speed / wheelbase
+            f_peak, peak = extreme(heave, between, lowest=False)
+            f_pitch, pitch_peak = extreme(pitch, notch, lowest=False)
+            f_pitch_notch, pitch_depth = extreme(pitch, between, lowest=True)
+            print(f"k = {k}: heave peak at {f_peak:.2f} Hz, pitch peak at {f_pitch:.2f} Hz, pitch notch at {f_pitch_notch:.2f} Hz (k u / L = {between:.2f} Hz)")
+            assert peak > 5 * depth and pitch_peak > 5 * pitch_depth, (k, peak, depth, pitch_peak, pitch_depth)
+            assert abs(f_peak - between) < 0.12 * between and abs(f_pitch - notch) < 0.06 * notch, (k, f_peak, f_pitch)

@@ -202,12 +202,24 @@ pub(super) type Keyed<T> = Option<((u64, u64), Arc<T>)>;
 /// The table of `slot` for `key`, built by `build` (out of line) if the slot holds another.
 #[inline]
 pub(super) fn keyed<T>(slot: &mut Keyed<T>, key: (u64, u64), build: impl FnOnce() -> T) -> &Arc<T> {
-    if slot.as_ref().is_some_and(|(held, _)| *held != key) {
+    if slot
+        .as_ref()
+        .is_some_and(|(held, _)| !same_step(*held, key))
+    {
         *slot = None;
     }
     &slot
         .get_or_insert_with(|| (key, Arc::new(out_of_line(build))))
         .1
+}
+
+/// Whether a table built for `held` serves `key`: the same speed and a step length equal to
+/// within 1e-9 of it. Masters that keep their time in integer nanoseconds (libcosim) pass
+/// steps that differ in the last bits; the tables hold `e^{M σ}` exactly at any `σ` up to their
+/// span and a hair beyond (the last knot's Taylor series), so such a step needs no new table.
+fn same_step(held: (u64, u64), key: (u64, u64)) -> bool {
+    let (held_s, key_s) = (f64::from_bits(held.0), f64::from_bits(key.0));
+    held == key || (held.1 == key.1 && (held_s - key_s).abs() <= 1e-9 * key_s)
 }
 
 /// Runs `build` in a frame of its own, so that its workspace (matrix exponentials) does not

@@ -222,20 +222,27 @@ impl BodySimulation {
     /// sampled at every sample time the step reaches.
     pub fn step(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) {
         let end_s = self.time_s + step_s;
+        let tolerance = self
+            .statistics
+            .tolerance_s()
+            .max(4.0 * f64::EPSILON * end_s.abs());
         let mut forces = *forces;
         loop {
             let sample_s = self.statistics.next_time_s();
-            let tolerance = self
-                .statistics
-                .tolerance_s()
-                .max(4.0 * f64::EPSILON * end_s.abs());
             if sample_s > end_s + tolerance {
                 break;
             }
-            let piece = (sample_s - self.time_s).max(0.0);
+            // A sample within rounding of the step's end is the end's: no sliver of a piece
+            // (each new length would cost an exponential).
+            let at_s = if sample_s >= end_s - tolerance {
+                end_s
+            } else {
+                sample_s
+            };
+            let piece = (at_s - self.time_s).max(0.0);
             self.advance(piece, &forces);
             forces = forces.map(|f| f.at(piece));
-            self.time_s = sample_s;
+            self.time_s = at_s;
             self.take_sample(&forces.map(|f| f.value));
         }
         self.advance((end_s - self.time_s).max(0.0), &forces);
@@ -276,18 +283,39 @@ impl BodySimulation {
         self.w = y.fixed_rows::<WK_STATES>(0).into_owned();
     }
 
-    /// `e^{M τ}` for the augmented filter `[w; a; a'; a'']`: `w' = A w + B a`, `a' = a'`,
-    /// `a'' ' = 0`.
+    /// The augmented filter's generator: `[w; a; a'; a'']` with `w' = A w + B a` and the
+    /// acceleration's chain `a -> a' -> a''` (its third derivative 0).
+    fn generator(&self) -> SMatrix<f64, AUGMENTED, AUGMENTED> {
+        let mut generator = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
+        self.wk.write_rows(&mut generator, 0, &[(WK_STATES, 1.0)]);
+        generator[(WK_STATES, WK_STATES + 1)] = 1.0;
+        generator[(WK_STATES + 1, WK_STATES + 2)] = 1.0;
+        generator
+    }
+
+    /// `e^{M τ}` of the augmented filter, cached by the bits of `τ`. Masters that keep their
+    /// time in integer nanoseconds (libcosim) pass steps that differ in the last bits: such a
+    /// step is a cached one times `e^{M δ}` for the tiny difference `δ`, whose Taylor series
+    /// to the third power is exact in floating point (`|M δ|` is below 1e-6), so no step pays
+    /// for a new exponential because of rounding.
     fn transition(&mut self, duration_s: f64) -> SMatrix<f64, AUGMENTED, AUGMENTED> {
         let key = duration_s.to_bits();
         if let Some((_, matrix)) = self.transitions.iter().find(|(k, _)| *k == key) {
             return *matrix;
         }
-        let mut generator = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
-        self.wk.write_rows(&mut generator, 0, &[(WK_STATES, 1.0)]);
-        generator[(WK_STATES, WK_STATES + 1)] = 1.0;
-        generator[(WK_STATES + 1, WK_STATES + 2)] = 1.0;
-        let matrix = (generator * duration_s).exp();
+        let generator = self.generator();
+        let near = self
+            .transitions
+            .iter()
+            .find(|(k, _)| (f64::from_bits(*k) - duration_s).abs() <= 1e-9 * duration_s);
+        let matrix = match near {
+            Some((k, cached)) => {
+                let small = generator * (duration_s - f64::from_bits(*k));
+                let square = small * small;
+                cached * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
+            }
+            None => (generator * duration_s).exp(),
+        };
         if self.transitions.len() == CACHED_LENGTHS {
             self.transitions.remove(0);
         }
