@@ -484,3 +484,64 @@ fn instances_on_threads_match_instances_in_sequence() {
     assert_eq!(sequential, threaded);
     assert_ne!(sequential[0], sequential[1]);
 }
+
+#[test]
+fn one_library_serves_both_models_and_keeps_their_states_apart() {
+    use quartercar::contract::vehicle_body;
+    let a = api();
+    let car = Fmu::new();
+    let body = Fmu::of(vehicle_body::GUID);
+    car.initialize(None);
+    body.initialize(None);
+    // A force held on the body for 1 s: heave = F t^2 / (2 m), exactly (145 N on 1450 kg).
+    let force = vehicle_body::vr::FRONT_LEFT_FORCE;
+    assert_eq!(body.set_real(force, 145.0), OK);
+    for k in 0..1000 {
+        assert_eq!((a.fmi2DoStep)(body.component, k as f64 * 1e-3, 1e-3, 1), OK);
+        assert_eq!((a.fmi2DoStep)(car.component, k as f64 * 1e-3, 1e-3, 1), OK);
+    }
+    assert!((body.get(vehicle_body::vr::HEAVE) - 0.05).abs() < 1e-14);
+    assert!((body.get(vehicle_body::vr::HEAVE_ACCELERATION) - 0.1).abs() < 1e-15);
+    // The body has its own variables: QuarterCar's roadPosition (48) is its rollAcceleration,
+    // and 60 is none of them.
+    let (status, _) = body.real(60);
+    body.assert_refused(status, &["fmi2GetReal", "unknown value reference 60"]);
+    assert_eq!(vr::ROAD_POSITION, vehicle_body::vr::ROLL_ACCELERATION);
+    // A QuarterCar state is not a VehicleBody state, saved or serialized.
+    let mut state: *mut std::ffi::c_void = std::ptr::null_mut();
+    assert_eq!((a.fmi2GetFMUstate)(car.component, &mut state), OK);
+    body.assert_refused(
+        (a.fmi2SetFMUstate)(body.component, state),
+        &["fmi2SetFMUstate", "not one made by this FMU's VehicleBody"],
+    );
+    body.assert_refused(
+        (a.fmi2FreeFMUstate)(body.component, &mut state),
+        &["fmi2FreeFMUstate", "not one made by this FMU"],
+    );
+    let mut size = 0usize;
+    assert_eq!(
+        (a.fmi2SerializedFMUstateSize)(car.component, state, &mut size),
+        OK
+    );
+    let mut bytes = vec![0 as std::ffi::c_char; size];
+    assert_eq!(
+        (a.fmi2SerializeFMUstate)(car.component, state, bytes.as_mut_ptr(), size),
+        OK
+    );
+    let mut other: *mut std::ffi::c_void = std::ptr::null_mut();
+    body.assert_refused(
+        (a.fmi2DeSerializeFMUstate)(body.component, bytes.as_ptr(), size, &mut other),
+        &["not a serialized VehicleBody state"],
+    );
+    assert!(other.is_null());
+    assert_eq!((a.fmi2FreeFMUstate)(car.component, &mut state), OK);
+    // A GUID of neither model names both.
+    let (c, log, _cb) = Fmu::try_new("x", "{not-a-guid}", 1, false);
+    assert!(c.is_null());
+    assert!(log
+        .0
+        .lock()
+        .unwrap()
+        .iter()
+        .any(|m| m.text.contains("QuarterCar {") && m.text.contains("VehicleBody {")));
+}

@@ -183,7 +183,13 @@ impl Fmu {
     }
 
     pub fn new() -> Fmu {
-        let (component, log, callbacks) = Fmu::try_new("car", contract::GUID, 1, false);
+        Fmu::of(contract::GUID)
+    }
+
+    /// An instance of the model whose GUID is `guid` (the library serves QuarterCar and
+    /// VehicleBody).
+    pub fn of(guid: &str) -> Fmu {
+        let (component, log, callbacks) = Fmu::try_new("car", guid, 1, false);
         assert!(
             !component.is_null(),
             "{:?} refused this build's GUID: the library is stale, run ./scripts/build-fmu first ({:?})",

@@ -159,3 +159,33 @@ def test_the_four_corner_vehicle_in_libcosim_and_ecos(tmp_path):
         assert np.max(np.abs(a[:, 1:] - b[:, 1:]) / np.tile(np.array([0.01, 1.0, 0.01, 1000.0, 100.0]), 4)) < 1e-11
     else:
         pytest.skip("Ecos could not load here: " + ecos_available()[1])
+
+
+def test_the_seven_dof_vehicle_in_libcosim_and_ecos(tmp_path):
+    """scripts/systems/full-vehicle in libcosim (its OspSystemStructure.xml, the ports joined by
+    VariableGroupConnections) and in Ecos (its SSP, the connections one by one): the same
+    vehicle to 1e-9 of each signal's scale, the rear wheels on the front wheels' road a
+    wheelbase later, the CSVs and the plot written."""
+    import pytest
+
+    sys.path.insert(0, str(FMU_PATH.parents[2] / "scripts"))
+    import vehicle
+
+    engines = ["libcosim"] + (["ecos"] if ecos_available()[0] else [])
+    step = 0.00125
+    results = vehicle.main(["--fmu", str(FMU_PATH), "--out", str(tmp_path), "--stop", "2", "--step", str(step), "--engines", *engines])
+    full = results["full"]
+    delay = int(round(vehicle.WHEELBASE / vehicle.SPEED / step))
+    for engine, rows in full.items():
+        for front, rear in (("frontLeft", "rearLeft"), ("frontRight", "rearRight")):
+            road = lambda corner: vehicle.full_column(rows, "roadDisplacement", corner)  # noqa: E731
+            assert np.max(np.abs(road(rear)[delay:] - road(front)[:-delay])) < 1e-11, engine
+        # The body moves and the seat feels it; each corner's strut carries its share.
+        assert np.max(np.abs(vehicle.full_column(rows, "heave"))) > 1e-3
+        assert 0.05 < vehicle.full_column(rows, "comfort.weightedRms")[-1] < 2.0
+        assert (tmp_path / f"full_vehicle_{engine}.csv").stat().st_size > 1000
+    assert (tmp_path / "full_vehicle.png").stat().st_size > 1000
+    if len(full) == 2:
+        assert vehicle.compare_engines(full["libcosim"], full["ecos"]) < 1e-9
+    else:
+        pytest.skip("Ecos could not load here: " + ecos_available()[1])
