@@ -118,7 +118,7 @@ static double drive(set_real_t set_real, do_step_t do_step, get_real_t get_real,
 }
 
 int main(int argc, char **argv) {
-    if (argc < 4) { fprintf(stderr, "usage: bench QuarterCar.so floor.so GUID [steps] [runs]\n"); return 2; }
+    if (argc < 4) { fprintf(stderr, "usage: bench QuarterCar.so floor.so GUID [steps] [runs] [VehicleBody GUID]\n"); return 2; }
     void *lib = load(argv[1]), *floor_lib = load(argv[2]);
     const char *guid = argv[3];
     long steps = argc > 4 ? atol(argv[4]) : 1000000;
@@ -235,6 +235,86 @@ int main(int argc, char **argv) {
         long after = rss_kib();
         a.free_instance(c);
         printf("%-42s %+ld KiB over 10 million steps (anonymous RSS %ld -> %ld KiB)\n", "memory growth", after - before, before, after);
+    }
+    /* Steps as libcosim passes them: differences of nanosecond time points, which differ in
+     * their last bits from step to step. */
+    {
+        double times[64];
+        for (int r = 0; r < runs; r++) {
+            void *c = make(&a, guid, 2, 17.0);
+            const long n = steps / 4;
+            const long ns = 4000000;
+            double t0 = now();
+            for (long k = 0; k < n; k++) {
+                double from = (double)(k * ns) / 1e9, to = (double)((k + 1) * ns) / 1e9;
+                if (a.do_step(c, from, to - from, 1) != 0) { fprintf(stderr, "step failed\n"); exit(2); }
+            }
+            times[r] = (now() - t0) / n;
+            a.free_instance(c);
+        }
+        printf("%-42s %9.1f ns  (per step; no target)\n", "4 ms steps as libcosim passes them", 1e9 * median(times, runs));
+    }
+    /* VehicleBody, alone and carried by four QuarterCar corners (the 7-DOF vehicle), with the
+     * exchange a master makes at each communication point. */
+    if (argc > 6) {
+        const char *body_guid = argv[6];
+        const unsigned FORCES[4] = {20, 21, 22, 23}, VELOCITIES[4] = {30, 31, 32, 33};
+        const unsigned VR_BODY_SOURCE = 23, VR_TOP_VELOCITY = 33, VR_STRUT_FORCE = 88;
+        double body_times[64], vehicle_times[64];
+        const long n = steps / 4;
+        for (int r = 0; r < runs; r++) {
+            void *body = a.instantiate("body", 1, body_guid, NULL, &callbacks, 0, 0);
+            if (!body) { fprintf(stderr, "VehicleBody: instantiate failed\n"); exit(2); }
+            a.setup(body, 0, 0.0, 0.0, 0, 0.0);
+            a.enter(body);
+            a.exit_init(body);
+            double forces[4], velocities[4];
+            double t0 = now();
+            for (long k = 0; k < n; k++) {
+                for (int i = 0; i < 4; i++) forces[i] = 100.0 * (double)((k + i) & 7) - 350.0;
+                a.set_real(body, FORCES, 4, forces);
+                if (a.do_step(body, (double)k * h, h, 1) != 0) { fprintf(stderr, "step failed\n"); exit(2); }
+                a.get_real(body, VELOCITIES, 4, velocities);
+                sink += velocities[0];
+            }
+            body_times[r] = (now() - t0) / n;
+            a.free_instance(body);
+
+            body = a.instantiate("body", 1, body_guid, NULL, &callbacks, 0, 0);
+            a.setup(body, 0, 0.0, 0.0, 0, 0.0);
+            a.enter(body);
+            a.exit_init(body);
+            void *corners[4];
+            for (int i = 0; i < 4; i++) {
+                corners[i] = a.instantiate("corner", 1, guid, NULL, &callbacks, 0, 0);
+                int source = 2, seed = 1 + (i & 1);
+                const unsigned VR_SEED = 22;
+                a.setup(corners[i], 0, 0.0, 0.0, 0, 0.0);
+                a.set_integer(corners[i], &VR_BODY_SOURCE, 1, &source);
+                a.set_integer(corners[i], &VR_SEED, 1, &seed);
+                a.enter(corners[i]);
+                a.exit_init(corners[i]);
+            }
+            t0 = now();
+            for (long k = 0; k < n; k++) {
+                a.get_real(body, VELOCITIES, 4, velocities);
+                for (int i = 0; i < 4; i++) {
+                    a.set_real(corners[i], &VR_TOP_VELOCITY, 1, &velocities[i]);
+                    a.get_real(corners[i], &VR_STRUT_FORCE, 1, &forces[i]);
+                }
+                a.set_real(body, FORCES, 4, forces);
+                if (a.do_step(body, (double)k * h, h, 1) != 0) { fprintf(stderr, "step failed\n"); exit(2); }
+                for (int i = 0; i < 4; i++)
+                    if (a.do_step(corners[i], (double)k * h, h, 1) != 0) { fprintf(stderr, "step failed\n"); exit(2); }
+            }
+            vehicle_times[r] = (now() - t0) / n;
+            a.get_real(body, VELOCITIES, 4, velocities);
+            sink += velocities[0];
+            a.free_instance(body);
+            for (int i = 0; i < 4; i++) a.free_instance(corners[i]);
+        }
+        printf("%-42s %9.1f ns  (per step; no target)\n", "VehicleBody, 4 forces in, 4 velocities out", 1e9 * median(body_times, runs));
+        printf("%-42s %9.1f ns  (per step; no target)\n", "7-DOF vehicle: body + 4 corners, 1 ms", 1e9 * median(vehicle_times, runs));
     }
     fprintf(stderr, "(checksum %g)\n", sink);
     return 0;

@@ -49,3 +49,8 @@ fn call_sequence_corpus_replays() {
 fn contract_checker_corpus_replays() {
     replay("contract_checker", fuzzing::contract_checker);
 }
+
+#[test]
+fn body_calls_corpus_replays() {
+    replay("body_calls", fuzzing::body_calls);
+}

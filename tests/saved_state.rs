@@ -164,7 +164,8 @@ fn a_value_that_overflows_is_refused_by_get_real_with_its_name() {
 #[test]
 fn parameters_beyond_a_physical_vehicle_are_refused_with_their_names() {
     // Found as m2 = 1.3e-84 kg (one matrix exponential took minutes), road.n1 = 4e60 1/m,
-    // and road.offset = -1.8e308 m (the road's cell number overflowed).
+    // road.offset = -1.8e308 m (the road's cell number overflowed), and (by VehicleBody's
+    // fuzz target) stats.start = -1.8e308 s, whose first step took samples without end.
     for (reference, name, value) in [
         (vr::M2, "m2", 1.3e-84),
         (vr::M1, "m1", 1e7),
@@ -176,10 +177,19 @@ fn parameters_beyond_a_physical_vehicle_are_refused_with_their_names() {
         (vr::ROAD_OFFSET, "road.offset", -f64::MAX),
         (vr::BUMP_LENGTH, "bump.length", 1e-300),
         (vr::STATS_INTERVAL, "stats.interval", 1e-9),
+        (vr::STATS_START, "stats.start", -1e300),
+        (vr::STATS_START, "stats.start", -5000.1),
+        (vr::STATS_START, "stats.start", 2e9),
     ] {
         let fmu = Fmu::new();
         let status = fmu.set_real(reference, value);
-        fmu.assert_refused(status, &[name, &value.to_string()]);
+        // Huge and tiny values read in exponent form.
+        let shown = if (1e-5..1e16).contains(&value.abs()) {
+            value.to_string()
+        } else {
+            format!("{value:e}")
+        };
+        fmu.assert_refused(status, &[&format!("{name} = {shown} refused")]);
     }
     // The edges of the ranges are accepted, and such a car runs.
     let fmu = Fmu::new();
@@ -188,12 +198,19 @@ fn parameters_beyond_a_physical_vehicle_are_refused_with_their_names() {
         (vr::M1, 1e6),
         (vr::KS, 1e9),
         (vr::SPEED, 1e3),
+        // A million intervals of 5 ms before time 0.
+        (vr::STATS_START, -5000.0),
     ] {
         assert_eq!(fmu.set_real(reference, value), OK, "{}", fmu.last_error());
     }
     fmu.initialize(None);
     assert!((api().fmi2DoStep)(fmu.component, 0.0, 0.01, 1) <= 1);
     assert!(fmu.get(vr::Z1).is_finite());
+    // VehicleBody keeps the same grid by the same rule.
+    use quartercar::contract::vehicle_body;
+    let body = Fmu::of(vehicle_body::GUID);
+    let status = body.set_real(vehicle_body::vr::STATS_START, -1e300);
+    body.assert_refused(status, &["stats.start", "-1e300"]);
 }
 
 #[test]

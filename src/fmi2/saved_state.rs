@@ -10,7 +10,7 @@ use crate::model::codec::{Reader, Writer};
 
 /// Everything that determines an instance's future. `repr(C)` keeps the mark (the model's
 /// [`Model::STATE_MAGIC`]) first.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 #[repr(C)]
 pub struct SavedState<M: Model> {
     pub(crate) magic: u64,
@@ -79,22 +79,6 @@ fn decode_settings<M: Model>(r: &mut Reader) -> Result<M::Settings, String> {
     }
     s.validate_values().map_err(|e| e.to_string())?;
     Ok(s)
-}
-
-impl<M: Model> Clone for SavedState<M> {
-    fn clone(&self) -> Self {
-        Self {
-            magic: self.magic,
-            state: self.state,
-            settings: self.settings,
-            simulation: self.simulation.clone(),
-            simulation_is_stale: self.simulation_is_stale,
-            time_s: self.time_s,
-            start_time_s: self.start_time_s,
-            stop_time_s: self.stop_time_s,
-            input_derivatives: self.input_derivatives,
-        }
-    }
 }
 
 impl<M: Model> SavedState<M> {

@@ -7,12 +7,12 @@ use crate::contract::vehicle_body::{self as contract, vr, Quantity};
 use crate::contract::{Contract, Variable};
 use crate::model::codec::{Reader, Writer};
 use crate::model::comfort::WkFilter;
-use crate::model::parameters::{require_at_least, require_finite};
+use crate::model::parameters::{require_finite, require_sampling};
 use crate::model::vehicle_body::{seed_view, BodyParameters, BodySimulation, CORNERS};
 use crate::model::{ParameterError, Ramp};
 
 /// The rigid body of the 7-DOF vehicle, as an FMU.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub enum VehicleBody {}
 
 /// Every settable value of one instance, as last accepted.
@@ -73,42 +73,17 @@ impl Settings {
 }
 
 impl ModelSettings for Settings {
-    fn real(&self, value_reference: u32) -> Option<f64> {
+    fn calculated_real(&self, value_reference: u32) -> Option<f64> {
         match value_reference {
-            vr::SPRUNG_MASS_FRONT => return Some(self.body.front_corner_mass_kg()),
-            vr::SPRUNG_MASS_REAR => return Some(self.body.rear_corner_mass_kg()),
-            _ => {}
+            vr::SPRUNG_MASS_FRONT => Some(self.body.front_corner_mass_kg()),
+            vr::SPRUNG_MASS_REAR => Some(self.body.rear_corner_mass_kg()),
+            _ => None,
         }
-        let mut copy = *self;
-        copy.real_slot(value_reference).map(|v| *v)
-    }
-
-    fn integer(&self, value_reference: u32) -> Option<i32> {
-        let mut copy = *self;
-        copy.integer_slot(value_reference).map(|v| *v)
-    }
-
-    fn set_real(&mut self, value_reference: u32, value: f64) -> bool {
-        self.real_slot(value_reference)
-            .map(|slot| *slot = value)
-            .is_some()
-    }
-
-    fn set_integer(&mut self, value_reference: u32, value: i32) -> bool {
-        self.integer_slot(value_reference)
-            .map(|slot| *slot = value)
-            .is_some()
     }
 
     fn validate_values(&self) -> Result<(), ParameterError> {
         self.body.validate()?;
-        require_at_least(
-            "stats.interval",
-            self.stats_interval_s,
-            1e-6,
-            "a microsecond; shorter intervals would take millions of samples a second",
-        )?;
-        require_finite("stats.start", self.stats_start_s)?;
+        require_sampling(self.stats_start_s, self.stats_interval_s)?;
         for input in contract::VARIABLES
             .iter()
             .filter(|v| v.causality == crate::contract::Causality::Input)
@@ -124,7 +99,7 @@ impl ModelSettings for Settings {
     }
 }
 
-// `real_slot` and `integer_slot`: value reference to field, from the contract's `field`s.
+// `SettingSlots`: value reference to field, from the contract's `field`s.
 include!(concat!(env!("OUT_DIR"), "/VehicleBody/settings.rs"));
 
 impl Model for VehicleBody {

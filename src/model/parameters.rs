@@ -16,11 +16,15 @@ pub struct ParameterError {
 
 impl fmt::Display for ParameterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} = {} refused: {}",
-            self.name, self.value, self.requirement
-        )
+        write!(f, "{} = ", self.name)?;
+        // Huge and tiny values in exponent form: -1e300, not three hundred digits.
+        let magnitude = self.value.abs();
+        if magnitude.is_finite() && magnitude != 0.0 && !(1e-5..1e16).contains(&magnitude) {
+            write!(f, "{:e}", self.value)?;
+        } else {
+            write!(f, "{}", self.value)?;
+        }
+        write!(f, " refused: {}", self.requirement)
     }
 }
 
@@ -63,7 +67,6 @@ pub fn require_non_negative(name: &'static str, value: f64) -> Result<(), Parame
     }
 }
 
-/// `value` must be finite and >= `minimum`.
 /// `value` must be finite and within `[minimum, maximum]`.
 pub fn require_between(
     name: &'static str,
@@ -106,6 +109,7 @@ pub fn require_speed(value: f64) -> Result<(), ParameterError> {
     )
 }
 
+/// `value` must be finite and >= `minimum`.
 pub fn require_at_least(
     name: &'static str,
     value: f64,
@@ -370,4 +374,24 @@ impl RoadParameters {
         }
         Ok(())
     }
+}
+
+/// The statistics' grid `stats.start + k stats.interval`: the interval at least a
+/// microsecond, the start from a million intervals before time 0 to 1e9 s. A start further
+/// back puts the first sample after time 0 at `start + k interval` with a rounding error above
+/// the grid's tolerance (1e-9 interval), and a start of -1e300 s made the first step take
+/// samples without end.
+pub fn require_sampling(start_s: f64, interval_s: f64) -> Result<(), ParameterError> {
+    require_at_least(
+        "stats.interval",
+        interval_s,
+        1e-6,
+        "a microsecond; shorter intervals would take millions of samples a second",
+    )?;
+    require_between(
+        "stats.start",
+        start_s,
+        (-1e6 * interval_s, 1e9),
+        "from a million stats.interval before time 0, where the sample times stay exact, to 1e9 s",
+    )
 }

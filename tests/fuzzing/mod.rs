@@ -13,7 +13,7 @@
 use crate::common::*;
 use arbitrary::{Arbitrary, Unstructured};
 use quartercar::contract::quarter_car::{self as contract, vr};
-use quartercar::contract::{ValueType, Variable};
+use quartercar::contract::{vehicle_body, Contract, ValueType, Variable};
 use quartercar::model::{
     BumpParameters, Coupling, Inputs, RoadParameters, SamplingPlan, Simulation,
     SuspensionParameters,
@@ -53,16 +53,27 @@ fn error_count(fmu: &Fmu) -> usize {
     fmu.messages().iter().filter(|m| m.status >= ERROR).count()
 }
 
-/// The Real variables, in the order [`observe`] reads them.
+/// QuarterCar's Real variables, in the order [`observe`] reads them.
 fn reals() -> impl Iterator<Item = &'static Variable> {
-    contract::VARIABLES
+    reals_of(&contract::CONTRACT)
+}
+
+/// The Real variables of a model, in the order [`observe_of`] reads them.
+fn reals_of(model: &'static Contract) -> impl Iterator<Item = &'static Variable> {
+    model
+        .variables
         .iter()
         .filter(|v| v.value_type == ValueType::Real)
 }
 
-/// Every Real the FMU reports, as bits (NaN-safe to compare), where reading is allowed.
+/// Every Real a QuarterCar reports, as bits (NaN-safe to compare), where reading is allowed.
 fn observe(fmu: &Fmu) -> Option<Vec<u64>> {
-    let references: Vec<c_uint> = reals().map(|v| v.value_reference).collect();
+    observe_of(fmu, &contract::CONTRACT)
+}
+
+/// Every Real an instance of `model` reports, as bits, where reading is allowed.
+fn observe_of(fmu: &Fmu, model: &'static Contract) -> Option<Vec<u64>> {
+    let references: Vec<c_uint> = reals_of(model).map(|v| v.value_reference).collect();
     let mut values = vec![0.0; references.len()];
     let status = (api().fmi2GetReal)(
         fmu.component,
@@ -137,6 +148,47 @@ fn make_real_state_bytes(road_source: i32) -> Vec<u8> {
         );
     }
     saved_bytes(&fmu)
+}
+
+/// A real serialized VehicleBody state: 0.3 s under ramped corner forces, comfort samples
+/// taken.
+pub fn real_body_state_bytes() -> Vec<u8> {
+    static BYTES: OnceLock<Vec<u8>> = OnceLock::new();
+    BYTES
+        .get_or_init(|| {
+            let a = api();
+            let fmu = Fmu::of(vehicle_body::GUID);
+            fmu.initialize(None);
+            let forces = [
+                vehicle_body::vr::FRONT_LEFT_FORCE,
+                vehicle_body::vr::REAR_RIGHT_FORCE,
+            ];
+            for k in 0..60 {
+                let values = [100.0 * (k % 7) as f64, -40.0];
+                assert_eq!(
+                    (a.fmi2SetReal)(fmu.component, forces.as_ptr(), 2, values.as_ptr()),
+                    OK
+                );
+                let orders = [1, 2];
+                let rates = [500.0, -2e4];
+                assert_eq!(
+                    (a.fmi2SetRealInputDerivatives)(
+                        fmu.component,
+                        forces.as_ptr(),
+                        2,
+                        orders.as_ptr(),
+                        rates.as_ptr()
+                    ),
+                    OK
+                );
+                assert_eq!(
+                    (a.fmi2DoStep)(fmu.component, k as f64 * 0.005, 0.005, 1),
+                    OK
+                );
+            }
+            saved_bytes(&fmu)
+        })
+        .clone()
 }
 
 /// The instance's current state, serialized (got, serialized and freed).
@@ -221,18 +273,25 @@ fn apply(bytes: &mut Vec<u8>, edit: &Edit) {
     }
 }
 
-/// Target 1: `fmi2DeSerializeFMUstate` on arbitrary bytes (first byte 0 mod 5), or on a real
-/// state edited by the input: of the generated road (1, 2) or the external one (3, 4), as
-/// edited (1, 3) or with its length and checksum made to agree (2, 4).
+/// Target 1: `fmi2DeSerializeFMUstate` on arbitrary bytes (first byte 0 mod 7), or on a real
+/// state edited by the input: a QuarterCar's of the generated road (1, 2) or the external one
+/// (3, 4), or a VehicleBody's (5, 6), as edited (odd) or with its length and checksum made to
+/// agree (even). QuarterCar states and arbitrary bytes are decoded by a QuarterCar, VehicleBody
+/// states by a VehicleBody.
 pub fn deserialize_state(data: &[u8]) {
     let Some((&mode, rest)) = data.split_first() else {
         return;
     };
-    let bytes = match mode % 5 {
+    let kind = mode % 7;
+    let bytes = match kind {
         0 => rest.to_vec(),
         kind => {
             let fix = kind % 2 == 0;
-            let mut bytes = real_state_bytes(if kind <= 2 { 2 } else { 1 });
+            let mut bytes = match kind {
+                1 | 2 => real_state_bytes(2),
+                3 | 4 => real_state_bytes(1),
+                _ => real_body_state_bytes(),
+            };
             let mut u = Unstructured::new(rest);
             let edits: Vec<Edit> = u.arbitrary().unwrap_or_default();
             for edit in edits.iter().take(64) {
@@ -244,7 +303,11 @@ pub fn deserialize_state(data: &[u8]) {
             bytes
         }
     };
-    HOST.with(|host| decode_into(&host.0, host.1, &bytes));
+    if kind >= 5 {
+        BODY_HOST.with(|host| decode_into(&host.0, host.1, &bytes, &vehicle_body::CONTRACT));
+    } else {
+        HOST.with(|host| decode_into(&host.0, host.1, &bytes, &contract::CONTRACT));
+    }
 }
 
 thread_local! {
@@ -262,13 +325,24 @@ thread_local! {
         assert_eq!((a.fmi2GetFMUstate)(fmu.component, &mut base), OK);
         (fmu, base as usize)
     };
+
+    /// The VehicleBody that decodes its states, 0.01 s into its run.
+    static BODY_HOST: (Fmu, usize) = {
+        let a = api();
+        let fmu = Fmu::of(vehicle_body::GUID);
+        fmu.initialize(None);
+        assert_eq!((a.fmi2DoStep)(fmu.component, 0.0, 0.01, 1), OK);
+        let mut base: *mut c_void = std::ptr::null_mut();
+        assert_eq!((a.fmi2GetFMUstate)(fmu.component, &mut base), OK);
+        (fmu, base as usize)
+    };
 }
 
-fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8]) {
+fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8], model: &'static Contract) {
     let a = api();
     assert_eq!((a.fmi2SetFMUstate)(fmu.component, base as *mut c_void), OK);
     fmu.take_messages();
-    let before = observe(fmu);
+    let before = observe_of(fmu, model);
     let errors = error_count(fmu);
     let mut state: *mut c_void = std::ptr::null_mut();
     let status = (a.fmi2DeSerializeFMUstate)(
@@ -281,7 +355,11 @@ fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8]) {
     if status != OK {
         assert_eq!(status, ERROR);
         assert!(state.is_null(), "a refused state was handed out");
-        assert_eq!(observe(fmu), before, "a refused state changed the instance");
+        assert_eq!(
+            observe_of(fmu, model),
+            before,
+            "a refused state changed the instance"
+        );
         return;
     }
     // Accepted: the format is canonical, so the decoded state serializes to the same bytes.
@@ -313,8 +391,8 @@ fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8]) {
     let errors = error_count(fmu);
     let status = (a.fmi2DoStep)(fmu.component, time, 0.01, 1);
     check_status(fmu, "fmi2DoStep after a decoded state", status, errors);
-    if let (OK | WARNING, Some(values)) = (status, observe(fmu)) {
-        let not_finite: Vec<String> = reals()
+    if let (OK | WARNING, Some(values)) = (status, observe_of(fmu, model)) {
+        let not_finite: Vec<String> = reals_of(model)
             .zip(&values)
             .filter(|(_, v)| !f64::from_bits(**v).is_finite())
             .map(|(variable, v)| format!("{} = {}", variable.name, f64::from_bits(*v)))
@@ -1032,3 +1110,200 @@ pub const REAL_CONTRACT: &str = include_str!("../../modelDescription/QuarterCar.
 #[path = "../../build/contract.rs"]
 #[allow(dead_code, unreachable_pub)]
 pub mod quartercar_contract;
+
+/// One call on a VehicleBody, with any value reference and value from the input.
+#[derive(Debug, Clone, Arbitrary)]
+enum BodyOp {
+    Setup,
+    Enter,
+    Exit,
+    Terminate,
+    Reset,
+    Step {
+        h: u8,
+        tiny: bool,
+    },
+    SetReal {
+        reference: u8,
+        any: Option<u32>,
+        value: Real,
+    },
+    SetInteger {
+        reference: u32,
+        value: i32,
+    },
+    Derivative {
+        corner: u8,
+        order: i8,
+        value: Real,
+    },
+    GetReal {
+        reference: u8,
+        any: Option<u32>,
+    },
+    OutputDerivative {
+        reference: u8,
+        order: i8,
+    },
+    Directional {
+        unknown: u8,
+        known: u8,
+        seed: Real,
+    },
+    SaveStepRestore {
+        h: u8,
+    },
+    SerializeRoundTrip,
+}
+
+/// A value reference of VehicleBody's contract (or any number).
+fn body_reference(index: u8, any: Option<u32>) -> u32 {
+    any.unwrap_or_else(|| {
+        let variables = vehicle_body::VARIABLES;
+        variables[usize::from(index) % variables.len()].value_reference
+    })
+}
+
+/// Target 4: up to 200 calls of a VehicleBody in any order with any value references and
+/// values. Every call answers with a status (never fmi2Fatal); a refusal logs a message and
+/// changes no readable Real; a saved state steps again bit-identically after a restore; a
+/// serialized state decodes to a state that serializes to the same bytes.
+pub fn body_calls(data: &[u8]) {
+    let mut u = Unstructured::new(data);
+    let ops: Vec<BodyOp> = match u.arbitrary() {
+        Ok(ops) => ops,
+        Err(_) => return,
+    };
+    let a = api();
+    let fmu = Fmu::of(vehicle_body::GUID);
+    let c = fmu.component;
+    let model = &vehicle_body::CONTRACT;
+    let mut time = 0.0;
+    for (index, op) in ops.iter().take(200).enumerate() {
+        let before = observe_of(&fmu, model);
+        let errors = error_count(&fmu);
+        let what = format!("op {index} {op:?}");
+        let status = match *op {
+            BodyOp::Setup => (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            BodyOp::Enter => (a.fmi2EnterInitializationMode)(c),
+            BodyOp::Exit => (a.fmi2ExitInitializationMode)(c),
+            BodyOp::Terminate => (a.fmi2Terminate)(c),
+            BodyOp::Reset => {
+                time = 0.0;
+                (a.fmi2Reset)(c)
+            }
+            BodyOp::Step { h, tiny } => {
+                let h = if tiny {
+                    1e-9 * f64::from(h)
+                } else {
+                    MAX_STEP_S * f64::from(h) / 255.0
+                };
+                let status = (a.fmi2DoStep)(c, time, h, 1);
+                if status == OK {
+                    time += h;
+                }
+                status
+            }
+            BodyOp::SetReal {
+                reference,
+                any,
+                value,
+            } => {
+                let (reference, value) = (body_reference(reference, any), value.value());
+                (a.fmi2SetReal)(c, &reference, 1, &value)
+            }
+            BodyOp::SetInteger { reference, value } => (a.fmi2SetInteger)(c, &reference, 1, &value),
+            BodyOp::Derivative {
+                corner,
+                order,
+                value,
+            } => {
+                let reference = 20 + u32::from(corner % 6);
+                let (order, value) = (c_int::from(order), value.value());
+                (a.fmi2SetRealInputDerivatives)(c, &reference, 1, &order, &value)
+            }
+            BodyOp::GetReal { reference, any } => {
+                let reference = body_reference(reference, any);
+                let mut value = 0.0;
+                let status = (a.fmi2GetReal)(c, &reference, 1, &mut value);
+                assert!(
+                    status != OK || value.is_finite(),
+                    "{what}: {value} reported"
+                );
+                status
+            }
+            BodyOp::OutputDerivative { reference, order } => {
+                let reference = body_reference(reference, None);
+                let (order, mut value) = (c_int::from(order), 0.0);
+                let status = (a.fmi2GetRealOutputDerivatives)(c, &reference, 1, &order, &mut value);
+                assert!(status != OK || !value.is_nan(), "{what}: NaN reported");
+                status
+            }
+            BodyOp::Directional {
+                unknown,
+                known,
+                seed,
+            } => {
+                let (unknown, known) = (body_reference(unknown, None), body_reference(known, None));
+                let (seed, mut out) = (seed.value(), 0.0);
+                (a.fmi2GetDirectionalDerivative)(c, &unknown, 1, &known, 1, &seed, &mut out)
+            }
+            BodyOp::SaveStepRestore { h } => {
+                let mut state: *mut c_void = std::ptr::null_mut();
+                let status = (a.fmi2GetFMUstate)(c, &mut state);
+                if status == OK {
+                    let h = 0.001 * f64::from(h.max(1));
+                    let first = (a.fmi2DoStep)(c, time, h, 1);
+                    let after = observe_of(&fmu, model);
+                    assert_eq!((a.fmi2SetFMUstate)(c, state), OK, "{what}: restore");
+                    let again = (a.fmi2DoStep)(c, time, h, 1);
+                    assert_eq!(first, again, "{what}: the repeated step's status");
+                    assert_eq!(
+                        observe_of(&fmu, model),
+                        after,
+                        "{what}: a restored state stepped otherwise"
+                    );
+                    assert_eq!((a.fmi2SetFMUstate)(c, state), OK, "{what}: restore");
+                    assert_eq!((a.fmi2FreeFMUstate)(c, &mut state), OK);
+                }
+                status
+            }
+            BodyOp::SerializeRoundTrip => {
+                let mut state: *mut c_void = std::ptr::null_mut();
+                let status = (a.fmi2GetFMUstate)(c, &mut state);
+                if status == OK {
+                    let bytes = serialize(&fmu, state);
+                    let mut decoded: *mut c_void = std::ptr::null_mut();
+                    let status = (a.fmi2DeSerializeFMUstate)(
+                        c,
+                        bytes.as_ptr() as *const c_char,
+                        bytes.len(),
+                        &mut decoded,
+                    );
+                    assert_eq!(
+                        status,
+                        OK,
+                        "{what}: its own bytes refused: {}",
+                        fmu.last_error()
+                    );
+                    assert_eq!(
+                        serialize(&fmu, decoded),
+                        bytes,
+                        "{what}: the round trip changed the bytes"
+                    );
+                    assert_eq!((a.fmi2FreeFMUstate)(c, &mut decoded), OK);
+                    assert_eq!((a.fmi2FreeFMUstate)(c, &mut state), OK);
+                }
+                status
+            }
+        };
+        check_status(&fmu, &what, status, errors);
+        if status == ERROR && !matches!(op, BodyOp::Step { .. } | BodyOp::Reset) {
+            assert_eq!(
+                observe_of(&fmu, model),
+                before,
+                "{what}: a refused call changed a Real"
+            );
+        }
+    }
+}

@@ -4,6 +4,8 @@ independent monolithic model (tests/python/seven_dof.py): first order in the com
 step with held inputs, second order when the master passes the coupling signals' derivatives."""
 
 import sys
+import xml.etree.ElementTree as ET
+import zipfile
 
 import fmpy
 import scipy.signal
@@ -49,6 +51,36 @@ def test_fmpy_validation_reports_nothing_for_vehicle_body():
     assert md.coSimulation.modelIdentifier == "VehicleBody"
     assert md.coSimulation.canInterpolateInputs and md.coSimulation.maxOutputDerivativeOrder == 2
     assert md.coSimulation.canSerializeFMUstate and md.coSimulation.providesDirectionalDerivative
+    archive = zipfile.ZipFile(BODY_FMU)
+    assert sorted(archive.namelist()) == ["binaries/linux64/VehicleBody.so", "documentation/index.html", "modelDescription.xml"]
+    text = " ".join(archive.read("documentation/index.html").decode().split())
+    for needle in [md.guid, "inertia.roll", "is our assumption", "seven-degree-of-freedom"]:
+        assert needle in text, needle
+    # The calculated corner shares are the corners' m2: the paper's 435 kg in front.
+    body = Instance.open(BODY_FMU, name="shares").initialize()
+    assert body.get("sprungMass.front") == pytest.approx(435.0, rel=1e-15)
+    assert body.get("sprungMass.rear") == pytest.approx(290.0, rel=1e-15)
+    body.slave.fmi2FreeInstance(body.slave.component)
+
+
+def test_the_osp_model_description_declares_four_ports_matching_the_strut():
+    """Each corner a LinearMechanicalPort, force in and velocity out, in the units of the
+    contract: the counterpart of a QuarterCar's "strut" (force out, velocity in)."""
+    ns = {"osp": "https://open-simulation-platform.com/OspModelDescription/1.0.1"}
+    md = fmpy.read_model_description(str(BODY_FMU))
+    variables = {v.name: v for v in md.modelVariables}
+    strut = ET.parse(FMU_PATH.with_name("QuarterCar_OspModelDescription.xml")).getroot().find("osp:VariableGroups/osp:LinearMechanicalPort[@name='strut']", ns)
+    root = ET.parse(BODY_FMU.with_name("VehicleBody_OspModelDescription.xml")).getroot()
+    ports = root.findall("osp:VariableGroups/osp:LinearMechanicalPort", ns)
+    assert [p.get("name") for p in ports] == CORNERS
+    for port in ports:
+        force = port.find("osp:Force/osp:Variable", ns)
+        velocity = port.find("osp:LinearVelocity/osp:Variable", ns)
+        corner = port.get("name")
+        assert (force.get("ref"), velocity.get("ref")) == (f"{corner}.force", f"{corner}.velocity")
+        assert variables[force.get("ref")].causality == "input" and variables[velocity.get("ref")].causality == "output"
+        for variable, counterpart in ((force, "osp:Force/osp:Variable"), (velocity, "osp:LinearVelocity/osp:Variable")):
+            assert variable.get("unit") == variables[variable.get("ref")].unit == strut.find(counterpart, ns).get("unit")
 
 
 def body_reference(body, seat):
@@ -364,3 +396,30 @@ def test_wheelbase_filtering_notches_the_heave_and_peaks_the_pitch():
             print(f"k = {k}: heave peak at {f_peak:.2f} Hz, pitch peak at {f_pitch:.2f} Hz, pitch notch at {f_pitch_notch:.2f} Hz (k u / L = {between:.2f} Hz)")
             assert peak > 5 * depth and pitch_peak > 5 * pitch_depth, (k, peak, depth, pitch_peak, pitch_depth)
             assert abs(f_peak - between) < 0.12 * between and abs(f_pitch - notch) < 0.06 * notch, (k, f_peak, f_pitch)
+
+
+def test_a_corrupt_body_state_with_a_valid_checksum_is_refused(make_body):
+    """A serialized state whose body time no longer fits its next comfort sample (the next
+    step would take samples never due, or billions of them) is refused even with its length
+    and CRC-32 made to agree; the instance is unchanged."""
+    import struct
+    import zlib
+
+    body = make_body({"frontLeft.force": 50.0})
+    for _ in range(100):
+        body.step(0.005)
+    state = body.slave.getFMUstate()
+    serialized = bytes(body.slave.serializeFMUstate(state))
+    time = struct.pack("<d", body.time)
+    at = serialized.rfind(time)  # the body's own time, after the instance's
+    assert at > serialized.find(time) > 0
+    for corrupt_time in (100.0, -3.0):
+        edited = serialized[:at] + struct.pack("<d", corrupt_time) + serialized[at + 8 : -4]
+        edited += struct.pack("<I", zlib.crc32(edited))
+        with pytest.raises(FMICallException):
+            body.slave.deSerializeFMUstate(edited)
+        assert "does not fit its next comfort sample" in body.errors()[-1]
+    heave = body.get("heave")
+    body.step(0.005)
+    assert body.get("heave") != heave and np.isfinite(body.get("heave"))
+    body.slave.freeFMUstate(state)

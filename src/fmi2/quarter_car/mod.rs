@@ -16,7 +16,7 @@ use crate::model::{
 use settings::Settings;
 
 /// The quarter car of the paper, as an FMU.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub enum QuarterCar {}
 
 /// The analytic stationary RMS, with the inputs it was computed for (computed when first

@@ -5,7 +5,7 @@ use crate::contract::quarter_car::{vr, CONTRACT, VARIABLES};
 use crate::contract::{Causality, Variable};
 use crate::fmi2::model::{with_start_values, ModelSettings};
 use crate::model::parameters::{
-    require_at_least, require_finite, require_non_negative, require_speed,
+    require_finite, require_non_negative, require_sampling, require_speed,
 };
 use crate::model::SamplingPlan;
 use crate::model::{
@@ -73,39 +73,12 @@ impl Default for Settings {
 }
 
 impl ModelSettings for Settings {
-    fn real(&self, value_reference: u32) -> Option<f64> {
+    fn calculated_real(&self, value_reference: u32) -> Option<f64> {
         match value_reference {
-            vr::ROAD_GQ => return Some(self.road().gq_m3()),
-            vr::TIRE_STATIC_LOAD => return Some(self.suspension.static_tire_load_n()),
-            vr::STRUT_STATIC_FORCE => return Some(self.suspension.static_strut_force_n()),
-            _ => {}
-        }
-        let mut copy = *self;
-        copy.real_slot(value_reference).map(|v| *v)
-    }
-
-    fn integer(&self, value_reference: u32) -> Option<i32> {
-        let mut copy = *self;
-        copy.integer_slot(value_reference).map(|v| *v)
-    }
-
-    fn set_real(&mut self, value_reference: u32, value: f64) -> bool {
-        match self.real_slot(value_reference) {
-            Some(slot) => {
-                *slot = value;
-                true
-            }
-            None => false,
-        }
-    }
-
-    fn set_integer(&mut self, value_reference: u32, value: i32) -> bool {
-        match self.integer_slot(value_reference) {
-            Some(slot) => {
-                *slot = value;
-                true
-            }
-            None => false,
+            vr::ROAD_GQ => Some(self.road().gq_m3()),
+            vr::TIRE_STATIC_LOAD => Some(self.suspension.static_tire_load_n()),
+            vr::STRUT_STATIC_FORCE => Some(self.suspension.static_strut_force_n()),
+            _ => None,
         }
     }
 
@@ -136,13 +109,7 @@ impl ModelSettings for Settings {
         require_non_negative("road.GqCustom", self.road_gq_custom_m3)?;
         self.road().validate()?;
         self.bump.validate()?;
-        require_at_least(
-            "stats.interval",
-            self.stats_interval_s,
-            1e-6,
-            "a microsecond; shorter intervals would take millions of samples a second",
-        )?;
-        require_finite("stats.start", self.stats_start_s)?;
+        require_sampling(self.stats_start_s, self.stats_interval_s)?;
         require_non_negative("suspension.travelLimit", self.travel_limit_m)?;
         for input in VARIABLES.iter().filter(|v| v.causality == Causality::Input) {
             Self::check_input(input, self.real(input.value_reference).unwrap_or(f64::NAN))?;
@@ -243,7 +210,7 @@ impl Settings {
     }
 }
 
-// `real_slot` and `integer_slot`: value reference to field, from the contract's `field`s.
+// `SettingSlots`: value reference to field, from the contract's `field`s.
 include!(concat!(env!("OUT_DIR"), "/QuarterCar/settings.rs"));
 
 fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> ParameterError {

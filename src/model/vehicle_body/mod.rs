@@ -375,11 +375,29 @@ impl BodySimulation {
 
     /// Reads what [`Self::encode`] wrote into a simulation built from the same settings.
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
-        self.time_s = r.finite("the body's time")?;
+        let time = r.finite("the body's time")?;
         r.finite_into(&mut self.position, "the body's position")?;
         r.finite_into(&mut self.velocity, "the body's velocity")?;
         r.finite_into(self.w.as_mut_slice(), "a comfort filter state")?;
-        self.statistics = Statistics::decode(self.statistics.plan, r)?;
+        let statistics = Statistics::decode(self.statistics.plan, r)?;
+        // The next sample is the first one not yet taken: not before now, and (once sampling
+        // has begun) at most one interval ahead. Otherwise the next step would take samples
+        // that were never due, or billions of them.
+        let next_s = statistics.next_time_s();
+        let interval = statistics.plan.interval_s;
+        let slack = statistics
+            .tolerance_s()
+            .max(4.0 * f64::EPSILON * time.abs())
+            + 1e-9 * interval;
+        let behind = next_s < time - slack;
+        let ahead = statistics.next_index() > 0 && next_s - interval > time + slack;
+        if behind || ahead {
+            return Err(format!(
+                "the state's time {time} s does not fit its next comfort sample at {next_s} s (corrupt)"
+            ));
+        }
+        self.time_s = time;
+        self.statistics = statistics;
         Ok(())
     }
 }
