@@ -393,6 +393,7 @@ impl<M: Model> Instance<M> {
         let end_s = communication_point_s + step_s;
         let valid = step_s.is_finite()
             && step_s > 0.0
+            && end_s.is_finite()
             && (communication_point_s - self.time_s).abs().le(&tolerance)
             && self
                 .stop_time_s
@@ -404,7 +405,8 @@ impl<M: Model> Instance<M> {
             .simulation
             .as_mut()
             .ok_or_else(|| Failure::error("not initialized"))?;
-        let events = M::step(simulation, &self.settings, step_s, &self.input_derivatives);
+        let events = M::step(simulation, &self.settings, step_s, &self.input_derivatives)
+            .map_err(Failure::error)?;
         if events != M::Events::default() {
             self.warn_about(events);
         }
@@ -431,6 +433,10 @@ impl<M: Model> Instance<M> {
             format!(
                 "currentCommunicationPoint = {communication_point_s} s does not match the FMU's time {} s",
                 self.time_s
+            )
+        } else if !(communication_point_s + step_s).is_finite() {
+            format!(
+                "a step of {step_s} s from {communication_point_s} s would end beyond the range of floating point"
             )
         } else {
             format!(

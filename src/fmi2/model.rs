@@ -126,13 +126,14 @@ pub trait Model: Clone + Debug + 'static {
     /// What fmi2ExitInitializationMode logs: the information, and a warning if any.
     fn initialized(settings: &Self::Settings, time_s: f64) -> (String, Option<&'static str>);
 
-    /// One exact step of `step_s` with the inputs as set and `derivatives` for them.
+    /// One exact step of `step_s` with the inputs as set and `derivatives` for them; a step
+    /// the model cannot take is refused with the reason, the simulation unchanged.
     fn step(
         simulation: &mut Self::Simulation,
         settings: &Self::Settings,
         step_s: f64,
         derivatives: &InputDerivatives,
-    ) -> Self::Events;
+    ) -> Result<Self::Events, String>;
     /// The warnings `events` call for.
     fn warnings(events: Self::Events, settings: &Self::Settings) -> Vec<String>;
 

@@ -7,7 +7,7 @@ use crate::contract::vehicle_body::{self as contract, vr, Quantity};
 use crate::contract::{Contract, Variable};
 use crate::model::codec::{Reader, Writer};
 use crate::model::comfort::WkFilter;
-use crate::model::parameters::{require_finite, require_sampling};
+use crate::model::parameters::{require_between, require_sampling};
 use crate::model::vehicle_body::{seed_view, BodyParameters, BodySimulation, CORNERS};
 use crate::model::{ParameterError, Ramp};
 
@@ -93,9 +93,17 @@ impl ModelSettings for Settings {
         Ok(())
     }
 
-    /// Every input (a corner force) is finite.
+    /// Every input is a corner force within ±1e12 N: far beyond any vehicle (a hundred million
+    /// tonnes-force), and where the body's motion and the squares of its comfort stay well
+    /// inside floating point whatever the parameters (a force of 1e300 N squared to infinity
+    /// in the first comfort sample).
     fn check_input(input: &Variable, value: f64) -> Result<(), ParameterError> {
-        require_finite(input.name, value)
+        require_between(
+            input.name,
+            value,
+            (-1e12, 1e12),
+            "a strut's force; beyond it the body's comfort statistics would overflow",
+        )
     }
 }
 
@@ -148,8 +156,8 @@ impl Model for VehicleBody {
         settings: &Settings,
         step_s: f64,
         derivatives: &InputDerivatives,
-    ) {
-        simulation.step(step_s, &settings.forces(derivatives));
+    ) -> Result<(), String> {
+        simulation.step(step_s, &settings.forces(derivatives))
     }
 
     fn warnings(_: (), _: &Settings) -> Vec<String> {

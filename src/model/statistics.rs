@@ -33,6 +33,17 @@ impl RunningStatistics {
         self.mean_square += (x * x - self.mean_square) * reciprocal_count;
     }
 
+    fn is_finite(&self) -> bool {
+        [
+            self.mean_abs,
+            self.sum_squared_deviation_abs,
+            self.max_abs,
+            self.mean_square,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+    }
+
     fn encode(&self, w: &mut Writer) {
         w.u64(self.count);
         w.f64s(&[
@@ -312,6 +323,17 @@ impl Statistics {
             lifted: r.bool("the lift-off flag")?,
             beyond_limit: r.bool("the limit flag")?,
         })
+    }
+
+    /// Whether every running value is finite (a saved state holds only finite ones).
+    pub fn is_finite(&self) -> bool {
+        let all = [
+            &self.body_acceleration,
+            &self.suspension_deflection,
+            &self.tire_dynamic_load,
+            &self.weighted_acceleration,
+        ];
+        self.fourth_power_dose.is_finite() && all.iter().all(|s| s.is_finite())
     }
 
     /// Number of samples taken.

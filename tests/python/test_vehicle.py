@@ -423,3 +423,32 @@ def test_a_corrupt_body_state_with_a_valid_checksum_is_refused(make_body):
     body.step(0.005)
     assert body.get("heave") != heave and np.isfinite(body.get("heave"))
     body.slave.freeFMUstate(state)
+
+
+def test_a_step_beyond_floating_point_is_refused_and_the_state_kept(make_body):
+    """A force beyond ±1e12 N is refused by name; a force ramped at 1e300 N/s (its derivative
+    finite, so accepted) would take the motion past floating point within the step: the step
+    is refused with the reason and the state kept, so that every state the body reaches is one
+    a saved state can hold."""
+    body = make_body()
+    body.step(0.005)
+    with pytest.raises(FMICallException):
+        body.set_values({"frontLeft.force": 1e300})
+    assert "frontLeft.force = 1e300 refused: must be from -1000000000000 to 1000000000000" in body.errors()[-1]
+    before = body.get_reals(MOTION)
+    ref = body.vr("frontLeft.force")
+    body.slave.setRealInputDerivatives([ref], [1], [1e300])
+    with pytest.raises(FMICallException):
+        body.slave.doStep(body.time, 0.005)
+    assert "beyond the range of floating point; the step is refused and the state kept" in body.errors()[-1]
+    assert body.get_reals(MOTION) == before
+    state = body.slave.getFMUstate()
+    restored = body.slave.deSerializeFMUstate(body.slave.serializeFMUstate(state))
+    body.slave.freeFMUstate(restored)
+    body.slave.freeFMUstate(state)
+    # A refusal changes nothing, the derivative set for the step included: the master sets
+    # another before it steps again.
+    body.set_values({"frontLeft.force": 100.0})
+    body.slave.setRealInputDerivatives([ref], [1], [0.0])
+    body.step(0.005)
+    assert body.get("heave") > 0

@@ -94,9 +94,9 @@ impl Model for QuarterCar {
         settings: &Settings,
         step_s: f64,
         derivatives: &InputDerivatives,
-    ) -> Events {
+    ) -> Result<Events, String> {
         let input = step_inputs(settings, derivatives);
-        simulation.step(step_s, settings.speed_m_per_s, input)
+        Ok(simulation.step(step_s, settings.speed_m_per_s, input))
     }
 
     fn warnings(events: Events, settings: &Settings) -> Vec<String> {

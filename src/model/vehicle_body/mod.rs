@@ -219,8 +219,44 @@ impl BodySimulation {
     }
 
     /// One exact step of `step_s` under corner forces ramped as `forces`, with the comfort
-    /// sampled at every sample time the step reaches.
-    pub fn step(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) {
+    /// sampled at every sample time the step reaches. A step whose motion or comfort would
+    /// leave the range of floating point (forces or a step beyond any vehicle's) is refused
+    /// and the state kept, so that every state stays one a saved state can hold.
+    pub fn step(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) -> Result<(), String> {
+        let before = (
+            self.time_s,
+            self.position,
+            self.velocity,
+            self.w,
+            self.statistics,
+        );
+        self.step_unchecked(step_s, forces);
+        let finite = self.time_s.is_finite()
+            && self
+                .position
+                .iter()
+                .chain(&self.velocity)
+                .all(|v| v.is_finite())
+            && self.w.iter().all(|v| v.is_finite())
+            && self.statistics.is_finite();
+        if finite {
+            return Ok(());
+        }
+        (
+            self.time_s,
+            self.position,
+            self.velocity,
+            self.w,
+            self.statistics,
+        ) = before;
+        Err(format!(
+            "a step of {step_s} s from t = {} s under corner forces {:?} N would take the body's motion or comfort beyond the range of floating point; the step is refused and the state kept",
+            self.time_s,
+            forces.map(|f| f.value)
+        ))
+    }
+
+    fn step_unchecked(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) {
         let end_s = self.time_s + step_s;
         let tolerance = self
             .statistics
