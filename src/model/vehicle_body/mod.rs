@@ -159,6 +159,10 @@ pub struct BodySimulation {
     pub body: BodyParameters,
     wk: WkFilter,
     time_s: f64,
+    /// What the sum of the steps lost to rounding (Kahan): the time stays the exact sum of the
+    /// steps, so that it meets the sample grid `start + k interval` within its tolerance over
+    /// any run (plain sums drift by 1e-7 s in a million steps of 1 ms).
+    time_compensation_s: f64,
     /// Heave (m), pitch and roll (rad).
     position: Generalized,
     /// Their rates.
@@ -183,6 +187,7 @@ impl BodySimulation {
             body,
             wk: WkFilter::iso_2631(),
             time_s: start_s,
+            time_compensation_s: 0.0,
             position: [0.0; DEGREES_OF_FREEDOM],
             velocity: [0.0; DEGREES_OF_FREEDOM],
             w: SVector::zeros(),
@@ -225,6 +230,7 @@ impl BodySimulation {
     pub fn step(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) -> Result<(), String> {
         let before = (
             self.time_s,
+            self.time_compensation_s,
             self.position,
             self.velocity,
             self.w,
@@ -244,6 +250,7 @@ impl BodySimulation {
         }
         (
             self.time_s,
+            self.time_compensation_s,
             self.position,
             self.velocity,
             self.w,
@@ -257,12 +264,17 @@ impl BodySimulation {
     }
 
     fn step_unchecked(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) {
-        let end_s = self.time_s + step_s;
+        let corrected_step = step_s - self.time_compensation_s;
+        let end_s = self.time_s + corrected_step;
+        let compensation = (end_s - self.time_s) - corrected_step;
         let tolerance = self
             .statistics
             .tolerance_s()
             .max(4.0 * f64::EPSILON * end_s.abs());
         let mut forces = *forces;
+        // What is left of the step, kept as a length (not as end - now, which rounds): a step
+        // with no sample inside advances by exactly `step_s`, whose exponential is cached.
+        let mut remaining_s = step_s;
         loop {
             let sample_s = self.statistics.next_time_s();
             if sample_s > end_s + tolerance {
@@ -270,19 +282,20 @@ impl BodySimulation {
             }
             // A sample within rounding of the step's end is the end's: no sliver of a piece
             // (each new length would cost an exponential).
-            let at_s = if sample_s >= end_s - tolerance {
-                end_s
+            let piece = if sample_s >= end_s - tolerance {
+                remaining_s
             } else {
-                sample_s
+                (sample_s - self.time_s).clamp(0.0, remaining_s)
             };
-            let piece = (at_s - self.time_s).max(0.0);
             self.advance(piece, &forces);
             forces = forces.map(|f| f.at(piece));
-            self.time_s = at_s;
+            remaining_s -= piece;
+            self.time_s = if remaining_s == 0.0 { end_s } else { sample_s };
             self.take_sample(&forces.map(|f| f.value));
         }
-        self.advance((end_s - self.time_s).max(0.0), &forces);
+        self.advance(remaining_s, &forces);
         self.time_s = end_s;
+        self.time_compensation_s = compensation;
     }
 
     /// The generalized accelerations of the forces' value, rate and acceleration.
@@ -315,7 +328,8 @@ impl BodySimulation {
         y[WK_STATES] = dot(&seat, &a0);
         y[WK_STATES + 1] = dot(&seat, &a1);
         y[WK_STATES + 2] = dot(&seat, &a2);
-        let y = self.transition(t) * y;
+        let slot = self.transition(t);
+        let y = self.transitions[slot].1 * y;
         self.w = y.fixed_rows::<WK_STATES>(0).into_owned();
     }
 
@@ -329,15 +343,15 @@ impl BodySimulation {
         generator
     }
 
-    /// `e^{M τ}` of the augmented filter, cached by the bits of `τ`. Masters that keep their
+    /// The slot of `e^{M τ}` of the augmented filter, cached by the bits of `τ`. Masters that keep their
     /// time in integer nanoseconds (libcosim) pass steps that differ in the last bits: such a
     /// step is a cached one times `e^{M δ}` for the tiny difference `δ`, whose Taylor series
     /// to the third power is exact in floating point (`|M δ|` is below 1e-6), so no step pays
     /// for a new exponential because of rounding.
-    fn transition(&mut self, duration_s: f64) -> SMatrix<f64, AUGMENTED, AUGMENTED> {
+    fn transition(&mut self, duration_s: f64) -> usize {
         let key = duration_s.to_bits();
-        if let Some((_, matrix)) = self.transitions.iter().find(|(k, _)| *k == key) {
-            return *matrix;
+        if let Some(slot) = self.transitions.iter().position(|(k, _)| *k == key) {
+            return slot;
         }
         let generator = self.generator();
         let near = self
@@ -356,7 +370,7 @@ impl BodySimulation {
             self.transitions.remove(0);
         }
         self.transitions.push((key, matrix));
-        matrix
+        self.transitions.len() - 1
     }
 
     fn take_sample(&mut self, forces_n: &[f64; CORNERS]) {
@@ -402,7 +416,7 @@ impl BodySimulation {
 
     /// Writes the state (the parameters follow from the settings).
     pub fn encode(&self, w: &mut Writer) {
-        w.f64(self.time_s);
+        w.f64s(&[self.time_s, self.time_compensation_s]);
         w.f64s(&self.position);
         w.f64s(&self.velocity);
         w.f64s(self.w.as_slice());
@@ -412,6 +426,7 @@ impl BodySimulation {
     /// Reads what [`Self::encode`] wrote into a simulation built from the same settings.
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
         let time = r.finite("the body's time")?;
+        let compensation = r.finite("the body's time compensation")?;
         r.finite_into(&mut self.position, "the body's position")?;
         r.finite_into(&mut self.velocity, "the body's velocity")?;
         r.finite_into(self.w.as_mut_slice(), "a comfort filter state")?;
@@ -427,12 +442,13 @@ impl BodySimulation {
             + 1e-9 * interval;
         let behind = next_s < time - slack;
         let ahead = statistics.next_index() > 0 && next_s - interval > time + slack;
-        if behind || ahead {
+        if behind || ahead || compensation.abs() > 1e-6 * (time.abs() + 1.0) {
             return Err(format!(
-                "the state's time {time} s does not fit its next comfort sample at {next_s} s (corrupt)"
+                "the state's time {time} s (compensation {compensation} s) does not fit its next comfort sample at {next_s} s (corrupt)"
             ));
         }
         self.time_s = time;
+        self.time_compensation_s = compensation;
         self.statistics = statistics;
         Ok(())
     }
