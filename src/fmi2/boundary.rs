@@ -76,23 +76,48 @@ pub unsafe fn live_saved_state<M: Model>(
 /// Runs `body` on the instance behind `component` if `function` is allowed in its state;
 /// logs any refusal and maps it to its status; catches panics.
 ///
+/// The instance's mark says its model, and each model has its own branch here: `body` sees
+/// the instance as a [`Component`] of a known type in each, so once inlined into an export
+/// its calls are direct (the per-step calls inline each model's fast path, as if the layer
+/// were written for that model alone).
+///
 /// # Safety
 /// `component` must be NULL or a pointer returned by `fmi2Instantiate` (one freed since is
 /// refused by its cleared mark, a heuristic: see [`carries_mark`]).
+#[inline(always)]
 pub(crate) unsafe fn with_instance(
     component: fmi2Component,
     function: Function,
     body: impl FnOnce(&mut dyn Component) -> CallResult,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract; NULL and unmarked pointers are refused here.
-    let Some(pointer) = (unsafe { live_instance(component) }) else {
-        return fmi2Status::fmi2Error;
-    };
+    // SAFETY: forwarded contract; each check reads the same first 8 bytes, and NULL and
+    // unmarked pointers are refused.
+    unsafe {
+        if carries_mark(component, QuarterCar::INSTANCE_MAGIC) {
+            enter(component as *mut Instance<QuarterCar>, function, body)
+        } else if carries_mark(component, VehicleBody::INSTANCE_MAGIC) {
+            enter(component as *mut Instance<VehicleBody>, function, body)
+        } else {
+            fmi2Status::fmi2Error
+        }
+    }
+}
+
+/// [`with_instance`] for an instance of a known model.
+///
+/// # Safety
+/// `pointer` must be a live instance.
+#[inline(always)]
+unsafe fn enter<M: Model>(
+    pointer: *mut Instance<M>,
+    function: Function,
+    body: impl FnOnce(&mut dyn Component) -> CallResult,
+) -> fmi2Status {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `pointer` is a live instance; the importer does not call one instance from
         // two threads at once (FMI 2.0, section 2.1.5).
         let instance = unsafe { &mut *pointer };
-        let state = instance.fmi_state();
+        let state = instance.state;
         if !function.allowed_in().contains(&state) {
             return Err(refuse_state(function, state));
         }

@@ -144,18 +144,21 @@ impl<M: Model> Component for Instance<M> {
     fn reset(&mut self) -> CallResult {
         Instance::reset(self)
     }
-    #[inline]
+    // The per-step calls: inlined into their exports, as the fast paths are into them.
+    #[inline(always)]
     fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> CallResult {
         Instance::do_step(self, communication_point_s, step_s)
     }
-    #[inline]
+    // The per-step calls: inlined into their exports, as the fast paths are into them.
+    #[inline(always)]
     fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         Instance::get_real(self, value_references, values)
     }
     fn get_integer(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult {
         Instance::get_integer(self, value_references, values)
     }
-    #[inline]
+    // The per-step calls: inlined into their exports, as the fast paths are into them.
+    #[inline(always)]
     fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
         Instance::set_real(self, value_references, values)
     }
