@@ -19,6 +19,7 @@ pub mod outputs;
 
 use super::codec::{Reader, Writer};
 use super::comfort::{WkFilter, WK_STATES};
+use super::exact::TransitionCache;
 use super::parameters::{require_between, require_finite, require_positive, ParameterError};
 use super::simulation::Ramp;
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
@@ -33,11 +34,23 @@ pub const CORNERS: usize = 4;
 /// Heave, pitch, roll.
 pub const DEGREES_OF_FREEDOM: usize = 3;
 
-/// The Wk filter augmented with the seat acceleration's chain `[a, a', a'']`.
-const AUGMENTED: usize = WK_STATES + 3;
+/// The seat acceleration's chain `[a, a', a'']` over a step.
+const CHAIN: usize = 3;
 
-/// How many step lengths' transition matrices are kept.
-const CACHED_LENGTHS: usize = 4;
+/// The chain, then the Wk filter it drives.
+const AUGMENTED: usize = CHAIN + WK_STATES;
+
+/// The seat's Wk filter driven by the seat acceleration, a polynomial of degree 2 over the
+/// step: `[a; a'; a''; w]` with `a -> a' -> a''` (its third derivative 0) and `w' = A w + B a`.
+/// The chain leads and depends only on itself, the block structure the shared
+/// [`TransitionCache`] steps exactly (cached per step length, near steps included).
+fn augmented_generator(wk: &WkFilter) -> SMatrix<f64, AUGMENTED, AUGMENTED> {
+    let mut generator = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
+    generator[(0, 1)] = 1.0;
+    generator[(1, 2)] = 1.0;
+    wk.write_rows(&mut generator, CHAIN, &[(0, 1.0)]);
+    generator
+}
 
 /// A generalized vector: heave (m, N, ...), pitch (rad, N.m, ...), roll (rad, N.m, ...).
 pub type Generalized = [f64; DEGREES_OF_FREEDOM];
@@ -152,12 +165,10 @@ pub fn dot(row: &Generalized, v: &Generalized) -> f64 {
     row.iter().zip(v).map(|(r, v)| r * v).sum()
 }
 
-/// The body in motion: its state, the seat's comfort filter and statistics.
-#[derive(Debug, Clone)]
-pub struct BodySimulation {
-    /// The parameters.
-    pub body: BodyParameters,
-    wk: WkFilter,
+/// What of the body changes as it moves: everything a step may change, so that a step the
+/// body cannot take is undone by restoring one copy.
+#[derive(Debug, Clone, Copy)]
+struct Motion {
     time_s: f64,
     /// What the sum of the steps lost to rounding (Kahan): the time stays the exact sum of the
     /// steps, so that it meets the sample grid `start + k interval` within its tolerance over
@@ -170,8 +181,31 @@ pub struct BodySimulation {
     /// The seat's Wk filter states.
     w: SVector<f64, WK_STATES>,
     statistics: Statistics,
-    /// `e^{M τ}` of the augmented filter, by the bits of `τ`.
-    transitions: Vec<(u64, SMatrix<f64, AUGMENTED, AUGMENTED>)>,
+}
+
+impl Motion {
+    /// Whether every value is finite (what a saved state can hold).
+    fn is_finite(&self) -> bool {
+        let numbers = [self.time_s, self.time_compensation_s];
+        numbers
+            .iter()
+            .chain(&self.position)
+            .chain(&self.velocity)
+            .chain(self.w.iter())
+            .all(|v| v.is_finite())
+            && self.statistics.is_finite()
+    }
+}
+
+/// The body in motion: its state, the seat's comfort filter and statistics.
+#[derive(Debug, Clone)]
+pub struct BodySimulation {
+    /// The parameters.
+    pub body: BodyParameters,
+    wk: WkFilter,
+    motion: Motion,
+    /// `e^{M τ}` of the seat's filter augmented with its input's chain, per step length.
+    transitions: TransitionCache<AUGMENTED>,
 }
 
 impl BodySimulation {
@@ -186,16 +220,20 @@ impl BodySimulation {
         let mut simulation = Self {
             body,
             wk: WkFilter::iso_2631(),
-            time_s: start_s,
-            time_compensation_s: 0.0,
-            position: [0.0; DEGREES_OF_FREEDOM],
-            velocity: [0.0; DEGREES_OF_FREEDOM],
-            w: SVector::zeros(),
-            statistics: Statistics::new(plan),
-            transitions: Vec::with_capacity(CACHED_LENGTHS),
+            motion: Motion {
+                time_s: start_s,
+                time_compensation_s: 0.0,
+                position: [0.0; DEGREES_OF_FREEDOM],
+                velocity: [0.0; DEGREES_OF_FREEDOM],
+                w: SVector::zeros(),
+                statistics: Statistics::new(plan),
+            },
+            transitions: TransitionCache::default(),
         };
-        simulation.statistics.skip_before(start_s);
-        if simulation.statistics.next_time_s() <= start_s + simulation.statistics.tolerance_s() {
+        simulation.motion.statistics.skip_before(start_s);
+        if simulation.motion.statistics.next_time_s()
+            <= start_s + simulation.motion.statistics.tolerance_s()
+        {
             simulation.take_sample(forces_n);
         }
         simulation
@@ -214,13 +252,13 @@ impl BodySimulation {
 
     /// The time, s.
     pub fn time_s(&self) -> f64 {
-        self.time_s
+        self.motion.time_s
     }
 
     /// The comfort statistics of the seat (its acceleration is the statistics' body
     /// acceleration).
     pub fn statistics(&self) -> &Statistics {
-        &self.statistics
+        &self.motion.statistics
     }
 
     /// One exact step of `step_s` under corner forces ramped as `forces`, with the comfort
@@ -228,46 +266,25 @@ impl BodySimulation {
     /// leave the range of floating point (forces or a step beyond any vehicle's) is refused
     /// and the state kept, so that every state stays one a saved state can hold.
     pub fn step(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) -> Result<(), String> {
-        let before = (
-            self.time_s,
-            self.time_compensation_s,
-            self.position,
-            self.velocity,
-            self.w,
-            self.statistics,
-        );
+        let before = self.motion;
         self.step_unchecked(step_s, forces);
-        let finite = self.time_s.is_finite()
-            && self
-                .position
-                .iter()
-                .chain(&self.velocity)
-                .all(|v| v.is_finite())
-            && self.w.iter().all(|v| v.is_finite())
-            && self.statistics.is_finite();
-        if finite {
+        if self.motion.is_finite() {
             return Ok(());
         }
-        (
-            self.time_s,
-            self.time_compensation_s,
-            self.position,
-            self.velocity,
-            self.w,
-            self.statistics,
-        ) = before;
+        self.motion = before;
         Err(format!(
             "a step of {step_s} s from t = {} s under corner forces {:?} N would take the body's motion or comfort beyond the range of floating point; the step is refused and the state kept",
-            self.time_s,
+            self.motion.time_s,
             forces.map(|f| f.value)
         ))
     }
 
     fn step_unchecked(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) {
-        let corrected_step = step_s - self.time_compensation_s;
-        let end_s = self.time_s + corrected_step;
-        let compensation = (end_s - self.time_s) - corrected_step;
+        let corrected_step = step_s - self.motion.time_compensation_s;
+        let end_s = self.motion.time_s + corrected_step;
+        let compensation = (end_s - self.motion.time_s) - corrected_step;
         let tolerance = self
+            .motion
             .statistics
             .tolerance_s()
             .max(4.0 * f64::EPSILON * end_s.abs());
@@ -276,7 +293,7 @@ impl BodySimulation {
         // with no sample inside advances by exactly `step_s`, whose exponential is cached.
         let mut remaining_s = step_s;
         loop {
-            let sample_s = self.statistics.next_time_s();
+            let sample_s = self.motion.statistics.next_time_s();
             if sample_s > end_s + tolerance {
                 break;
             }
@@ -285,17 +302,17 @@ impl BodySimulation {
             let piece = if sample_s >= end_s - tolerance {
                 remaining_s
             } else {
-                (sample_s - self.time_s).clamp(0.0, remaining_s)
+                (sample_s - self.motion.time_s).clamp(0.0, remaining_s)
             };
             self.advance(piece, &forces);
             forces = forces.map(|f| f.at(piece));
             remaining_s -= piece;
-            self.time_s = if remaining_s == 0.0 { end_s } else { sample_s };
+            self.motion.time_s = if remaining_s == 0.0 { end_s } else { sample_s };
             self.take_sample(&forces.map(|f| f.value));
         }
         self.advance(remaining_s, &forces);
-        self.time_s = end_s;
-        self.time_compensation_s = compensation;
+        self.motion.time_s = end_s;
+        self.motion.time_compensation_s = compensation;
     }
 
     /// The generalized accelerations of the forces' value, rate and acceleration.
@@ -316,61 +333,23 @@ impl BodySimulation {
         let t = duration_s;
         let [a0, a1, a2] = self.polynomial(forces);
         for i in 0..DEGREES_OF_FREEDOM {
-            self.position[i] += self.velocity[i] * t
+            self.motion.position[i] += self.motion.velocity[i] * t
                 + a0[i] * t * t / 2.0
                 + a1[i] * t * t * t / 6.0
                 + a2[i] * t * t * t * t / 24.0;
-            self.velocity[i] += a0[i] * t + a1[i] * t * t / 2.0 + a2[i] * t * t * t / 6.0;
+            self.motion.velocity[i] += a0[i] * t + a1[i] * t * t / 2.0 + a2[i] * t * t * t / 6.0;
         }
         let seat = self.body.seat_row();
         let mut y = SVector::<f64, AUGMENTED>::zeros();
-        y.fixed_rows_mut::<WK_STATES>(0).copy_from(&self.w);
-        y[WK_STATES] = dot(&seat, &a0);
-        y[WK_STATES + 1] = dot(&seat, &a1);
-        y[WK_STATES + 2] = dot(&seat, &a2);
-        let slot = self.transition(t);
-        let y = self.transitions[slot].1 * y;
-        self.w = y.fixed_rows::<WK_STATES>(0).into_owned();
-    }
-
-    /// The augmented filter's generator: `[w; a; a'; a'']` with `w' = A w + B a` and the
-    /// acceleration's chain `a -> a' -> a''` (its third derivative 0).
-    fn generator(&self) -> SMatrix<f64, AUGMENTED, AUGMENTED> {
-        let mut generator = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
-        self.wk.write_rows(&mut generator, 0, &[(WK_STATES, 1.0)]);
-        generator[(WK_STATES, WK_STATES + 1)] = 1.0;
-        generator[(WK_STATES + 1, WK_STATES + 2)] = 1.0;
-        generator
-    }
-
-    /// The slot of `e^{M τ}` of the augmented filter, cached by the bits of `τ`. Masters that keep their
-    /// time in integer nanoseconds (libcosim) pass steps that differ in the last bits: such a
-    /// step is a cached one times `e^{M δ}` for the tiny difference `δ`, whose Taylor series
-    /// to the third power is exact in floating point (`|M δ|` is below 1e-6), so no step pays
-    /// for a new exponential because of rounding.
-    fn transition(&mut self, duration_s: f64) -> usize {
-        let key = duration_s.to_bits();
-        if let Some(slot) = self.transitions.iter().position(|(k, _)| *k == key) {
-            return slot;
-        }
-        let generator = self.generator();
-        let near = self
-            .transitions
-            .iter()
-            .find(|(k, _)| (f64::from_bits(*k) - duration_s).abs() <= 1e-9 * duration_s);
-        let matrix = match near {
-            Some((k, cached)) => {
-                let small = generator * (duration_s - f64::from_bits(*k));
-                let square = small * small;
-                cached * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
-            }
-            None => (generator * duration_s).exp(),
-        };
-        if self.transitions.len() == CACHED_LENGTHS {
-            self.transitions.remove(0);
-        }
-        self.transitions.push((key, matrix));
-        self.transitions.len() - 1
+        y[0] = dot(&seat, &a0);
+        y[1] = dot(&seat, &a1);
+        y[2] = dot(&seat, &a2);
+        y.fixed_rows_mut::<WK_STATES>(CHAIN)
+            .copy_from(&self.motion.w);
+        let wk = &self.wk;
+        self.transitions
+            .propagate::<0, CHAIN>(&mut y, t, 0.0, || augmented_generator(wk));
+        self.motion.w = y.fixed_rows::<WK_STATES>(CHAIN).into_owned();
     }
 
     fn take_sample(&mut self, forces_n: &[f64; CORNERS]) {
@@ -379,9 +358,9 @@ impl BodySimulation {
             body_acceleration: seat_acceleration,
             suspension_deflection: 0.0,
             tire_dynamic_load: 0.0,
-            weighted_acceleration: self.wk.output(self.w.as_slice()),
+            weighted_acceleration: self.wk.output(self.motion.w.as_slice()),
         };
-        self.statistics.take(sample, &mut Events::default());
+        self.motion.statistics.take(sample, &mut Events::default());
     }
 
     /// The outputs' view now, under forces `forces_n`.
@@ -389,10 +368,10 @@ impl BodySimulation {
         View {
             body: &self.body,
             wk: &self.wk,
-            position: self.position,
-            velocity: self.velocity,
+            position: self.motion.position,
+            velocity: self.motion.velocity,
             acceleration: self.body.accelerations(forces_n),
-            w: self.w.into(),
+            w: self.motion.w.into(),
         }
     }
 
@@ -401,7 +380,7 @@ impl BodySimulation {
         let [a0, a1, a2] = self.polynomial(forces);
         let seat = self.body.seat_row();
         let (a, b) = (&self.wk.a, &self.wk.b);
-        let w1 = a * self.w + b * dot(&seat, &a0);
+        let w1 = a * self.motion.w + b * dot(&seat, &a0);
         let w2 = a * w1 + b * dot(&seat, &a1);
         let view = |position, velocity, acceleration, w: SVector<f64, WK_STATES>| View {
             body: &self.body,
@@ -411,26 +390,26 @@ impl BodySimulation {
             acceleration,
             w: w.into(),
         };
-        (view(self.velocity, a0, a1, w1), view(a0, a1, a2, w2))
+        (view(self.motion.velocity, a0, a1, w1), view(a0, a1, a2, w2))
     }
 
     /// Writes the state (the parameters follow from the settings).
     pub fn encode(&self, w: &mut Writer) {
-        w.f64s(&[self.time_s, self.time_compensation_s]);
-        w.f64s(&self.position);
-        w.f64s(&self.velocity);
-        w.f64s(self.w.as_slice());
-        self.statistics.encode(w);
+        w.f64s(&[self.motion.time_s, self.motion.time_compensation_s]);
+        w.f64s(&self.motion.position);
+        w.f64s(&self.motion.velocity);
+        w.f64s(self.motion.w.as_slice());
+        self.motion.statistics.encode(w);
     }
 
     /// Reads what [`Self::encode`] wrote into a simulation built from the same settings.
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
         let time = r.finite("the body's time")?;
         let compensation = r.finite("the body's time compensation")?;
-        r.finite_into(&mut self.position, "the body's position")?;
-        r.finite_into(&mut self.velocity, "the body's velocity")?;
-        r.finite_into(self.w.as_mut_slice(), "a comfort filter state")?;
-        let statistics = Statistics::decode(self.statistics.plan, r)?;
+        r.finite_into(&mut self.motion.position, "the body's position")?;
+        r.finite_into(&mut self.motion.velocity, "the body's velocity")?;
+        r.finite_into(self.motion.w.as_mut_slice(), "a comfort filter state")?;
+        let statistics = Statistics::decode(self.motion.statistics.plan, r)?;
         // The next sample is the first one not yet taken: not before now, and (once sampling
         // has begun) at most one interval ahead. Otherwise the next step would take samples
         // that were never due, or billions of them.
@@ -447,9 +426,9 @@ impl BodySimulation {
                 "the state's time {time} s (compensation {compensation} s) does not fit its next comfort sample at {next_s} s (corrupt)"
             ));
         }
-        self.time_s = time;
-        self.time_compensation_s = compensation;
-        self.statistics = statistics;
+        self.motion.time_s = time;
+        self.motion.time_compensation_s = compensation;
+        self.motion.statistics = statistics;
         Ok(())
     }
 }
