@@ -47,16 +47,11 @@ def system_folder(fmu):
     return folder
 
 
-def run_libcosim(fmu, step, steps):
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+def libcosim_rows(execution, step, steps, recorded):
+    """Steps a libcosim execution, a row per step: the time, then for each (instance, value
+    references) of `recorded` their last values."""
     from libcosimpy.CosimObserver import CosimObserver
 
-    log_output_level(CosimLogLevel.WARNING)
-    from quartercar import value_references
-
-    refs = value_references(fmu)
-    execution = CosimExecution.from_ssp_file(ssp_path=str(system_folder(fmu)), step_size=int(round(step * 1e9)))
     index = {info.name.decode(): info.index for info in execution.slave_infos()}
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
@@ -64,27 +59,49 @@ def run_libcosim(fmu, step, steps):
     for k in range(steps):
         execution.step()
         row = [(k + 1) * step]
-        for corner in CORNERS:
-            row += observer.last_real_values(slave_index=index[corner], variable_references=[refs[s] for s in SIGNALS])
+        for instance, references in recorded:
+            row += observer.last_real_values(slave_index=index[instance], variable_references=references)
         rows.append(row)
     return np.array(rows)
 
 
-def run_ecos(fmu, step, steps):
+def ecos_rows(ssp_folder, step, steps, recorded):
+    """Runs a system structure in Ecos, a row per step: the time, then for each (instance,
+    variable names) of `recorded` their values."""
     from ecospy import EcosSimulation
 
-    simulation = EcosSimulation(ssp_path=str(system_folder(fmu)), step_size=step)
+    simulation = EcosSimulation(ssp_path=str(ssp_folder), step_size=step)
     # Ecos applies a system structure's parameter values as a named set.
     simulation.init(parameter_set="initialValues")
     rows = []
     for k in range(steps):
         simulation.step()
         row = [(k + 1) * step]
-        for corner in CORNERS:
-            row += [simulation.get_real(f"{corner}::{s}") for s in SIGNALS]
+        for instance, names in recorded:
+            row += [simulation.get_real(f"{instance}::{name}") for name in names]
         rows.append(row)
     simulation.terminate()
     return np.array(rows)
+
+
+def quiet_libcosim():
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)
+
+
+def run_libcosim(fmu, step, steps):
+    from libcosimpy.CosimExecution import CosimExecution
+    from quartercar import value_references
+
+    quiet_libcosim()
+    refs = value_references(fmu)
+    execution = CosimExecution.from_ssp_file(ssp_path=str(system_folder(fmu)), step_size=int(round(step * 1e9)))
+    return libcosim_rows(execution, step, steps, [(corner, [refs[s] for s in SIGNALS]) for corner in CORNERS])
+
+
+def run_ecos(fmu, step, steps):
+    return ecos_rows(system_folder(fmu), step, steps, [(corner, SIGNALS) for corner in CORNERS])
 
 
 def column(rows, corner, signal):
@@ -114,46 +131,22 @@ def full_vehicle_folder(fmu_dir):
 
 def full_vehicle_libcosim(fmu_dir, step, steps):
     from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.WARNING)
     from quartercar import value_references
 
+    quiet_libcosim()
     body_refs = value_references(fmu_dir / "VehicleBody.fmu")
     corner_refs = value_references(fmu_dir / "QuarterCar.fmu")
     folder = full_vehicle_folder(fmu_dir)
     text = (folder / "OspSystemStructure.xml").read_text()
     (folder / "OspSystemStructure.xml").write_text(text.replace("<BaseStepSize>0.001</BaseStepSize>", f"<BaseStepSize>{step!r}</BaseStepSize>"))
     execution = CosimExecution.from_osp_config_file(osp_path=str(folder))
-    index = {info.name.decode(): info.index for info in execution.slave_infos()}
-    observer = CosimObserver.create_last_value()
-    execution.add_observer(observer=observer)
-    rows = []
-    for k in range(steps):
-        execution.step()
-        row = [(k + 1) * step]
-        row += observer.last_real_values(slave_index=index["body"], variable_references=[body_refs[s] for s in BODY_SIGNALS])
-        for corner in CORNERS:
-            row += observer.last_real_values(slave_index=index[corner], variable_references=[corner_refs[s] for s in CORNER_SIGNALS])
-        rows.append(row)
-    return np.array(rows)
+    recorded = [("body", [body_refs[s] for s in BODY_SIGNALS])] + [(corner, [corner_refs[s] for s in CORNER_SIGNALS]) for corner in CORNERS]
+    return libcosim_rows(execution, step, steps, recorded)
 
 
 def full_vehicle_ecos(fmu_dir, step, steps):
-    from ecospy import EcosSimulation
-
-    simulation = EcosSimulation(ssp_path=str(full_vehicle_folder(fmu_dir)), step_size=step)
-    simulation.init(parameter_set="initialValues")
-    rows = []
-    for k in range(steps):
-        simulation.step()
-        row = [(k + 1) * step] + [simulation.get_real(f"body::{s}") for s in BODY_SIGNALS]
-        for corner in CORNERS:
-            row += [simulation.get_real(f"{corner}::{s}") for s in CORNER_SIGNALS]
-        rows.append(row)
-    simulation.terminate()
-    return np.array(rows)
+    recorded = [("body", BODY_SIGNALS)] + [(corner, CORNER_SIGNALS) for corner in CORNERS]
+    return ecos_rows(full_vehicle_folder(fmu_dir), step, steps, recorded)
 
 
 def full_column(rows, name, corner=None):
