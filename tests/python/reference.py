@@ -88,3 +88,11 @@ def wk_state_space():
         A = A_next
     _, (scale, _) = scipy.linalg.matrix_balance(A, separate=True, permute=False)
     return A * scale[None, :] / scale[:, None], B / scale[:, None], C * scale[None, :], D
+
+
+def right_sided_derivatives(ahead, y0, h):
+    """The first and second time derivatives at 0 of a signal with `y0` now and `ahead(t)`
+    later, by one-sided finite differences over `h` and `2 h` (second order in `h` for the
+    first, first order for the second)."""
+    y1, y2 = ahead(h), ahead(2 * h)
+    return (-3 * y0 + 4 * y1 - y2) / (2 * h), (y0 - 2 * y1 + y2) / h**2

@@ -11,7 +11,7 @@ import pytest
 from fmpy.validation import validate_fmu
 from scipy.linalg import expm
 
-from reference import quarter_car_matrix
+from reference import quarter_car_matrix, right_sided_derivatives
 from conftest import NONDEFAULT
 
 OUTPUTS = ["bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "roadDisplacement", "z1", "z2", "v1", "v2", "roadPosition", "comfort.weightedAcceleration"]
@@ -178,9 +178,7 @@ def test_output_derivatives_equal_finite_differences_of_a_fine_run(make_instance
 
     # Right-sided differences within the current noise cell (a cell lasts dx/u = 5.9 ms).
     h = 2e-6
-    y1, y2 = ahead(h), ahead(2 * h)
-    d1 = (-3 * y0 + 4 * y1 - y2) / (2 * h)
-    d2 = (y0 - 2 * y1 + y2) / h**2
+    d1, d2 = right_sided_derivatives(ahead, y0, h)
     scale1 = np.abs(first) + 1e-9
     assert np.all(np.abs(first - d1) <= 1e-4 * scale1 + 1e-9 * np.abs(second) + 1e-12), (first, d1)
     assert np.all(np.abs(second - d2) <= 2e-2 * (np.abs(second) + 1e-6)), (second, d2)

@@ -10,7 +10,7 @@ import pytest
 from scipy.linalg import expm
 
 from conftest import NONDEFAULT
-from reference import exact_step, quarter_car_matrix
+from reference import exact_step, quarter_car_matrix, right_sided_derivatives
 
 G = 9.80665
 
@@ -246,9 +246,7 @@ def test_output_derivatives_follow_the_ramped_ports(make_instance):
         return np.array(fmu.get_reals(names))
 
     h = 2e-6
-    y1, y2 = ahead(h), ahead(2 * h)
-    d1 = (-3 * y0 + 4 * y1 - y2) / (2 * h)
-    d2 = (y0 - 2 * y1 + y2) / h**2
+    d1, d2 = right_sided_derivatives(ahead, y0, h)
     assert np.all(np.abs(first - d1) <= 1e-4 * (np.abs(first) + 1e-6) + 1e-9 * np.abs(second)), (first, d1)
     assert np.all(np.abs(second - d2) <= 2e-2 * (np.abs(second) + 1e-3)), (second, d2)
     # v2 is the top mount's velocity: its rate is the ramp's.

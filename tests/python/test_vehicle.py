@@ -16,7 +16,7 @@ from fmpy.validation import validate_fmu
 
 from conftest import FMU_PATH
 from quartercar import Instance
-from reference import exact_step, wk_state_space
+from reference import exact_step, right_sided_derivatives, wk_state_space
 from seven_dof import BODY, CORNERS, Vehicle, corner_displacements, corner_rows, inverse_inertia, monolithic, seven_dof
 
 BODY_FMU = FMU_PATH.with_name("VehicleBody.fmu")
@@ -192,9 +192,7 @@ def test_the_body_s_derivatives_state_and_structure(make_body):
         return np.array(body.get_reals(names))
 
     h = 1e-5
-    y1, y2 = ahead(h), ahead(2 * h)
-    d1 = (-3 * y0 + 4 * y1 - y2) / (2 * h)
-    d2 = (y0 - 2 * y1 + y2) / h**2
+    d1, d2 = right_sided_derivatives(ahead, y0, h)
     assert np.all(np.abs(first - d1) <= 1e-4 * (np.abs(first) + np.abs(second) * h + 1e-9)), (first, d1)
     assert np.all(np.abs(second - d2) <= 1e-2 * (np.abs(second) + 1e-6)), (second, d2)
     # Directional derivatives: the accelerations feed through the forces, nothing else does.
