@@ -20,7 +20,23 @@ def median_ms(samples):
     return 1e3 * statistics.median(samples)
 
 
-def main(fmu, runs):
+def all_platforms(fmu, all_platform_fmu, runs):
+    """simulate_fmu on the linux64-only FMU and on the all-platform one (fmpy unpacks every
+    binary of an FMU), alternated; the difference is the cost of the added binaries."""
+    sizes = {name: pathlib.Path(name).stat().st_size / 1e6 for name in (fmu, all_platform_fmu)}
+    samples = {fmu: [], all_platform_fmu: []}
+    for _ in range(max(runs, 21)):
+        for name in samples:
+            started = time.perf_counter()
+            fmpy.simulate_fmu(name, output=["bodyAcceleration"], output_interval=0.005, stop_time=5.0)
+            samples[name].append(time.perf_counter() - started)
+    linux, every = (median_ms(samples[name]) for name in (fmu, all_platform_fmu))
+    label = "fmpy 0-5 s at 5 ms, all-platform FMU"
+    print(f"{label:<42} {every:9.1f} ms  linux64-only {linux:.1f} ms  difference {every - linux:+.2f} ms "
+          f"(target < 2 ms; {sizes[all_platform_fmu]:.2f} MB against {sizes[fmu]:.2f} MB)")
+
+
+def main(fmu, runs, all_platform_fmu=None):
     fmpy.simulate_fmu(fmu)  # extract once and warm up
     times = []
     for _ in range(runs):
@@ -41,6 +57,11 @@ def main(fmu, runs):
         label = f"fmpy 0-5 s at {interval * 1e3:g} ms, 2 outputs"
         print(f"{label:<42} {ours:9.1f} ms  VanDerPol {theirs:.1f} ms  ratio {ours / theirs:.2f}x  (target <= 1.1x)")
 
+    if all_platform_fmu and pathlib.Path(all_platform_fmu).exists():
+        all_platforms(fmu, all_platform_fmu, runs)
+    else:
+        print(f"{'fmpy, all-platform FMU':<42} not built: ./scripts/build-fmu --all-platforms")
+
     fmu_path = str(pathlib.Path(fmu).resolve())
     design = (fmu_path, 17155.7, 2165.5, 60.0, None, 1, 20.0)
     sweep.run_point(*design)  # instantiate the worker's FMU once, as a sweep worker does
@@ -60,4 +81,4 @@ def main(fmu, runs):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], int(sys.argv[2]))
+    main(sys.argv[1], int(sys.argv[2]), *sys.argv[3:])

@@ -85,6 +85,8 @@ ensure_cc() {
 
 PYTHON="$ROOT/.venv/bin/python"
 FMU="$ROOT/target/fmu/QuarterCar.fmu"
+# The FMUs with linux64, win64 and darwin64 binaries (./scripts/build-fmu --all-platforms).
+ALL_PLATFORMS_DIR="$ROOT/target/fmu-all-platforms"
 # The packaged binary: built by cargo-zigbuild against glibc 2.17 (see scripts/build-fmu). The
 # Rust C-ABI tests and the bench load this very file.
 ZIG_TARGET=x86_64-unknown-linux-gnu.2.17

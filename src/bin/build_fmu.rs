@@ -1,15 +1,45 @@
 //! Packages QuarterCar.fmu and VehicleBody.fmu: each the generated modelDescription.xml (GUID
 //! filled in), the library as `binaries/linux64/<model>.so` (one library serves both models:
-//! the GUID an importer passes to fmi2Instantiate chooses) and `documentation/index.html`,
-//! written with the zip crate; beside each, its `<model>_OspModelDescription.xml`.
+//! the GUID an importer passes to fmi2Instantiate chooses), optionally the same library built
+//! for Windows and macOS as `binaries/win64/<model>.dll` and `binaries/darwin64/<model>.dylib`,
+//! and `documentation/index.html`, written with the zip crate; beside each, its
+//! `<model>_OspModelDescription.xml`.
 //!
-//! Usage: `build-fmu <path to libquartercar.so> <output folder>`
+//! Usage: `build-fmu <libquartercar.so> <output folder> [--win64 <dll>] [--darwin64 <dylib>]`
 
 use quartercar::contract::{quarter_car, vehicle_body, Contract, Start};
 use std::io::Write;
 use std::path::Path;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
+
+/// One platform's binary: FMI 2.0's folder under `binaries/`, the file name's extension, and
+/// the systems it runs on and how this repository tests it (for the documentation's table).
+struct Platform {
+    folder: &'static str,
+    extension: &'static str,
+    runs_on: &'static str,
+    tested: &'static str,
+}
+
+const LINUX64: Platform = Platform {
+    folder: "linux64",
+    extension: "so",
+    runs_on: "Linux on x86_64 with glibc 2.17 or later (manylinux2014: RHEL/CentOS 7, Ubuntu 14.04, Debian 8 and later)",
+    tested: "the whole test suite (fmpy, libcosim, Ecos, the C ABI under valgrind, fuzzing)",
+};
+const WIN64: Platform = Platform {
+    folder: "win64",
+    extension: "dll",
+    runs_on: "Windows 10 or later on x86_64",
+    tested: "under wine, bit for bit against linux64: the default experiment, the external road with input derivatives, saved states carried between the platforms both ways, a refused value's message, two instances, VehicleBody",
+};
+const DARWIN64: Platform = Platform {
+    folder: "darwin64",
+    extension: "dylib",
+    runs_on: "macOS, one universal binary: macOS 10.12 or later on Intel (x86_64), macOS 11 or later on Apple silicon (arm64)",
+    tested: "inspected, not run (no Mac in the build): both slices, exactly the fmi2 exports, only libSystem linked, the minimum OS of each slice",
+};
 
 /// One FMU to package.
 struct Package {
@@ -114,34 +144,71 @@ fn osp_model_description(package: &Package) -> String {
     )
 }
 
-fn documentation(package: &Package) -> String {
+/// The documentation's table of the binaries inside this FMU.
+fn platform_rows(contract: &Contract, binaries: &[(&Platform, Vec<u8>)]) -> String {
+    binaries
+        .iter()
+        .map(|(platform, _)| {
+            format!(
+                "<tr><td><code>{}</code></td><td><code>binaries/{}/{}.{}</code></td><td>{}</td><td>{}</td></tr>\n",
+                platform.folder,
+                platform.folder,
+                contract.model_identifier,
+                platform.extension,
+                escape(platform.runs_on),
+                escape(platform.tested)
+            )
+        })
+        .collect()
+}
+
+fn documentation(package: &Package, binaries: &[(&Platform, Vec<u8>)]) -> String {
     let contract = package.contract;
     package
         .documentation
         .replace("@GUID@", contract.guid)
+        .replace("@PLATFORM_TABLE@", &platform_rows(contract, binaries))
         .replace("@VARIABLE_COUNT@", &contract.variables.len().to_string())
         .replace("@VARIABLE_TABLE@", &variable_table(contract))
 }
 
+const USAGE: &str =
+    "usage: build-fmu <libquartercar.so> <output folder> [--win64 <dll>] [--darwin64 <dylib>]";
+
+fn read_binary(path: &str) -> Vec<u8> {
+    std::fs::read(path).unwrap_or_else(|e| {
+        eprintln!("build-fmu: cannot read the library {path}: {e}");
+        std::process::exit(1);
+    })
+}
+
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    if args.len() != 3 {
-        eprintln!("usage: build-fmu <libquartercar.so> <output folder>");
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.len() < 2 || !args.len().is_multiple_of(2) {
+        eprintln!("{USAGE}");
         std::process::exit(2);
     }
-    let library = std::fs::read(&args[1]).unwrap_or_else(|e| {
-        eprintln!("build-fmu: cannot read the library {}: {e}", args[1]);
-        std::process::exit(1);
-    });
-    let folder = Path::new(&args[2]);
+    let mut binaries = vec![(&LINUX64, read_binary(&args[0]))];
+    for option in args[2..].chunks(2) {
+        let platform = match option[0].as_str() {
+            "--win64" => &WIN64,
+            "--darwin64" => &DARWIN64,
+            _ => {
+                eprintln!("{USAGE}");
+                std::process::exit(2);
+            }
+        };
+        binaries.push((platform, read_binary(&option[1])));
+    }
+    let folder = Path::new(&args[1]);
     std::fs::create_dir_all(folder).expect("create the output folder");
     for package in &PACKAGES {
-        write_fmu(package, &library, folder);
+        write_fmu(package, &binaries, folder);
     }
 }
 
 /// Writes `<model>.fmu` and `<model>_OspModelDescription.xml` into `folder`.
-fn write_fmu(package: &Package, library: &[u8], folder: &Path) {
+fn write_fmu(package: &Package, binaries: &[(&Platform, Vec<u8>)], folder: &Path) {
     let contract = package.contract;
     let output = folder.join(format!("{}.fmu", contract.model_identifier));
     let file = std::fs::File::create(&output).unwrap_or_else(|e| {
@@ -150,28 +217,32 @@ fn write_fmu(package: &Package, library: &[u8], folder: &Path) {
     });
     let mut zip = ZipWriter::new(file);
     let deflated = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated);
-    // The binary is stored, not deflated: every importer that runs the FMU unzips it first
-    // (fmpy on every simulate_fmu), and inflating 0.7 MB took 4 ms of a 10 ms run.
+    // The binaries are stored, not deflated: every importer that runs the FMU unzips it first
+    // (fmpy on every simulate_fmu, all of its binaries), and inflating 0.7 MB took 4 ms of a
+    // 10 ms run.
     let stored = SimpleFileOptions::default().compression_method(CompressionMethod::Stored);
-    let binary = format!("binaries/linux64/{}.so", contract.model_identifier);
-    let documentation = documentation(package);
-    let entries: [(&str, &[u8], SimpleFileOptions, u32); 3] = [
-        (
-            "modelDescription.xml",
-            contract.model_description_xml.as_bytes(),
-            deflated,
-            0o644,
-        ),
-        (&binary, library, stored, 0o755),
-        (
-            "documentation/index.html",
-            documentation.as_bytes(),
-            deflated,
-            0o644,
-        ),
-    ];
+    let documentation = documentation(package, binaries);
+    let mut entries: Vec<(String, &[u8], SimpleFileOptions, u32)> = vec![(
+        "modelDescription.xml".to_string(),
+        contract.model_description_xml.as_bytes(),
+        deflated,
+        0o644,
+    )];
+    for (platform, library) in binaries {
+        let name = format!(
+            "binaries/{}/{}.{}",
+            platform.folder, contract.model_identifier, platform.extension
+        );
+        entries.push((name, library, stored, 0o755));
+    }
+    entries.push((
+        "documentation/index.html".to_string(),
+        documentation.as_bytes(),
+        deflated,
+        0o644,
+    ));
     for (name, bytes, options, mode) in entries {
-        zip.start_file(name, options.unix_permissions(mode))
+        zip.start_file(name.as_str(), options.unix_permissions(mode))
             .and_then(|_| zip.write_all(bytes).map_err(Into::into))
             .unwrap_or_else(|e| {
                 eprintln!("build-fmu: cannot write {name}: {e}");
@@ -188,10 +259,14 @@ fn write_fmu(package: &Package, library: &[u8], folder: &Path) {
         eprintln!("build-fmu: cannot write {}: {e}", osp.display());
         std::process::exit(1);
     });
+    let sizes: Vec<String> = binaries
+        .iter()
+        .map(|(platform, library)| format!("{} {} bytes", platform.folder, library.len()))
+        .collect();
     println!(
-        "build-fmu: wrote {} (GUID {}, {} bytes of binary)",
+        "build-fmu: wrote {} (GUID {}; {})",
         output.display(),
         contract.guid,
-        library.len()
+        sizes.join(", ")
     );
 }

@@ -1,0 +1,94 @@
+# Sourced by scripts/build-fmu --all-platforms: builds the library for Windows (x86_64, MinGW)
+# and macOS (x86_64 and arm64, one universal Mach-O) on this Linux machine.
+#
+# Two routes to a foreign standard library: where rustup has the target installed (`rustup
+# target add x86_64-pc-windows-gnu aarch64-apple-darwin x86_64-apple-darwin`), its prebuilt one;
+# otherwise (this machine, where rustup cannot download targets) Debian's Rust with the source
+# of its standard library (rustc-web, cargo-web, rust-web-src), which cargo's -Zbuild-std
+# compiles for the target, as Debian's own packages allow (RUSTC_BOOTSTRAP). That std is built
+# without the backtrace symbolizer (a panic is caught at the C boundary and reported, never
+# printed with a symbolized backtrace), which keeps the binaries small. The Windows library is
+# linked by MinGW-w64's gcc, the macOS ones by LLVM's ld64.lld, and the two macOS slices are
+# joined by LLVM's lipo.
+
+CROSS_DIR="$ROOT/target/cross"
+# The binaries the FMUs carry: stripped of their symbol tables (the exports stay), a smaller
+# archive for importers to unpack.
+PACKAGED_DIR="$CROSS_DIR/packaged"
+WIN64_LIBRARY="$PACKAGED_DIR/quartercar.dll"
+DARWIN64_LIBRARY="$PACKAGED_DIR/libquartercar.dylib"
+LLVM_BIN=/usr/lib/llvm-16/bin
+MINGW_GCC=x86_64-w64-mingw32-gcc-posix
+
+# ensure_debian PACKAGE...: installs the Debian packages that are missing, saying so first.
+ensure_debian() {
+  local missing=() package
+  for package in "$@"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+  done
+  [ ${#missing[@]} -eq 0 ] && return
+  if ! command -v apt-get >/dev/null 2>&1 || [ "$(id -u)" != 0 ]; then
+    say "error: the cross-platform build needs the Debian packages: ${missing[*]} (apt-get install them as root)"
+    exit 1
+  fi
+  say "installing Debian packages for the cross-platform build: ${missing[*]} (about a minute)"
+  (DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null 2>&1) ||
+    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null)
+}
+
+rustup_has() {
+  command -v rustup >/dev/null 2>&1 && rustup target list --installed 2>/dev/null | grep -qx "$1"
+}
+
+# cross_build TARGET: the release library for TARGET, into $CROSS_DIR.
+cross_build() {
+  local target=$1
+  if rustup_has "$target"; then
+    say "building the library for $target (rustup's standard library)"
+    cargo build --release --quiet --lib --target "$target" --target-dir "$CROSS_DIR"
+  else
+    ensure_debian rustc-web cargo-web rust-web-src
+    say "building the library for $target with Debian's Rust and -Zbuild-std (about 2 minutes on 2 cores)"
+    RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 /usr/bin/cargo build --release --quiet \
+      --lib --target "$target" --target-dir "$CROSS_DIR" \
+      -Zbuild-std=std,panic_unwind -Zbuild-std-features=panic-unwind
+  fi
+}
+
+build_win64() {
+  ensure_debian gcc-mingw-w64-x86-64-posix
+  CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER="$MINGW_GCC" cross_build x86_64-pc-windows-gnu
+  mkdir -p "$PACKAGED_DIR"
+  x86_64-w64-mingw32-strip -o "$WIN64_LIBRARY" "$CROSS_DIR/x86_64-pc-windows-gnu/release/quartercar.dll"
+}
+
+build_darwin64() {
+  ensure_debian llvm-16 lld-16
+  # zig's Mach-O linker ignores the list of symbols to export (the dylib would export some
+  # 1700 Rust symbols), so LLVM's ld64.lld links, against the stub of libSystem that zig ships
+  # (scripts/macos_sdk.py). rustc strips Mach-O files with rust-objcopy, which Debian's Rust
+  # lacks: the release profile's strip is off here and llvm-strip does it below. The minimum
+  # macOS versions are Rust's own for each target (10.12, 11.0), stated in the documentation and
+  # checked by the tests.
+  local sdk="$CROSS_DIR/macos-sdk" target
+  "$PYTHON" "$ROOT/scripts/macos_sdk.py" "$("$PYTHON" -c 'import ziglang, pathlib; print(pathlib.Path(ziglang.__file__).parent)')/lib/libc/darwin" "$sdk"
+  for target in x86_64-apple-darwin aarch64-apple-darwin; do
+    (
+      variable="$(echo "$target" | tr 'a-z-' 'A-Z_')"
+      export "CARGO_TARGET_${variable}_LINKER=ld64.lld-16" "CARGO_TARGET_${variable}_RUSTFLAGS=-C linker-flavor=ld64.lld"
+      export SDKROOT="$sdk" CARGO_PROFILE_RELEASE_STRIP=none
+      cross_build "$target"
+    )
+  done
+  mkdir -p "$PACKAGED_DIR"
+  local slices=()
+  for target in x86_64-apple-darwin aarch64-apple-darwin; do
+    # -S -x: the debug information and the local symbols go; the exported fmi2 functions stay.
+    "$LLVM_BIN/llvm-strip" -S -x -o "$PACKAGED_DIR/$target.dylib" "$CROSS_DIR/$target/release/libquartercar.dylib"
+    # Its own name, not the build folder's path (an importer loads it by path; the name is
+    # what a tool that links it would record).
+    "$LLVM_BIN/llvm-install-name-tool" -id @rpath/libquartercar.dylib "$PACKAGED_DIR/$target.dylib"
+    slices+=("$PACKAGED_DIR/$target.dylib")
+  done
+  "$LLVM_BIN/llvm-lipo" -create -output "$DARWIN64_LIBRARY" "${slices[@]}"
+}
