@@ -83,10 +83,31 @@ ensure_cc() {
   fi
 }
 
+# OMSimulator (vendor/omsimulator/) unpacked into target/omsimulator, once per tarball.
+OMSIMULATOR_DIR="$ROOT/target/omsimulator"
+ensure_omsimulator() {
+  local tarball stamp want
+  tarball="$(ls "$ROOT"/vendor/omsimulator/omsimulator-*-linux64.tar.xz)"
+  stamp="$OMSIMULATOR_DIR/.unpacked.sha256"
+  want="$(sha256sum "$tarball" | cut -d' ' -f1)"
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
+    return
+  fi
+  say "unpacking OMSimulator ($(basename "$tarball")) into target/omsimulator"
+  rm -rf "$OMSIMULATOR_DIR"
+  mkdir -p "$OMSIMULATOR_DIR"
+  tar xJf "$tarball" -C "$OMSIMULATOR_DIR" --strip-components=1
+  # The command line looks for the SSP schemas beside itself, to validate a system structure.
+  ln -s ../lib/x86_64-linux-gnu/OMSimulator/schema "$OMSIMULATOR_DIR/bin/schema"
+  echo "$want" > "$stamp"
+}
+
 PYTHON="$ROOT/.venv/bin/python"
 FMU="$ROOT/target/fmu/QuarterCar.fmu"
 # The FMUs with linux64, win64 and darwin64 binaries (./scripts/build-fmu --all-platforms).
 ALL_PLATFORMS_DIR="$ROOT/target/fmu-all-platforms"
+# The vehicles of scripts/systems/ as SSP packages, with the linux64 FMUs.
+SSP_DIR="$ROOT/target/ssp"
 # The packaged binary: built by cargo-zigbuild against glibc 2.17 (see scripts/build-fmu). The
 # Rust C-ABI tests and the bench load this very file.
 ZIG_TARGET=x86_64-unknown-linux-gnu.2.17

@@ -48,7 +48,7 @@ cross_build() {
     cargo build --release --quiet --lib --target "$target" --target-dir "$CROSS_DIR"
   else
     ensure_debian rustc-web cargo-web rust-web-src
-    say "building the library for $target with Debian's Rust and -Zbuild-std (about 2 minutes on 2 cores)"
+    say "building the library for $target with Debian's Rust and -Zbuild-std (about 4 minutes on 2 cores the first time)"
     RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 /usr/bin/cargo build --release --quiet \
       --lib --target "$target" --target-dir "$CROSS_DIR" \
       -Zbuild-std=std,panic_unwind -Zbuild-std-features=panic-unwind

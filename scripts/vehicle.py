@@ -1,18 +1,19 @@
-"""Two vehicles, each run by libcosim and by Ecos, with a CSV per engine and a PNG in
-out/vehicle/:
+"""Two vehicles, each run by libcosim, Ecos and OpenModelica's OMSimulator, with a CSV per
+engine and a PNG in out/vehicle/:
 
 - four independent QuarterCar corners (scripts/systems/vehicle/SystemStructure.ssd), checking
   that the rear wheels see the front wheels' road one wheelbase later;
 - the seven-degree-of-freedom vehicle (scripts/systems/full-vehicle/): VehicleBody on four
   QuarterCar corners with body.source = 2, joined through their strut ports. libcosim reads its
-  OspSystemStructure.xml (the ports' VariableGroupConnections), Ecos its SSP
-  SystemStructure.ssd (the same connections, one by one). Plotted: heave, pitch, roll, the
+  OspSystemStructure.xml (the ports' VariableGroupConnections), Ecos and OMSimulator its SSP
+  SystemStructure.ssd (the same connections, one by one; OMSimulator as the .ssp package). Plotted: heave, pitch, roll, the
   seat's comfort, and the front left body acceleration of the coupled vehicle against the lone
   quarter car."""
 
 import argparse
 import csv
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -37,13 +38,18 @@ CORNERS = ["frontLeft", "frontRight", "rearLeft", "rearRight"]
 SIGNALS = ["roadDisplacement", "bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "roadPosition"]
 WHEELBASE = 2.25
 SPEED = 20.0
+# The communication step, s: the wheelbase, 0.1125 s at 20 m/s, is a whole number of steps. The
+# system structures' OMSimulator annotations (scripts/systems/*) carry the same step.
+STEP = 0.00125
 
 
 def system_folder(fmu):
-    """The SSD beside a copy of the FMU it names as its source."""
+    """The SSD with a copy of the FMU it names as its source under resources/, as in the
+    .ssp that ./scripts/build-fmu writes (target/ssp/vehicle.ssp)."""
     folder = pathlib.Path(tempfile.mkdtemp(prefix="vehicle-"))
     shutil.copy(SYSTEM, folder / "SystemStructure.ssd")
-    shutil.copy(fmu, folder / "QuarterCar.fmu")
+    (folder / "resources").mkdir()
+    shutil.copy(fmu, folder / "resources" / "QuarterCar.fmu")
     return folder
 
 
@@ -84,6 +90,27 @@ def ecos_rows(ssp_folder, step, steps, recorded):
     return np.array(rows)
 
 
+def omsimulator_rows(folder, step, steps, recorded):
+    """Runs a system structure folder in OMSimulator, packed as an .ssp, at `step` (written
+    into the SSD's OMSimulator annotation, from which alone it takes the step), a row per step
+    as ecos_rows gives them. Its signals are named <model>.<system>.<component>.<variable>."""
+    import omsimulator
+
+    ssd = folder / "SystemStructure.ssd"
+    text = ssd.read_text()
+    ssd.write_text(re.sub(r'stepSize="[^"]*"', f'stepSize="{step!r}"', text))
+    system = re.search(r'<ssd:System name="([^"]+)"', text).group(1)
+    ssp = omsimulator.pack(folder, folder / f"{system}.ssp")
+    result = omsimulator.run(ssp, folder / "omsimulator", f"--stopTime={steps * step!r}", "--resultFile=result.mat")
+    if result.returncode != 0 or omsimulator.problems(result):
+        raise RuntimeError(f"OMSimulator failed on {ssp}: {result.stdout[-2000:]}{result.stderr[-2000:]}")
+    values = omsimulator.read_mat(folder / "omsimulator" / "result.mat")
+    columns = [values["time"][1:steps + 1]]
+    for instance, names in recorded:
+        columns += [values[f"{system}.{system}.{instance}.{name}"][1:steps + 1] for name in names]
+    return np.column_stack(columns)
+
+
 def quiet_libcosim():
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
@@ -104,6 +131,13 @@ def run_ecos(fmu, step, steps):
     return ecos_rows(system_folder(fmu), step, steps, [(corner, SIGNALS) for corner in CORNERS])
 
 
+def run_omsimulator(fmu, step, steps):
+    return omsimulator_rows(system_folder(fmu), step, steps, [(corner, SIGNALS) for corner in CORNERS])
+
+
+ENGINES = {"libcosim": run_libcosim, "ecos": run_ecos, "omsimulator": run_omsimulator}
+
+
 def column(rows, corner, signal):
     return rows[:, 1 + CORNERS.index(corner) * len(SIGNALS) + SIGNALS.index(signal)]
 
@@ -119,13 +153,15 @@ def rear_sees_front(rows, step):
 
 
 def full_vehicle_folder(fmu_dir):
-    """The full vehicle's system files beside copies of both FMUs and their OSP descriptions."""
+    """The full vehicle's system files with copies of both FMUs and their OSP descriptions
+    under resources/, as in target/ssp/full-vehicle.ssp (with OspSystemStructure.xml too)."""
     folder = pathlib.Path(tempfile.mkdtemp(prefix="full-vehicle-"))
     for name in ("SystemStructure.ssd", "OspSystemStructure.xml"):
         shutil.copy(FULL_VEHICLE / name, folder / name)
+    (folder / "resources").mkdir()
     for model in ("QuarterCar", "VehicleBody"):
-        shutil.copy(fmu_dir / f"{model}.fmu", folder / f"{model}.fmu")
-        shutil.copy(fmu_dir / f"{model}_OspModelDescription.xml", folder / f"{model}_OspModelDescription.xml")
+        for name in (f"{model}.fmu", f"{model}_OspModelDescription.xml"):
+            shutil.copy(fmu_dir / name, folder / "resources" / name)
     return folder
 
 
@@ -147,6 +183,15 @@ def full_vehicle_libcosim(fmu_dir, step, steps):
 def full_vehicle_ecos(fmu_dir, step, steps):
     recorded = [("body", BODY_SIGNALS)] + [(corner, CORNER_SIGNALS) for corner in CORNERS]
     return ecos_rows(full_vehicle_folder(fmu_dir), step, steps, recorded)
+
+
+def full_vehicle_omsimulator(fmu_dir, step, steps):
+    recorded = [("body", BODY_SIGNALS)] + [(corner, CORNER_SIGNALS) for corner in CORNERS]
+    return omsimulator_rows(full_vehicle_folder(fmu_dir), step, steps, recorded)
+
+
+FULL_VEHICLE_ENGINES = {"libcosim": full_vehicle_libcosim, "ecos": full_vehicle_ecos,
+                        "omsimulator": full_vehicle_omsimulator}
 
 
 def full_column(rows, name, corner=None):
@@ -194,9 +239,10 @@ def plot_corners(rows, out):
     plt.close(fig)
 
 
-def plot_full_vehicle(rows, lone, out):
-    """Heave, pitch and roll; the seat's comfort; the front left body acceleration of the
-    coupled vehicle against the lone quarter car's."""
+def plot_full_vehicle(rows, lone, out, others=None):
+    """Heave, pitch and roll (and, dashed, those of the other engines' runs in `others`, a dict
+    engine -> rows); the seat's comfort; the front left body acceleration of the coupled
+    vehicle against the lone quarter car's."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -207,6 +253,10 @@ def plot_full_vehicle(rows, lone, out):
     axes[0].plot(t, full_column(rows, "heave") * 1e3, lw=0.8, label="heave (mm)")
     axes[0].plot(t, full_column(rows, "pitch") * 1e3, lw=0.8, label="pitch (mrad)")
     axes[0].plot(t, full_column(rows, "roll") * 1e3, lw=0.8, label="roll (mrad)")
+    for engine, other in (others or {}).items():
+        for name in ("heave", "pitch", "roll"):
+            axes[0].plot(other[:, 0], full_column(other, name) * 1e3, lw=0.6, ls="--", color="k", alpha=0.6,
+                         label=f"{engine}" if name == "heave" else None)
     axes[0].set_ylabel("body motion")
     axes[1].plot(t, full_column(rows, "comfort.weightedAcceleration"), lw=0.6, label="seat aw(t), Wk weighted")
     axes[1].plot(t, full_column(rows, "comfort.weightedRms"), lw=1.5, label="comfort.weightedRms")
@@ -231,7 +281,7 @@ def run_full_vehicle(fmu_dir, step, steps, engines, out):
     """The 7-DOF vehicle in each engine: CSVs, and the figures printed."""
     results = {}
     for engine in engines:
-        rows = (full_vehicle_libcosim if engine == "libcosim" else full_vehicle_ecos)(fmu_dir, step, steps)
+        rows = FULL_VEHICLE_ENGINES[engine](fmu_dir, step, steps)
         results[engine] = rows
         write(rows, out / f"full_vehicle_{engine}.csv", full_header())
         print(
@@ -268,9 +318,8 @@ def main(argv=None):
     parser.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "QuarterCar.fmu"), help="QuarterCar.fmu; VehicleBody.fmu is taken beside it")
     parser.add_argument("--out", default="out/vehicle")
     parser.add_argument("--stop", type=float, default=5.0)
-    # 1.25 ms: the wheelbase, 0.1125 s at 20 m/s, is a whole number of steps.
-    parser.add_argument("--step", type=float, default=0.00125)
-    parser.add_argument("--engines", nargs="+", default=["libcosim", "ecos"])
+    parser.add_argument("--step", type=float, default=STEP)
+    parser.add_argument("--engines", nargs="+", default=["libcosim", "ecos", "omsimulator"], choices=sorted(ENGINES))
     parser.add_argument("--systems", nargs="+", default=["corners", "full"], choices=["corners", "full"])
     args = parser.parse_args(argv)
     out = pathlib.Path(args.out)
@@ -278,20 +327,29 @@ def main(argv=None):
     steps = int(round(args.stop / args.step))
     results = {}
     for engine in args.engines:
-        rows = (run_libcosim if engine == "libcosim" else run_ecos)(args.fmu, args.step, steps)
+        rows = ENGINES[engine](args.fmu, args.step, steps)
         results[engine] = rows
         write(rows, out / f"vehicle_{engine}.csv")
         print(f"{engine}: {len(CORNERS)} independent corners, {steps} steps; rear road minus front road a wheelbase earlier: {rear_sees_front(rows, args.step):.2e} m")
-    if len(results) == 2:
-        a, b = results.values()
-        print(f"libcosim and Ecos differ by at most {np.max(np.abs(a[:, 1:] - b[:, 1:])):.2e} (any signal)")
+    first, *others = results
+    for other in others:
+        difference = np.max(np.abs(results[first][:, 1:] - results[other][:, 1:]))
+        print(f"{first} and {other} differ by at most {difference:.2e} (any signal)")
     plot_corners(next(iter(results.values())), out)
     print(f"wrote {out}/vehicle_*.csv and {out / 'vehicle.png'}")
     if "full" in args.systems:
         full = run_full_vehicle(pathlib.Path(args.fmu).parent, args.step, steps, args.engines, out)
-        if len(full) == 2:
-            print(f"7-DOF vehicle: libcosim and Ecos differ by at most {compare_engines(*full.values()):.1e} of each signal's scale")
-        plot_full_vehicle(next(iter(full.values())), next(iter(results.values())), out)
+        if "libcosim" in full and "ecos" in full:
+            print(f"7-DOF vehicle: libcosim and Ecos differ by at most {compare_engines(full['libcosim'], full['ecos']):.1e} of each signal's scale")
+        if "omsimulator" in full and len(full) > 1:
+            other = next(engine for engine in full if engine != "omsimulator")
+            differences = ", ".join(
+                f"{name} {np.max(np.abs(full_column(full['omsimulator'], name) - full_column(full[other], name))) / np.max(np.abs(full_column(full[other], name))) * 100:.2f} %"
+                for name in ("heave", "pitch", "roll"))
+            print(f"7-DOF vehicle: OMSimulator (its master orders the exchange its own way) differs from {other} by {differences} of each signal's scale")
+        first_engine, *other_engines = full
+        plot_full_vehicle(full[first_engine], next(iter(results.values())), out,
+                          {engine: full[engine] for engine in other_engines if engine == "omsimulator"})
         print(f"wrote {out}/full_vehicle_*.csv and {out / 'full_vehicle.png'}")
         results["full"] = full
     return results

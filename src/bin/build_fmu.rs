@@ -5,7 +5,12 @@
 //! and `documentation/index.html`, written with the zip crate; beside each, its
 //! `<model>_OspModelDescription.xml`.
 //!
-//! Usage: `build-fmu <libquartercar.so> <output folder> [--win64 <dll>] [--darwin64 <dylib>]`
+//! With `--systems <folder> --ssp <folder>` it also packs each `<system>/SystemStructure.ssd`
+//! of the systems folder as `<system>.ssp` (SSP 1.0): the SSD with the FMUs it names under
+//! `resources/` and their OSP model descriptions beside them (libcosim reads those).
+//!
+//! Usage: `build-fmu <libquartercar.so> <output folder> [--win64 <dll>] [--darwin64 <dylib>]
+//! [--systems <folder> --ssp <folder>]`
 
 use quartercar::contract::{quarter_car, vehicle_body, Contract, Start};
 use std::io::Write;
@@ -162,18 +167,35 @@ fn platform_rows(contract: &Contract, binaries: &[(&Platform, Vec<u8>)]) -> Stri
         .collect()
 }
 
+/// The documentation's table of the physical ports, from the same list as the OSP description.
+fn port_rows(package: &Package) -> String {
+    package
+        .ports
+        .iter()
+        .map(|(port, force, velocity)| {
+            format!("<tr><td><code>{port}</code></td><td><code>{force}</code></td><td><code>{velocity}</code></td></tr>\n")
+        })
+        .collect()
+}
+
 fn documentation(package: &Package, binaries: &[(&Platform, Vec<u8>)]) -> String {
     let contract = package.contract;
     package
         .documentation
         .replace("@GUID@", contract.guid)
+        .replace("@PORT_TABLE@", &port_rows(package))
         .replace("@PLATFORM_TABLE@", &platform_rows(contract, binaries))
         .replace("@VARIABLE_COUNT@", &contract.variables.len().to_string())
         .replace("@VARIABLE_TABLE@", &variable_table(contract))
 }
 
-const USAGE: &str =
-    "usage: build-fmu <libquartercar.so> <output folder> [--win64 <dll>] [--darwin64 <dylib>]";
+const USAGE: &str = "usage: build-fmu <libquartercar.so> <output folder> [--win64 <dll>] \
+     [--darwin64 <dylib>] [--systems <folder> --ssp <folder>]";
+
+fn fail(message: String) -> ! {
+    eprintln!("build-fmu: {message}");
+    std::process::exit(1);
+}
 
 fn read_binary(path: &str) -> Vec<u8> {
     std::fs::read(path).unwrap_or_else(|e| {
@@ -189,10 +211,19 @@ fn main() {
         std::process::exit(2);
     }
     let mut binaries = vec![(&LINUX64, read_binary(&args[0]))];
+    let (mut systems, mut ssp) = (None, None);
     for option in args[2..].chunks(2) {
         let platform = match option[0].as_str() {
             "--win64" => &WIN64,
             "--darwin64" => &DARWIN64,
+            "--systems" => {
+                systems = Some(Path::new(&option[1]).to_path_buf());
+                continue;
+            }
+            "--ssp" => {
+                ssp = Some(Path::new(&option[1]).to_path_buf());
+                continue;
+            }
             _ => {
                 eprintln!("{USAGE}");
                 std::process::exit(2);
@@ -205,51 +236,127 @@ fn main() {
     for package in &PACKAGES {
         write_fmu(package, &binaries, folder);
     }
+    match (systems, ssp) {
+        (Some(systems), Some(ssp)) => write_ssps(&systems, folder, &ssp),
+        (None, None) => {}
+        _ => {
+            eprintln!("{USAGE}");
+            std::process::exit(2);
+        }
+    }
+}
+
+/// Writes a zip archive of `entries` (name, bytes, deflated or stored).
+fn write_zip(output: &Path, entries: &[(String, &[u8], bool)]) {
+    let file = std::fs::File::create(output)
+        .unwrap_or_else(|e| fail(format!("cannot create {}: {e}", output.display())));
+    let mut zip = ZipWriter::new(file);
+    for (name, bytes, deflate) in entries {
+        let method = if *deflate {
+            CompressionMethod::Deflated
+        } else {
+            CompressionMethod::Stored
+        };
+        let mode = if name.starts_with("binaries/") {
+            0o755
+        } else {
+            0o644
+        };
+        let options = SimpleFileOptions::default()
+            .compression_method(method)
+            .unix_permissions(mode);
+        zip.start_file(name.as_str(), options)
+            .and_then(|_| zip.write_all(bytes).map_err(Into::into))
+            .unwrap_or_else(|e| {
+                fail(format!(
+                    "cannot write {name} into {}: {e}",
+                    output.display()
+                ))
+            });
+    }
+    zip.finish()
+        .unwrap_or_else(|e| fail(format!("cannot finish {}: {e}", output.display())));
+}
+
+/// Packs each `<system>/SystemStructure.ssd` under `systems` as `ssp/<system>.ssp`, with the
+/// FMUs of `fmus` it names as `resources/<model>.fmu` (stored: they are archives already) and
+/// their OSP model descriptions.
+fn write_ssps(systems: &Path, fmus: &Path, ssp: &Path) {
+    std::fs::create_dir_all(ssp)
+        .unwrap_or_else(|e| fail(format!("cannot create {}: {e}", ssp.display())));
+    let mut folders: Vec<_> = std::fs::read_dir(systems)
+        .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", systems.display())))
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter(|path| path.join("SystemStructure.ssd").is_file())
+        .collect();
+    folders.sort();
+    for folder in folders {
+        let ssd_path = folder.join("SystemStructure.ssd");
+        let ssd = std::fs::read_to_string(&ssd_path)
+            .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", ssd_path.display())));
+        let mut files = vec![(
+            "SystemStructure.ssd".to_string(),
+            ssd.clone().into_bytes(),
+            true,
+        )];
+        for package in &PACKAGES {
+            let model = package.contract.model_identifier;
+            if !ssd.contains(&format!("source=\"resources/{model}.fmu\"")) {
+                continue;
+            }
+            for (name, deflate) in [
+                (format!("{model}.fmu"), false),
+                (format!("{model}_OspModelDescription.xml"), true),
+            ] {
+                let path = fmus.join(&name);
+                let bytes = std::fs::read(&path)
+                    .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", path.display())));
+                files.push((format!("resources/{name}"), bytes, deflate));
+            }
+        }
+        if files.len() == 1 {
+            fail(format!("{} names no FMU of this build", ssd_path.display()));
+        }
+        let name = folder
+            .file_name()
+            .expect("a system folder")
+            .to_string_lossy();
+        let output = ssp.join(format!("{name}.ssp"));
+        let entries: Vec<(String, &[u8], bool)> = files
+            .iter()
+            .map(|(name, bytes, deflate)| (name.clone(), bytes.as_slice(), *deflate))
+            .collect();
+        write_zip(&output, &entries);
+        println!("build-fmu: wrote {}", output.display());
+    }
 }
 
 /// Writes `<model>.fmu` and `<model>_OspModelDescription.xml` into `folder`.
 fn write_fmu(package: &Package, binaries: &[(&Platform, Vec<u8>)], folder: &Path) {
     let contract = package.contract;
     let output = folder.join(format!("{}.fmu", contract.model_identifier));
-    let file = std::fs::File::create(&output).unwrap_or_else(|e| {
-        eprintln!("build-fmu: cannot create {}: {e}", output.display());
-        std::process::exit(1);
-    });
-    let mut zip = ZipWriter::new(file);
-    let deflated = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated);
+    let documentation = documentation(package, binaries);
+    let mut entries: Vec<(String, &[u8], bool)> = vec![(
+        "modelDescription.xml".to_string(),
+        contract.model_description_xml.as_bytes(),
+        true,
+    )];
     // The binaries are stored, not deflated: every importer that runs the FMU unzips it first
     // (fmpy on every simulate_fmu, all of its binaries), and inflating 0.7 MB took 4 ms of a
     // 10 ms run.
-    let stored = SimpleFileOptions::default().compression_method(CompressionMethod::Stored);
-    let documentation = documentation(package, binaries);
-    let mut entries: Vec<(String, &[u8], SimpleFileOptions, u32)> = vec![(
-        "modelDescription.xml".to_string(),
-        contract.model_description_xml.as_bytes(),
-        deflated,
-        0o644,
-    )];
     for (platform, library) in binaries {
         let name = format!(
             "binaries/{}/{}.{}",
             platform.folder, contract.model_identifier, platform.extension
         );
-        entries.push((name, library, stored, 0o755));
+        entries.push((name, library, false));
     }
     entries.push((
         "documentation/index.html".to_string(),
         documentation.as_bytes(),
-        deflated,
-        0o644,
+        true,
     ));
-    for (name, bytes, options, mode) in entries {
-        zip.start_file(name.as_str(), options.unix_permissions(mode))
-            .and_then(|_| zip.write_all(bytes).map_err(Into::into))
-            .unwrap_or_else(|e| {
-                eprintln!("build-fmu: cannot write {name}: {e}");
-                std::process::exit(1);
-            });
-    }
-    zip.finish().expect("finish the zip archive");
+    write_zip(&output, &entries);
     // libcosim reads `<name>_OspModelDescription.xml` beside the FMU.
     let osp = output.with_file_name(format!(
         "{}_OspModelDescription.xml",

@@ -233,3 +233,32 @@ def test_binary_is_portable_to_glibc_2_17(unzipdir):
     needed = set(re.findall(r"Shared library: \[([^\]]+)\]", dynamic))
     glibc = {"libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2", "ld-linux-x86-64.so.2", "librt.so.1"}
     assert needed <= glibc, needed - glibc
+
+
+@pytest.mark.parametrize("model", ["QuarterCar", "VehicleBody"])
+def test_the_documentation_describes_every_variable_and_port(fmu_path, model):
+    """documentation/index.html (what OMEdit and fmpy's GUI show): no placeholder left, every
+    variable in the table with its description, every OSP port with its two variables, every
+    platform binary inside."""
+    import html as html_module
+    import pathlib
+    import re
+    import xml.etree.ElementTree as ET
+
+    path = pathlib.Path(fmu_path).with_name(f"{model}.fmu")
+    archive = zipfile.ZipFile(path)
+    page = html_module.unescape(archive.read("documentation/index.html").decode())
+    assert not re.search(r"@[A-Z_]+@", page)
+    for variable in fmpy.read_model_description(str(path)).modelVariables:
+        row = re.search(rf"<tr><td><code>{re.escape(variable.name)}</code></td><td>{variable.valueReference}</td>.*</tr>", page)
+        assert row and (variable.description or "") in row.group(0), variable.name
+    osp = ET.parse(path.with_name(f"{model}_OspModelDescription.xml")).getroot()
+    ports = [element for element in osp.iter() if element.tag.endswith("LinearMechanicalPort")]
+    assert ports
+    for port in ports:
+        force, velocity = (v.get("ref") for v in port.iter() if v.tag.endswith("Variable"))
+        expected = f"<tr><td><code>{port.get('name')}</code></td><td><code>{force}</code></td><td><code>{velocity}</code></td></tr>"
+        assert expected in page, port.get("name")
+    for name in archive.namelist():
+        if name.startswith("binaries/"):
+            assert f"<code>{name}</code>" in page, name

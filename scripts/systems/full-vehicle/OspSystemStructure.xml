@@ -9,13 +9,13 @@
   <BaseStepSize>0.001</BaseStepSize>
   <Algorithm>fixedStep</Algorithm>
   <Simulators>
-    <Simulator name="body" source="VehicleBody.fmu">
+    <Simulator name="body" source="resources/VehicleBody.fmu">
       <InitialValues>
         <InitialValue variable="seat.x"><Real value="0.0"/></InitialValue>
         <InitialValue variable="seat.y"><Real value="0.0"/></InitialValue>
       </InitialValues>
     </Simulator>
-    <Simulator name="frontLeft" source="QuarterCar.fmu">
+    <Simulator name="frontLeft" source="resources/QuarterCar.fmu">
       <InitialValues>
         <InitialValue variable="body.source"><Integer value="2"/></InitialValue>
         <InitialValue variable="m2"><Real value="435.0"/></InitialValue>
@@ -26,7 +26,7 @@
         <InitialValue variable="speed"><Real value="20.0"/></InitialValue>
       </InitialValues>
     </Simulator>
-    <Simulator name="frontRight" source="QuarterCar.fmu">
+    <Simulator name="frontRight" source="resources/QuarterCar.fmu">
       <InitialValues>
         <InitialValue variable="body.source"><Integer value="2"/></InitialValue>
         <InitialValue variable="m2"><Real value="435.0"/></InitialValue>
@@ -37,7 +37,7 @@
         <InitialValue variable="speed"><Real value="20.0"/></InitialValue>
       </InitialValues>
     </Simulator>
-    <Simulator name="rearLeft" source="QuarterCar.fmu">
+    <Simulator name="rearLeft" source="resources/QuarterCar.fmu">
       <InitialValues>
         <InitialValue variable="body.source"><Integer value="2"/></InitialValue>
         <InitialValue variable="m2"><Real value="290.0"/></InitialValue>
@@ -48,7 +48,7 @@
         <InitialValue variable="speed"><Real value="20.0"/></InitialValue>
       </InitialValues>
     </Simulator>
-    <Simulator name="rearRight" source="QuarterCar.fmu">
+    <Simulator name="rearRight" source="resources/QuarterCar.fmu">
       <InitialValues>
         <InitialValue variable="body.source"><Integer value="2"/></InitialValue>
         <InitialValue variable="m2"><Real value="290.0"/></InitialValue>

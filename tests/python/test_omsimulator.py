@@ -1,0 +1,321 @@
+"""OpenModelica's OMSimulator (vendor/omsimulator/, unpacked by ./scripts/test; driven through
+scripts/omsimulator.py) on the FMUs and on the .ssp packages ./scripts/build-fmu writes: each
+alone against fmpy, the four-corner vehicle against four lone runs, the SSDs against the SSP
+1.0 schemas, and a malformed system reported."""
+
+import pathlib
+import re
+import zipfile
+
+import fmpy
+import numpy as np
+import pytest
+from lxml import etree
+
+from conftest import FMU_PATH
+
+import omsimulator
+from omsimulator import read_mat
+from test_vehicle import make_body, make_corner  # noqa: F401 (fixtures of the 7-DOF test)
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SSP_DIR = FMU_PATH.parents[1] / "ssp"
+SYSTEMS = ROOT / "scripts" / "systems"
+BODY_FMU = FMU_PATH.parent / "VehicleBody.fmu"
+SSD_NAMESPACES = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
+CORNER_SIGNALS = ["bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "roadDisplacement", "z1", "z2",
+                  "v2", "strut.force"]
+
+
+def run_ok(target, workdir, *options):
+    result = omsimulator.run(target, workdir, *options)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert omsimulator.problems(result) == [], omsimulator.problems(result)
+    return result
+
+
+def scale_of(values):
+    return max(np.max(np.abs(values)), 1e-300)
+
+
+def assert_close(ours, theirs, what, tolerance=1e-12):
+    error = np.max(np.abs(ours - theirs)) / scale_of(theirs)
+    assert error <= tolerance, f"{what}: {error:.2e} of scale"
+
+
+def pack(folder, ssd_text, fmus, path):
+    """An .ssp: the SSD and the FMUs under resources/."""
+    with zipfile.ZipFile(path, "w") as archive:
+        archive.writestr("SystemStructure.ssd", ssd_text)
+        for fmu in fmus:
+            archive.write(fmu, f"resources/{pathlib.Path(fmu).name}")
+    return path
+
+
+def one_component_ssd(name, source, parameters, step, stop):
+    """A system of one FMU with start values bound (Real unless an int), OMSimulator's
+    annotations included."""
+    values = "\n".join(
+        f'<ssv:Parameter name="{p}"><ssv:{"Integer" if isinstance(v, int) else "Real"} value="{v!r}"/></ssv:Parameter>'
+        for p, v in parameters.items())
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    xmlns:oms="https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+    name="{name}" version="1.0">
+  <ssd:System name="{name}">
+    <ssd:Elements>
+      <ssd:Component name="unit" source="resources/{source}">
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="initialValues"><ssv:Parameters>
+{values}
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Annotations><ssc:Annotation type="org.openmodelica"><oms:Annotations><oms:SimulationInformation>
+      <oms:FixedStepMaster description="oms-ma" stepSize="{step!r}" absoluteTolerance="0.0001" relativeTolerance="0.0001"/>
+    </oms:SimulationInformation></oms:Annotations></ssc:Annotation></ssd:Annotations>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="{stop!r}">
+    <ssd:Annotations><ssc:Annotation type="org.openmodelica"><oms:Annotations>
+      <oms:SimulationInformation resultFile="{name}_res.mat" loggingInterval="0" bufferSize="1"/>
+    </oms:Annotations></ssc:Annotation></ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+"""
+
+
+@pytest.fixture(scope="module")
+def ssd_schema():
+    return etree.XMLSchema(etree.parse(str(omsimulator.SCHEMAS / "SystemStructureDescription.xsd")))
+
+
+def test_the_system_structures_validate_against_the_ssp_schemas(ssd_schema):
+    """Both SSDs, as committed and as packed in target/ssp/, are valid SSP 1.0."""
+    for system in ("vehicle", "full-vehicle"):
+        committed = etree.parse(str(SYSTEMS / system / "SystemStructure.ssd"))
+        assert ssd_schema.validate(committed), (system, ssd_schema.error_log)
+        with zipfile.ZipFile(SSP_DIR / f"{system}.ssp") as archive:
+            packed = etree.fromstring(archive.read("SystemStructure.ssd"))
+            names = archive.namelist()
+        assert ssd_schema.validate(packed), (system, ssd_schema.error_log)
+        # An identifier, as OMSimulator requires; every FMU it names is in the package.
+        assert re.fullmatch(r"[A-Za-z_]\w*", packed.get("name")), packed.get("name")
+        for component in packed.iterfind(".//ssd:Component", SSD_NAMESPACES):
+            assert component.get("source") in names, component.get("source")
+
+
+def test_the_annotated_step_is_the_vehicle_script_step():
+    """The step OMSimulator takes from the annotation is ./scripts/vehicle's default."""
+    import vehicle
+
+    for system in ("vehicle", "full-vehicle"):
+        text = (SYSTEMS / system / "SystemStructure.ssd").read_text()
+        assert re.findall(r'stepSize="([^"]+)"', text) == [repr(vehicle.STEP)], system
+
+
+def test_quartercar_alone_in_omsimulator_equals_fmpy(tmp_path):
+    """The default experiment (generated road) at 1 ms from OMSimulator's command line."""
+    run_ok(FMU_PATH, tmp_path, "--mode=cs", "--stopTime=5", "--stepSize=0.001", "--resultFile=alone.mat")
+    oms = read_mat(tmp_path / "alone.mat")
+    ours = fmpy.simulate_fmu(str(FMU_PATH), stop_time=5.0, step_size=0.001, output_interval=0.001,
+                             output=CORNER_SIGNALS)
+    assert len(oms["time"]) == len(ours) == 5001
+    assert np.max(np.abs(oms["time"] - ours["time"])) < 1e-12
+    for name in CORNER_SIGNALS:
+        assert_close(oms[name], ours[name], name)
+
+
+def test_a_held_top_velocity_in_omsimulator_equals_fmpy(tmp_path):
+    """body.source = 2 with strut.topVelocity held at 0.02 m/s (bound in a one-FMU .ssp), on
+    the generated road. (Held longer or faster, the suspension passes its travel limit, the
+    FMU's step returns fmi2Warning with its one notice, and OMSimulator's master stops the run:
+    it takes any status but fmi2OK as a failed step.)"""
+    parameters = {"body.source": 2, "strut.topVelocity": 0.02, "m2": 435.0}
+    ssp = pack(tmp_path, one_component_ssd("corner", "QuarterCar.fmu", parameters, 0.001, 2.0), [FMU_PATH],
+               tmp_path / "corner.ssp")
+    run_ok(ssp, tmp_path / "run", "--stopTime=2", "--resultFile=corner.mat")
+    oms = read_mat(tmp_path / "run" / "corner.mat")
+    names = ["strut.force", "strut.topDisplacement", "suspensionDeflection", "tireDynamicLoad", "v1"]
+    ours = fmpy.simulate_fmu(str(FMU_PATH), stop_time=2.0, step_size=0.001, output_interval=0.001,
+                             start_values=parameters, output=names)
+    # OMSimulator's master adds up its steps (its time is 1e-13 s off after 2000 of them) and the
+    # road under the tire follows the time: 1e-11 of scale.
+    for name in names:
+        assert_close(oms[f"corner.corner.unit.{name}"], ours[name], name, tolerance=1e-11)
+    # The top mount moves at the held velocity (from where the static equilibrium on the road's
+    # first height put it).
+    top = oms["corner.corner.unit.strut.topDisplacement"]
+    assert abs(top[-1] - top[0] - 0.02 * 2.0) < 1e-12
+
+
+def test_vehicle_body_alone_under_held_forces_equals_fmpy(tmp_path):
+    forces = {"frontLeft.force": 300.0, "frontRight.force": -120.0, "rearLeft.force": 80.0,
+              "rearRight.force": 45.0}
+    ssp = pack(tmp_path, one_component_ssd("body", "VehicleBody.fmu", forces, 0.001, 2.0), [BODY_FMU],
+               tmp_path / "body.ssp")
+    run_ok(ssp, tmp_path / "run", "--stopTime=2", "--resultFile=body.mat")
+    oms = read_mat(tmp_path / "run" / "body.mat")
+    names = ["heave", "pitch", "roll", "heaveAcceleration", "seat.acceleration", "comfort.weightedAcceleration",
+             "frontLeft.velocity", "rearRight.displacement"]
+    ours = fmpy.simulate_fmu(str(BODY_FMU), stop_time=2.0, step_size=0.001, output_interval=0.001,
+                             start_values=forces, output=names)
+    for name in names:
+        assert_close(oms[f"body.body.unit.{name}"], ours[name], name)
+    assert np.max(np.abs(ours["pitch"])) > 1e-4
+
+
+def ssd_parameters(component):
+    values = {}
+    for parameter in component.iterfind(".//ssv:Parameter", SSD_NAMESPACES):
+        value = parameter[0]
+        kind = etree.QName(value).localname
+        values[parameter.get("name")] = int(value.get("value")) if kind == "Integer" else float(value.get("value"))
+    return values
+
+
+def test_the_four_corner_ssp_equals_four_lone_runs(tmp_path):
+    """target/ssp/vehicle.ssp in OMSimulator: each corner bit for bit what the same QuarterCar
+    with the SSD's parameters gives alone in OMSimulator at the annotated step, and within
+    1e-11 of scale what it gives in fmpy (OMSimulator adds up its steps, so its time points
+    drift from fmpy's by up to 1e-13 s, and the generated road follows the time)."""
+    ssd = SYSTEMS / "vehicle" / "SystemStructure.ssd"
+    step = float(re.search(r'stepSize="([^"]+)"', ssd.read_text()).group(1))
+    run_ok(SSP_DIR / "vehicle.ssp", tmp_path, "--stopTime=2", "--resultFile=vehicle.mat")
+    oms = read_mat(tmp_path / "vehicle.mat")
+    components = etree.parse(str(ssd)).findall(".//ssd:Component", SSD_NAMESPACES)
+    assert len(components) == 4
+    for component in components:
+        corner, parameters = component.get("name"), ssd_parameters(component)
+        lone = pack(tmp_path, one_component_ssd(corner, "QuarterCar.fmu", parameters, step, 2.0), [FMU_PATH],
+                    tmp_path / f"{corner}.ssp")
+        run_ok(lone, tmp_path / corner, "--stopTime=2", f"--resultFile={corner}.mat")
+        alone = read_mat(tmp_path / corner / f"{corner}.mat")
+        ours = fmpy.simulate_fmu(str(FMU_PATH), stop_time=2.0, step_size=step, output_interval=step,
+                                 start_values=parameters, output=CORNER_SIGNALS)
+        for name in CORNER_SIGNALS:
+            in_vehicle = oms[f"vehicle.vehicle.{corner}.{name}"]
+            assert np.array_equal(in_vehicle, alone[f"{corner}.{corner}.unit.{name}"]), f"{corner}.{name}"
+            assert_close(in_vehicle, ours[name], f"{corner}.{name} against fmpy", tolerance=1e-11)
+
+
+def test_a_wrong_connector_name_is_reported(tmp_path):
+    """A connection to a connector the body does not have: OMSimulator names it, then stops
+    (this version aborts the process after its errors)."""
+    text = (SYSTEMS / "full-vehicle" / "SystemStructure.ssd").read_text()
+    broken = text.replace('endElement="body" endConnector="frontLeft.force"',
+                          'endElement="body" endConnector="frontLeft.forc"', 1)
+    assert broken != text
+    ssp = pack(tmp_path, broken, [FMU_PATH, BODY_FMU], tmp_path / "broken.ssp")
+    result = omsimulator.run(ssp, tmp_path / "run", "--stopTime=0.1")
+    output = result.stdout + result.stderr
+    assert 'error:   [addConnection] Connector "body.frontLeft.forc" not found in system' in output, output
+    assert result.returncode != 0, output
+
+
+@pytest.mark.parametrize("example", ["quartercar.lua", "quartercar.py"])
+def test_the_readme_examples_run_and_agree_with_fmpy(example, tmp_path):
+    """README's OMSimulator examples (scripts/examples/omsimulator/), run as a user would from
+    the repository's root: the tire load's RMS they print is fmpy's to 1e-12."""
+    import os
+    import subprocess
+
+    if example.endswith(".lua"):
+        command = [str(omsimulator.HOME / "bin" / "OMSimulator"), f"scripts/examples/omsimulator/{example}"]
+    else:
+        command = [str(omsimulator.HOME / "bin" / "OMSimulatorPython3"), f"scripts/examples/omsimulator/{example}"]
+    env = dict(os.environ, PATH=f"{ROOT / '.venv' / 'bin'}:{os.environ['PATH']}")
+    # The examples name target/fmu/QuarterCar.fmu: run them on the FMU under test.
+    work = tmp_path / "root"
+    (work / "target" / "fmu").mkdir(parents=True)
+    (work / "target" / "fmu" / "QuarterCar.fmu").symlink_to(FMU_PATH.resolve())
+    (work / "scripts").symlink_to(ROOT / "scripts")
+    result = subprocess.run(command, cwd=work, env=env, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stdout + result.stderr
+    printed = float(re.findall(r"^([0-9.eE+-]+)\s*(?:0)?\s*$", result.stdout, re.M)[-1])
+    ours = fmpy.simulate_fmu(str(FMU_PATH), stop_time=5.0, step_size=0.001, output_interval=0.001,
+                             start_values={"ks": 18500.0}, output=["stats.tireDynamicLoad.rms"])
+    assert abs(printed - ours["stats.tireDynamicLoad.rms"][-1]) <= 1e-12 * printed, (printed, result.stdout[-500:])
+
+
+def vehicle_on_tables_ssp(folder, zg_of, duration, hold, step):
+    """scripts/systems/full-vehicle with every corner on the external road (roadSource = 1),
+    its zg from an OMSimulator table component (resources/roads.csv): the roads of zg_of,
+    piecewise constant over `hold` (each jump a ramp of 0.1 ms, which no communication point
+    falls inside)."""
+    root = etree.parse(str(SYSTEMS / "full-vehicle" / "SystemStructure.ssd")).getroot()
+    ns = SSD_NAMESPACES
+    ssd, ssv = "{%s}" % ns["ssd"], "{%s}" % ns["ssv"]
+    ssc = "{http://ssp-standard.org/SSP1/SystemStructureCommon}"
+    corners = ["frontLeft", "frontRight", "rearLeft", "rearRight"]
+    elements = root.find("ssd:System/ssd:Elements", ns)
+    for component in elements.findall("ssd:Component", ns):
+        if component.get("name") in corners:
+            parameters = component.find(".//ssv:Parameters", ns)
+            parameter = etree.SubElement(parameters, ssv + "Parameter", name="roadSource")
+            etree.SubElement(parameter, ssv + "Integer", value="1")
+            connectors = component.find("ssd:Connectors", ns)
+            connector = etree.SubElement(connectors, ssd + "Connector", name="zg", kind="input")
+            etree.SubElement(connector, ssc + "Real")
+    table = etree.SubElement(elements, ssd + "Component", name="road", type="application/table",
+                             source="resources/roads.csv")
+    connectors = etree.SubElement(table, ssd + "Connectors")
+    for corner in corners:
+        connector = etree.SubElement(connectors, ssd + "Connector", name=f"zg_{corner}", kind="output")
+        etree.SubElement(connector, ssc + "Real")
+    connections = root.find("ssd:System/ssd:Connections", ns)
+    for corner in corners:
+        etree.SubElement(connections, ssd + "Connection", startElement="road", startConnector=f"zg_{corner}",
+                         endElement=corner, endConnector="zg")
+    text = etree.tostring(root, xml_declaration=True, encoding="UTF-8").decode()
+    text = re.sub(r'stepSize="[^"]*"', f'stepSize="{step!r}"', text)
+    rows = ["time," + ",".join(f"zg_{c}" for c in corners)]
+    for j in range(int(round(duration / hold)) + 1):
+        values = zg_of(j * hold)
+        rows.append(f"{j * hold!r}," + ",".join(repr(float(v)) for v in values))
+        rows.append(f"{(j + 1) * hold - 1e-4!r}," + ",".join(repr(float(v)) for v in values))
+    (folder / "roads.csv").write_text("\n".join(rows) + "\n")
+    ssp = pack(folder, text, [FMU_PATH, BODY_FMU], folder / f"vehicle-{step!r}.ssp")
+    with zipfile.ZipFile(ssp, "a") as archive:
+        archive.write(folder / "roads.csv", "resources/roads.csv")
+    return ssp
+
+
+def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(tmp_path, make_body, make_corner):
+    """target/ssp/full-vehicle.ssp's vehicle on random external roads in OMSimulator against
+    the monolithic 7-DOF model (tests/python/seven_dof.py) with the same held roads: the error
+    of the top mounts' displacements at 2.5, 1.25 and 0.625 ms converges at order 1 (the held
+    exchange between body and corners), within a factor of 2 of the error of the test master
+    of tests/python/test_vehicle.py, which exchanges as libcosim and Ecos do."""
+    from seven_dof import CORNERS, corner_displacements, monolithic
+    from test_vehicle import coupled_error, zg_schedule
+
+    duration, hold = 2.0, 0.02
+    # test_vehicle's roads (jumps up to 2 cm) scaled to a fifth: at full size a tire lifts off,
+    # the FMU's step returns fmi2Warning with its notice, and OMSimulator stops the run. The
+    # model is linear, so the test master's error (on the full roads) scales by the same fifth.
+    scale = 0.2
+    full_size = zg_schedule(31, duration, hold)
+    zg_of = lambda t: scale * full_size(t)  # noqa: E731
+    errors, master = [], []
+    for h in (0.0025, 0.00125, 0.000625):
+        ssp = vehicle_on_tables_ssp(tmp_path, zg_of, duration, hold, h)
+        run_ok(ssp, tmp_path / f"run-{h!r}", f"--stopTime={duration!r}", "--resultFile=vehicle.mat")
+        oms = read_mat(tmp_path / f"run-{h!r}" / "vehicle.mat")
+        steps = int(round(duration / h))
+        times = np.arange(steps + 1) * h
+        exact = corner_displacements(monolithic(times, zg_of))
+        ours = np.column_stack([oms[f"full_vehicle.full_vehicle.body.{c}.displacement"] for c in CORNERS])
+        assert ours.shape == exact.shape, (ours.shape, exact.shape)
+        errors.append(np.max(np.abs(ours - exact)))
+        master.append(scale * coupled_error(make_body, make_corner, h, False, duration))
+    print(f"7-DOF top-mount displacement error at h = 2.5, 1.25, 0.625 ms: OMSimulator {errors}, test master {master}")
+    for coarse, fine in zip(errors, errors[1:]):
+        assert 2 * 0.75 < coarse / fine < 2 * 1.33, errors
+    for ours, theirs in zip(errors, master):
+        assert 0.5 < ours / theirs < 2.0, (errors, master)
