@@ -5,7 +5,7 @@ OspSystemStructure in libcosim in a child process (libcosim logs to the console)
 the observed values after each step; `quarter_truck` and `ground_and_car` are the two
 systems: OSP's chassis + wheel + ground, and OSP's ground driving QuarterCar through its road
 port (roadSource 3) with the quarter truck's values. Run as a script it prints the table of
-README's "Coupling with OSP's quarter truck"."""
+docs/coupling.md's "With OSP's quarter truck"."""
 
 import json
 import pathlib

@@ -220,8 +220,9 @@ def test_a_wrong_connector_name_is_reported(tmp_path):
 
 @pytest.mark.parametrize("example", ["quartercar.lua", "quartercar.py"])
 def test_the_readme_examples_run_and_agree_with_fmpy(example, tmp_path):
-    """README's OMSimulator examples (scripts/examples/omsimulator/), run as a user would from
-    the repository's root: the tire load's RMS they print is fmpy's to 1e-12."""
+    """The OMSimulator examples of README and docs/openmodelica.md
+    (scripts/examples/omsimulator/), run as a user would from the repository's root: the tire
+    load's RMS they print is fmpy's to 1e-12."""
     import os
     import subprocess
 
@@ -319,3 +320,94 @@ def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(
         assert 2 * 0.75 < coarse / fine < 2 * 1.33, errors
     for ours, theirs in zip(errors, master):
         assert 0.5 < ours / theirs < 2.0, (errors, master)
+
+
+@pytest.mark.parametrize("system", ["vehicle", "full-vehicle"])
+def test_the_ssp_packages_open_in_ecos_and_libcosim_too(system, tmp_path):
+    """The same .ssp archives, opened by Ecos's and libcosim's SSP loaders: 0.5 s at the
+    annotated step, each corner's tire load where OMSimulator has it: the independent corners
+    within 1e-11 of scale (the engines' time points differ in their last bits); the 7-DOF
+    vehicle within 2e-3 (3.6e-4 measured), the engines ordering the exchange differently."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    from test_engines import ecos_available
+
+    ssp = SSP_DIR / f"{system}.ssp"
+    step = float(re.search(r'stepSize="([^"]+)"', (SYSTEMS / system / "SystemStructure.ssd").read_text()).group(1))
+    steps = int(round(0.5 / step))
+    run_ok(ssp, tmp_path, f"--stopTime={steps * step!r}", "--resultFile=oms.mat")
+    oms = read_mat(tmp_path / "oms.mat")
+    model = "full_vehicle" if system == "full-vehicle" else "vehicle"
+    corners = ["frontLeft", "frontRight", "rearLeft", "rearRight"]
+    expected = np.array([oms[f"{model}.{model}.{c}.tireDynamicLoad"][steps] for c in corners])
+    scale = np.max(np.abs(np.concatenate([oms[f"{model}.{model}.{c}.tireDynamicLoad"] for c in corners])))
+    tolerance = 1e-11 if system == "vehicle" else 2e-3
+
+    log_output_level(CosimLogLevel.WARNING)
+    execution = CosimExecution.from_ssp_file(ssp_path=str(ssp), step_size=int(round(step * 1e9)))
+    index = {info.name.decode(): info.index for info in execution.slave_infos()}
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    execution.simulate_until(target_time=int(round(steps * step * 1e9)))
+    reference = {v.name: v.valueReference for v in fmpy.read_model_description(str(FMU_PATH)).modelVariables}
+    libcosim = np.array([observer.last_real_values(slave_index=index[c], variable_references=[reference["tireDynamicLoad"]])[0]
+                         for c in corners])
+    print(f"{system}: libcosim against OMSimulator {np.max(np.abs(libcosim - expected)) / scale:.1e} of scale")
+    assert np.max(np.abs(libcosim - expected)) <= tolerance * scale, (libcosim, expected)
+
+    available, why = ecos_available()
+    if not available:
+        pytest.skip(why)
+    from ecospy import EcosSimulation
+
+    simulation = EcosSimulation(ssp_path=str(ssp), step_size=step)
+    simulation.init(parameter_set="initialValues")
+    for _ in range(steps):
+        simulation.step()
+    ecos = np.array([simulation.get_real(f"{c}::tireDynamicLoad") for c in corners])
+    simulation.terminate()
+    assert np.max(np.abs(ecos - expected)) <= tolerance * scale, (ecos, expected)
+
+
+def test_quartercar_on_an_external_road_from_a_table_equals_the_same_steps_in_fmpy(tmp_path, make_instance):
+    """roadSource = 1 with zg from an OMSimulator table (random roads held over 20 ms, up to
+    4 mm jumps, each a 0.4 ms ramp between communication points) against the same FMU stepped from Python with zg set at each communication
+    point: the states and the outputs without direct feedthrough, within 1e-10 of scale
+    (OMSimulator's time points drift by up to 1e-13 s, so at a jump it reads the table's
+    0.4 ms ramp a hair before its end)."""
+    from test_vehicle import zg_schedule
+
+    duration, hold, h = 2.0, 0.02, 0.001
+    full_size = zg_schedule(31, duration, hold)
+    zg_of = lambda t: float(0.2 * full_size(t)[0])  # noqa: E731
+    ssd = one_component_ssd("road", "QuarterCar.fmu", {"roadSource": 1}, h, duration)
+    ssd = ssd.replace('''      <ssd:Component name="unit" source="resources/QuarterCar.fmu">''', '''      <ssd:Component name="table" type="application/table" source="resources/road.csv">
+        <ssd:Connectors><ssd:Connector name="height" kind="output"><ssc:Real/></ssd:Connector></ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="unit" source="resources/QuarterCar.fmu">
+        <ssd:Connectors><ssd:Connector name="zg" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>''')
+    ssd = ssd.replace("    </ssd:Elements>\n", '''    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="table" startConnector="height" endElement="unit" endConnector="zg"/>
+    </ssd:Connections>
+''')
+    rows = ["time,height"]
+    for j in range(int(round(duration / hold)) + 1):
+        rows += [f"{j * hold!r},{zg_of(j * hold)!r}", f"{(j + 1) * hold - 4e-4!r},{zg_of(j * hold)!r}"]
+    (tmp_path / "road.csv").write_text("\n".join(rows) + "\n")
+    ssp = pack(tmp_path, ssd, [FMU_PATH, tmp_path / "road.csv"], tmp_path / "road.ssp")
+    run_ok(ssp, tmp_path / "run", f"--stopTime={duration!r}", "--resultFile=road.mat")
+    oms = read_mat(tmp_path / "run" / "road.mat")
+    names = ["z1", "z2", "v1", "v2", "suspensionDeflection", "bodyAcceleration"]
+    car = make_instance({"roadSource": 1}, name="road")
+    ours = [car.get_reals(names)]
+    for k in range(int(round(duration / h))):
+        car.set_by_name("zg", zg_of(k * h))
+        car.step(h)
+        ours.append(car.get_reals(names))
+    ours = np.array(ours)
+    assert np.max(np.abs(ours[:, 0])) > 1e-4, "the road moves the wheel"
+    for i, name in enumerate(names):
+        assert_close(oms[f"road.road.unit.{name}"], ours[:, i], name, tolerance=1e-10)

@@ -54,7 +54,7 @@ def test_osp_ground_drives_quartercar_exactly_and_the_error_to_the_continuous_ro
 
 
 def test_osp_split_quarter_truck_is_not_exact_for_the_same_velocities(osp_fmus):
-    """The README's comparison: at h = 0.01 s OSP's chassis + wheel (two FMUs exchanging force
+    """docs/coupling.md's comparison: at h = 0.01 s OSP's chassis + wheel (two FMUs exchanging force
     and velocity) miss the exact response to the ground velocities they received by
     millimetres; QuarterCar, one FMU stepped exactly, does not."""
     h, steps = 0.01, 300
