@@ -149,9 +149,9 @@ fn osp_model_description(package: &Package) -> String {
     )
 }
 
-/// The documentation's table of the binaries inside this FMU.
-fn platform_rows(contract: &Contract, binaries: &[(&Platform, Vec<u8>)]) -> String {
-    binaries
+/// The documentation's section on the binaries inside this FMU (the same for both models).
+fn platforms_section(contract: &Contract, binaries: &[(&Platform, Vec<u8>)]) -> String {
+    let rows: String = binaries
         .iter()
         .map(|(platform, _)| {
             format!(
@@ -164,7 +164,10 @@ fn platform_rows(contract: &Contract, binaries: &[(&Platform, Vec<u8>)]) -> Stri
                 escape(platform.tested)
             )
         })
-        .collect()
+        .collect();
+    format!(
+        "<h2>Platforms</h2>\n<p>This FMU carries the binaries below, all built from the same sources; one library serves\nQuarterCar and VehicleBody.</p>\n<table>\n<tr><th>platform</th><th>binary</th><th>runs on</th><th>tested</th></tr>\n{rows}</table>\n"
+    )
 }
 
 /// The documentation's table of the physical ports, from the same list as the OSP description.
@@ -184,7 +187,7 @@ fn documentation(package: &Package, binaries: &[(&Platform, Vec<u8>)]) -> String
         .documentation
         .replace("@GUID@", contract.guid)
         .replace("@PORT_TABLE@", &port_rows(package))
-        .replace("@PLATFORM_TABLE@", &platform_rows(contract, binaries))
+        .replace("@PLATFORMS@", &platforms_section(contract, binaries))
         .replace("@VARIABLE_COUNT@", &contract.variables.len().to_string())
         .replace("@VARIABLE_TABLE@", &variable_table(contract))
 }

@@ -227,27 +227,27 @@ def test_saved_states_cross_between_linux64_and_win64(run, guids, fmus, tmp_path
     the other, and steps on there exactly as the run that saved it goes on."""
     vrs = variables(fmus, "QuarterCar")
 
-    def saving(path):
-        script = Script(guids)
-        script.start(0, "QuarterCar", reals=[(vrs["speed"], 17.0)], stop=2.0)
-        for k in range(1000):
-            script.step(0, k * 0.001, 0.001)
-        script.add("save", 0, path)
+    def second_second(script):
+        """Steps 1 to 2 s, every output after every step, then the statistics."""
         for k in range(1000, 2000):
             script.step(0, k * 0.001, 0.001)
             read_outputs(script, 0, vrs)
         read_statistics(script, 0, vrs)
         return script
 
+    def saving(path):
+        script = Script(guids)
+        script.start(0, "QuarterCar", reals=[(vrs["speed"], 17.0)], stop=2.0)
+        for k in range(1000):
+            script.step(0, k * 0.001, 0.001)
+        script.add("save", 0, path)
+        return second_second(script)
+
     def loading(path):
         script = Script(guids)
         script.start(0, "QuarterCar", stop=2.0)
         script.add("load", 0, path)
-        for k in range(1000, 2000):
-            script.step(0, k * 0.001, 0.001)
-            read_outputs(script, 0, vrs)
-        read_statistics(script, 0, vrs)
-        return script
+        return second_second(script)
 
     saved = {p: run(p, saving(f"{p}.state"), tmp_path) for p in ("linux64", "win64")}
     assert_same(saved["linux64"], saved["win64"], "the saving runs")

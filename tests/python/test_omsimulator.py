@@ -16,7 +16,6 @@ from conftest import FMU_PATH
 
 import omsimulator
 from omsimulator import read_mat
-from test_vehicle import make_body, make_corner  # noqa: F401 (fixtures of the 7-DOF test)
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SSP_DIR = FMU_PATH.parents[1] / "ssp"
@@ -287,39 +286,91 @@ def vehicle_on_tables_ssp(folder, zg_of, duration, hold, step):
     return ssp
 
 
-def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(tmp_path, make_body, make_corner):
+def engine_vehicle_on_roads(engine, zg_of, duration, h):
+    """The same vehicle (scripts/systems/full-vehicle, every corner roadSource = 1) in libcosim
+    or Ecos from the SSD, each corner's zg set to zg_of at every communication point (an
+    override in libcosim, set_real in Ecos): the top mounts' displacements after each step."""
+    import vehicle
+    from seven_dof import CORNERS
+
+    folder = vehicle.full_vehicle_folder(FMU_PATH.parent)
+    ssd = folder / "SystemStructure.ssd"
+    body_source = '<ssv:Parameter name="body.source"><ssv:Integer value="2"/></ssv:Parameter>'
+    text = ssd.read_text()
+    assert text.count(body_source) == 4
+    ssd.write_text(text.replace(
+        body_source, body_source + '<ssv:Parameter name="roadSource"><ssv:Integer value="1"/></ssv:Parameter>'))
+    steps = int(round(duration / h))
+    rows = []
+    if engine == "ecos":
+        from ecospy import EcosSimulation
+
+        simulation = EcosSimulation(ssp_path=str(folder), step_size=h)
+        simulation.init(parameter_set="initialValues")
+        for k in range(steps):
+            for corner, zg in zip(CORNERS, zg_of(k * h)):
+                simulation.set_real(f"{corner}::zg", float(zg))
+            simulation.step()
+            rows.append([simulation.get_real(f"body::{c}.displacement") for c in CORNERS])
+        simulation.terminate()
+        return np.array(rows)
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.ERROR)
+    execution = CosimExecution.from_ssp_file(ssp_path=str(folder), step_size=int(round(h * 1e9)))
+    index = {info.name.decode(): info.index for info in execution.slave_infos()}
+    manipulator = CosimManipulator.create_override()
+    execution.add_manipulator(manipulator=manipulator)
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    body = {v.name: v.valueReference for v in fmpy.read_model_description(str(BODY_FMU)).modelVariables}
+    zg_reference = {v.name: v.valueReference for v in fmpy.read_model_description(str(FMU_PATH)).modelVariables}["zg"]
+    displacement_references = [body[f"{c}.displacement"] for c in CORNERS]
+    for k in range(steps):
+        for corner, zg in zip(CORNERS, zg_of(k * h)):
+            manipulator.slave_real_values(slave_index=index[corner], variable_references=[zg_reference], values=[float(zg)])
+        execution.step()
+        rows.append(observer.last_real_values(slave_index=index["body"], variable_references=displacement_references))
+    return np.array(rows)
+
+
+def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(tmp_path):
     """target/ssp/full-vehicle.ssp's vehicle on random external roads in OMSimulator against
     the monolithic 7-DOF model (tests/python/seven_dof.py) with the same held roads: the error
     of the top mounts' displacements at 2.5, 1.25 and 0.625 ms converges at order 1 (the held
-    exchange between body and corners), within a factor of 2 of the error of the test master
-    of tests/python/test_vehicle.py, which exchanges as libcosim and Ecos do."""
+    exchange between body and corners), within a factor of 2 of the error of libcosim and Ecos
+    running the same vehicle on the same roads at the same step."""
     from seven_dof import CORNERS, corner_displacements, monolithic
-    from test_vehicle import coupled_error, zg_schedule
+    from test_engines import ecos_available
+    from test_vehicle import zg_schedule
 
     duration, hold = 2.0, 0.02
     # test_vehicle's roads (jumps up to 2 cm) scaled to a fifth: at full size a tire lifts off,
-    # the FMU's step returns fmi2Warning with its notice, and OMSimulator stops the run. The
-    # model is linear, so the test master's error (on the full roads) scales by the same fifth.
-    scale = 0.2
+    # the FMU's step returns fmi2Warning with its notice, and OMSimulator stops the run.
     full_size = zg_schedule(31, duration, hold)
-    zg_of = lambda t: scale * full_size(t)  # noqa: E731
-    errors, master = [], []
+    zg_of = lambda t: 0.2 * full_size(t)  # noqa: E731
+    engines = ["libcosim"] + (["ecos"] if ecos_available()[0] else [])
+    errors = {name: [] for name in ["omsimulator", *engines]}
     for h in (0.0025, 0.00125, 0.000625):
         ssp = vehicle_on_tables_ssp(tmp_path, zg_of, duration, hold, h)
         run_ok(ssp, tmp_path / f"run-{h!r}", f"--stopTime={duration!r}", "--resultFile=vehicle.mat")
         oms = read_mat(tmp_path / f"run-{h!r}" / "vehicle.mat")
         steps = int(round(duration / h))
-        times = np.arange(steps + 1) * h
-        exact = corner_displacements(monolithic(times, zg_of))
+        exact = corner_displacements(monolithic(np.arange(steps + 1) * h, zg_of))
         ours = np.column_stack([oms[f"full_vehicle.full_vehicle.body.{c}.displacement"] for c in CORNERS])
         assert ours.shape == exact.shape, (ours.shape, exact.shape)
-        errors.append(np.max(np.abs(ours - exact)))
-        master.append(scale * coupled_error(make_body, make_corner, h, False, duration))
-    print(f"7-DOF top-mount displacement error at h = 2.5, 1.25, 0.625 ms: OMSimulator {errors}, test master {master}")
-    for coarse, fine in zip(errors, errors[1:]):
+        errors["omsimulator"].append(np.max(np.abs(ours - exact)))
+        for engine in engines:
+            errors[engine].append(np.max(np.abs(engine_vehicle_on_roads(engine, zg_of, duration, h) - exact[1:])))
+    print(f"7-DOF top-mount displacement error (m) at h = 2.5, 1.25, 0.625 ms: {errors}")
+    for coarse, fine in zip(errors["omsimulator"], errors["omsimulator"][1:]):
         assert 2 * 0.75 < coarse / fine < 2 * 1.33, errors
-    for ours, theirs in zip(errors, master):
-        assert 0.5 < ours / theirs < 2.0, (errors, master)
+    for engine in engines:
+        for ours, theirs in zip(errors["omsimulator"], errors[engine]):
+            assert 0.5 < ours / theirs < 2.0, errors
 
 
 @pytest.mark.parametrize("system", ["vehicle", "full-vehicle"])
