@@ -18,11 +18,39 @@ ensure_cargo() {
   fi
 }
 
+# can_apt: this machine installs Debian packages (apt-get, as root).
+can_apt() {
+  command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]
+}
+
+# apt_install [APT-GET OPTION...] PACKAGE...: apt-get install, quietly; on a machine whose
+# package lists are missing or stale, again after apt-get update.
+apt_install() {
+  (DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@" >/dev/null 2>&1) ||
+    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@" >/dev/null)
+}
+
+# ensure_debian PACKAGE...: installs (without their recommendations) the Debian packages that
+# are missing, saying so first.
+ensure_debian() {
+  local missing=() package
+  for package in "$@"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+  done
+  [ ${#missing[@]} -eq 0 ] && return
+  if ! can_apt; then
+    say "error: the Debian packages ${missing[*]} are needed (apt-get install them as root)"
+    exit 1
+  fi
+  say "installing Debian packages: ${missing[*]}"
+  apt_install --no-install-recommends "${missing[@]}"
+}
+
 ensure_python() {
   if ! command -v python3 >/dev/null 2>&1 || ! python3 -c 'import venv, ensurepip' >/dev/null 2>&1; then
-    if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+    if can_apt; then
       say "installing python3 and python3-venv with apt-get"
-      apt-get update -qq && apt-get install -y -qq python3 python3-venv >/dev/null
+      apt_install python3 python3-venv
     else
       say "error: python3 with the venv module is needed (Debian: apt-get install python3-venv)."
       exit 1
@@ -60,10 +88,9 @@ ensure_libtbb() {
   if ldconfig -p 2>/dev/null | grep -q libtbb.so.12; then
     return
   fi
-  if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+  if can_apt; then
     say "installing libtbb12 (Debian) for Ecos"
-    (apt-get install -y -qq libtbb12 >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq libtbb12 >/dev/null)) \
-      || say "warning: libtbb12 could not be installed: Ecos will not run (its test is skipped and says why)"
+    apt_install libtbb12 || say "warning: libtbb12 could not be installed: Ecos will not run (its test is skipped and says why)"
   else
     say "warning: libtbb12 is missing and cannot be installed here: Ecos will not run (its test is skipped and says why)"
   fi
@@ -74,9 +101,9 @@ ensure_cc() {
   if command -v cc >/dev/null 2>&1; then
     return
   fi
-  if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+  if can_apt; then
     say "installing a C compiler (Debian gcc) for the OSP quarter-truck FMUs"
-    (apt-get install -y -qq gcc >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq gcc >/dev/null))
+    apt_install gcc
   else
     say "error: a C compiler (cc) is needed to build OSP's quarter-truck FMUs for the tests"
     exit 1

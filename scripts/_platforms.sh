@@ -20,22 +20,6 @@ DARWIN64_LIBRARY="$PACKAGED_DIR/libquartercar.dylib"
 LLVM_BIN=/usr/lib/llvm-16/bin
 MINGW_GCC=x86_64-w64-mingw32-gcc-posix
 
-# ensure_debian PACKAGE...: installs the Debian packages that are missing, saying so first.
-ensure_debian() {
-  local missing=() package
-  for package in "$@"; do
-    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
-  done
-  [ ${#missing[@]} -eq 0 ] && return
-  if ! command -v apt-get >/dev/null 2>&1 || [ "$(id -u)" != 0 ]; then
-    say "error: the cross-platform build needs the Debian packages: ${missing[*]} (apt-get install them as root)"
-    exit 1
-  fi
-  say "installing Debian packages for the cross-platform build: ${missing[*]} (about a minute)"
-  (DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null 2>&1) ||
-    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null)
-}
-
 rustup_has() {
   command -v rustup >/dev/null 2>&1 && rustup target list --installed 2>/dev/null | grep -qx "$1"
 }

@@ -55,11 +55,11 @@ def read_mat(path):
     return out
 
 
-def pack(folder, path):
-    """An .ssp of a folder holding SystemStructure.ssd and resources/."""
-    folder = pathlib.Path(folder)
+def pack(ssd_text, files, path):
+    """An .ssp: the system structure `ssd_text` as SystemStructure.ssd, and `files` (FMUs,
+    tables, OSP descriptions) under resources/."""
     with zipfile.ZipFile(path, "w") as archive:
-        for file in sorted(folder.rglob("*")):
-            if file.is_file() and (file.name == "SystemStructure.ssd" or "resources" in file.relative_to(folder).parts):
-                archive.write(file, str(file.relative_to(folder)))
+        archive.writestr("SystemStructure.ssd", ssd_text)
+        for file in files:
+            archive.write(file, f"resources/{pathlib.Path(file).name}")
     return path

@@ -96,11 +96,10 @@ def omsimulator_rows(folder, step, steps, recorded):
     as ecos_rows gives them. Its signals are named <model>.<system>.<component>.<variable>."""
     import omsimulator
 
-    ssd = folder / "SystemStructure.ssd"
-    text = ssd.read_text()
-    ssd.write_text(re.sub(r'stepSize="[^"]*"', f'stepSize="{step!r}"', text))
+    text = (folder / "SystemStructure.ssd").read_text()
     system = re.search(r'<ssd:System name="([^"]+)"', text).group(1)
-    ssp = omsimulator.pack(folder, folder / f"{system}.ssp")
+    ssp = omsimulator.pack(re.sub(r'stepSize="[^"]*"', f'stepSize="{step!r}"', text),
+                           sorted((folder / "resources").iterdir()), folder / f"{system}.ssp")
     result = omsimulator.run(ssp, folder / "omsimulator", f"--stopTime={steps * step!r}", "--resultFile=result.mat")
     if result.returncode != 0 or omsimulator.problems(result):
         raise RuntimeError(f"OMSimulator failed on {ssp}: {result.stdout[-2000:]}{result.stderr[-2000:]}")
@@ -349,7 +348,7 @@ def main(argv=None):
             print(f"7-DOF vehicle: OMSimulator (its master orders the exchange its own way) differs from {other} by {differences} of each signal's scale")
         first_engine, *other_engines = full
         plot_full_vehicle(full[first_engine], next(iter(results.values())), out,
-                          {engine: full[engine] for engine in other_engines if engine == "omsimulator"})
+                          {engine: full[engine] for engine in other_engines})
         print(f"wrote {out}/full_vehicle_*.csv and {out / 'full_vehicle.png'}")
         results["full"] = full
     return results

@@ -132,8 +132,9 @@ fn osp_model_description(package: &Package) -> String {
             .find(|v| v.name == name)
             .map(|v| v.unit)
             .unwrap_or_else(|| {
-                eprintln!("build-fmu: the OSP port variable {name} is not in the contract");
-                std::process::exit(1);
+                fail(format!(
+                    "the OSP port variable {name} is not in the contract"
+                ))
             })
     };
     let mut groups = String::new();
@@ -200,11 +201,13 @@ fn fail(message: String) -> ! {
     std::process::exit(1);
 }
 
-fn read_binary(path: &str) -> Vec<u8> {
-    std::fs::read(path).unwrap_or_else(|e| {
-        eprintln!("build-fmu: cannot read the library {path}: {e}");
-        std::process::exit(1);
-    })
+fn read(path: &Path) -> Vec<u8> {
+    std::fs::read(path).unwrap_or_else(|e| fail(format!("cannot read {}: {e}", path.display())))
+}
+
+fn write(path: &Path, bytes: &[u8]) {
+    std::fs::write(path, bytes)
+        .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", path.display())));
 }
 
 fn main() {
@@ -213,7 +216,7 @@ fn main() {
         eprintln!("{USAGE}");
         std::process::exit(2);
     }
-    let mut binaries = vec![(&LINUX64, read_binary(&args[0]))];
+    let mut binaries = vec![(&LINUX64, read(Path::new(&args[0])))];
     let (mut systems, mut ssp) = (None, None);
     for option in args[2..].chunks(2) {
         let platform = match option[0].as_str() {
@@ -232,15 +235,16 @@ fn main() {
                 std::process::exit(2);
             }
         };
-        binaries.push((platform, read_binary(&option[1])));
+        binaries.push((platform, read(Path::new(&option[1]))));
     }
     let folder = Path::new(&args[1]);
     std::fs::create_dir_all(folder).expect("create the output folder");
-    for package in &PACKAGES {
-        write_fmu(package, &binaries, folder);
-    }
+    let packaged: Vec<(String, Vec<u8>)> = PACKAGES
+        .iter()
+        .flat_map(|package| write_fmu(package, &binaries, folder))
+        .collect();
     match (systems, ssp) {
-        (Some(systems), Some(ssp)) => write_ssps(&systems, folder, &ssp),
+        (Some(systems), Some(ssp)) => write_ssps(&systems, &packaged, &ssp),
         (None, None) => {}
         _ => {
             eprintln!("{USAGE}");
@@ -249,11 +253,10 @@ fn main() {
     }
 }
 
-/// Writes a zip archive of `entries` (name, bytes, deflated or stored).
-fn write_zip(output: &Path, entries: &[(String, &[u8], bool)]) {
-    let file = std::fs::File::create(output)
-        .unwrap_or_else(|e| fail(format!("cannot create {}: {e}", output.display())));
-    let mut zip = ZipWriter::new(file);
+/// A zip archive of `entries` (name, bytes, deflated or stored); files under `binaries/` are
+/// marked executable.
+fn zip_archive(entries: &[(String, &[u8], bool)]) -> Vec<u8> {
+    let mut zip = ZipWriter::new(std::io::Cursor::new(Vec::new()));
     for (name, bytes, deflate) in entries {
         let method = if *deflate {
             CompressionMethod::Deflated
@@ -270,21 +273,17 @@ fn write_zip(output: &Path, entries: &[(String, &[u8], bool)]) {
             .unix_permissions(mode);
         zip.start_file(name.as_str(), options)
             .and_then(|_| zip.write_all(bytes).map_err(Into::into))
-            .unwrap_or_else(|e| {
-                fail(format!(
-                    "cannot write {name} into {}: {e}",
-                    output.display()
-                ))
-            });
+            .unwrap_or_else(|e| fail(format!("cannot zip {name}: {e}")));
     }
     zip.finish()
-        .unwrap_or_else(|e| fail(format!("cannot finish {}: {e}", output.display())));
+        .unwrap_or_else(|e| fail(format!("cannot finish a zip archive: {e}")))
+        .into_inner()
 }
 
 /// Packs each `<system>/SystemStructure.ssd` under `systems` as `ssp/<system>.ssp`, with the
-/// FMUs of `fmus` it names as `resources/<model>.fmu` (stored: they are archives already) and
-/// their OSP model descriptions.
-fn write_ssps(systems: &Path, fmus: &Path, ssp: &Path) {
+/// packaged files of the FMUs it names (`<model>.fmu`, stored: it is an archive already, and
+/// its OSP model description) under `resources/`.
+fn write_ssps(systems: &Path, packaged: &[(String, Vec<u8>)], ssp: &Path) {
     std::fs::create_dir_all(ssp)
         .unwrap_or_else(|e| fail(format!("cannot create {}: {e}", ssp.display())));
     let mut folders: Vec<_> = std::fs::read_dir(systems)
@@ -295,29 +294,24 @@ fn write_ssps(systems: &Path, fmus: &Path, ssp: &Path) {
     folders.sort();
     for folder in folders {
         let ssd_path = folder.join("SystemStructure.ssd");
-        let ssd = std::fs::read_to_string(&ssd_path)
-            .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", ssd_path.display())));
-        let mut files = vec![(
-            "SystemStructure.ssd".to_string(),
-            ssd.clone().into_bytes(),
-            true,
-        )];
+        let ssd = read(&ssd_path);
+        let text = String::from_utf8_lossy(&ssd);
+        let mut entries = vec![("SystemStructure.ssd".to_string(), ssd.as_slice(), true)];
         for package in &PACKAGES {
             let model = package.contract.model_identifier;
-            if !ssd.contains(&format!("source=\"resources/{model}.fmu\"")) {
+            if !text.contains(&format!("source=\"resources/{model}.fmu\"")) {
                 continue;
             }
-            for (name, deflate) in [
-                (format!("{model}.fmu"), false),
-                (format!("{model}_OspModelDescription.xml"), true),
-            ] {
-                let path = fmus.join(&name);
-                let bytes = std::fs::read(&path)
-                    .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", path.display())));
-                files.push((format!("resources/{name}"), bytes, deflate));
+            for (name, bytes) in packaged {
+                if name
+                    .strip_prefix(model)
+                    .is_some_and(|rest| rest == ".fmu" || rest == "_OspModelDescription.xml")
+                {
+                    entries.push((format!("resources/{name}"), bytes, !name.ends_with(".fmu")));
+                }
             }
         }
-        if files.len() == 1 {
+        if entries.len() == 1 {
             fail(format!("{} names no FMU of this build", ssd_path.display()));
         }
         let name = folder
@@ -325,19 +319,20 @@ fn write_ssps(systems: &Path, fmus: &Path, ssp: &Path) {
             .expect("a system folder")
             .to_string_lossy();
         let output = ssp.join(format!("{name}.ssp"));
-        let entries: Vec<(String, &[u8], bool)> = files
-            .iter()
-            .map(|(name, bytes, deflate)| (name.clone(), bytes.as_slice(), *deflate))
-            .collect();
-        write_zip(&output, &entries);
+        write(&output, &zip_archive(&entries));
         println!("build-fmu: wrote {}", output.display());
     }
 }
 
-/// Writes `<model>.fmu` and `<model>_OspModelDescription.xml` into `folder`.
-fn write_fmu(package: &Package, binaries: &[(&Platform, Vec<u8>)], folder: &Path) {
+/// Writes `<model>.fmu` and `<model>_OspModelDescription.xml` into `folder`, and returns both
+/// files (name, bytes) for the SSP packages.
+fn write_fmu(
+    package: &Package,
+    binaries: &[(&Platform, Vec<u8>)],
+    folder: &Path,
+) -> [(String, Vec<u8>); 2] {
     let contract = package.contract;
-    let output = folder.join(format!("{}.fmu", contract.model_identifier));
+    let model = contract.model_identifier;
     let documentation = documentation(package, binaries);
     let mut entries: Vec<(String, &[u8], bool)> = vec![(
         "modelDescription.xml".to_string(),
@@ -349,8 +344,8 @@ fn write_fmu(package: &Package, binaries: &[(&Platform, Vec<u8>)], folder: &Path
     // 10 ms run.
     for (platform, library) in binaries {
         let name = format!(
-            "binaries/{}/{}.{}",
-            platform.folder, contract.model_identifier, platform.extension
+            "binaries/{}/{model}.{}",
+            platform.folder, platform.extension
         );
         entries.push((name, library, false));
     }
@@ -359,24 +354,24 @@ fn write_fmu(package: &Package, binaries: &[(&Platform, Vec<u8>)], folder: &Path
         documentation.as_bytes(),
         true,
     ));
-    write_zip(&output, &entries);
+    let fmu = (format!("{model}.fmu"), zip_archive(&entries));
     // libcosim reads `<name>_OspModelDescription.xml` beside the FMU.
-    let osp = output.with_file_name(format!(
-        "{}_OspModelDescription.xml",
-        contract.model_identifier
-    ));
-    std::fs::write(&osp, osp_model_description(package)).unwrap_or_else(|e| {
-        eprintln!("build-fmu: cannot write {}: {e}", osp.display());
-        std::process::exit(1);
-    });
+    let osp = (
+        format!("{model}_OspModelDescription.xml"),
+        osp_model_description(package).into_bytes(),
+    );
+    for (name, bytes) in [&fmu, &osp] {
+        write(&folder.join(name), bytes);
+    }
     let sizes: Vec<String> = binaries
         .iter()
         .map(|(platform, library)| format!("{} {} bytes", platform.folder, library.len()))
         .collect();
     println!(
         "build-fmu: wrote {} (GUID {}; {})",
-        output.display(),
+        folder.join(&fmu.0).display(),
         contract.guid,
         sizes.join(", ")
     );
+    [fmu, osp]
 }

@@ -12,6 +12,7 @@ import re
 import shutil
 import struct
 import subprocess
+import sys
 import zipfile
 
 import fmpy
@@ -19,6 +20,8 @@ import fmpy.validation
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+from quartercar import value_references  # noqa: E402
 HERE = pathlib.Path(__file__).resolve().parent
 FOLDER = pathlib.Path(os.environ.get("QUARTERCAR_ALL_PLATFORMS", ROOT / "target" / "fmu-all-platforms"))
 MODELS = ("QuarterCar", "VehicleBody")
@@ -89,7 +92,7 @@ def guids(fmus):
 
 
 def variables(fmus, model):
-    return {v.name: v.valueReference for v in fmpy.read_model_description(str(fmus[model][0])).modelVariables}
+    return value_references(fmus[model][0])
 
 
 @pytest.fixture(scope="session")

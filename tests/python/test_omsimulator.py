@@ -15,7 +15,9 @@ from lxml import etree
 from conftest import FMU_PATH
 
 import omsimulator
-from omsimulator import read_mat
+from omsimulator import pack, read_mat
+from quartercar import value_references
+from seven_dof import CORNERS
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SSP_DIR = FMU_PATH.parents[1] / "ssp"
@@ -45,12 +47,21 @@ def assert_close(ours, theirs, what, tolerance=1e-12):
     assert error <= tolerance, f"{what}: {error:.2e} of scale"
 
 
-def pack(folder, ssd_text, fmus, path):
-    """An .ssp: the SSD and the FMUs under resources/."""
-    with zipfile.ZipFile(path, "w") as archive:
-        archive.writestr("SystemStructure.ssd", ssd_text)
-        for fmu in fmus:
-            archive.write(fmu, f"resources/{pathlib.Path(fmu).name}")
+def annotated_step(system):
+    """The step of a committed system structure's OMSimulator annotation, s."""
+    text = (SYSTEMS / system / "SystemStructure.ssd").read_text()
+    return float(re.search(r'stepSize="([^"]+)"', text).group(1))
+
+
+def road_table(path, names, values_of, duration, hold, ramp):
+    """An OMSimulator table (CSV) of roads held over `hold`: columns `names`, the values of
+    values_of(t) from each jump on, each jump a ramp of `ramp` s (which no communication
+    point falls inside)."""
+    rows = ["time," + ",".join(names)]
+    for j in range(int(round(duration / hold)) + 1):
+        values = ",".join(repr(float(v)) for v in values_of(j * hold))
+        rows += [f"{j * hold!r},{values}", f"{(j + 1) * hold - ramp!r},{values}"]
+    path.write_text("\n".join(rows) + "\n")
     return path
 
 
@@ -136,7 +147,7 @@ def test_a_held_top_velocity_in_omsimulator_equals_fmpy(tmp_path):
     FMU's step returns fmi2Warning with its one notice, and OMSimulator's master stops the run:
     it takes any status but fmi2OK as a failed step.)"""
     parameters = {"body.source": 2, "strut.topVelocity": 0.02, "m2": 435.0}
-    ssp = pack(tmp_path, one_component_ssd("corner", "QuarterCar.fmu", parameters, 0.001, 2.0), [FMU_PATH],
+    ssp = pack(one_component_ssd("corner", "QuarterCar.fmu", parameters, 0.001, 2.0), [FMU_PATH],
                tmp_path / "corner.ssp")
     run_ok(ssp, tmp_path / "run", "--stopTime=2", "--resultFile=corner.mat")
     oms = read_mat(tmp_path / "run" / "corner.mat")
@@ -156,7 +167,7 @@ def test_a_held_top_velocity_in_omsimulator_equals_fmpy(tmp_path):
 def test_vehicle_body_alone_under_held_forces_equals_fmpy(tmp_path):
     forces = {"frontLeft.force": 300.0, "frontRight.force": -120.0, "rearLeft.force": 80.0,
               "rearRight.force": 45.0}
-    ssp = pack(tmp_path, one_component_ssd("body", "VehicleBody.fmu", forces, 0.001, 2.0), [BODY_FMU],
+    ssp = pack(one_component_ssd("body", "VehicleBody.fmu", forces, 0.001, 2.0), [BODY_FMU],
                tmp_path / "body.ssp")
     run_ok(ssp, tmp_path / "run", "--stopTime=2", "--resultFile=body.mat")
     oms = read_mat(tmp_path / "run" / "body.mat")
@@ -184,14 +195,14 @@ def test_the_four_corner_ssp_equals_four_lone_runs(tmp_path):
     1e-11 of scale what it gives in fmpy (OMSimulator adds up its steps, so its time points
     drift from fmpy's by up to 1e-13 s, and the generated road follows the time)."""
     ssd = SYSTEMS / "vehicle" / "SystemStructure.ssd"
-    step = float(re.search(r'stepSize="([^"]+)"', ssd.read_text()).group(1))
+    step = annotated_step("vehicle")
     run_ok(SSP_DIR / "vehicle.ssp", tmp_path, "--stopTime=2", "--resultFile=vehicle.mat")
     oms = read_mat(tmp_path / "vehicle.mat")
     components = etree.parse(str(ssd)).findall(".//ssd:Component", SSD_NAMESPACES)
     assert len(components) == 4
     for component in components:
         corner, parameters = component.get("name"), ssd_parameters(component)
-        lone = pack(tmp_path, one_component_ssd(corner, "QuarterCar.fmu", parameters, step, 2.0), [FMU_PATH],
+        lone = pack(one_component_ssd(corner, "QuarterCar.fmu", parameters, step, 2.0), [FMU_PATH],
                     tmp_path / f"{corner}.ssp")
         run_ok(lone, tmp_path / corner, "--stopTime=2", f"--resultFile={corner}.mat")
         alone = read_mat(tmp_path / corner / f"{corner}.mat")
@@ -210,7 +221,7 @@ def test_a_wrong_connector_name_is_reported(tmp_path):
     broken = text.replace('endElement="body" endConnector="frontLeft.force"',
                           'endElement="body" endConnector="frontLeft.forc"', 1)
     assert broken != text
-    ssp = pack(tmp_path, broken, [FMU_PATH, BODY_FMU], tmp_path / "broken.ssp")
+    ssp = pack(broken, [FMU_PATH, BODY_FMU], tmp_path / "broken.ssp")
     result = omsimulator.run(ssp, tmp_path / "run", "--stopTime=0.1")
     output = result.stdout + result.stderr
     assert 'error:   [addConnection] Connector "body.frontLeft.forc" not found in system' in output, output
@@ -243,47 +254,43 @@ def test_the_readme_examples_run_and_agree_with_fmpy(example, tmp_path):
     assert abs(printed - ours["stats.tireDynamicLoad.rms"][-1]) <= 1e-12 * printed, (printed, result.stdout[-500:])
 
 
-def vehicle_on_tables_ssp(folder, zg_of, duration, hold, step):
-    """scripts/systems/full-vehicle with every corner on the external road (roadSource = 1),
-    its zg from an OMSimulator table component (resources/roads.csv): the roads of zg_of,
-    piecewise constant over `hold` (each jump a ramp of 0.1 ms, which no communication point
-    falls inside)."""
+def external_road_ssd(table):
+    """scripts/systems/full-vehicle with every corner on the external road (roadSource = 1, zg
+    declared as a connector); with `table`, their zg from an OMSimulator table component
+    (resources/roads.csv, columns zg_<corner>)."""
     root = etree.parse(str(SYSTEMS / "full-vehicle" / "SystemStructure.ssd")).getroot()
     ns = SSD_NAMESPACES
     ssd, ssv = "{%s}" % ns["ssd"], "{%s}" % ns["ssv"]
     ssc = "{http://ssp-standard.org/SSP1/SystemStructureCommon}"
-    corners = ["frontLeft", "frontRight", "rearLeft", "rearRight"]
     elements = root.find("ssd:System/ssd:Elements", ns)
     for component in elements.findall("ssd:Component", ns):
-        if component.get("name") in corners:
+        if component.get("name") in CORNERS:
             parameters = component.find(".//ssv:Parameters", ns)
             parameter = etree.SubElement(parameters, ssv + "Parameter", name="roadSource")
             etree.SubElement(parameter, ssv + "Integer", value="1")
             connectors = component.find("ssd:Connectors", ns)
             connector = etree.SubElement(connectors, ssd + "Connector", name="zg", kind="input")
             etree.SubElement(connector, ssc + "Real")
-    table = etree.SubElement(elements, ssd + "Component", name="road", type="application/table",
-                             source="resources/roads.csv")
-    connectors = etree.SubElement(table, ssd + "Connectors")
-    for corner in corners:
-        connector = etree.SubElement(connectors, ssd + "Connector", name=f"zg_{corner}", kind="output")
-        etree.SubElement(connector, ssc + "Real")
-    connections = root.find("ssd:System/ssd:Connections", ns)
-    for corner in corners:
-        etree.SubElement(connections, ssd + "Connection", startElement="road", startConnector=f"zg_{corner}",
-                         endElement=corner, endConnector="zg")
-    text = etree.tostring(root, xml_declaration=True, encoding="UTF-8").decode()
-    text = re.sub(r'stepSize="[^"]*"', f'stepSize="{step!r}"', text)
-    rows = ["time," + ",".join(f"zg_{c}" for c in corners)]
-    for j in range(int(round(duration / hold)) + 1):
-        values = zg_of(j * hold)
-        rows.append(f"{j * hold!r}," + ",".join(repr(float(v)) for v in values))
-        rows.append(f"{(j + 1) * hold - 1e-4!r}," + ",".join(repr(float(v)) for v in values))
-    (folder / "roads.csv").write_text("\n".join(rows) + "\n")
-    ssp = pack(folder, text, [FMU_PATH, BODY_FMU], folder / f"vehicle-{step!r}.ssp")
-    with zipfile.ZipFile(ssp, "a") as archive:
-        archive.write(folder / "roads.csv", "resources/roads.csv")
-    return ssp
+    if table:
+        component = etree.SubElement(elements, ssd + "Component", name="road", type="application/table",
+                                     source="resources/roads.csv")
+        connectors = etree.SubElement(component, ssd + "Connectors")
+        for corner in CORNERS:
+            connector = etree.SubElement(connectors, ssd + "Connector", name=f"zg_{corner}", kind="output")
+            etree.SubElement(connector, ssc + "Real")
+        connections = root.find("ssd:System/ssd:Connections", ns)
+        for corner in CORNERS:
+            etree.SubElement(connections, ssd + "Connection", startElement="road", startConnector=f"zg_{corner}",
+                             endElement=corner, endConnector="zg")
+    return etree.tostring(root, xml_declaration=True, encoding="UTF-8").decode()
+
+
+def vehicle_on_tables_ssp(folder, zg_of, duration, hold, step):
+    """The vehicle of external_road_ssd with its table of the roads of zg_of, held over `hold`
+    (each jump a ramp of 0.1 ms), at `step`."""
+    text = re.sub(r'stepSize="[^"]*"', f'stepSize="{step!r}"', external_road_ssd(table=True))
+    roads = road_table(folder / "roads.csv", [f"zg_{c}" for c in CORNERS], zg_of, duration, hold, 1e-4)
+    return pack(text, [FMU_PATH, BODY_FMU, roads], folder / f"vehicle-{step!r}.ssp")
 
 
 def engine_vehicle_on_roads(engine, zg_of, duration, h):
@@ -291,15 +298,9 @@ def engine_vehicle_on_roads(engine, zg_of, duration, h):
     or Ecos from the SSD, each corner's zg set to zg_of at every communication point (an
     override in libcosim, set_real in Ecos): the top mounts' displacements after each step."""
     import vehicle
-    from seven_dof import CORNERS
 
     folder = vehicle.full_vehicle_folder(FMU_PATH.parent)
-    ssd = folder / "SystemStructure.ssd"
-    body_source = '<ssv:Parameter name="body.source"><ssv:Integer value="2"/></ssv:Parameter>'
-    text = ssd.read_text()
-    assert text.count(body_source) == 4
-    ssd.write_text(text.replace(
-        body_source, body_source + '<ssv:Parameter name="roadSource"><ssv:Integer value="1"/></ssv:Parameter>'))
+    (folder / "SystemStructure.ssd").write_text(external_road_ssd(table=False))
     steps = int(round(duration / h))
     rows = []
     if engine == "ecos":
@@ -326,8 +327,8 @@ def engine_vehicle_on_roads(engine, zg_of, duration, h):
     execution.add_manipulator(manipulator=manipulator)
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
-    body = {v.name: v.valueReference for v in fmpy.read_model_description(str(BODY_FMU)).modelVariables}
-    zg_reference = {v.name: v.valueReference for v in fmpy.read_model_description(str(FMU_PATH)).modelVariables}["zg"]
+    body = value_references(BODY_FMU)
+    zg_reference = value_references(FMU_PATH)["zg"]
     displacement_references = [body[f"{c}.displacement"] for c in CORNERS]
     for k in range(steps):
         for corner, zg in zip(CORNERS, zg_of(k * h)):
@@ -343,7 +344,7 @@ def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(
     of the top mounts' displacements at 2.5, 1.25 and 0.625 ms converges at order 1 (the held
     exchange between body and corners), within a factor of 2 of the error of libcosim and Ecos
     running the same vehicle on the same roads at the same step."""
-    from seven_dof import CORNERS, corner_displacements, monolithic
+    from seven_dof import corner_displacements, monolithic
     from test_engines import ecos_available
     from test_vehicle import zg_schedule
 
@@ -386,14 +387,13 @@ def test_the_ssp_packages_open_in_ecos_and_libcosim_too(system, tmp_path):
     from test_engines import ecos_available
 
     ssp = SSP_DIR / f"{system}.ssp"
-    step = float(re.search(r'stepSize="([^"]+)"', (SYSTEMS / system / "SystemStructure.ssd").read_text()).group(1))
+    step = annotated_step(system)
     steps = int(round(0.5 / step))
     run_ok(ssp, tmp_path, f"--stopTime={steps * step!r}", "--resultFile=oms.mat")
     oms = read_mat(tmp_path / "oms.mat")
     model = "full_vehicle" if system == "full-vehicle" else "vehicle"
-    corners = ["frontLeft", "frontRight", "rearLeft", "rearRight"]
-    expected = np.array([oms[f"{model}.{model}.{c}.tireDynamicLoad"][steps] for c in corners])
-    scale = np.max(np.abs(np.concatenate([oms[f"{model}.{model}.{c}.tireDynamicLoad"] for c in corners])))
+    expected = np.array([oms[f"{model}.{model}.{c}.tireDynamicLoad"][steps] for c in CORNERS])
+    scale = np.max(np.abs(np.concatenate([oms[f"{model}.{model}.{c}.tireDynamicLoad"] for c in CORNERS])))
     tolerance = 1e-11 if system == "vehicle" else 2e-3
 
     log_output_level(CosimLogLevel.WARNING)
@@ -402,9 +402,9 @@ def test_the_ssp_packages_open_in_ecos_and_libcosim_too(system, tmp_path):
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
     execution.simulate_until(target_time=int(round(steps * step * 1e9)))
-    reference = {v.name: v.valueReference for v in fmpy.read_model_description(str(FMU_PATH)).modelVariables}
-    libcosim = np.array([observer.last_real_values(slave_index=index[c], variable_references=[reference["tireDynamicLoad"]])[0]
-                         for c in corners])
+    tire_load = value_references(FMU_PATH)["tireDynamicLoad"]
+    libcosim = np.array([observer.last_real_values(slave_index=index[c], variable_references=[tire_load])[0]
+                         for c in CORNERS])
     print(f"{system}: libcosim against OMSimulator {np.max(np.abs(libcosim - expected)) / scale:.1e} of scale")
     assert np.max(np.abs(libcosim - expected)) <= tolerance * scale, (libcosim, expected)
 
@@ -417,7 +417,7 @@ def test_the_ssp_packages_open_in_ecos_and_libcosim_too(system, tmp_path):
     simulation.init(parameter_set="initialValues")
     for _ in range(steps):
         simulation.step()
-    ecos = np.array([simulation.get_real(f"{c}::tireDynamicLoad") for c in corners])
+    ecos = np.array([simulation.get_real(f"{c}::tireDynamicLoad") for c in CORNERS])
     simulation.terminate()
     assert np.max(np.abs(ecos - expected)) <= tolerance * scale, (ecos, expected)
 
@@ -444,11 +444,8 @@ def test_quartercar_on_an_external_road_from_a_table_equals_the_same_steps_in_fm
       <ssd:Connection startElement="table" startConnector="height" endElement="unit" endConnector="zg"/>
     </ssd:Connections>
 ''')
-    rows = ["time,height"]
-    for j in range(int(round(duration / hold)) + 1):
-        rows += [f"{j * hold!r},{zg_of(j * hold)!r}", f"{(j + 1) * hold - 4e-4!r},{zg_of(j * hold)!r}"]
-    (tmp_path / "road.csv").write_text("\n".join(rows) + "\n")
-    ssp = pack(tmp_path, ssd, [FMU_PATH, tmp_path / "road.csv"], tmp_path / "road.ssp")
+    road = road_table(tmp_path / "road.csv", ["height"], lambda t: [zg_of(t)], duration, hold, 4e-4)
+    ssp = pack(ssd, [FMU_PATH, road], tmp_path / "road.ssp")
     run_ok(ssp, tmp_path / "run", f"--stopTime={duration!r}", "--resultFile=road.mat")
     oms = read_mat(tmp_path / "run" / "road.mat")
     names = ["z1", "z2", "v1", "v2", "suspensionDeflection", "bodyAcceleration"]
