@@ -69,14 +69,8 @@ fn generate_model(model: &Model, dir: &std::path::Path) -> Contract {
         ));
     }
     let contract = parse(&text).unwrap_or_else(|e| fail(&format!("{path}: {e}")));
-    if let Err(e) = check(&contract) {
+    if let Err(e) = check(&contract, model.name) {
         fail(&format!("{path}: {e}"));
-    }
-    if contract.model_identifier.as_deref() != Some(model.name) {
-        fail(&format!(
-            "{path}: the modelIdentifier must be {}",
-            model.name
-        ));
     }
     let guid = guid_of(&text);
     let filled = packaged(&text.replace(GUID_PLACEHOLDER, &guid), &contract)

@@ -355,9 +355,10 @@ fn allowed(causality: &str, variability: &str) -> bool {
     )
 }
 
-/// Every rule of the contract, each a named check; the first broken one is the error.
-pub fn check(contract: &Contract) -> Result<(), String> {
-    check_identity(contract)?;
+/// Every rule of the contract of the model `model_name`, each a named check; the first broken
+/// one is the error.
+pub fn check(contract: &Contract, model_name: &str) -> Result<(), String> {
+    check_identity(contract, model_name)?;
     let mut names = BTreeSet::new();
     let mut references = BTreeSet::new();
     for v in &contract.variables {
@@ -378,9 +379,9 @@ pub fn check(contract: &Contract) -> Result<(), String> {
     check_log_categories(contract)
 }
 
-/// The model identifier and the default experiment.
-fn check_identity(contract: &Contract) -> Result<(), String> {
-    // build.rs checks that it names the model it is the contract of.
+/// The model identifier (the model's name, so that the binary's name in the FMU is the one its
+/// importers look for) and the default experiment.
+fn check_identity(contract: &Contract, model_name: &str) -> Result<(), String> {
     let identifier = contract.model_identifier.as_deref().unwrap_or_default();
     if identifier.is_empty()
         || !identifier
@@ -389,6 +390,11 @@ fn check_identity(contract: &Contract) -> Result<(), String> {
     {
         return Err(format!(
             "CoSimulation modelIdentifier \"{identifier}\" must be a non-empty C identifier"
+        ));
+    }
+    if identifier != model_name {
+        return Err(format!(
+            "CoSimulation modelIdentifier \"{identifier}\" must be the model's name, {model_name}"
         ));
     }
     if !contract.has_default_experiment {

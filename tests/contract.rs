@@ -9,7 +9,7 @@ mod contract;
 const REAL: &str = include_str!("../modelDescription/QuarterCar.xml");
 
 fn refusal(text: &str) -> String {
-    match contract::parse(text).and_then(|c| contract::check(&c)) {
+    match contract::parse(text).and_then(|c| contract::check(&c, "QuarterCar")) {
         Ok(()) => panic!("accepted a malformed contract"),
         Err(message) => message,
     }
@@ -24,7 +24,7 @@ fn edited(from: &str, to: &str) -> String {
 #[test]
 fn the_real_contract_is_accepted_and_its_packaged_form_reads_back() {
     let parsed = contract::parse(REAL).expect("parses");
-    contract::check(&parsed).expect("valid");
+    contract::check(&parsed, "QuarterCar").expect("valid");
     let packaged = contract::packaged(REAL, &parsed).expect("packages");
     for attribute in contract::OWN_ATTRIBUTES {
         assert!(
@@ -61,7 +61,7 @@ fn inserting_a_variable_shifts_no_dependency() {
     );
     let before = contract::parse(REAL).unwrap();
     let after = contract::parse(&inserted).unwrap();
-    contract::check(&after).expect("still valid");
+    contract::check(&after, "QuarterCar").expect("still valid");
     let names = |c: &contract::Contract, deps: &Option<Vec<usize>>| -> Vec<String> {
         deps.iter()
             .flatten()
@@ -144,4 +144,19 @@ fn malformed_structure_declarations_are_refused_by_name() {
         "name=\"m1\" dependsOn=\"\" valueReference=\"1\"",
     );
     assert!(refusal(&depends).contains("m1: only outputs have dependsOn"));
+}
+
+/// The fuzzer's finding (`fuzz/corpus/contract_checker/dfb5741b…`): a contract whose
+/// modelIdentifier is a valid C identifier but not the model's name passed the checker the
+/// fuzz target runs, while the build refused it. One checker now holds the rule.
+#[test]
+fn a_model_identifier_other_than_the_models_name_is_refused() {
+    let message = refusal(&edited(
+        "modelIdentifier=\"QuarterCar\"",
+        "modelIdentifier=\"Qua\"",
+    ));
+    assert!(
+        message.contains("modelIdentifier \"Qua\" must be the model's name, QuarterCar"),
+        "{message}"
+    );
 }

@@ -4,6 +4,7 @@
 
 use quartercar::model::{
     BumpParameters, Inputs, Ramp, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
+    Track,
 };
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -27,14 +28,12 @@ fn run(live: bool, seed: u64, steps: &[f64]) -> Vec<[f64; 11]> {
 
 fn run_coupled(live: bool, seed: u64, steps: &[f64], coupled: Coupled) -> Vec<[f64; 11]> {
     let suspension = SuspensionParameters::PAPER;
-    let mut sim = Simulation::generated_coupled(
-        suspension,
-        RoadParameters::PAPER,
-        BumpParameters::PAPER,
-        0.0,
-        SamplingPlan::paper(&suspension),
-        coupled == Coupled::ExternalBody,
-    );
+    let track = Track::Generated {
+        road: RoadParameters::PAPER,
+        bump: BumpParameters::PAPER,
+        external_body: coupled == Coupled::ExternalBody,
+    };
+    let mut sim = Simulation::new(suspension, track, 0.0, SamplingPlan::paper(&suspension));
     sim.set_live_speed(live);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut rows = Vec::new();

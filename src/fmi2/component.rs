@@ -2,8 +2,9 @@
 //! of [`Instance`] that the boundary hands to each export. The exports are written once; which
 //! model answers is decided by the instance's mark (see `boundary.rs`).
 
-use super::exports::fmu_state;
-use super::instance::{CallResult, Instance};
+use super::failure::CallResult;
+use super::fmu_state;
+use super::instance::Instance;
 use super::logging::Logger;
 use super::model::Model;
 use super::state::FmiState;
@@ -115,10 +116,10 @@ impl<M: Model> Component for Instance<M> {
         &mut self.logger
     }
     fn fmi_state(&self) -> FmiState {
-        self.state
+        self.core.state
     }
     fn set_fatal(&mut self) {
-        self.state = FmiState::Fatal;
+        self.core.state = FmiState::Fatal;
     }
     fn clear_mark(&mut self) {
         self.magic = 0;

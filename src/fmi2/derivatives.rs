@@ -2,7 +2,8 @@
 //! output derivatives and directional derivatives of the outputs with respect to the inputs.
 //! The rules are here, once; the values are each model's.
 
-use super::instance::{CallResult, Failure, Instance};
+use super::failure::{CallResult, Failure};
+use super::instance::Instance;
 use super::model::Model;
 use super::state::FmiState;
 use super::types::fmi2Status;
@@ -17,7 +18,7 @@ impl<M: Model> Instance<M> {
         orders: &[i32],
         values: &[f64],
     ) -> CallResult {
-        let mut derivatives = self.input_derivatives;
+        let mut derivatives = self.core.input_derivatives;
         for ((&value_reference, &order), &value) in value_references.iter().zip(orders).zip(values)
         {
             let variable = self.variable(value_reference, ValueType::Real)?;
@@ -52,7 +53,7 @@ impl<M: Model> Instance<M> {
             }
             derivatives[slot][(order - 1) as usize] = value;
         }
-        self.input_derivatives = derivatives;
+        self.core.input_derivatives = derivatives;
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -64,6 +65,7 @@ impl<M: Model> Instance<M> {
         values: &mut [f64],
     ) -> CallResult {
         let simulation = self
+            .core
             .simulation
             .as_ref()
             .ok_or_else(|| Failure::error("no outputs before initialization"))?;
@@ -84,8 +86,8 @@ impl<M: Model> Instance<M> {
         }
         M::output_derivatives(
             simulation,
-            &self.settings,
-            &self.input_derivatives,
+            &self.core.settings,
+            &self.core.input_derivatives,
             value_references,
             orders,
             values,
@@ -123,7 +125,7 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        let initializing = self.state == FmiState::InitializationMode;
+        let initializing = self.core.state == FmiState::InitializationMode;
         for &unknown in unknowns {
             let variable = self.variable(unknown, ValueType::Real)?;
             let allowed = variable.causality == Causality::Output
@@ -136,7 +138,7 @@ impl<M: Model> Instance<M> {
             }
         }
         M::directional_derivative(
-            &self.settings,
+            &self.core.settings,
             initializing,
             knowns,
             seed,

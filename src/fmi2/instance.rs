@@ -1,41 +1,12 @@
 //! One FMU instance of any [`Model`]: its state machine, settings and simulation. Everything
 //! here is safe Rust; the C ABI in `exports/` reaches it only through `boundary.rs`.
 
+use super::failure::{CallResult, Failure};
 use super::logging::{Category, Logger};
 use super::model::{InputDerivatives, Model, ModelSettings, Source};
 use super::state::FmiState;
 use super::types::fmi2Status;
 use crate::contract::{Causality, ValueType, Variability, Variable};
-
-/// A refused or failed call: the status to return and the message to log.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Failure {
-    /// `fmi2Error`, `fmi2Discard` or `fmi2Fatal`.
-    pub status: fmi2Status,
-    /// What went wrong, naming the variable and the value where there is one.
-    pub message: String,
-}
-
-impl Failure {
-    /// An `fmi2Error`.
-    pub fn error(message: impl Into<String>) -> Self {
-        Self {
-            status: fmi2Status::fmi2Error,
-            message: message.into(),
-        }
-    }
-
-    /// An `fmi2Discard`.
-    pub fn discard(message: impl Into<String>) -> Self {
-        Self {
-            status: fmi2Status::fmi2Discard,
-            message: message.into(),
-        }
-    }
-}
-
-/// What an instance call returns.
-pub type CallResult = Result<fmi2Status, Failure>;
 
 /// One instance of model `M`. `repr(C)` keeps the mark (the model's
 /// [`Model::INSTANCE_MAGIC`]) first, where a check of a stray pointer reads it and where the
@@ -45,20 +16,52 @@ pub type CallResult = Result<fmi2Status, Failure>;
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
     pub(crate) logger: Logger,
-    pub(crate) state: FmiState,
-    pub(super) settings: M::Settings,
-    /// Built at fmi2ExitInitializationMode; in initialization mode built on demand to answer
-    /// fmi2Get* and rebuilt when a value changes.
-    pub(super) simulation: Option<M::Simulation>,
-    pub(super) simulation_is_stale: bool,
+    /// Everything that determines the future: what a saved state holds.
+    pub(crate) core: Core<M>,
     /// Values of the settings alone, computed when first read after they changed.
     cache: M::Cache,
-    pub(super) time_s: f64,
-    pub(super) start_time_s: f64,
-    pub(super) stop_time_s: Option<f64>,
+}
+
+/// What determines an instance's future, whatever its interface: its place in the state
+/// machine, its settings, its simulation and its clock. `fmi2GetFMUstate` copies it whole,
+/// `fmi2SetFMUstate` puts a copy back and `fmi2Reset` starts it anew; the logger and the caches
+/// stay outside it.
+#[derive(Debug, Clone)]
+pub struct Core<M: Model> {
+    pub(crate) state: FmiState,
+    pub(crate) settings: M::Settings,
+    /// Built at fmi2ExitInitializationMode; in initialization mode built on demand to answer
+    /// fmi2Get* and rebuilt when a value changes.
+    pub(crate) simulation: Option<M::Simulation>,
+    pub(crate) simulation_is_stale: bool,
+    pub(crate) time_s: f64,
+    pub(crate) start_time_s: f64,
+    pub(crate) stop_time_s: Option<f64>,
     /// The inputs' derivatives for the next step (fmi2SetRealInputDerivatives); cleared by
     /// each step.
-    pub(super) input_derivatives: InputDerivatives,
+    pub(crate) input_derivatives: InputDerivatives,
+}
+
+impl<M: Model> Core<M> {
+    /// A just-instantiated instance's.
+    pub fn new() -> Self {
+        Self {
+            state: FmiState::Instantiated,
+            settings: M::Settings::default(),
+            simulation: None,
+            simulation_is_stale: true,
+            time_s: 0.0,
+            start_time_s: 0.0,
+            stop_time_s: None,
+            input_derivatives: InputDerivatives::default(),
+        }
+    }
+}
+
+impl<M: Model> Default for Core<M> {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 impl<M: Model> Instance<M> {
@@ -67,21 +70,14 @@ impl<M: Model> Instance<M> {
         Self {
             magic: M::INSTANCE_MAGIC,
             logger,
-            state: FmiState::Instantiated,
-            settings: M::Settings::default(),
-            simulation: None,
-            simulation_is_stale: true,
+            core: Core::new(),
             cache: M::Cache::default(),
-            time_s: 0.0,
-            start_time_s: 0.0,
-            stop_time_s: None,
-            input_derivatives: InputDerivatives::default(),
         }
     }
 
     /// The instance's current time, s.
     pub fn time(&self) -> f64 {
-        self.time_s
+        self.core.time_s
     }
 
     /// Logs an informational message in `logCalls`.
@@ -92,14 +88,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2Reset`: back to the just-instantiated state; logging settings are kept.
     pub fn reset(&mut self) -> CallResult {
-        self.state = FmiState::Instantiated;
-        self.settings = M::Settings::default();
-        self.simulation = None;
-        self.simulation_is_stale = true;
-        self.time_s = 0.0;
-        self.start_time_s = 0.0;
-        self.stop_time_s = None;
-        self.input_derivatives = InputDerivatives::default();
+        self.core = Core::new();
         self.info("fmi2Reset: back to the instantiated state with the start values");
         Ok(fmi2Status::fmi2OK)
     }
@@ -118,30 +107,31 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        self.start_time_s = start_s;
-        self.stop_time_s = stop_s;
-        self.time_s = start_s;
+        self.core.start_time_s = start_s;
+        self.core.stop_time_s = stop_s;
+        self.core.time_s = start_s;
         Ok(fmi2Status::fmi2OK)
     }
 
     /// `fmi2EnterInitializationMode`.
     pub fn enter_initialization_mode(&mut self) -> CallResult {
-        self.time_s = self.start_time_s;
-        self.state = FmiState::InitializationMode;
-        self.simulation_is_stale = true;
+        self.core.time_s = self.core.start_time_s;
+        self.core.state = FmiState::InitializationMode;
+        self.core.simulation_is_stale = true;
         Ok(fmi2Status::fmi2OK)
     }
 
     /// `fmi2ExitInitializationMode`: checks every value together, then starts the model in
     /// static equilibrium on the road under the wheel.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        self.settings
+        self.core
+            .settings
             .validate_all()
             .map_err(|e| Failure::error(format!("{e}; still in initialization mode")))?;
-        self.simulation = Some(M::build(&self.settings, self.time_s));
-        self.simulation_is_stale = false;
-        self.state = FmiState::StepComplete;
-        let (information, warning) = M::initialized(&self.settings, self.time_s);
+        self.core.simulation = Some(M::build(&self.core.settings, self.core.time_s));
+        self.core.simulation_is_stale = false;
+        self.core.state = FmiState::StepComplete;
+        let (information, warning) = M::initialized(&self.core.settings, self.core.time_s);
         self.info(&format!("fmi2ExitInitializationMode: {information}"));
         if let Some(warning) = warning {
             self.logger.log(
@@ -155,7 +145,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2Terminate`.
     pub fn terminate(&mut self) -> CallResult {
-        self.state = FmiState::Terminated;
+        self.core.state = FmiState::Terminated;
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -196,7 +186,7 @@ impl<M: Model> Instance<M> {
             _ => return refused("(it is not a parameter or an input)"),
         }
         let before_initialized = matches!(
-            self.state,
+            self.core.state,
             FmiState::Instantiated | FmiState::InitializationMode
         );
         let between_steps =
@@ -206,7 +196,7 @@ impl<M: Model> Instance<M> {
         } else {
             refused(&format!(
                 "in the {} state: it is a fixed parameter, set it before fmi2ExitInitializationMode",
-                self.state.name()
+                self.core.state.name()
             ))
         }
     }
@@ -214,16 +204,16 @@ impl<M: Model> Instance<M> {
     /// Accepts `candidate` as the new settings, keeping the simulation in step; parameters
     /// and inputs set before initialization ends change the initial outputs.
     fn commit(&mut self, candidate: M::Settings, parameters_changed: bool) {
-        let old = std::mem::replace(&mut self.settings, candidate);
-        match self.state {
+        let old = std::mem::replace(&mut self.core.settings, candidate);
+        match self.core.state {
             FmiState::Instantiated | FmiState::InitializationMode => {
                 if parameters_changed || M::changes_initial_state(&old, &candidate) {
-                    self.simulation_is_stale = true;
+                    self.core.simulation_is_stale = true;
                 }
             }
             _ => {
                 if parameters_changed {
-                    if let Some(simulation) = &mut self.simulation {
+                    if let Some(simulation) = &mut self.core.simulation {
                         M::retune(simulation, &old, &candidate);
                     }
                 }
@@ -236,13 +226,13 @@ impl<M: Model> Instance<M> {
     pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
         // The call a master makes every step: one valid input between steps.
         if let ([reference], [value], FmiState::StepComplete) =
-            (value_references, values, self.state)
+            (value_references, values, self.core.state)
         {
             let input = M::CONTRACT
                 .find(*reference, ValueType::Real)
                 .filter(|variable| variable.causality == Causality::Input);
             if input.is_some_and(|input| M::Settings::check_input(input, *value).is_ok()) {
-                self.settings.set_real(*reference, *value);
+                self.core.settings.set_real(*reference, *value);
                 return Ok(fmi2Status::fmi2OK);
             }
         }
@@ -252,7 +242,7 @@ impl<M: Model> Instance<M> {
     /// `fmi2SetReal` in general, with every rule checked and explained.
     #[inline(never)]
     fn set_real_checked(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
-        let mut candidate = self.settings;
+        let mut candidate = self.core.settings;
         let mut parameters_changed = false;
         for (&value_reference, &value) in value_references.iter().zip(values) {
             let variable = self.variable(value_reference, ValueType::Real)?;
@@ -278,7 +268,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2SetInteger`: all values are checked before any is taken.
     pub fn set_integer(&mut self, value_references: &[u32], values: &[i32]) -> CallResult {
-        let mut candidate = self.settings;
+        let mut candidate = self.core.settings;
         for (&value_reference, &value) in value_references.iter().zip(values) {
             let variable = self.variable(value_reference, ValueType::Integer)?;
             self.check_settable(variable)?;
@@ -304,26 +294,28 @@ impl<M: Model> Instance<M> {
     /// The simulation whose outputs are current: in initialization mode it is rebuilt when a
     /// value changed since it was built.
     pub(super) fn current_simulation(&mut self) -> Result<(&M::Simulation, &M::Settings), Failure> {
-        if self.state == FmiState::InitializationMode && self.simulation_is_stale {
-            self.settings.validate_all().map_err(|e| {
+        if self.core.state == FmiState::InitializationMode && self.core.simulation_is_stale {
+            self.core.settings.validate_all().map_err(|e| {
                 Failure::error(format!("the initial outputs cannot be computed: {e}"))
             })?;
-            self.simulation = Some(M::build(&self.settings, self.time_s));
-            self.simulation_is_stale = false;
+            self.core.simulation = Some(M::build(&self.core.settings, self.core.time_s));
+            self.core.simulation_is_stale = false;
         }
         let simulation = self
+            .core
             .simulation
             .as_ref()
             .ok_or_else(|| Failure::error("no outputs before initialization mode"))?;
-        Ok((simulation, &self.settings))
+        Ok((simulation, &self.core.settings))
     }
 
     /// `fmi2GetReal`.
     #[inline]
     pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         // The call a master makes every step: state outputs after a step.
-        if let (FmiState::StepComplete, Some(simulation)) = (self.state, &self.simulation) {
-            if M::state_outputs(simulation, &self.settings, value_references, values) {
+        if let (FmiState::StepComplete, Some(simulation)) = (self.core.state, &self.core.simulation)
+        {
+            if M::state_outputs(simulation, &self.core.settings, value_references, values) {
                 return Ok(fmi2Status::fmi2OK);
             }
         }
@@ -341,9 +333,9 @@ impl<M: Model> Instance<M> {
                     M::simulated_real(simulation, settings, value_reference)
                 }
                 Source::Derived => {
-                    M::derived_real(&mut self.cache, &self.settings, value_reference)
+                    M::derived_real(&mut self.cache, &self.core.settings, value_reference)
                 }
-                Source::Settings => self.settings.real(value_reference).ok_or_else(|| {
+                Source::Settings => self.core.settings.real(value_reference).ok_or_else(|| {
                     Failure::error(format!("{} has no value here", variable.name))
                 })?,
             };
@@ -378,7 +370,7 @@ impl<M: Model> Instance<M> {
                 Source::Simulation => {
                     M::simulated_integer(self.current_simulation()?.0, value_reference)
                 }
-                _ => self.settings.integer(value_reference).ok_or_else(|| {
+                _ => self.core.settings.integer(value_reference).ok_or_else(|| {
                     Failure::error(format!("{} has no value here", variable.name))
                 })?,
             };
@@ -389,30 +381,39 @@ impl<M: Model> Instance<M> {
     /// `fmi2DoStep`: one exact step with the inputs held.
     pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> CallResult {
         // Masters accumulate their time in floating point: allow for that drift, refuse more.
-        let tolerance = 1e-9 * (self.time_s.abs() + 1.0) + 1e-6 * step_s;
+        let tolerance = 1e-9 * (self.core.time_s.abs() + 1.0) + 1e-6 * step_s;
         let end_s = communication_point_s + step_s;
         let valid = step_s.is_finite()
             && step_s > 0.0
             && end_s.is_finite()
-            && (communication_point_s - self.time_s).abs().le(&tolerance)
+            && (communication_point_s - self.core.time_s)
+                .abs()
+                .le(&tolerance)
             && self
+                .core
                 .stop_time_s
                 .is_none_or(|stop_s| end_s <= stop_s + tolerance);
         if !valid {
             return Err(self.refuse_step(communication_point_s, step_s, tolerance));
         }
         let simulation = self
+            .core
             .simulation
             .as_mut()
             .ok_or_else(|| Failure::error("not initialized"))?;
-        let events = M::step(simulation, &self.settings, step_s, &self.input_derivatives)
-            .map_err(Failure::error)?;
+        let events = M::step(
+            simulation,
+            &self.core.settings,
+            step_s,
+            &self.core.input_derivatives,
+        )
+        .map_err(Failure::error)?;
         if events != M::Events::default() {
             self.warn_about(events);
         }
-        self.time_s = end_s;
+        self.core.time_s = end_s;
         // Input derivatives hold for one step: without new ones the next step holds the inputs.
-        self.input_derivatives = InputDerivatives::default();
+        self.core.input_derivatives = InputDerivatives::default();
         Ok(if events == M::Events::default() {
             fmi2Status::fmi2OK
         } else {
@@ -429,10 +430,13 @@ impl<M: Model> Instance<M> {
             format!(
                 "communicationStepSize = {step_s} refused: must be a finite number greater than 0"
             )
-        } else if !(communication_point_s - self.time_s).abs().le(&tolerance) {
+        } else if !(communication_point_s - self.core.time_s)
+            .abs()
+            .le(&tolerance)
+        {
             format!(
                 "currentCommunicationPoint = {communication_point_s} s does not match the FMU's time {} s",
-                self.time_s
+                self.core.time_s
             )
         } else if !(communication_point_s + step_s).is_finite() {
             format!(
@@ -441,7 +445,7 @@ impl<M: Model> Instance<M> {
         } else {
             format!(
                 "a step of {step_s} s from {communication_point_s} s would pass stopTime = {} s",
-                self.stop_time_s.unwrap_or(f64::NAN)
+                self.core.stop_time_s.unwrap_or(f64::NAN)
             )
         })
     }
@@ -449,7 +453,7 @@ impl<M: Model> Instance<M> {
     /// Logs what a step's events call for.
     #[cold]
     fn warn_about(&self, events: M::Events) {
-        for warning in M::warnings(events, &self.settings) {
+        for warning in M::warnings(events, &self.core.settings) {
             self.logger
                 .log(fmi2Status::fmi2Warning, Category::Warning, &warning);
         }

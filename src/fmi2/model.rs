@@ -2,7 +2,7 @@
 //! the refusal rules and the C ABI are written once, generic over [`Model`]; each model binds its
 //! physics to them in its own module (`quarter_car/`, `vehicle_body.rs`).
 
-use super::instance::Failure;
+use super::failure::Failure;
 use crate::contract::{Contract, Start, Variable};
 use crate::model::ParameterError;
 use std::fmt::Debug;
@@ -121,8 +121,11 @@ pub trait Model: Clone + Debug + 'static {
     /// Whether a change from `old` to `new` before initialization ends changes the initial
     /// state (parameters always do; inputs only if the model starts from them).
     fn changes_initial_state(old: &Self::Settings, new: &Self::Settings) -> bool;
-    /// Tunable parameters changed between steps: the simulation takes them on.
-    fn retune(simulation: &mut Self::Simulation, old: &Self::Settings, new: &Self::Settings);
+    /// Tunable parameters changed between steps: the simulation takes them on (by default a
+    /// model has no tunable parameter, and nothing to take on).
+    fn retune(simulation: &mut Self::Simulation, old: &Self::Settings, new: &Self::Settings) {
+        let _ = (simulation, old, new);
+    }
     /// What fmi2ExitInitializationMode logs: the information, and a warning if any.
     fn initialized(settings: &Self::Settings, time_s: f64) -> (String, Option<&'static str>);
 
@@ -134,8 +137,11 @@ pub trait Model: Clone + Debug + 'static {
         step_s: f64,
         derivatives: &InputDerivatives,
     ) -> Result<Self::Events, String>;
-    /// The warnings `events` call for.
-    fn warnings(events: Self::Events, settings: &Self::Settings) -> Vec<String>;
+    /// The warnings `events` call for (by default a model's steps report none).
+    fn warnings(events: Self::Events, settings: &Self::Settings) -> Vec<String> {
+        let _ = (events, settings);
+        Vec::new()
+    }
 
     /// Where the value of `value_reference` comes from.
     fn source(value_reference: u32) -> Source;
@@ -155,12 +161,16 @@ pub trait Model: Clone + Debug + 'static {
     ) -> f64;
     /// An Integer of [`Source::Simulation`].
     fn simulated_integer(simulation: &Self::Simulation, value_reference: u32) -> i32;
-    /// A Real of [`Source::Derived`].
+    /// A Real of [`Source::Derived`] (by default a model has none: [`Self::source`] never
+    /// says so, and a value that is not a number would be refused, never reported).
     fn derived_real(
         cache: &mut Self::Cache,
         settings: &Self::Settings,
         value_reference: u32,
-    ) -> f64;
+    ) -> f64 {
+        let _ = (cache, settings, value_reference);
+        f64::NAN
+    }
 
     /// Why `value_reference`, an input not among [`Self::INTERPOLATED_INPUTS`], takes no
     /// derivative, if there is more to say than that.

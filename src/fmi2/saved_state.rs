@@ -1,7 +1,8 @@
 //! FMU state: get, set, and serialize with a checked byte format (magic, version, GUID,
-//! length, payload, CRC-32). Safe Rust; the pointer handling is in `exports.rs`.
+//! length, payload, CRC-32). Safe Rust; the pointer handling is in `fmu_state.rs`.
 
-use super::instance::{CallResult, Instance};
+use super::failure::CallResult;
+use super::instance::{Core, Instance};
 use super::model::{InputDerivatives, Model, ModelSettings};
 use super::state::FmiState;
 use super::types::fmi2Status;
@@ -14,14 +15,7 @@ use crate::model::codec::{Reader, Writer};
 #[repr(C)]
 pub struct SavedState<M: Model> {
     pub(crate) magic: u64,
-    state: FmiState,
-    settings: M::Settings,
-    simulation: Option<M::Simulation>,
-    simulation_is_stale: bool,
-    time_s: f64,
-    start_time_s: f64,
-    stop_time_s: Option<f64>,
-    input_derivatives: InputDerivatives,
+    core: Core<M>,
 }
 
 fn state_code(state: FmiState) -> u8 {
@@ -91,17 +85,17 @@ impl<M: Model> SavedState<M> {
     /// payload, and a CRC-32 of everything before it.
     pub fn serialize(&self) -> Vec<u8> {
         let mut payload = Writer::default();
-        payload.u8(state_code(self.state));
-        payload.f64s(&[self.time_s, self.start_time_s]);
-        payload.u8(u8::from(self.stop_time_s.is_some()));
-        payload.f64(self.stop_time_s.unwrap_or(0.0));
-        encode_settings::<M>(&mut payload, &self.settings);
-        payload.f64s(&self.input_derivatives.as_flattened()[..Self::derivative_values()]);
-        payload.u8(u8::from(self.simulation_is_stale));
+        payload.u8(state_code(self.core.state));
+        payload.f64s(&[self.core.time_s, self.core.start_time_s]);
+        payload.u8(u8::from(self.core.stop_time_s.is_some()));
+        payload.f64(self.core.stop_time_s.unwrap_or(0.0));
+        encode_settings::<M>(&mut payload, &self.core.settings);
+        payload.f64s(&self.core.input_derivatives.as_flattened()[..Self::derivative_values()]);
+        payload.u8(u8::from(self.core.simulation_is_stale));
         // A stale simulation (parameters changed since it was built, before initialization
         // ended) is rebuilt before anything reads it, so it is not saved: its settings may not
         // even pass the checks across values yet.
-        match (&self.simulation, self.simulation_is_stale) {
+        match (&self.core.simulation, self.core.simulation_is_stale) {
             (Some(simulation), false) => {
                 payload.u8(1);
                 M::encode(simulation, &mut payload);
@@ -216,14 +210,16 @@ impl<M: Model> SavedState<M> {
         }
         Ok(SavedState {
             magic: M::STATE_MAGIC,
-            state,
-            settings,
-            simulation,
-            simulation_is_stale,
-            time_s,
-            start_time_s,
-            stop_time_s: has_stop.then_some(stop),
-            input_derivatives,
+            core: Core {
+                state,
+                settings,
+                simulation,
+                simulation_is_stale,
+                time_s,
+                start_time_s,
+                stop_time_s: has_stop.then_some(stop),
+                input_derivatives,
+            },
         })
     }
 }
@@ -233,30 +229,16 @@ impl<M: Model> Instance<M> {
     pub fn save(&self) -> SavedState<M> {
         SavedState {
             magic: M::STATE_MAGIC,
-            state: self.state,
-            settings: self.settings,
-            simulation: self.simulation.clone(),
-            simulation_is_stale: self.simulation_is_stale,
-            time_s: self.time_s,
-            start_time_s: self.start_time_s,
-            stop_time_s: self.stop_time_s,
-            input_derivatives: self.input_derivatives,
+            core: self.core.clone(),
         }
     }
 
     /// `fmi2SetFMUstate`: back to a saved state, bit for bit.
     pub fn restore(&mut self, saved: &SavedState<M>) -> CallResult {
-        self.state = saved.state;
-        self.settings = saved.settings;
-        self.simulation = saved.simulation.clone();
-        self.simulation_is_stale = saved.simulation_is_stale;
-        self.time_s = saved.time_s;
-        self.start_time_s = saved.start_time_s;
-        self.stop_time_s = saved.stop_time_s;
-        self.input_derivatives = saved.input_derivatives;
+        self.core = saved.core.clone();
         self.info(&format!(
             "fmi2SetFMUstate: restored the state at t = {} s",
-            self.time_s
+            self.core.time_s
         ));
         Ok(fmi2Status::fmi2OK)
     }

@@ -1,5 +1,6 @@
-//! The FMI 2.0 Co-Simulation state machine (FMI 2.0.4, section 4.2.4): which function may be
-//! called in which state.
+//! The FMI 2.0 state machine (FMI 2.0.4, section 4.2.4 for Co-Simulation): which function may
+//! be called in which state, as one table of state sets (the Reference FMUs' masks). A second
+//! interface adds its states to [`FmiState`] and their bits to the rows of [`Function::allowed_in`].
 
 /// The states of a Co-Simulation slave.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -18,7 +19,35 @@ pub enum FmiState {
     Fatal,
 }
 
+/// A set of states, one bit each.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct States(u16);
+
+impl States {
+    /// The set of `states`.
+    pub const fn of(states: &[FmiState]) -> Self {
+        let mut bits = 0;
+        let mut i = 0;
+        while i < states.len() {
+            bits |= states[i].bit();
+            i += 1;
+        }
+        Self(bits)
+    }
+
+    /// Whether `state` is in the set.
+    #[inline]
+    pub const fn contains(self, state: FmiState) -> bool {
+        self.0 & state.bit() != 0
+    }
+}
+
 impl FmiState {
+    /// The state's bit in a [`States`] set.
+    const fn bit(self) -> u16 {
+        1 << self as u16
+    }
+
     /// The state's name, for messages.
     pub fn name(self) -> &'static str {
         match self {
@@ -139,53 +168,57 @@ impl Function {
 
     /// The states in which the standard allows the call (steps never run asynchronously,
     /// so "step in progress" and "step canceled" never occur).
-    pub fn allowed_in(self) -> &'static [FmiState] {
+    pub const fn allowed_in(self) -> States {
         match self {
-            Function::SetDebugLogging | Function::Reset => &[
+            Function::SetDebugLogging | Function::Reset => States::of(&[
                 Instantiated,
                 InitializationMode,
                 StepComplete,
                 StepFailed,
                 Terminated,
                 Fatal,
-            ],
-            Function::SetupExperiment | Function::EnterInitializationMode => &[Instantiated],
-            Function::ExitInitializationMode => &[InitializationMode],
-            Function::Terminate => &[StepComplete, StepFailed],
+            ]),
+            Function::SetupExperiment | Function::EnterInitializationMode => {
+                States::of(&[Instantiated])
+            }
+            Function::ExitInitializationMode => States::of(&[InitializationMode]),
+            Function::Terminate => States::of(&[StepComplete, StepFailed]),
             Function::GetReal
             | Function::GetInteger
             | Function::GetBoolean
             | Function::GetString
             | Function::GetDirectionalDerivative => {
-                &[InitializationMode, StepComplete, StepFailed, Terminated]
+                States::of(&[InitializationMode, StepComplete, StepFailed, Terminated])
             }
             Function::SetReal
             | Function::SetInteger
             | Function::SetBoolean
             | Function::SetString
             | Function::SetRealInputDerivatives => {
-                &[Instantiated, InitializationMode, StepComplete]
+                States::of(&[Instantiated, InitializationMode, StepComplete])
             }
             Function::GetFMUstate
             | Function::SetFMUstate
             | Function::FreeFMUstate
             | Function::SerializedFMUstateSize
             | Function::SerializeFMUstate
-            | Function::DeSerializeFMUstate => &[
+            | Function::DeSerializeFMUstate => States::of(&[
                 Instantiated,
                 InitializationMode,
                 StepComplete,
                 StepFailed,
                 Terminated,
-            ],
-            Function::GetRealOutputDerivatives => &[StepComplete, StepFailed, Terminated],
-            Function::DoStep => &[StepComplete],
-            Function::CancelStep => &[],
+            ]),
+            Function::GetRealOutputDerivatives => {
+                States::of(&[StepComplete, StepFailed, Terminated])
+            }
+            Function::DoStep => States::of(&[StepComplete]),
+            Function::CancelStep => States::of(&[]),
             Function::GetStatus
             | Function::GetRealStatus
             | Function::GetIntegerStatus
             | Function::GetBooleanStatus
-            | Function::GetStringStatus => &[StepComplete, StepFailed, Terminated],
+            | Function::GetStringStatus => States::of(&[StepComplete, StepFailed, Terminated]),
         }
     }
 }

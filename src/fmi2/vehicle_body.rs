@@ -1,7 +1,7 @@
 //! VehicleBody bound to the FMI layer: its settings and how each call of the layer reaches the
 //! body's physics in `src/model/vehicle_body/`.
 
-use super::instance::Failure;
+use super::failure::Failure;
 use super::model::{with_start_values, InputDerivatives, Model, ModelSettings, Source};
 use crate::contract::vehicle_body::{self as contract, vr, Quantity};
 use crate::contract::{Contract, Variable};
@@ -115,7 +115,7 @@ impl Model for VehicleBody {
     const INSTANCE_MAGIC: u64 = 0x5642_4f44_464d_5532;
     const STATE_MAGIC: u64 = 0x5642_4f44_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"VBODSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 1;
+    const SERIAL_FORMAT_VERSION: u32 = 2;
     /// In the order of [`Settings::forces_n`].
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::FRONT_LEFT_FORCE,
@@ -139,10 +139,6 @@ impl Model for VehicleBody {
         old.forces_n() != new.forces_n()
     }
 
-    fn retune(_: &mut BodySimulation, _: &Settings, _: &Settings) {
-        // Every parameter is fixed.
-    }
-
     fn initialized(_: &Settings, time_s: f64) -> (String, Option<&'static str>) {
         (
             format!("initialized at t = {time_s} s in static equilibrium"),
@@ -158,10 +154,6 @@ impl Model for VehicleBody {
         derivatives: &InputDerivatives,
     ) -> Result<(), String> {
         simulation.step(step_s, &settings.forces(derivatives))
-    }
-
-    fn warnings(_: (), _: &Settings) -> Vec<String> {
-        Vec::new()
     }
 
     fn source(value_reference: u32) -> Source {
@@ -210,11 +202,6 @@ impl Model for VehicleBody {
             Some(Quantity::SampledInteger(sampled)) => sampled.of(simulation.statistics()),
             _ => 0,
         }
-    }
-
-    fn derived_real(_: &mut (), _: &Settings, _: u32) -> f64 {
-        // No output of VehicleBody is of the parameters alone.
-        f64::NAN
     }
 
     fn output_derivatives(

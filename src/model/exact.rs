@@ -10,6 +10,14 @@
 
 use nalgebra::{Const, DMatrix, DimMin, SMatrix, SVector};
 
+/// Whether a table made for steps of `held_s` serves a step of `step_s`: equal to within 1e-9
+/// of it. Masters that keep their time in integer nanoseconds (libcosim) pass steps that differ
+/// in the last bits; the one rule for every table of a step length.
+#[inline]
+pub fn near_step(held_s: f64, step_s: f64) -> bool {
+    (held_s - step_s).abs() <= 1e-9 * step_s
+}
+
 /// How many (step length, speed) transition matrices are kept.
 const CAPACITY: usize = 4;
 
@@ -88,9 +96,10 @@ where
         // `e^{M δ}` for the tiny difference `δ`, whose Taylor series to the third power is
         // exact in floating point (`‖M δ‖` below 1e-6), instead of a new exponential. The
         // product keeps the structure's zeros exactly.
-        let near = self.entries.iter().find(|(t, s, _)| {
-            *s == key.1 && (f64::from_bits(*t) - duration_s).abs() <= 1e-9 * duration_s
-        });
+        let near = self
+            .entries
+            .iter()
+            .find(|(t, s, _)| *s == key.1 && near_step(f64::from_bits(*t), duration_s));
         let transition = match near {
             Some((t, _, cached)) => {
                 let small = generator() * (duration_s - f64::from_bits(*t));

@@ -5,12 +5,14 @@
 
 #![forbid(unsafe_code)]
 
+pub mod clock;
 pub mod codec;
 pub mod comfort;
 pub mod covariance;
 pub mod exact;
 pub mod outputs;
 pub mod parameters;
+pub mod ramp;
 pub mod road;
 pub mod simulation;
 pub mod statistics;
@@ -22,5 +24,5 @@ pub use parameters::{
     BumpParameters, ParameterError, RoadClass, RoadParameters, SuspensionParameters,
 };
 pub use road::{NoiseStream, RoadProfile, RoadWalker};
-pub use simulation::{Coupling, Inputs, Outputs, Ramp, RoadSource, Simulation};
+pub use simulation::{Coupling, Inputs, Outputs, Ramp, RoadSource, Simulation, Track};
 pub use statistics::{Events, SamplingPlan, Statistics};

@@ -16,7 +16,7 @@ use quartercar::contract::quarter_car::{self as contract, vr};
 use quartercar::contract::{vehicle_body, Contract, ValueType, Variable};
 use quartercar::model::{
     BumpParameters, Coupling, Inputs, RoadParameters, SamplingPlan, Simulation,
-    SuspensionParameters,
+    SuspensionParameters, Track,
 };
 use std::ffi::{c_char, c_int, c_uint, c_void};
 use std::sync::OnceLock;
@@ -580,7 +580,12 @@ impl Model {
         self.run = Some(if self.road_source == 1 {
             Simulation::external(self.suspension, 0.0, self.zg, 0.0, plan)
         } else if self.road_source == 3 {
-            Simulation::external_coupled(self.suspension, 0.0, self.zg, 0.0, plan, velocity)
+            let track = Track::External {
+                zg0_m: self.zg,
+                offset_m: 0.0,
+                coupling: velocity,
+            };
+            Simulation::new(self.suspension, track, 0.0, plan)
         } else {
             Simulation::generated(
                 self.suspension,
@@ -1090,7 +1095,9 @@ pub fn contract_checker(data: &[u8]) {
         }
         text
     };
-    match quartercar_contract::parse(&text).and_then(|c| quartercar_contract::check(&c)) {
+    match quartercar_contract::parse(&text)
+        .and_then(|c| quartercar_contract::check(&c, "QuarterCar"))
+    {
         Ok(()) => assert_valid(&text),
         Err(message) => assert!(!message.trim().is_empty(), "refused without a message"),
     }

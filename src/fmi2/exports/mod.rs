@@ -3,22 +3,23 @@
 //! here; values, FMU state and derivatives in the submodules.
 
 mod derivatives;
-pub(crate) mod fmu_state;
+mod fmu_state;
 mod values;
 
 pub use derivatives::*;
 pub use fmu_state::*;
 pub use values::*;
 
-use super::boundary::{input_slice, live_instance, output_value, with_instance};
+use super::boundary::{live_instance, with_instance};
 use super::component::Component;
-use super::instance::{Failure, Instance};
+use super::failure::Failure;
+use super::instance::Instance;
 use super::logging::{log_to, sanitize, Category, Logger};
 use super::model::Model;
-use super::quarter_car::QuarterCar;
+use super::models::{first_model_where, model_guids};
+use super::pointers::{input_slice, output_value};
 use super::state::Function;
 use super::types::*;
-use super::vehicle_body::VehicleBody;
 use std::ffi::CStr;
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -120,20 +121,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 logging_on != FMI2_FALSE,
             )
         };
-        if guid == QuarterCar::CONTRACT.guid {
-            instantiate::<QuarterCar>(logger(), &name)
-        } else if guid == VehicleBody::CONTRACT.guid {
-            instantiate::<VehicleBody>(logger(), &name)
-        } else {
-            early_error(
+        first_model_where!(
+            M: guid == M::CONTRACT.guid => instantiate::<M>(logger(), &name);
+            else early_error(
                 &name,
                 &format!(
-                    "fmi2Instantiate: fmuGUID {guid} does not match this binary's (QuarterCar {}, VehicleBody {}): the modelDescription.xml is from another build",
-                    QuarterCar::CONTRACT.guid,
-                    VehicleBody::CONTRACT.guid
+                    "fmi2Instantiate: fmuGUID {guid} does not match this binary's ({}): the modelDescription.xml is from another build",
+                    model_guids()
                 ),
             )
-        }
+        )
     }));
     outcome.unwrap_or(std::ptr::null_mut())
 }

@@ -1,8 +1,9 @@
 //! `fmi2Get*` and `fmi2Set*` of the four base types.
 
 use crate::contract::ValueType;
-use crate::fmi2::boundary::{input_slice, output_slice, with_instance};
+use crate::fmi2::boundary::with_instance;
 use crate::fmi2::component::Component;
+use crate::fmi2::pointers::{input_slice, output_slice};
 use crate::fmi2::state::Function;
 use crate::fmi2::types::*;
 

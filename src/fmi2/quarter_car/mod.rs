@@ -3,16 +3,14 @@
 
 pub mod settings;
 
-use super::instance::Failure;
+use super::failure::Failure;
 use super::model::{InputDerivatives, Model, Source};
 use crate::contract::quarter_car::{self as contract, vr, Quantity};
 use crate::contract::Contract;
 use crate::model::codec::{Reader, Writer};
 use crate::model::comfort::{WkFilter, WK_STATES};
 use crate::model::covariance::{analytic_rms, analytic_rms_speed_derivative, StationaryRms};
-use crate::model::{
-    Events, Inputs, RoadParameters, RoadSource, Simulation, SuspensionParameters, View,
-};
+use crate::model::{Events, Inputs, RoadParameters, Simulation, SuspensionParameters, View};
 use settings::Settings;
 
 /// The quarter car of the paper, as an FMU.
@@ -44,7 +42,7 @@ impl Model for QuarterCar {
     const INSTANCE_MAGIC: u64 = 0x5143_4152_464d_5532;
     const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"QCARSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 3;
+    const SERIAL_FORMAT_VERSION: u32 = 4;
     /// In the order of the ramps of [`step_inputs`].
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::ZG,
@@ -74,11 +72,7 @@ impl Model for QuarterCar {
     }
 
     fn initialized(settings: &Settings, time_s: f64) -> (String, Option<&'static str>) {
-        let road = match settings.road_source {
-            1 => "external (zg)",
-            3 => "external (road.velocity)",
-            _ => "generated",
-        };
+        let road = settings.road_source().name();
         let warning = settings.coupling().external_body.then_some(
             "body.source = 2: the body is another FMU's, so bodyAcceleration, comfort.*, stats.bodyAcceleration.* and analytic.* read 0 here; the body FMU knows them",
         );
@@ -236,7 +230,7 @@ impl Model for QuarterCar {
             *slot += direction;
         }
         let coupling = settings.coupling();
-        let external_road = settings.road_source() == RoadSource::External;
+        let external_road = settings.road_source().is_external();
         // The state outputs are linear in (state, inputs): their directional derivative is the
         // output evaluated on the seed. `zg` feeds through the road `zg` in effect (roadSource
         // 1), and in initialization mode the equilibrium start z1 = z2 = zg (roadSource 1 and 3);

@@ -10,7 +10,7 @@ use crate::model::parameters::{
 use crate::model::SamplingPlan;
 use crate::model::{
     BumpParameters, Coupling, Inputs, ParameterError, Ramp, RoadClass, RoadParameters, RoadSource,
-    Simulation, SuspensionParameters,
+    Simulation, SuspensionParameters, Track,
 };
 
 /// Every settable value of one instance, as last accepted.
@@ -148,17 +148,14 @@ impl Settings {
 
     /// The road source in effect (the external road takes `zg` or `road.velocity`).
     pub fn road_source(&self) -> RoadSource {
-        if self.road_source == 2 {
-            RoadSource::Generated
-        } else {
-            RoadSource::External
-        }
+        // `validate_values` refuses codes outside the contract's; before that, the external road.
+        RoadSource::from_code(self.road_source).unwrap_or(RoadSource::External)
     }
 
     /// How the quarter car couples: `road.velocity` or `zg`, its own body or an external one.
     pub fn coupling(&self) -> Coupling {
         Coupling {
-            road_velocity_input: self.road_source == 3,
+            road_velocity_input: self.road_source() == RoadSource::RoadVelocity,
             external_body: self.body_source == 2,
         }
     }
@@ -189,24 +186,19 @@ impl Settings {
     pub fn build_simulation(&self, start_s: f64) -> Simulation {
         let plan = self.sampling_plan();
         let coupling = self.coupling();
-        match self.road_source() {
-            RoadSource::External => Simulation::external_coupled(
-                self.suspension,
-                self.road.offset_m,
-                self.zg_m,
-                start_s,
-                plan,
+        let track = match self.road_source() {
+            RoadSource::Generated => Track::Generated {
+                road: self.road(),
+                bump: self.bump,
+                external_body: coupling.external_body,
+            },
+            RoadSource::External | RoadSource::RoadVelocity => Track::External {
+                zg0_m: self.zg_m,
+                offset_m: self.road.offset_m,
                 coupling,
-            ),
-            RoadSource::Generated => Simulation::generated_coupled(
-                self.suspension,
-                self.road(),
-                self.bump,
-                start_s,
-                plan,
-                coupling.external_body,
-            ),
-        }
+            },
+        };
+        Simulation::new(self.suspension, track, start_s, plan)
     }
 }
 

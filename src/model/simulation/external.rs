@@ -14,8 +14,10 @@ use super::super::exact::{TransitionCache, TransitionTable};
 use super::super::outputs::View;
 use super::super::parameters::SuspensionParameters;
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
-use super::drive::{keyed, set_ports, view_in, with_ports, Keyed, RoadDrive};
-use super::{Coupling, Inputs};
+use super::drive::RoadDrive;
+use super::layout::{set_ports, view_in, with_ports};
+use super::tables::{keyed, Keyed, TableStart};
+use super::values::{Coupling, Inputs, RoadSource};
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use std::sync::Arc;
 
@@ -28,32 +30,31 @@ const ACTUATOR: usize = 8;
 const TOP_ACCELERATION: usize = 11;
 
 /// The plain layout: `[X, zg, zg', zg'', w]`.
-pub(crate) type PlainExternal = ExternalDrive<{ 7 + WK_STATES }, 7>;
+pub(super) type PlainExternal = ExternalDrive<{ 7 + WK_STATES }, 7>;
 /// The ported layout, with the actuator's and the top mount's chains.
-pub(crate) type PortedExternal = ExternalDrive<{ 13 + WK_STATES }, 13>;
+pub(super) type PortedExternal = ExternalDrive<{ 13 + WK_STATES }, 13>;
 
 /// The quarter car on the external road, in a layout of `N` states whose Wk filter states
 /// begin at `WK`.
 #[derive(Debug, Clone)]
-pub(crate) struct ExternalDrive<const N: usize, const WK: usize> {
+pub(super) struct ExternalDrive<const N: usize, const WK: usize> {
+    suspension: SuspensionParameters,
     coupling: Coupling,
     y: SVector<f64, N>,
     cache: TransitionCache<N>,
-    /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
+    /// `e^{M σ}` within a step, for samples inside steps, for the last step length keyed.
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
-    /// The start state of a step with samples inside, with its table.
-    sampled_step: Option<(SVector<f64, N>, Arc<TransitionTable<N, STATES, WK>>)>,
 }
 
 impl PlainExternal {
     /// In static equilibrium on `zg0_m`, for a coupling that needs no ports.
-    pub(super) fn new(zg0_m: f64) -> Self {
-        Self::at_rest(zg0_m, Coupling::default())
+    pub(super) fn new(suspension: SuspensionParameters, zg0_m: f64) -> Self {
+        Self::at_rest(suspension, zg0_m, Coupling::default())
     }
 
     /// The same state in the ported layout (the ports' chains 0).
     pub(super) fn ported(&self) -> PortedExternal {
-        let mut ported = PortedExternal::at_rest(0.0, self.coupling);
+        let mut ported = PortedExternal::at_rest(self.suspension, 0.0, self.coupling);
         ported.y.as_mut_slice()[..ROAD_JERK].copy_from_slice(&self.y.as_slice()[..ROAD_JERK]);
         ported.y.as_mut_slice()[13..].copy_from_slice(&self.y.as_slice()[7..]);
         ported
@@ -62,8 +63,8 @@ impl PlainExternal {
 
 impl PortedExternal {
     /// In static equilibrium on `zg0_m`, coupled as `coupling` says.
-    pub(super) fn new(zg0_m: f64, coupling: Coupling) -> Self {
-        Self::at_rest(zg0_m, coupling)
+    pub(super) fn new(suspension: SuspensionParameters, zg0_m: f64, coupling: Coupling) -> Self {
+        Self::at_rest(suspension, zg0_m, coupling)
     }
 }
 
@@ -74,17 +75,26 @@ where
     /// Whether this layout has the ports' chains.
     const PORTED: bool = WK > ROAD_JERK;
 
-    fn at_rest(zg0_m: f64, coupling: Coupling) -> Self {
+    fn at_rest(suspension: SuspensionParameters, zg0_m: f64, coupling: Coupling) -> Self {
         let mut y = SVector::zeros();
         y[BODY_DISPLACEMENT] = zg0_m;
         y[WHEEL_DISPLACEMENT] = zg0_m;
         y[ROAD] = zg0_m;
         Self {
+            suspension,
             coupling,
             y,
             cache: TransitionCache::default(),
             sample_table: None,
-            sampled_step: None,
+        }
+    }
+
+    /// Which external source the drive follows: `zg`, or the integral of `road.velocity`.
+    pub(super) fn source(&self) -> RoadSource {
+        if self.coupling.road_velocity_input {
+            RoadSource::RoadVelocity
+        } else {
+            RoadSource::External
         }
     }
 
@@ -117,14 +127,13 @@ where
     }
 
     /// The view of an external-road state (or of its time derivative).
-    fn view_of<'a>(
-        suspension: &'a SuspensionParameters,
-        wk: &'a WkFilter,
-        coupling: Coupling,
-        y: &SVector<f64, N>,
-    ) -> View<'a> {
-        let view = view_in(suspension, wk, y.as_slice(), WK, y[ROAD], 0.0);
-        with_ports(view, y.as_slice(), Self::port_layout(coupling).as_ref())
+    fn view_of<'a>(&'a self, wk: &'a WkFilter, y: &SVector<f64, N>) -> View<'a> {
+        let view = view_in(&self.suspension, wk, y.as_slice(), WK, y[ROAD], 0.0);
+        with_ports(
+            view,
+            y.as_slice(),
+            Self::port_layout(self.coupling).as_ref(),
+        )
     }
 
     /// Puts the step's inputs into the state: the road (`zg`, or `road.velocity` whose
@@ -151,6 +160,21 @@ impl<const N: usize, const WK: usize> RoadDrive for ExternalDrive<N, WK>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
+    type Prepared = TableStart<N, WK>;
+    type Sampled = TableStart<N, WK>;
+
+    fn suspension(&self) -> &SuspensionParameters {
+        &self.suspension
+    }
+
+    fn set_suspension(&mut self, suspension: SuspensionParameters) {
+        if suspension != self.suspension {
+            self.suspension = suspension;
+            self.cache.clear();
+            self.sample_table = None;
+        }
+    }
+
     fn state(&self) -> &[f64] {
         self.y.as_slice()
     }
@@ -183,73 +207,65 @@ where
         Self::set_chains(&mut self.y, self.coupling, inputs);
     }
 
-    fn advance(
-        &mut self,
-        suspension: &SuspensionParameters,
-        wk: &WkFilter,
-        duration_s: f64,
-        _speed_m_per_s: f64,
-    ) {
-        let coupling = self.coupling;
+    fn advance(&mut self, wk: &WkFilter, duration_s: f64, _speed_m_per_s: f64) {
+        let (suspension, coupling) = (&self.suspension, self.coupling);
         self.cache
             .propagate::<STATES, WK>(&mut self.y, duration_s, 0.0, || {
                 Self::generator(suspension, wk, coupling)
             })
     }
 
-    fn forget_tables(&mut self) {
-        self.cache.clear();
-        self.sample_table = None;
-        self.sampled_step = None;
-    }
-
     fn prepare_samples_within(
         &mut self,
-        suspension: &SuspensionParameters,
         wk: &WkFilter,
         step_s: f64,
         speed_m_per_s: f64,
-    ) -> bool {
+    ) -> Option<TableStart<N, WK>> {
         // The external road's dynamics do not depend on the speed: one table for every speed.
         let _ = speed_m_per_s;
         let key = (step_s.to_bits(), 0);
-        let coupling = self.coupling;
+        let (suspension, coupling) = (&self.suspension, self.coupling);
         let table = Arc::clone(keyed(&mut self.sample_table, key, || {
             TransitionTable::new(&Self::generator(suspension, wk, coupling), step_s)
         }));
-        self.sampled_step = Some((self.y, table));
-        true
+        Some(TableStart {
+            start: self.y,
+            table,
+        })
+    }
+
+    fn advance_sampled(
+        &mut self,
+        wk: &WkFilter,
+        step_s: f64,
+        speed_m_per_s: f64,
+        prepared: TableStart<N, WK>,
+    ) -> TableStart<N, WK> {
+        self.advance(wk, step_s, speed_m_per_s);
+        prepared
     }
 
     fn view_within<'a>(
-        &self,
-        suspension: &'a SuspensionParameters,
+        &'a self,
+        sampled: &TableStart<N, WK>,
         wk: &'a WkFilter,
         sigma_s: f64,
     ) -> View<'a> {
-        let (y0, table) = self
-            .sampled_step
-            .as_ref()
-            .expect("prepare_samples_within came first");
-        Self::view_of(suspension, wk, self.coupling, &table.apply(sigma_s, y0))
+        self.view_of(wk, &sampled.state_at(sigma_s))
     }
 
     fn derivative_views<'a>(
-        &self,
-        suspension: &'a SuspensionParameters,
+        &'a self,
         wk: &'a WkFilter,
         _speed_m_per_s: f64,
         inputs: &Inputs,
     ) -> (View<'a>, View<'a>) {
         let mut y = self.y;
         Self::set_chains(&mut y, self.coupling, inputs);
-        let m = Self::generator(suspension, wk, self.coupling);
+        let m = Self::generator(&self.suspension, wk, self.coupling);
         let first = m * y;
         let second = m * first;
-        (
-            Self::view_of(suspension, wk, self.coupling, &first),
-            Self::view_of(suspension, wk, self.coupling, &second),
-        )
+        (self.view_of(wk, &first), self.view_of(wk, &second))
     }
 
     fn encode(&self, w: &mut Writer) {

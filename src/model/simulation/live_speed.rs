@@ -1,83 +1,137 @@
 //! Which steps on the generated road take the speed-independent plant (`plant.rs`) instead of
 //! the matrix exponential of their speed: a speed changed since the last step, a step that
 //! stays in a cell or crosses cells (no bump edge); samples inside it are read from the plant
-//! too. In either layout.
+//! too. In either layout: [`LiveSpeed`] takes the road's cursor and the drive's state.
 
-use super::super::comfort::WkFilter;
-use super::super::parameters::SuspensionParameters;
 use super::super::road::RoadWalker;
-use super::generated::{
-    event_tolerance_m, GeneratedDrive, PlainGenerated, PortedGenerated, StepShape, NOISE_INPUT,
-    ROAD_NOISE,
+use super::cursor::{CellWalk, RoadCursor, StepShape};
+use super::layout::{
+    BUMP_COS, BUMP_SIN, NOISE_INPUT, PLAIN_GENERATED_STATES, PORTED_GENERATED_STATES, ROAD_NOISE,
 };
 use super::plant::{LivePlant, LiveRoad, PlainPlant, PortedPlant};
-use nalgebra::{Const, DimMin, SVector};
+use nalgebra::SVector;
 use std::f64::consts::TAU;
 
 /// A step the plant will take: its road, and where the road walker will be.
 #[derive(Debug, Clone)]
-pub(crate) struct LivePlan {
+pub(super) struct LivePlan {
     road: LiveRoad,
     /// The walker after the cells crossed (None: no cell crossed; boxed, so that the plan of
     /// the common step stays small).
     walker: Option<Box<RoadWalker>>,
-    crossings: u64,
-    ends_on_boundary: bool,
+    walk: CellWalk,
 }
 
-/// The plant of a drive's layout.
-pub(crate) trait PlantOf {
+/// The start state and road of a step the plant took, for the samples inside it.
+#[derive(Debug, Clone)]
+pub(super) struct LiveStep<const N: usize> {
+    pub(super) start: SVector<f64, N>,
+    pub(super) road: LiveRoad,
+}
+
+/// The live speed of a generated-road drive with `N` states: the plant of its layout, built
+/// on the first changed speed, and the speed of the last step.
+#[derive(Debug, Clone)]
+pub(super) struct LiveSpeed<const N: usize> {
+    /// Whether a changed speed may take the plant's resolvent (else its own exponential).
+    pub(super) enabled: bool,
+    plant: Option<Box<dyn LivePlant>>,
+    /// The bits of the speed of the last step.
+    last_speed_bits: u64,
+}
+
+/// The plant of a layout of `N` states.
+pub(super) trait PlantOf {
     /// The plant of the generator `m(row, column)` in this layout.
     fn plant(m: impl Fn(usize, usize) -> f64) -> Box<dyn LivePlant>;
 }
 
-impl PlantOf for PlainGenerated {
+impl PlantOf for LiveSpeed<PLAIN_GENERATED_STATES> {
     fn plant(m: impl Fn(usize, usize) -> f64) -> Box<dyn LivePlant> {
         Box::new(PlainPlant::new(m))
     }
 }
 
-impl PlantOf for PortedGenerated {
+impl PlantOf for LiveSpeed<PORTED_GENERATED_STATES> {
     fn plant(m: impl Fn(usize, usize) -> f64) -> Box<dyn LivePlant> {
         Box::new(PortedPlant::new(m))
     }
 }
 
-impl<const N: usize, const WK: usize> GeneratedDrive<N, WK>
+impl<const N: usize> Default for LiveSpeed<N> {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            plant: None,
+            last_speed_bits: 0,
+        }
+    }
+}
+
+impl<const N: usize> LiveSpeed<N>
 where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
     Self: PlantOf,
 {
-    /// The plan of a step of `step_s` at `speed` if the plant can take it: the speed changed
-    /// since the last step (the path depends on the state alone, and the last speed is saved
-    /// with it, so a restored state continues bit for bit), the step meets no bump edge, and
-    /// the road's rates keep clear of the plant's eigenvalues. With `samples` the plant also
-    /// readies its table for states inside the step.
-    pub(super) fn plan_live(
+    /// The same live speed for another layout (the plant is rebuilt for it).
+    pub(super) fn for_layout<const M: usize>(&self) -> LiveSpeed<M> {
+        LiveSpeed {
+            enabled: self.enabled,
+            plant: None,
+            last_speed_bits: self.last_speed_bits,
+        }
+    }
+
+    /// The speed of the last step, as bits (saved with a state: the path of the next step
+    /// depends on it).
+    pub(super) fn last_speed_bits(&self) -> u64 {
+        self.last_speed_bits
+    }
+
+    /// Restores [`Self::last_speed_bits`].
+    pub(super) fn set_last_speed_bits(&mut self, bits: u64) {
+        self.last_speed_bits = bits;
+    }
+
+    /// A step at `speed` is being taken.
+    pub(super) fn record_speed(&mut self, speed: f64) {
+        self.last_speed_bits = speed.to_bits();
+    }
+
+    /// Forgets the plant (the parameters it was built from changed).
+    pub(super) fn forget_plant(&mut self) {
+        self.plant = None;
+    }
+
+    /// The plan of a step of `step_s` at `speed` from the state `y` at `cursor`, if the
+    /// plant can take it: the speed changed since the last step (the path depends on the
+    /// state alone, and the last speed is saved with it, so a restored state continues bit for
+    /// bit), the step meets no bump edge, and the road's rates keep clear of the plant's
+    /// eigenvalues. `generator(speed)` is the drive's; with `samples` the plant also readies
+    /// its table for states inside the step.
+    pub(super) fn plan(
         &mut self,
-        suspension: &SuspensionParameters,
-        wk: &WkFilter,
+        cursor: &RoadCursor,
+        y: &SVector<f64, N>,
         speed: f64,
         step_s: f64,
         samples: bool,
+        generator: impl FnOnce() -> nalgebra::SMatrix<f64, N, N>,
     ) -> Option<LivePlan> {
         let changed = self.last_speed_bits != speed.to_bits();
-        if !changed || !self.live_speed || speed <= 0.0 {
+        if !changed || !self.enabled || speed <= 0.0 {
             return None;
         }
         if !matches!(
-            self.shape(speed, step_s),
+            cursor.shape(speed, step_s),
             StepShape::InsideCell | StepShape::CrossesCells
         ) {
             return None;
         }
-        let (profile, bump, ports) = (&self.profile, &self.bump, &self.ports);
         let plant = self.plant.get_or_insert_with(|| {
-            let generator = Self::generator(profile, bump, ports, suspension, wk, 0.0);
-            Self::plant(|r, c| generator[(r, c)])
+            let m = generator();
+            Self::plant(|r, c| m[(r, c)])
         });
-        let dx = profile.parameters.cell_length_m;
-        let tolerance = event_tolerance_m(dx);
+        let (profile, bump) = (&cursor.profile, &cursor.bump);
         let mut road = LiveRoad {
             lambda: profile.decay_per_m * speed,
             level_per_xi: profile.noise_gain / profile.decay_per_m,
@@ -88,81 +142,60 @@ where
             },
             ..LiveRoad::default()
         };
-        road.level_m = road.level_per_xi * self.y[NOISE_INPUT];
+        road.level_m = road.level_per_xi * y[NOISE_INPUT];
         // The cells crossed, on a copy of the walker (the step may still fall back).
         let travel = speed * step_s;
-        let mut crossing = dx - self.s_m;
-        let mut walker = (crossing <= travel - tolerance).then(|| Box::new(self.walker.clone()));
-        let mut crossings = 0u64;
-        let ends_on_boundary = loop {
-            if crossing > travel - tolerance {
-                break crossing <= travel + tolerance;
-            }
-            let walker = walker.as_mut()?;
-            let old_xi = walker.xi;
-            walker.advance(profile);
-            crossings += 1;
-            road.jumps.push((crossing / speed, walker.xi - old_xi));
-            crossing += dx;
+        let mut walker = cursor
+            .crosses_cell(travel)
+            .then(|| Box::new(cursor.walker.clone()));
+        let walk = match walker.as_deref_mut() {
+            Some(walker) => cursor.walk_cells_on(walker, travel, |at_m, jump| {
+                road.jumps.push((at_m / speed, jump));
+            }),
+            None => CellWalk {
+                crossings: 0,
+                ends_on_boundary: cursor.to_cell_m() <= travel + cursor.tolerance_m(),
+            },
         };
-        let bumping = self.y[5] != 0.0 || self.y[6] != 0.0;
-        if !plant.ready(step_s, road.lambda, road.omega, bumping, crossings > 0) {
+        let bumping = y[BUMP_COS] != 0.0 || y[BUMP_SIN] != 0.0;
+        if !plant.ready(step_s, road.lambda, road.omega, bumping, walk.crossings > 0) {
             return None;
         }
         if samples && !plant.prepare_samples() {
             return None;
         }
-        Some(LivePlan {
-            road,
-            walker,
-            crossings,
-            ends_on_boundary,
-        })
+        Some(LivePlan { road, walker, walk })
     }
 
-    /// Takes the step of `plan` (of `step_s` at `speed`), keeping its start for the samples
-    /// inside it when `sampled`; false, with nothing done, if the plant's solves failed.
-    pub(super) fn take_live(
-        &mut self,
+    /// Takes the step of `plan` (of `step_s` at `speed`) on `y` and `cursor`, returning the
+    /// road it took (for the samples inside it); `None`, with nothing done, if the plant's
+    /// solves failed.
+    pub(super) fn take(
+        &self,
         plan: LivePlan,
+        cursor: &mut RoadCursor,
+        y: &mut SVector<f64, N>,
         speed: f64,
         step_s: f64,
-        sampled: bool,
-    ) -> bool {
-        let y0 = sampled.then_some(self.y);
-        let Some(plant) = &self.plant else {
-            return false;
-        };
-        if !plant.advance(self.y.as_mut_slice(), &plan.road) {
-            return false;
+    ) -> Option<LiveRoad> {
+        let plant = self.plant.as_ref()?;
+        if !plant.advance(y.as_mut_slice(), &plan.road) {
+            return None;
         }
-        if let Some(walker) = plan.walker {
-            self.walker = *walker;
+        if let Some(z_start) = cursor.settle(plan.walker.map(|w| *w), plan.walk, speed * step_s) {
+            y[ROAD_NOISE] = z_start;
         }
-        if plan.ends_on_boundary {
-            self.walker.advance(&self.profile);
-            self.s_m = 0.0;
-            self.y[ROAD_NOISE] = self.walker.z_start_m;
-        } else {
-            let dx = self.profile.parameters.cell_length_m;
-            let travel = speed * step_s;
-            self.s_m = (self.s_m + travel - plan.crossings as f64 * dx).clamp(0.0, dx);
-        }
-        self.y[NOISE_INPUT] = self.walker.xi;
-        if let Some(y0) = y0 {
-            self.live_sampled = Some(Box::new((y0, plan.road)));
-        }
-        true
+        y[NOISE_INPUT] = cursor.walker.xi;
+        Some(plan.road)
     }
 
-    /// The state `sigma_s` into a step the plant took (see [`Self::take_live`]).
-    pub(super) fn live_state_at(&self, sigma_s: f64) -> Option<SVector<f64, N>> {
-        let (y0, road) = self.live_sampled.as_deref()?;
+    /// The state `sigma_s` into a step the plant took (see [`Self::take`]); `None` if a
+    /// solve failed.
+    pub(super) fn state_at(&self, step: &LiveStep<N>, sigma_s: f64) -> Option<SVector<f64, N>> {
         let plant = self.plant.as_ref()?;
-        let mut y = *y0;
-        // The solves of this step's rates succeeded for its end: they do inside it too.
+        let mut y = step.start;
         plant
-            .sample(y0.as_slice(), sigma_s, road, y.as_mut_slice())
+            .sample(step.start.as_slice(), sigma_s, &step.road, y.as_mut_slice())
             .then_some(y)
     }
 }

@@ -1,66 +1,138 @@
 //! A running quarter car: the suspension stepped exactly together with its road. This file
-//! schedules a step (its samples, its pieces, the clock) and keeps the statistics; each road
-//! source is a drive behind one interface (`drive::RoadDrive`): the external input `zg`
-//! (`external.rs`) and the generated ISO 8608 road with the bump (`generated.rs`).
+//! schedules a step (its samples, its pieces) on the clock and keeps the distance travelled;
+//! each road source is a drive behind one interface (`drive::RoadDrive`, dispatched in
+//! `dispatch.rs`): the external input `zg` or `road.velocity` (`external.rs`) and the
+//! generated ISO 8608 road with the bump (`generated.rs`, on the road's `cursor.rs`).
 
+mod cursor;
+mod dispatch;
 mod drive;
 mod external;
 mod generated;
-mod generated_start;
+mod layout;
 mod live_speed;
 mod plant;
+mod tables;
 mod values;
 
+use super::clock::{ClockLabels, ClockStep, SampledClock};
 use super::codec::{Reader, Writer};
 use super::comfort::WkFilter;
 use super::outputs::{self, View};
 use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
 use super::suspension::BODY_VELOCITY;
-use drive::{view_in, with_drive, with_ports, Drive, RoadDrive};
+use dispatch::{with_drive, Drive};
+use drive::RoadDrive;
 use external::{PlainExternal, PortedExternal};
 use generated::{PlainGenerated, PortedGenerated};
-pub use values::{Coupling, Inputs, Outputs, Ramp};
-
-/// Where the road displacement under the tire comes from (`roadSource`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RoadSource {
-    /// 1: the input `zg`.
-    External,
-    /// 2: the internal generator.
-    Generated,
-}
-
-impl RoadSource {
-    /// The source's `roadSource` value, also its tag in a saved state.
-    pub fn code(self) -> u8 {
-        match self {
-            RoadSource::External => 1,
-            RoadSource::Generated => 2,
-        }
-    }
-}
+use layout::{view_in, with_ports};
+pub use values::{Coupling, Inputs, Outputs, Ramp, RoadSource};
 
 /// The most (noise jump, sample) pairs one piece of a step superposes; see
 /// `Simulation::sub_steps`.
 const MAX_JUMP_SAMPLE_PAIRS: f64 = 1024.0;
 
-/// A quarter car in motion.
+/// What the quarter car's saved clock calls its values.
+const CLOCK_LABELS: ClockLabels = ClockLabels {
+    time: "the time",
+    compensation: "the time compensation",
+    sample: "sample",
+};
+
+/// The road a quarter car drives on, and how it is coupled: what a [`Simulation`] starts from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Track {
+    /// The external road (`zg`, or the integral of `road.velocity` from `zg0`), its own or an
+    /// external body as `coupling` says, the wheel at `offset_m` along the road.
+    External {
+        /// `zg` at the start, m.
+        zg0_m: f64,
+        /// `road.offset`, m.
+        offset_m: f64,
+        /// Which inputs drive it.
+        coupling: Coupling,
+    },
+    /// The generated road with its bump, under an external body when `external_body`.
+    Generated {
+        /// The road's parameters (its offset among them).
+        road: RoadParameters,
+        /// The bump.
+        bump: BumpParameters,
+        /// `body.source = 2`.
+        external_body: bool,
+    },
+}
+
+/// A quarter car in motion: the Wk filter, where the wheel is along the road, the clock with
+/// the statistics, and the drive (the suspension with its road).
 #[derive(Debug, Clone)]
 pub struct Simulation {
-    suspension: SuspensionParameters,
     wk: WkFilter,
     offset_m: f64,
     distance_m: f64,
-    time_s: f64,
-    /// Kahan compensation of `time_s`: a sum of millions of steps stays on the sample grid.
-    time_compensation_s: f64,
-    statistics: Statistics,
+    clock: SampledClock,
     drive: Drive,
 }
 
 impl Simulation {
-    /// A quarter car on the external road, in static equilibrium on `zg0`, at `start_s`.
+    /// A quarter car on `track`, in static equilibrium on the road under it, at `start_s`.
+    pub fn new(
+        suspension: SuspensionParameters,
+        track: Track,
+        start_s: f64,
+        sampling: SamplingPlan,
+    ) -> Self {
+        let (drive, offset_m) = match track {
+            Track::External {
+                zg0_m,
+                offset_m,
+                coupling,
+            } if coupling == Coupling::default() => (
+                Drive::External(PlainExternal::new(suspension, zg0_m)),
+                offset_m,
+            ),
+            Track::External {
+                zg0_m,
+                offset_m,
+                coupling,
+            } => (
+                Drive::ExternalPorted(Box::new(PortedExternal::new(suspension, zg0_m, coupling))),
+                offset_m,
+            ),
+            Track::Generated {
+                road,
+                bump,
+                external_body: false,
+            } => (
+                Drive::Generated(Box::new(PlainGenerated::new(suspension, road, bump))),
+                road.offset_m,
+            ),
+            Track::Generated {
+                road,
+                bump,
+                external_body: true,
+            } => (
+                Drive::GeneratedPorted(Box::new(PortedGenerated::new(
+                    suspension, road, bump, true,
+                ))),
+                road.offset_m,
+            ),
+        };
+        let mut simulation = Self {
+            wk: WkFilter::iso_2631(),
+            offset_m,
+            distance_m: 0.0,
+            clock: SampledClock::new(sampling, start_s),
+            drive,
+        };
+        if simulation.clock.sample_due_now() {
+            simulation.take_sample(&mut Events::default());
+        }
+        simulation
+    }
+
+    /// [`Self::new`] on the external road `zg`, own body, starting on `zg0_m`.
     pub fn external(
         suspension: SuspensionParameters,
         offset_m: f64,
@@ -68,37 +140,15 @@ impl Simulation {
         start_s: f64,
         sampling: SamplingPlan,
     ) -> Self {
-        Self::external_coupled(
-            suspension,
-            offset_m,
+        let track = Track::External {
             zg0_m,
-            start_s,
-            sampling,
-            Coupling::default(),
-        )
-    }
-
-    /// A quarter car on the external road (`zg` or the integral of `road.velocity`, from
-    /// `zg0`), with its own or an external body as `coupling` says, in static equilibrium on
-    /// `zg0`, at `start_s`.
-    pub fn external_coupled(
-        suspension: SuspensionParameters,
-        offset_m: f64,
-        zg0_m: f64,
-        start_s: f64,
-        sampling: SamplingPlan,
-        coupling: Coupling,
-    ) -> Self {
-        let drive = if coupling == Coupling::default() {
-            Drive::External(PlainExternal::new(zg0_m))
-        } else {
-            Drive::ExternalPorted(Box::new(PortedExternal::new(zg0_m, coupling)))
+            offset_m,
+            coupling: Coupling::default(),
         };
-        Self::start(suspension, offset_m, start_s, sampling, drive)
+        Self::new(suspension, track, start_s, sampling)
     }
 
-    /// A quarter car on the generated road, in static equilibrium on the road under it, at
-    /// `start_s`.
+    /// [`Self::new`] on the generated road, own body.
     pub fn generated(
         suspension: SuspensionParameters,
         road: RoadParameters,
@@ -106,59 +156,19 @@ impl Simulation {
         start_s: f64,
         sampling: SamplingPlan,
     ) -> Self {
-        Self::generated_coupled(suspension, road, bump, start_s, sampling, false)
-    }
-
-    /// [`Self::generated`], under an external body when `external_body`.
-    pub fn generated_coupled(
-        suspension: SuspensionParameters,
-        road: RoadParameters,
-        bump: BumpParameters,
-        start_s: f64,
-        sampling: SamplingPlan,
-        external_body: bool,
-    ) -> Self {
-        let drive = if external_body {
-            Drive::GeneratedPorted(Box::new(PortedGenerated::new(road, bump, true)))
-        } else {
-            Drive::Generated(Box::new(PlainGenerated::new(road, bump)))
+        let track = Track::Generated {
+            road,
+            bump,
+            external_body: false,
         };
-        Self::start(suspension, road.offset_m, start_s, sampling, drive)
-    }
-
-    fn start(
-        suspension: SuspensionParameters,
-        offset_m: f64,
-        start_s: f64,
-        sampling: SamplingPlan,
-        drive: Drive,
-    ) -> Self {
-        let mut simulation = Self {
-            suspension,
-            wk: WkFilter::iso_2631(),
-            offset_m,
-            distance_m: 0.0,
-            time_s: start_s,
-            time_compensation_s: 0.0,
-            statistics: Statistics::new(sampling),
-            drive,
-        };
-        simulation.statistics.skip_before(start_s);
-        if simulation.statistics.next_time_s() <= start_s + simulation.statistics.tolerance_s() {
-            simulation.take_sample(&mut Events::default());
-        }
-        simulation
+        Self::new(suspension, track, start_s, sampling)
     }
 
     /// Whether a speed changed since the last step may be stepped without the matrix
     /// exponential of that speed (the default; both are exact, see `plant.rs`). Off, every new
     /// speed takes its exponential: for tests and benchmarks.
     pub fn set_live_speed(&mut self, enabled: bool) {
-        match &mut self.drive {
-            Drive::Generated(d) => d.live_speed = enabled,
-            Drive::GeneratedPorted(d) => d.live_speed = enabled,
-            Drive::External(_) | Drive::ExternalPorted(_) => {}
-        }
+        self.drive.set_live_speed(enabled);
     }
 
     /// Which road drives the tire.
@@ -168,27 +178,23 @@ impl Simulation {
 
     /// The suspension parameters in use.
     pub fn suspension(&self) -> &SuspensionParameters {
-        &self.suspension
+        with_drive!(&self.drive, d => d.suspension())
     }
 
     /// The simulation time, s.
     pub fn time_s(&self) -> f64 {
-        self.time_s
+        self.clock.time_s()
     }
 
     /// The running statistics.
     pub fn statistics(&self) -> &Statistics {
-        &self.statistics
+        &self.clock.statistics
     }
 
     /// Changes the (validated) suspension parameters between steps; the state is kept.
     pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
-        if suspension == self.suspension {
-            return;
-        }
-        self.suspension = suspension;
-        self.statistics.plan.static_load_n = suspension.static_tire_load_n();
-        with_drive!(&mut self.drive, d => d.forget_tables());
+        self.clock.statistics.plan.static_load_n = suspension.static_tire_load_n();
+        with_drive!(&mut self.drive, d => d.set_suspension(suspension));
     }
 
     /// Advances by `step_s` with the speed held; for the external road `zg` follows `input`. Samples
@@ -221,7 +227,7 @@ impl Simulation {
     /// the end of a piece, as a run in steps of `stats.interval` does.
     fn sub_steps(&self, step_s: f64, speed_m_per_s: f64) -> u64 {
         // Most steps on a fine grid hold no sample: decided before any division.
-        let ahead_s = self.time_s + step_s - self.statistics.next_time_s();
+        let ahead_s = self.clock.time_s() + step_s - self.clock.next_sample_s();
         if ahead_s <= 0.0 {
             return 1;
         }
@@ -229,7 +235,7 @@ impl Simulation {
         if cells == 0.0 {
             return 1;
         }
-        let interval_s = self.statistics.plan.interval_s;
+        let interval_s = self.clock.statistics.plan.interval_s;
         let samples = (ahead_s / interval_s + 1e-9).floor() + 1.0;
         if cells * samples <= MAX_JUMP_SAMPLE_PAIRS {
             return 1;
@@ -242,79 +248,57 @@ impl Simulation {
     fn step_whole(&mut self, step_s: f64, speed_m_per_s: f64, input: Inputs) -> Events {
         with_drive!(&mut self.drive, d => d.set_input(&input));
         let mut events = Events::default();
-        let start_s = self.time_s;
-        let corrected_step = step_s - self.time_compensation_s;
-        let end_s = start_s + corrected_step;
-        let compensation = (end_s - start_s) - corrected_step;
-        let tolerance = self.sample_tolerance_s(end_s);
-        let sample_s = self.statistics.next_time_s();
-        if end_s - sample_s <= tolerance {
+        let step = self.clock.begin(step_s);
+        let sample_s = self.clock.next_sample_s();
+        if step.end_s - sample_s <= step.tolerance_s {
             // No sample inside the step. One due within rounding of its end is taken at the
             // end: the whole step is integrated, no sliver of time is skipped or added.
             self.advance(step_s, speed_m_per_s);
-            if sample_s <= end_s + tolerance {
-                self.time_s = end_s;
+            if sample_s <= step.end_s + step.tolerance_s {
+                self.clock.set_time(step.end_s);
                 self.take_sample(&mut events);
             }
-        } else if !self.step_sampling_within(
-            step_s,
-            speed_m_per_s,
-            start_s,
-            end_s,
-            tolerance,
-            &mut events,
-        ) {
-            self.step_in_pieces(
-                step_s,
-                speed_m_per_s,
-                start_s,
-                end_s,
-                tolerance,
-                &mut events,
-            );
+        } else if !self.step_sampling_within(step_s, speed_m_per_s, &step, &mut events) {
+            self.step_in_pieces(step_s, speed_m_per_s, &step, &mut events);
         }
-        self.time_s = end_s;
-        self.time_compensation_s = compensation;
+        self.clock.finish(&step);
         self.distance_m += speed_m_per_s * step_s;
         events
     }
 
     /// A step with samples inside, in one propagation: each sample reads `e^{M σ} y(0)`
-    /// (plus the responses to the noise jumps before it) from a table of the drive. False,
+    /// (plus the responses to the noise jumps before it) from what the drive prepared. False,
     /// with nothing done, where the step needs pieces (a bump edge inside it).
     #[inline(never)]
     fn step_sampling_within(
         &mut self,
         step_s: f64,
         speed_m_per_s: f64,
-        start_s: f64,
-        end_s: f64,
-        tolerance: f64,
+        step: &ClockStep,
         events: &mut Events,
     ) -> bool {
-        let (suspension, wk) = (&self.suspension, &self.wk);
-        let prepared = with_drive!(&mut self.drive, d => {
-            d.prepare_samples_within(suspension, wk, step_s, speed_m_per_s)
+        let Self {
+            wk, clock, drive, ..
+        } = self;
+        let stepped = with_drive!(drive, d => {
+            match d.prepare_samples_within(wk, step_s, speed_m_per_s) {
+                None => false,
+                Some(prepared) => {
+                    let sampled = d.advance_sampled(wk, step_s, speed_m_per_s, prepared);
+                    let statistics = &mut clock.statistics;
+                    take_samples_within(statistics, events, step, |sigma| {
+                        observe(&d.view_within(&sampled, wk, sigma))
+                    });
+                    true
+                }
+            }
         });
-        if !prepared {
+        if !stepped {
             return false;
         }
-        self.advance(step_s, speed_m_per_s);
-        let Self {
-            suspension,
-            wk,
-            statistics,
-            drive,
-            ..
-        } = self;
-        with_drive!(&*drive, d => {
-            take_samples_within(statistics, events, start_s, end_s, tolerance, |sigma| {
-                observe(&d.view_within(suspension, wk, sigma))
-            })
-        });
         // A sample due at the step's end (within rounding) is read from the end state.
-        self.time_s = end_s;
-        if self.statistics.next_time_s() <= end_s + tolerance {
+        self.clock.set_time(step.end_s);
+        if self.clock.next_sample_s() <= step.end_s + step.tolerance_s {
             self.take_sample(events);
         }
         true
@@ -326,29 +310,28 @@ impl Simulation {
         &mut self,
         step_s: f64,
         speed_m_per_s: f64,
-        start_s: f64,
-        end_s: f64,
-        tolerance: f64,
+        step: &ClockStep,
         events: &mut Events,
     ) {
         // Durations are taken from `step_s` itself where possible, so that the common step
         // reuses its cached transition matrix bit for bit.
         let mut elapsed_s = 0.0;
         loop {
-            let sample_s = self.statistics.next_time_s();
-            if sample_s > end_s + tolerance {
+            let sample_s = self.clock.next_sample_s();
+            if sample_s > step.end_s + step.tolerance_s {
                 self.advance(step_s - elapsed_s, speed_m_per_s);
                 break;
             }
-            let at_end = end_s - sample_s <= tolerance;
+            let at_end = step.end_s - sample_s <= step.tolerance_s;
             let piece_s = if at_end {
                 step_s - elapsed_s
             } else {
-                (sample_s - start_s) - elapsed_s
+                (sample_s - step.start_s) - elapsed_s
             };
             self.advance(piece_s, speed_m_per_s);
             elapsed_s += piece_s;
-            self.time_s = if at_end { end_s } else { sample_s };
+            self.clock
+                .set_time(if at_end { step.end_s } else { sample_s });
             self.take_sample(events);
             if at_end {
                 break;
@@ -356,31 +339,24 @@ impl Simulation {
         }
     }
 
-    /// Sample times closer than this to a step's end (at `end_s`) count as at its end.
-    fn sample_tolerance_s(&self, end_s: f64) -> f64 {
-        self.statistics
-            .tolerance_s()
-            .max(4.0 * f64::EPSILON * end_s.abs())
-    }
-
     fn advance(&mut self, duration_s: f64, speed_m_per_s: f64) {
         if duration_s <= 0.0 {
             return;
         }
-        let (suspension, wk) = (&self.suspension, &self.wk);
-        with_drive!(&mut self.drive, d => d.advance(suspension, wk, duration_s, speed_m_per_s));
+        let wk = &self.wk;
+        with_drive!(&mut self.drive, d => d.advance(wk, duration_s, speed_m_per_s));
     }
 
     fn take_sample(&mut self, events: &mut Events) {
         let o = self.observe_state();
-        self.statistics.take(sample_of(&o), events);
+        self.clock.statistics.take(sample_of(&o), events);
     }
 
     /// The linear outputs of the current state (the road as in the state).
     fn observe_state(&self) -> Outputs {
         with_drive!(&self.drive, d => {
             let y = d.state();
-            let view = view_in(&self.suspension, &self.wk, y, d.wk_first(), d.road_of(y), 0.0);
+            let view = view_in(d.suspension(), &self.wk, y, d.wk_first(), d.road_of(y), 0.0);
             observe(&with_ports(view, y, d.ports().as_ref()))
         })
     }
@@ -404,7 +380,7 @@ impl Simulation {
         with_drive!(&self.drive, d => {
             let y = d.state();
             let road = d.road_now(inputs);
-            let mut view = view_in(&self.suspension, &self.wk, y, d.wk_first(), road, position);
+            let mut view = view_in(d.suspension(), &self.wk, y, d.wk_first(), road, position);
             let external_body = d.ports().is_some_and(|ports| ports.external_body);
             view.actuator_n = inputs.actuator_force_n.value;
             view.body_outputs = !external_body;
@@ -428,13 +404,19 @@ impl Simulation {
     /// the generated road in its current cell. The state outputs evaluated on them are their
     /// derivatives.
     pub fn derivative_views(&self, speed_m_per_s: f64, input: &Inputs) -> (View<'_>, View<'_>) {
-        let (p, wk) = (&self.suspension, &self.wk);
+        let wk = &self.wk;
         let (first, second) = if needs_ports(input) && !self.drive.is_ported() {
-            // An actuator force given since the last step: the derivatives see it.
+            // An actuator force given since the last step: the derivatives see it, from the
+            // same state in the ported layout (the views keep only numbers of it).
             let ported = self.drive.ported();
-            with_drive!(&ported, d => d.derivative_views(p, wk, speed_m_per_s, input))
+            let (first, second) =
+                with_drive!(&ported, d => d.derivative_views(wk, speed_m_per_s, input));
+            (
+                rebind(first, self.suspension(), wk),
+                rebind(second, self.suspension(), wk),
+            )
         } else {
-            with_drive!(&self.drive, d => d.derivative_views(p, wk, speed_m_per_s, input))
+            with_drive!(&self.drive, d => d.derivative_views(wk, speed_m_per_s, input))
         };
         (
             View {
@@ -447,8 +429,8 @@ impl Simulation {
 
     /// Writes the whole dynamic state (the parameters are the caller's to save).
     pub fn encode(&self, w: &mut Writer) {
-        w.f64s(&[self.distance_m, self.time_s, self.time_compensation_s]);
-        self.statistics.encode(w);
+        w.f64(self.distance_m);
+        self.clock.encode(w);
         w.u8(self.road_source().code());
         w.u8(u8::from(self.drive.is_ported()));
         with_drive!(&self.drive, d => d.encode(w));
@@ -458,22 +440,7 @@ impl Simulation {
     /// (`self` supplies them and is overwritten only if every field reads back).
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
         let distance = r.finite("the distance travelled")?;
-        let time = r.finite("the time")?;
-        let compensation = r.finite("the time compensation")?;
-        let statistics = Statistics::decode(self.statistics.plan, r)?;
-        // The next sample is the first one not yet taken: not before now, and (once sampling
-        // has begun) at most one interval ahead. Otherwise the next step would take samples
-        // that were never due, or billions of them.
-        let next_s = statistics.next_time_s();
-        let slack = self.sample_tolerance_s(time) + 1e-9 * statistics.plan.interval_s;
-        let behind = next_s < time - slack;
-        let ahead =
-            statistics.next_index() > 0 && next_s - statistics.plan.interval_s > time + slack;
-        if behind || ahead || compensation.abs() > 1e-6 * (time.abs() + 1.0) {
-            return Err(format!(
-                "the state's time {time} s (compensation {compensation} s) does not fit its next sample at {next_s} s (corrupt)"
-            ));
-        }
+        let clock = SampledClock::decode(self.clock.statistics.plan, r, &CLOCK_LABELS)?;
         let tag = r.u8("the road source")?;
         let source = self.road_source();
         if tag != source.code() {
@@ -496,11 +463,24 @@ impl Simulation {
         let position_m = self.offset_m + distance;
         with_drive!(&mut drive, d => d.decode(r, position_m))?;
         self.distance_m = distance;
-        self.time_s = time;
-        self.time_compensation_s = compensation;
-        self.statistics = statistics;
+        self.clock = clock;
         self.drive = drive;
         Ok(())
+    }
+}
+
+/// A view borrowed from a temporary drive, borrowing the simulation's parameters instead (the
+/// same values).
+fn rebind<'a>(view: View<'_>, suspension: &'a SuspensionParameters, wk: &'a WkFilter) -> View<'a> {
+    View {
+        suspension,
+        wk,
+        x: view.x,
+        w: view.w,
+        road_m: view.road_m,
+        road_position_m: view.road_position_m,
+        actuator_n: view.actuator_n,
+        body_outputs: view.body_outputs,
     }
 }
 
@@ -538,21 +518,19 @@ fn sample_of(o: &Outputs) -> Sample {
     }
 }
 
-/// Takes the samples due strictly inside the step from `start_s` to `end_s` (one due within
-/// `tolerance` of the end is left for the end), with `outputs_at(σ)` the outputs `σ` into it.
+/// Takes the samples due strictly inside `step` (one due within its tolerance of the end is
+/// left for the end), with `outputs_at(σ)` the outputs `σ` into it.
 fn take_samples_within(
     statistics: &mut Statistics,
     events: &mut Events,
-    start_s: f64,
-    end_s: f64,
-    tolerance: f64,
+    step: &ClockStep,
     outputs_at: impl Fn(f64) -> Outputs,
 ) {
     loop {
         let sample_s = statistics.next_time_s();
-        if end_s - sample_s <= tolerance {
+        if step.end_s - sample_s <= step.tolerance_s {
             return;
         }
-        statistics.take(sample_of(&outputs_at(sample_s - start_s)), events);
+        statistics.take(sample_of(&outputs_at(sample_s - step.start_s)), events);
     }
 }

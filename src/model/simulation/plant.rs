@@ -20,6 +20,10 @@
 //! takes the matrix exponential instead.
 
 use super::super::exact::{structured_exp, ColumnTable, TransitionTable};
+use super::super::suspension::STATES;
+use super::layout::{
+    BUMP_COS, BUMP_HALF_HEIGHT, BUMP_SIN, GENERATED_ROAD_STATES, NOISE_INPUT, ROAD_NOISE,
+};
 use nalgebra::{Complex, Const, DMatrix, DimMin, SMatrix, SVector};
 use std::ops::{Add, Div, Mul, Sub};
 
@@ -31,9 +35,9 @@ const WK: usize = 8;
 const SEPARATION: f64 = 1e-4;
 
 /// The plain layout's plant, `[X, w]` (and its augmented form).
-pub(crate) type PlainPlant = Plant<12, 13, 4>;
+pub(super) type PlainPlant = Plant<12, 13, 4>;
 /// The ported layout's plant, `[X, u, u', u'', a_top, j_top, w]`.
-pub(crate) type PortedPlant = Plant<17, 18, 9>;
+pub(super) type PortedPlant = Plant<17, 18, 9>;
 
 /// The plant of a generated-road drive, for the drive (its size is the drive's layout's).
 pub(crate) trait LivePlant: std::fmt::Debug + Send + Sync {
@@ -85,13 +89,13 @@ where
     }
 }
 
-/// The generated-road state index of plant state `i` (`X` stays, the rest follows the five
-/// road states).
+/// The generated-road state index of plant state `i` (`X` stays, the rest follows the road's
+/// states).
 fn layout_index(i: usize) -> usize {
-    if i < 4 {
+    if i < STATES {
         i
     } else {
-        i + 5
+        i + GENERATED_ROAD_STATES
     }
 }
 
@@ -303,15 +307,15 @@ where
     ) -> bool {
         let (a, b) = (&self.a, &self.b);
         let s = -road.lambda;
-        let phasor = Complex::new(y[5], y[6]);
-        let transient = y[4] - road.level_m;
+        let phasor = Complex::new(y[BUMP_COS], y[BUMP_SIN]);
+        let transient = y[ROAD_NOISE] - road.level_m;
         let decay = (s * sigma_s).exp();
         let rhs = *b * decay - phi_b;
         let Some(noise_response) = self.solve(s, rhs.into()) else {
             return false;
         };
         let mut x = phi_x0
-            + gamma_b * (road.level_m + y[8])
+            + gamma_b * (road.level_m + y[BUMP_HALF_HEIGHT])
             + SVector::<f64, P>::from(noise_response) * transient;
         let mut turned = phasor;
         if phasor != Complex::new(0.0, 0.0) {
@@ -328,7 +332,7 @@ where
             turned = phasor * rotation;
         }
         let mut noise = road.level_m + transient * decay;
-        let mut xi = y[7];
+        let mut xi = y[NOISE_INPUT];
         for &(at_s, xi_jump) in road.jumps.iter().filter(|(at_s, _)| *at_s < sigma_s) {
             let Some(table) = &self.step.as_deref().and_then(|step| step.jump.as_ref()) else {
                 return false;
@@ -348,10 +352,10 @@ where
         for r in 0..P {
             y[layout_index(r)] = x[r];
         }
-        y[4] = noise;
-        y[5] = turned.re;
-        y[6] = turned.im;
-        y[7] = xi;
+        y[ROAD_NOISE] = noise;
+        y[BUMP_COS] = turned.re;
+        y[BUMP_SIN] = turned.im;
+        y[NOISE_INPUT] = xi;
         true
     }
 }

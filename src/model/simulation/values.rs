@@ -1,5 +1,8 @@
-//! The values that cross a step: the inputs over it (each a polynomial of degree 2 in time),
-//! how the quarter car is coupled, and the outputs the statistics sample.
+//! The values that cross a step: the inputs over it (each a polynomial of degree 2 in time,
+//! a [`Ramp`]), where the road comes from and how the quarter car is coupled, and the outputs
+//! the statistics sample.
+
+pub use super::super::ramp::Ramp;
 
 /// What the statistics sample, and a snapshot for tests: the "state" outputs at one instant
 /// (each computed by its function in [`super::outputs`]).
@@ -25,37 +28,6 @@ pub struct Outputs {
     pub road_position: f64,
     /// Wk-weighted body acceleration, m/s².
     pub weighted_acceleration: f64,
-}
-
-/// An input over one step: `x(t) = value + rate t + acceleration t² / 2` (held when the rate
-/// and acceleration are 0), in the input's unit.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Ramp {
-    /// The value at the start of the step.
-    pub value: f64,
-    /// Its first time derivative, per second.
-    pub rate: f64,
-    /// Its second time derivative, per second squared.
-    pub acceleration: f64,
-}
-
-impl Ramp {
-    /// `value` held over the step.
-    pub fn held(value: f64) -> Self {
-        Self {
-            value,
-            ..Self::default()
-        }
-    }
-
-    /// The same input seen from `t_s` into the step.
-    pub fn at(&self, t_s: f64) -> Self {
-        Self {
-            value: self.value + self.rate * t_s + 0.5 * self.acceleration * t_s * t_s,
-            rate: self.rate + self.acceleration * t_s,
-            acceleration: self.acceleration,
-        }
-    }
 }
 
 /// The inputs over one step; each drive reads those of its coupling.
@@ -98,4 +70,50 @@ pub struct Coupling {
     pub road_velocity_input: bool,
     /// An external body moves the strut's top mount (`body.source` 2).
     pub external_body: bool,
+}
+
+/// Where the road displacement under the tire comes from (`roadSource`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RoadSource {
+    /// 1: the input `zg`.
+    External,
+    /// 2: the internal generator.
+    Generated,
+    /// 3: the integral of the input `road.velocity`.
+    RoadVelocity,
+}
+
+impl RoadSource {
+    /// The source's `roadSource` value, also its tag in a saved state.
+    pub fn code(self) -> u8 {
+        match self {
+            RoadSource::External => 1,
+            RoadSource::Generated => 2,
+            RoadSource::RoadVelocity => 3,
+        }
+    }
+
+    /// The source of a `roadSource` value (`None` for a value the contract does not define).
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            1 => Some(RoadSource::External),
+            2 => Some(RoadSource::Generated),
+            3 => Some(RoadSource::RoadVelocity),
+            _ => None,
+        }
+    }
+
+    /// The source's name in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            RoadSource::External => "external (zg)",
+            RoadSource::Generated => "generated",
+            RoadSource::RoadVelocity => "external (road.velocity)",
+        }
+    }
+
+    /// Whether the road is the external one (`zg` or `road.velocity`).
+    pub fn is_external(self) -> bool {
+        self != RoadSource::Generated
+    }
 }

@@ -17,11 +17,12 @@
 
 pub mod outputs;
 
+use super::clock::{ClockLabels, SampledClock};
 use super::codec::{Reader, Writer};
 use super::comfort::{WkFilter, WK_STATES};
 use super::exact::TransitionCache;
 use super::parameters::{require_between, require_finite, require_positive, ParameterError};
-use super::simulation::Ramp;
+use super::ramp::Ramp;
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
 use nalgebra::{SMatrix, SVector};
 
@@ -169,31 +170,26 @@ pub fn dot(row: &Generalized, v: &Generalized) -> f64 {
 /// body cannot take is undone by restoring one copy.
 #[derive(Debug, Clone, Copy)]
 struct Motion {
-    time_s: f64,
-    /// What the sum of the steps lost to rounding (Kahan): the time stays the exact sum of the
-    /// steps, so that it meets the sample grid `start + k interval` within its tolerance over
-    /// any run (plain sums drift by 1e-7 s in a million steps of 1 ms).
-    time_compensation_s: f64,
+    /// The time, kept as the exact sum of the steps so that it meets the sample grid
+    /// `start + k interval` within its tolerance over any run, and the comfort statistics.
+    clock: SampledClock,
     /// Heave (m), pitch and roll (rad).
     position: Generalized,
     /// Their rates.
     velocity: Generalized,
     /// The seat's Wk filter states.
     w: SVector<f64, WK_STATES>,
-    statistics: Statistics,
 }
 
 impl Motion {
     /// Whether every value is finite (what a saved state can hold).
     fn is_finite(&self) -> bool {
-        let numbers = [self.time_s, self.time_compensation_s];
-        numbers
+        self.position
             .iter()
-            .chain(&self.position)
             .chain(&self.velocity)
             .chain(self.w.iter())
             .all(|v| v.is_finite())
-            && self.statistics.is_finite()
+            && self.clock.is_finite()
     }
 }
 
@@ -221,19 +217,14 @@ impl BodySimulation {
             body,
             wk: WkFilter::iso_2631(),
             motion: Motion {
-                time_s: start_s,
-                time_compensation_s: 0.0,
+                clock: SampledClock::new(plan, start_s),
                 position: [0.0; DEGREES_OF_FREEDOM],
                 velocity: [0.0; DEGREES_OF_FREEDOM],
                 w: SVector::zeros(),
-                statistics: Statistics::new(plan),
             },
             transitions: TransitionCache::default(),
         };
-        simulation.motion.statistics.skip_before(start_s);
-        if simulation.motion.statistics.next_time_s()
-            <= start_s + simulation.motion.statistics.tolerance_s()
-        {
+        if simulation.motion.clock.sample_due_now() {
             simulation.take_sample(forces_n);
         }
         simulation
@@ -252,13 +243,13 @@ impl BodySimulation {
 
     /// The time, s.
     pub fn time_s(&self) -> f64 {
-        self.motion.time_s
+        self.motion.clock.time_s()
     }
 
     /// The comfort statistics of the seat (its acceleration is the statistics' body
     /// acceleration).
     pub fn statistics(&self) -> &Statistics {
-        &self.motion.statistics
+        &self.motion.clock.statistics
     }
 
     /// One exact step of `step_s` under corner forces ramped as `forces`, with the comfort
@@ -274,26 +265,20 @@ impl BodySimulation {
         self.motion = before;
         Err(format!(
             "a step of {step_s} s from t = {} s under corner forces {:?} N would take the body's motion or comfort beyond the range of floating point; the step is refused and the state kept",
-            self.motion.time_s,
+            self.motion.clock.time_s(),
             forces.map(|f| f.value)
         ))
     }
 
     fn step_unchecked(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) {
-        let corrected_step = step_s - self.motion.time_compensation_s;
-        let end_s = self.motion.time_s + corrected_step;
-        let compensation = (end_s - self.motion.time_s) - corrected_step;
-        let tolerance = self
-            .motion
-            .statistics
-            .tolerance_s()
-            .max(4.0 * f64::EPSILON * end_s.abs());
+        let step = self.motion.clock.begin(step_s);
+        let (end_s, tolerance) = (step.end_s, step.tolerance_s);
         let mut forces = *forces;
         // What is left of the step, kept as a length (not as end - now, which rounds): a step
         // with no sample inside advances by exactly `step_s`, whose exponential is cached.
         let mut remaining_s = step_s;
         loop {
-            let sample_s = self.motion.statistics.next_time_s();
+            let sample_s = self.motion.clock.next_sample_s();
             if sample_s > end_s + tolerance {
                 break;
             }
@@ -302,17 +287,18 @@ impl BodySimulation {
             let piece = if sample_s >= end_s - tolerance {
                 remaining_s
             } else {
-                (sample_s - self.motion.time_s).clamp(0.0, remaining_s)
+                (sample_s - self.motion.clock.time_s()).clamp(0.0, remaining_s)
             };
             self.advance(piece, &forces);
             forces = forces.map(|f| f.at(piece));
             remaining_s -= piece;
-            self.motion.time_s = if remaining_s == 0.0 { end_s } else { sample_s };
+            self.motion
+                .clock
+                .set_time(if remaining_s == 0.0 { end_s } else { sample_s });
             self.take_sample(&forces.map(|f| f.value));
         }
         self.advance(remaining_s, &forces);
-        self.motion.time_s = end_s;
-        self.motion.time_compensation_s = compensation;
+        self.motion.clock.finish(&step);
     }
 
     /// The generalized accelerations of the forces' value, rate and acceleration.
@@ -360,7 +346,10 @@ impl BodySimulation {
             tire_dynamic_load: 0.0,
             weighted_acceleration: self.wk.output(self.motion.w.as_slice()),
         };
-        self.motion.statistics.take(sample, &mut Events::default());
+        self.motion
+            .clock
+            .statistics
+            .take(sample, &mut Events::default());
     }
 
     /// The outputs' view now, under forces `forces_n`.
@@ -395,43 +384,31 @@ impl BodySimulation {
 
     /// Writes the state (the parameters follow from the settings).
     pub fn encode(&self, w: &mut Writer) {
-        w.f64s(&[self.motion.time_s, self.motion.time_compensation_s]);
+        self.motion.clock.encode(w);
         w.f64s(&self.motion.position);
         w.f64s(&self.motion.velocity);
         w.f64s(self.motion.w.as_slice());
-        self.motion.statistics.encode(w);
     }
 
-    /// Reads what [`Self::encode`] wrote into a simulation built from the same settings.
+    /// Reads what [`Self::encode`] wrote into a simulation built from the same settings (it
+    /// changes only if every field reads back).
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
-        let time = r.finite("the body's time")?;
-        let compensation = r.finite("the body's time compensation")?;
-        r.finite_into(&mut self.motion.position, "the body's position")?;
-        r.finite_into(&mut self.motion.velocity, "the body's velocity")?;
-        r.finite_into(self.motion.w.as_mut_slice(), "a comfort filter state")?;
-        let statistics = Statistics::decode(self.motion.statistics.plan, r)?;
-        // The next sample is the first one not yet taken: not before now, and (once sampling
-        // has begun) at most one interval ahead. Otherwise the next step would take samples
-        // that were never due, or billions of them.
-        let next_s = statistics.next_time_s();
-        let interval = statistics.plan.interval_s;
-        let slack = statistics
-            .tolerance_s()
-            .max(4.0 * f64::EPSILON * time.abs())
-            + 1e-9 * interval;
-        let behind = next_s < time - slack;
-        let ahead = statistics.next_index() > 0 && next_s - interval > time + slack;
-        if behind || ahead || compensation.abs() > 1e-6 * (time.abs() + 1.0) {
-            return Err(format!(
-                "the state's time {time} s (compensation {compensation} s) does not fit its next comfort sample at {next_s} s (corrupt)"
-            ));
-        }
-        self.motion.time_s = time;
-        self.motion.time_compensation_s = compensation;
-        self.motion.statistics = statistics;
+        let mut motion = self.motion;
+        motion.clock = SampledClock::decode(motion.clock.statistics.plan, r, &CLOCK_LABELS)?;
+        r.finite_into(&mut motion.position, "the body's position")?;
+        r.finite_into(&mut motion.velocity, "the body's velocity")?;
+        r.finite_into(motion.w.as_mut_slice(), "a comfort filter state")?;
+        self.motion = motion;
         Ok(())
     }
 }
+
+/// What the body's saved clock calls its values.
+const CLOCK_LABELS: ClockLabels = ClockLabels {
+    time: "the body's time",
+    compensation: "the body's time compensation",
+    sample: "comfort sample",
+};
 
 /// A view of the directional derivative: the accelerations of corner forces `seed_n` alone.
 pub fn seed_view<'a>(
