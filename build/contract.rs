@@ -449,7 +449,37 @@ fn check_variable(v: &ScalarVariable) -> Result<(), String> {
     }
     check_quantity(v)?;
     check_field(v)?;
-    check_start(v)
+    check_start(v)?;
+    check_input_range(v)
+}
+
+/// A Real input declares its physical range, `min` and `max`, finite and holding its start:
+/// the one rule an input's values are checked by (and what keeps a run inside floating point).
+fn check_input_range(v: &ScalarVariable) -> Result<(), String> {
+    if v.causality != "input" || v.value_type != "Real" {
+        return Ok(());
+    }
+    let bound = |value: &Option<String>, which: &str| -> Result<f64, String> {
+        let text = value.as_deref().ok_or_else(|| {
+            format!(
+                "{}: an input must declare its {which} (its physical range)",
+                v.name
+            )
+        })?;
+        text.parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| format!("{}: {which} = {text} is not a finite number", v.name))
+    };
+    let (min, max) = (bound(&v.min, "min")?, bound(&v.max, "max")?);
+    let start = v.start.as_deref().and_then(|s| s.parse::<f64>().ok());
+    if min >= max || start.is_some_and(|start| !(min..=max).contains(&start)) {
+        return Err(format!(
+            "{}: the range min = {min} to max = {max} must be non-empty and hold the start value",
+            v.name
+        ));
+    }
+    Ok(())
 }
 
 /// A parameter or input says where it is kept (a Rust field path); nothing else does.

@@ -85,15 +85,15 @@
     <ScalarVariable name="bump.length" valueReference="18" causality="parameter" variability="fixed" field="bump.length_m" description="Length of the bump along the road">
       <Real unit="m" start="10" min="0"/></ScalarVariable>
     <ScalarVariable name="zg" valueReference="30" causality="input" variability="continuous" field="zg_m" description="Road displacement under the tire, used when roadSource = 1, held over each step">
-      <Real unit="m" start="0"/></ScalarVariable>
+      <Real unit="m" start="0" min="-10000" max="10000"/></ScalarVariable>
     <ScalarVariable name="body.source" valueReference="23" causality="parameter" variability="fixed" field="body_source" description="Body: 1 the quarter car's own sprung mass m2, 2 an external body FMU at the strut's top mount (input strut.topVelocity; bodyAcceleration, comfort.*, stats.bodyAcceleration.* and analytic.* then read 0)">
       <Integer start="1" min="1" max="2"/></ScalarVariable>
     <ScalarVariable name="road.velocity" valueReference="32" causality="input" variability="continuous" field="road_velocity_m_per_s" description="Vertical velocity of the ground under the tire, used when roadSource = 3 (integrated inside: roadDisplacement shows it); held, or ramped with its derivatives">
-      <Real unit="m/s" start="0"/></ScalarVariable>
+      <Real unit="m/s" start="0" min="-1000" max="1000"/></ScalarVariable>
     <ScalarVariable name="strut.topVelocity" valueReference="33" causality="input" variability="continuous" field="top_velocity_m_per_s" description="Vertical velocity of the strut's top mount (the body at this corner), used when body.source = 2 (its displacement is integrated inside); held, or ramped with its derivatives">
-      <Real unit="m/s" start="0"/></ScalarVariable>
+      <Real unit="m/s" start="0" min="-1000" max="1000"/></ScalarVariable>
     <ScalarVariable name="actuator.force" valueReference="34" causality="input" variability="continuous" field="actuator_force_n" description="Force of an active suspension actuator between body and wheel, positive pushing them apart; held, or ramped with its derivatives">
-      <Real unit="N" start="0"/></ScalarVariable>
+      <Real unit="N" start="0" min="-1e12" max="1e12"/></ScalarVariable>
     <ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" field="speed_m_per_s" description="Vehicle speed, 0 to 1000 m/s, held over each step">
       <Real unit="m/s" start="20" min="0" max="1000"/></ScalarVariable>
     <ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="actuator.force" dependsOnKind="fixed" initiallyDependsOn="m2 body.source actuator.force" description="Body (sprung mass) vertical acceleration z2'' (0 when body.source = 2)">

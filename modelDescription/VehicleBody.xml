@@ -77,13 +77,13 @@
     <ScalarVariable name="sprungMass.rear" valueReference="13" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="mass cg.toFrontAxle wheelbase" description="Each rear corner's share of the mass, mass a / (2 L): the m2 of a rear QuarterCar corner">
       <Real unit="kg"/></ScalarVariable>
     <ScalarVariable name="frontLeft.force" valueReference="20" causality="input" variability="continuous" field="front_left_force_n" description="Upward dynamic force of the front left strut on the body (a QuarterCar corner's strut.force, gravity and the static load excluded); held, or ramped with its derivatives">
-      <Real unit="N" start="0"/></ScalarVariable>
+      <Real unit="N" start="0" min="-1e12" max="1e12"/></ScalarVariable>
     <ScalarVariable name="frontRight.force" valueReference="21" causality="input" variability="continuous" field="front_right_force_n" description="Upward dynamic force of the front right strut on the body (a QuarterCar corner's strut.force, gravity and the static load excluded); held, or ramped with its derivatives">
-      <Real unit="N" start="0"/></ScalarVariable>
+      <Real unit="N" start="0" min="-1e12" max="1e12"/></ScalarVariable>
     <ScalarVariable name="rearLeft.force" valueReference="22" causality="input" variability="continuous" field="rear_left_force_n" description="Upward dynamic force of the rear left strut on the body (a QuarterCar corner's strut.force, gravity and the static load excluded); held, or ramped with its derivatives">
-      <Real unit="N" start="0"/></ScalarVariable>
+      <Real unit="N" start="0" min="-1e12" max="1e12"/></ScalarVariable>
     <ScalarVariable name="rearRight.force" valueReference="23" causality="input" variability="continuous" field="rear_right_force_n" description="Upward dynamic force of the rear right strut on the body (a QuarterCar corner's strut.force, gravity and the static load excluded); held, or ramped with its derivatives">
-      <Real unit="N" start="0"/></ScalarVariable>
+      <Real unit="N" start="0" min="-1e12" max="1e12"/></ScalarVariable>
     <ScalarVariable name="frontLeft.velocity" valueReference="30" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical velocity of the body at the front left strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">
       <Real unit="m/s"/></ScalarVariable>
     <ScalarVariable name="frontRight.velocity" valueReference="31" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical velocity of the body at the front right strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">

@@ -160,3 +160,24 @@ fn a_model_identifier_other_than_the_models_name_is_refused() {
         "{message}"
     );
 }
+
+/// Every Real input declares its physical range: the one rule its values are checked by.
+#[test]
+fn an_input_without_its_range_is_refused() {
+    let message = refusal(&edited(
+        "<Real unit=\"m\" start=\"0\" min=\"-10000\" max=\"10000\"/>",
+        "<Real unit=\"m\" start=\"0\" max=\"10000\"/>",
+    ));
+    assert!(
+        message.contains("zg: an input must declare its min"),
+        "{message}"
+    );
+    let message = refusal(&edited(
+        "<Real unit=\"m\" start=\"0\" min=\"-10000\" max=\"10000\"/>",
+        "<Real unit=\"m\" start=\"0\" min=\"1\" max=\"10000\"/>",
+    ));
+    assert!(
+        message.contains("must be non-empty and hold the start"),
+        "{message}"
+    );
+}

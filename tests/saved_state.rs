@@ -136,8 +136,9 @@ fn a_stop_time_field_without_a_stop_time_is_refused() {
 
 #[test]
 fn a_value_that_overflows_is_refused_by_get_real_with_its_name() {
-    // A state whose values are finite but so large that a step overflows: the outputs are
-    // refused, never reported as infinite or NaN.
+    // A state whose values are finite but so large that its outputs overflow (the body at
+    // f64::MAX above a wheel at -f64::MAX): the outputs are refused, never reported as
+    // infinite or NaN (the step from it is refused too, the state kept).
     let fmu = Fmu::new();
     assert_eq!(fmu.set_integer(vr::ROAD_SOURCE, 1), OK);
     fmu.initialize(None);
@@ -148,7 +149,8 @@ fn a_value_that_overflows_is_refused_by_get_real_with_its_name() {
     let states = 7 + 8;
     for k in 0..states {
         let at = end - 8 * (states - k);
-        bytes[at..at + 8].copy_from_slice(&f64::MAX.to_le_bytes());
+        let value = if k == 3 { -f64::MAX } else { f64::MAX };
+        bytes[at..at + 8].copy_from_slice(&value.to_le_bytes());
     }
     let (status, mut state) = deserialize(&fmu, &with_crc(bytes));
     assert_eq!(status, OK, "{}", fmu.last_error());
@@ -234,4 +236,100 @@ fn a_state_saved_in_initialization_with_values_not_yet_checked_together_restores
     assert_eq!((a.fmi2FreeFMUstate)(fmu.component, &mut state), OK);
     let (status, _) = fmu.real(vr::Z1);
     fmu.assert_refused(status, &["road.dx", "initial outputs cannot be computed"]);
+}
+
+#[test]
+fn extreme_inputs_are_refused_by_their_ranges_and_every_state_reached_restores() {
+    // Found as zg = 1e300 accepted with roadSource = 1: the step took bodyAcceleration to
+    // -1.95e301 and a sum of squares to infinity, and the state then saved could not be
+    // restored ("a sum of squares = inf is not finite"). Each input now has its declared range.
+    let fmu = Fmu::new();
+    assert_eq!(fmu.set_integer(vr::ROAD_SOURCE, 1), OK);
+    fmu.initialize(None);
+    let a = api();
+    for (reference, name, edge) in [
+        (vr::ZG, "zg", 1e4),
+        (vr::ROAD_VELOCITY, "road.velocity", 1e3),
+        (vr::STRUT_TOP_VELOCITY, "strut.topVelocity", 1e3),
+        (vr::ACTUATOR_FORCE, "actuator.force", 1e12),
+    ] {
+        for beyond in [1.5 * edge, -1.5 * edge, 1e300] {
+            let status = fmu.set_real(reference, beyond);
+            fmu.assert_refused(
+                status,
+                &[
+                    &format!("{name} = "),
+                    &format!("must be from -{edge} to {edge}"),
+                ],
+            );
+        }
+        assert_eq!(fmu.set_real(reference, -edge), OK, "{}", fmu.last_error());
+        assert_eq!(fmu.set_real(reference, 0.0), OK);
+    }
+    // The edge of zg's range runs, and the state it reaches restores.
+    assert_eq!(fmu.set_real(vr::ZG, 1e4), OK);
+    let mut time = 0.0;
+    for _ in 0..100 {
+        // fmi2Warning once: the tire leaves a road that rose by 10 km.
+        assert!((a.fmi2DoStep)(fmu.component, time, 0.01, 1) <= 1);
+        time += 0.01;
+    }
+    assert!(fmu.get(vr::BODY_ACCELERATION).is_finite());
+    let bytes = fuzzing::saved_bytes(&fmu);
+    let (status, mut state) = deserialize(&fmu, &bytes);
+    assert_eq!(status, OK, "{}", fmu.last_error());
+    assert_eq!((a.fmi2FreeFMUstate)(fmu.component, &mut state), OK);
+    // A ramp far beyond the range would leave floating point within the step: refused, the
+    // state kept.
+    let z1 = fmu.get(vr::Z1);
+    let (order, rate) = (1, 1e300);
+    let status = (a.fmi2SetRealInputDerivatives)(fmu.component, &vr::ZG, 1, &order, &rate);
+    assert_eq!(status, OK);
+    let status = (a.fmi2DoStep)(fmu.component, time, 0.01, 1);
+    fmu.assert_refused(
+        status,
+        &["beyond the range of floating point", "the state kept"],
+    );
+    assert_eq!(fmu.get(vr::Z1).to_bits(), z1.to_bits());
+    let mut last = 0.0;
+    assert_eq!((a.fmi2GetRealStatus)(fmu.component, 2, &mut last), OK);
+    assert_eq!(last, time, "the time is kept");
+    // A step holding more samples than one step may is refused, the state kept.
+    let rate = 0.0;
+    let status = (a.fmi2SetRealInputDerivatives)(fmu.component, &vr::ZG, 1, &order, &rate);
+    assert_eq!(status, OK);
+    let status = (a.fmi2DoStep)(fmu.component, time, 1e300, 1);
+    fmu.assert_refused(
+        status,
+        &["samples of the statistics", "take it in shorter steps"],
+    );
+    assert_eq!(fmu.get(vr::Z1).to_bits(), z1.to_bits());
+    assert_eq!((a.fmi2DoStep)(fmu.component, time, 0.01, 1), OK);
+}
+
+#[test]
+fn a_step_that_would_leave_floating_point_is_refused_with_the_state_kept() {
+    // The statistics sampled once in 1e300 s: a step of 1e300 s holds one sample, and its
+    // transition overflows (the road's chain grows as t²).
+    let suspension = SuspensionParameters::PAPER;
+    let plan = SamplingPlan {
+        interval_s: 1e300,
+        ..SamplingPlan::paper(&suspension)
+    };
+    let mut sim = Simulation::external(suspension, 0.0, 0.0, 0.0, plan);
+    sim.checked_step(0.01, 20.0, Inputs::held(0.01))
+        .expect("an ordinary step");
+    let before = encoded(&sim);
+    let error = sim
+        .checked_step(1e300, 20.0, Inputs::held(0.01))
+        .expect_err("beyond floating point");
+    assert!(
+        error.contains("beyond the range of floating point"),
+        "{error}"
+    );
+    assert_eq!(encoded(&sim), before, "the state is kept");
+    let mut restored = Simulation::external(suspension, 0.0, 0.0, 0.0, plan);
+    restored
+        .decode(&mut Reader::new(&before))
+        .expect("the kept state restores");
 }

@@ -327,7 +327,7 @@ impl<M: Model> Instance<M> {
     fn get_real_checked(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
             let variable = self.variable(value_reference, ValueType::Real)?;
-            *value = match M::source(value_reference) {
+            let computed = match M::source(value_reference) {
                 Source::Simulation => {
                     let (simulation, settings) = self.current_simulation()?;
                     M::simulated_real(simulation, settings, value_reference)
@@ -339,15 +339,13 @@ impl<M: Model> Instance<M> {
                     Failure::error(format!("{} has no value here", variable.name))
                 })?,
             };
+            // Refused, never reported; the array keeps what the importer gave for it.
+            if !computed.is_finite() {
+                return Err(self.not_finite(value_reference, computed));
+            }
+            *value = computed;
         }
-        match value_references
-            .iter()
-            .zip(values.iter())
-            .find(|(_, value)| !value.is_finite())
-        {
-            Some((&value_reference, &value)) => Err(self.not_finite(value_reference, value)),
-            None => Ok(fmi2Status::fmi2OK),
-        }
+        Ok(fmi2Status::fmi2OK)
     }
 
     /// Why a value that is not finite is refused rather than reported.

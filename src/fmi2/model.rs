@@ -4,6 +4,7 @@
 
 use super::failure::Failure;
 use crate::contract::{Contract, Start, Variable};
+use crate::model::parameters::require_between;
 use crate::model::ParameterError;
 use std::fmt::Debug;
 
@@ -73,6 +74,21 @@ pub trait ModelSettings: SettingSlots + Copy + PartialEq + Debug + Default {
     }
     /// The rule of one input (a Real).
     fn check_input(input: &Variable, value: f64) -> Result<(), ParameterError>;
+}
+
+/// The one rule of an input's value: finite and within the range its contract declares
+/// (`min` to `max`, which build.rs requires of every Real input), `why` saying what the range
+/// is for.
+pub fn require_declared_range(
+    input: &Variable,
+    value: f64,
+    why: &str,
+) -> Result<(), ParameterError> {
+    let range = (
+        input.min.unwrap_or(f64::NEG_INFINITY),
+        input.max.unwrap_or(f64::INFINITY),
+    );
+    require_between(input.name, value, range, why)
 }
 
 /// `settings` with every start value of `contract` stored.

@@ -2,12 +2,14 @@
 //! body's physics in `src/model/vehicle_body/`.
 
 use super::failure::Failure;
-use super::model::{with_start_values, InputDerivatives, Model, ModelSettings, Source};
+use super::model::{
+    require_declared_range, with_start_values, InputDerivatives, Model, ModelSettings, Source,
+};
 use crate::contract::vehicle_body::{self as contract, vr, Quantity};
 use crate::contract::{Contract, Variable};
 use crate::model::codec::{Reader, Writer};
 use crate::model::comfort::WkFilter;
-use crate::model::parameters::{require_between, require_sampling};
+use crate::model::parameters::require_sampling;
 use crate::model::vehicle_body::{seed_view, BodyParameters, BodySimulation, CORNERS};
 use crate::model::{ParameterError, Ramp};
 
@@ -98,10 +100,9 @@ impl ModelSettings for Settings {
     /// inside floating point whatever the parameters (a force of 1e300 N squared to infinity
     /// in the first comfort sample).
     fn check_input(input: &Variable, value: f64) -> Result<(), ParameterError> {
-        require_between(
-            input.name,
+        require_declared_range(
+            input,
             value,
-            (-1e12, 1e12),
             "a strut's force; beyond it the body's comfort statistics would overflow",
         )
     }
@@ -174,10 +175,13 @@ impl Model for VehicleBody {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
             match contract::quantity(value_reference) {
                 Some(Quantity::State(signal)) => {
-                    *value = signal.of(&view);
-                    if !value.is_finite() {
+                    // A value that is not finite is refused, by the general path; the array
+                    // keeps what the importer gave for it.
+                    let computed = signal.of(&view);
+                    if !computed.is_finite() {
                         return false;
                     }
+                    *value = computed;
                 }
                 _ => return false,
             }

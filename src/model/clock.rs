@@ -3,7 +3,12 @@
 //! a step reaches and their codec. QuarterCar and VehicleBody keep time the same way.
 
 use super::codec::{Reader, Writer};
+use super::parameters::Shown;
 use super::statistics::{SamplingPlan, Statistics};
+
+/// The most samples one step may hold: each is read on its own, so a step holding more would
+/// run for minutes (1e8 samples is more than five days at the paper's 5 ms).
+pub const MOST_SAMPLES_PER_STEP: f64 = 1e8;
 
 /// What a clock's messages call its values (each model names its own).
 #[derive(Debug, Clone, Copy)]
@@ -88,6 +93,22 @@ impl SampledClock {
             compensation_s: (end_s - start_s) - corrected_step,
             tolerance_s: self.tolerance_at(end_s),
         }
+    }
+
+    /// Whether a step of `step_s` may be taken: it holds at most [`MOST_SAMPLES_PER_STEP`]
+    /// samples (the reason it may not, otherwise).
+    pub fn check_step(&self, step_s: f64) -> Result<(), String> {
+        let ahead_s = self.time_s + step_s - self.next_sample_s();
+        let samples = ahead_s / self.statistics.plan.interval_s;
+        if samples <= MOST_SAMPLES_PER_STEP {
+            return Ok(());
+        }
+        Err(format!(
+            "a step of {} s from t = {} s holds {samples:.3e} samples of the statistics (stats.interval = {} s), more than the {MOST_SAMPLES_PER_STEP:e} one step may hold: take it in shorter steps; the step is refused and the state kept",
+            Shown(step_s),
+            Shown(self.time_s),
+            Shown(self.statistics.plan.interval_s)
+        ))
     }
 
     /// Moves the time to a sample's inside the step (the compensation waits for its end).

@@ -14,17 +14,31 @@ pub struct ParameterError {
     pub requirement: String,
 }
 
+/// A number as messages show it: huge and tiny values in exponent form (-1e300, not three
+/// hundred digits), the others as Rust prints them.
+#[derive(Debug, Clone, Copy)]
+pub struct Shown(pub f64);
+
+impl fmt::Display for Shown {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let magnitude = self.0.abs();
+        if magnitude.is_finite() && magnitude != 0.0 && !(1e-5..1e16).contains(&magnitude) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
+
 impl fmt::Display for ParameterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = ", self.name)?;
-        // Huge and tiny values in exponent form: -1e300, not three hundred digits.
-        let magnitude = self.value.abs();
-        if magnitude.is_finite() && magnitude != 0.0 && !(1e-5..1e16).contains(&magnitude) {
-            write!(f, "{:e}", self.value)?;
-        } else {
-            write!(f, "{}", self.value)?;
-        }
-        write!(f, " refused: {}", self.requirement)
+        write!(
+            f,
+            "{} = {} refused: {}",
+            self.name,
+            Shown(self.value),
+            self.requirement
+        )
     }
 }
 
@@ -96,18 +110,6 @@ pub const MASS_RANGE_KG: (f64, f64) = (1e-3, 1e6);
 pub const STIFFNESS_RANGE_N_PER_M: (f64, f64) = (f64::MIN_POSITIVE, 1e9);
 /// Damping, N.s/m (see [`MASS_RANGE_KG`]).
 pub const DAMPING_RANGE_N_S_PER_M: (f64, f64) = (0.0, 1e7);
-/// Speeds, m/s: up to 1000 m/s (3600 km/h), which bounds the road's and the bump's rates.
-pub const SPEED_RANGE_M_PER_S: (f64, f64) = (0.0, 1e3);
-
-/// The input `speed`, m/s.
-pub fn require_speed(value: f64) -> Result<(), ParameterError> {
-    require_between(
-        "speed",
-        value,
-        SPEED_RANGE_M_PER_S,
-        "a vehicle's speed; above it the road's rates leave the range the exact stepping handles",
-    )
-}
 
 /// `value` must be finite and >= `minimum`.
 pub fn require_at_least(

@@ -147,7 +147,7 @@ pub struct SamplingPlan {
 
 impl SamplingPlan {
     /// The paper's sampling (every 0.005 s from 0) with our 0.08 m travel limit.
-    pub fn paper(suspension: &super::SuspensionParameters) -> Self {
+    pub fn paper(suspension: &super::parameters::SuspensionParameters) -> Self {
         Self {
             start_s: 0.0,
             interval_s: 0.005,

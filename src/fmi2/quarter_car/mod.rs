@@ -90,7 +90,7 @@ impl Model for QuarterCar {
         derivatives: &InputDerivatives,
     ) -> Result<Events, String> {
         let input = step_inputs(settings, derivatives);
-        Ok(simulation.step(step_s, settings.speed_m_per_s, input))
+        simulation.checked_step(step_s, settings.speed_m_per_s, input)
     }
 
     fn warnings(events: Events, settings: &Settings) -> Vec<String> {
@@ -129,11 +129,13 @@ impl Model for QuarterCar {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
             match contract::quantity(value_reference) {
                 Some(Quantity::State(signal)) => {
-                    *value = signal.of(&view);
-                    // A value that is not finite is refused, by the general path.
-                    if !value.is_finite() {
+                    // A value that is not finite is refused, by the general path; the array
+                    // keeps what the importer gave for it.
+                    let computed = signal.of(&view);
+                    if !computed.is_finite() {
                         return false;
                     }
+                    *value = computed;
                 }
                 _ => return false,
             }

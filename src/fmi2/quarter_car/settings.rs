@@ -3,10 +3,8 @@
 
 use crate::contract::quarter_car::{vr, CONTRACT, VARIABLES};
 use crate::contract::{Causality, Variable};
-use crate::fmi2::model::{with_start_values, ModelSettings};
-use crate::model::parameters::{
-    require_finite, require_non_negative, require_sampling, require_speed,
-};
+use crate::fmi2::model::{require_declared_range, with_start_values, ModelSettings};
+use crate::model::parameters::{require_non_negative, require_sampling};
 use crate::model::SamplingPlan;
 use crate::model::{
     BumpParameters, Coupling, Inputs, ParameterError, Ramp, RoadClass, RoadParameters, RoadSource,
@@ -126,13 +124,21 @@ impl ModelSettings for Settings {
         Ok(())
     }
 
-    /// The rules of an input (a Real): `speed` from 0 to 1000 m/s, every other one finite.
+    /// The rule of an input (a Real): its declared range, far beyond any vehicle's, inside
+    /// which the exact stepping and the squares of the statistics stay well inside floating
+    /// point.
     fn check_input(input: &Variable, value: f64) -> Result<(), ParameterError> {
-        if input.value_reference == vr::SPEED {
-            require_speed(value)
-        } else {
-            require_finite(input.name, value)
-        }
+        let why = match input.value_reference {
+            vr::SPEED => {
+                "a vehicle's speed; above it the road's rates leave the range the exact stepping handles"
+            }
+            vr::ZG => "a road's height anywhere on Earth, with room to spare",
+            vr::ACTUATOR_FORCE => {
+                "an actuator's force; beyond it the comfort statistics would overflow"
+            }
+            _ => "a vertical velocity beyond any vehicle's; beyond it the statistics would overflow",
+        };
+        require_declared_range(input, value, why)
     }
 }
 

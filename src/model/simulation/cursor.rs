@@ -41,6 +41,17 @@ pub(super) struct CellWalk {
 /// The bump's states `(hb, bc, bs)` after an edge: entering at phase 0, or leaving.
 pub(super) type BumpStates = (f64, f64, f64);
 
+/// Where the cursor is, to go back there ([`RoadCursor::mark`], [`RoadCursor::return_to`]).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct CursorMark {
+    cell: i64,
+    z_start_m: f64,
+    xi: f64,
+    shadow_m: f64,
+    s_m: f64,
+    zone: BumpZone,
+}
+
 /// The wheel's place on the generated road.
 #[derive(Debug, Clone)]
 pub(super) struct RoadCursor {
@@ -218,6 +229,32 @@ impl RoadCursor {
             }
             BumpZone::After => None,
         }
+    }
+
+    /// Where the cursor is now.
+    #[inline]
+    pub(super) fn mark(&self) -> CursorMark {
+        CursorMark {
+            cell: self.walker.cell,
+            z_start_m: self.walker.z_start_m,
+            xi: self.walker.xi,
+            shadow_m: self.walker.shadow_m(),
+            s_m: self.s_m,
+            zone: self.zone,
+        }
+    }
+
+    /// Back to `mark` (the noise stream seeks to its cell).
+    pub(super) fn return_to(&mut self, mark: &CursorMark) {
+        self.walker = RoadWalker::restore(
+            &self.profile,
+            mark.cell,
+            mark.z_start_m,
+            mark.xi,
+            mark.shadow_m,
+        );
+        self.s_m = mark.s_m;
+        self.zone = mark.zone;
     }
 
     /// Writes the cursor.

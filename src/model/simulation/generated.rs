@@ -10,7 +10,7 @@ use super::super::outputs::View;
 use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::cursor::{RoadCursor, StepShape};
-use super::drive::RoadDrive;
+use super::drive::{RoadDrive, UndoPoint};
 use super::layout::{
     generated_road, set_ports, view_in, with_ports, BUMP_COS, BUMP_HALF_HEIGHT, BUMP_SIN,
     GENERATED_ACTUATOR, GENERATED_TOP_ACCELERATION, NOISE_INPUT, PLAIN_GENERATED_STATES,
@@ -500,6 +500,19 @@ where
         let first = m * y;
         let second = m * first;
         (self.view_of(wk, &first), self.view_of(wk, &second))
+    }
+
+    fn undo_point(&self) -> UndoPoint {
+        let road = (self.cursor.mark(), self.live.last_speed_bits());
+        UndoPoint::new(self.y.as_slice(), Some(road))
+    }
+
+    fn undo(&mut self, point: &UndoPoint) {
+        self.y.as_mut_slice().copy_from_slice(point.state(N));
+        if let Some((mark, speed_bits)) = point.road() {
+            self.cursor.return_to(mark);
+            self.live.set_last_speed_bits(*speed_bits);
+        }
     }
 
     fn encode(&self, w: &mut Writer) {

@@ -11,6 +11,7 @@ mod external;
 mod generated;
 mod layout;
 mod live_speed;
+mod observe;
 mod plant;
 mod tables;
 mod values;
@@ -18,15 +19,16 @@ mod values;
 use super::clock::{ClockLabels, ClockStep, SampledClock};
 use super::codec::{Reader, Writer};
 use super::comfort::WkFilter;
-use super::outputs::{self, View};
-use super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
-use super::statistics::{Events, Sample, SamplingPlan, Statistics};
+use super::outputs::View;
+use super::parameters::{BumpParameters, RoadParameters, Shown, SuspensionParameters};
+use super::statistics::{Events, SamplingPlan, Statistics};
 use super::suspension::BODY_VELOCITY;
 use dispatch::{with_drive, Drive};
 use drive::RoadDrive;
 use external::{PlainExternal, PortedExternal};
 use generated::{PlainGenerated, PortedGenerated};
 use layout::{view_in, with_ports};
+use observe::{observe, rebind, sample_of, take_samples_within};
 pub use values::{Coupling, Inputs, Outputs, Ramp, RoadSource};
 
 /// The most (noise jump, sample) pairs one piece of a step superposes; see
@@ -217,6 +219,38 @@ impl Simulation {
             events.first_limit_hit_s = events.first_limit_hit_s.or(piece.first_limit_hit_s);
         }
         events
+    }
+
+    /// [`Self::step`], refused (with the state kept) where it would take the state or the
+    /// statistics beyond the range of floating point, or hold more samples than one step may
+    /// ([`super::clock::MOST_SAMPLES_PER_STEP`]): every state a run reaches is one a saved
+    /// state can hold, and no step runs for minutes. The inputs' declared ranges keep ordinary
+    /// steps far inside; what is left is a step of absurd length.
+    pub fn checked_step(
+        &mut self,
+        step_s: f64,
+        speed_m_per_s: f64,
+        input: Inputs,
+    ) -> Result<Events, String> {
+        self.clock.check_step(step_s)?;
+        if needs_ports(&input) && !self.drive.is_ported() {
+            self.drive = self.drive.ported();
+        }
+        let (distance_m, clock) = (self.distance_m, self.clock);
+        let point = with_drive!(&self.drive, d => d.undo_point());
+        let events = self.step(step_s, speed_m_per_s, input);
+        let state_finite = with_drive!(&self.drive, d => d.state().iter().all(|v| v.is_finite()));
+        if state_finite && self.distance_m.is_finite() && self.clock.is_finite() {
+            return Ok(events);
+        }
+        self.distance_m = distance_m;
+        self.clock = clock;
+        with_drive!(&mut self.drive, d => d.undo(&point));
+        Err(format!(
+            "a step of {} s from t = {} s would take the quarter car's state or statistics beyond the range of floating point; the step is refused and the state kept",
+            Shown(step_s),
+            Shown(self.clock.time_s())
+        ))
     }
 
     /// How many equal pieces a step is taken in. Each sample inside a step on the generated
@@ -469,68 +503,9 @@ impl Simulation {
     }
 }
 
-/// A view borrowed from a temporary drive, borrowing the simulation's parameters instead (the
-/// same values).
-fn rebind<'a>(view: View<'_>, suspension: &'a SuspensionParameters, wk: &'a WkFilter) -> View<'a> {
-    View {
-        suspension,
-        wk,
-        x: view.x,
-        w: view.w,
-        road_m: view.road_m,
-        road_position_m: view.road_position_m,
-        actuator_n: view.actuator_n,
-        body_outputs: view.body_outputs,
-    }
-}
-
 /// Whether the inputs need the ports' chains: an actuator force (an external body or the road
 /// velocity is known from the start, and their drives are ported from it).
 #[inline]
 fn needs_ports(inputs: &Inputs) -> bool {
     inputs.actuator_force_n != Ramp::default()
-}
-
-/// The linear outputs of a view, each by its function in [`super::outputs`].
-#[inline]
-fn observe(view: &View) -> Outputs {
-    Outputs {
-        body_acceleration: outputs::body_acceleration(view),
-        suspension_deflection: outputs::suspension_deflection(view),
-        tire_dynamic_load: outputs::tire_dynamic_load(view),
-        road_displacement: outputs::road_displacement(view),
-        z1: outputs::z1(view),
-        z2: outputs::z2(view),
-        v1: outputs::v1(view),
-        v2: outputs::v2(view),
-        weighted_acceleration: outputs::comfort_weighted_acceleration(view),
-        road_position: 0.0,
-    }
-}
-
-/// What the statistics take of the outputs.
-fn sample_of(o: &Outputs) -> Sample {
-    Sample {
-        body_acceleration: o.body_acceleration,
-        suspension_deflection: o.suspension_deflection,
-        tire_dynamic_load: o.tire_dynamic_load,
-        weighted_acceleration: o.weighted_acceleration,
-    }
-}
-
-/// Takes the samples due strictly inside `step` (one due within its tolerance of the end is
-/// left for the end), with `outputs_at(σ)` the outputs `σ` into it.
-fn take_samples_within(
-    statistics: &mut Statistics,
-    events: &mut Events,
-    step: &ClockStep,
-    outputs_at: impl Fn(f64) -> Outputs,
-) {
-    loop {
-        let sample_s = statistics.next_time_s();
-        if step.end_s - sample_s <= step.tolerance_s {
-            return;
-        }
-        statistics.take(sample_of(&outputs_at(sample_s - step.start_s)), events);
-    }
 }

@@ -6,7 +6,7 @@
 //! evaluated on their time derivatives it gives the output's derivative, and on the
 //! accelerations of a force seed alone its direct feedthrough of the forces.
 
-use super::{dot, BodyParameters, Generalized, CORNERS};
+use super::body::{dot, BodyParameters, Generalized, CORNERS};
 use crate::model::comfort::{WkFilter, WK_STATES};
 // VehicleBody has no analytic output: its (empty) enum is still evaluated on this type.
 use crate::model::covariance::StationaryRms;
