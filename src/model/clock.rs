@@ -111,6 +111,24 @@ impl SampledClock {
         ))
     }
 
+    /// Whether a step of `step_s` may reach a sample (and so change the statistics).
+    #[inline]
+    pub fn reaches_a_sample(&self, step_s: f64) -> bool {
+        self.next_sample_s() <= self.time_s + step_s + self.tolerance_at(self.time_s + step_s)
+    }
+
+    /// The time and its compensation, to go back to ([`Self::rewind`]).
+    #[inline]
+    pub fn time_mark(&self) -> (f64, f64) {
+        (self.time_s, self.compensation_s)
+    }
+
+    /// Back to a [`Self::time_mark`].
+    pub fn rewind(&mut self, (time_s, compensation_s): (f64, f64)) {
+        self.time_s = time_s;
+        self.compensation_s = compensation_s;
+    }
+
     /// Moves the time to a sample's inside the step (the compensation waits for its end).
     #[inline]
     pub fn set_time(&mut self, time_s: f64) {

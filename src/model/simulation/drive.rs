@@ -8,40 +8,7 @@ use super::super::comfort::WkFilter;
 use super::super::outputs::View;
 use super::super::parameters::SuspensionParameters;
 use super::super::suspension::Ports;
-use super::cursor::CursorMark;
-use super::layout::PORTED_GENERATED_STATES;
 use super::values::Inputs;
-
-/// The most states a drive's layout has.
-pub(super) const MOST_STATES: usize = PORTED_GENERATED_STATES;
-
-/// What a step changes of a drive, copied before a step that may have to be undone: its state
-/// and, on the generated road, where the wheel is.
-#[derive(Debug, Clone, Copy)]
-pub(super) struct UndoPoint {
-    y: [f64; MOST_STATES],
-    road: Option<(CursorMark, u64)>,
-}
-
-impl UndoPoint {
-    /// The point of a drive with state `y` and road mark `road`.
-    #[inline]
-    pub(super) fn new(y: &[f64], road: Option<(CursorMark, u64)>) -> Self {
-        let mut copy = [0.0; MOST_STATES];
-        copy[..y.len()].copy_from_slice(y);
-        Self { y: copy, road }
-    }
-
-    /// The state, for a layout of `n` states.
-    pub(super) fn state(&self, n: usize) -> &[f64] {
-        &self.y[..n]
-    }
-
-    /// The road's mark and the last step's speed bits (generated road).
-    pub(super) fn road(&self) -> Option<&(CursorMark, u64)> {
-        self.road.as_ref()
-    }
-}
 
 /// A road drive: the suspension coupled with one source of the road displacement `zg`, as one
 /// augmented linear system `y' = M y` whose first four states are the suspension's.
@@ -128,16 +95,11 @@ pub(super) trait RoadDrive {
         inputs: &Inputs,
     ) -> (View<'a>, View<'a>);
 
-    /// What a step would change, to undo it.
-    fn undo_point(&self) -> UndoPoint {
-        UndoPoint::new(self.state(), None)
-    }
+    /// Keeps what a step changes (the state, the wheel's place), for [`Self::undo`].
+    fn remember(&mut self);
 
-    /// Back to `point` (taken of this drive, in this layout).
-    fn undo(&mut self, point: &UndoPoint) {
-        let n = self.state().len();
-        self.state_mut().copy_from_slice(point.state(n));
-    }
+    /// Back to what [`Self::remember`] kept (in this layout).
+    fn undo(&mut self);
 
     /// Writes the drive's dynamic state.
     fn encode(&self, w: &mut Writer);

@@ -44,6 +44,8 @@ pub(super) struct ExternalDrive<const N: usize, const WK: usize> {
     cache: TransitionCache<N>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last step length keyed.
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
+    /// The state [`RoadDrive::remember`] kept.
+    before: SVector<f64, N>,
 }
 
 impl PlainExternal {
@@ -86,6 +88,7 @@ where
             y,
             cache: TransitionCache::default(),
             sample_table: None,
+            before: SVector::zeros(),
         }
     }
 
@@ -266,6 +269,14 @@ where
         let first = m * y;
         let second = m * first;
         (self.view_of(wk, &first), self.view_of(wk, &second))
+    }
+
+    fn remember(&mut self) {
+        self.before = self.y;
+    }
+
+    fn undo(&mut self) {
+        self.y = self.before;
     }
 
     fn encode(&self, w: &mut Writer) {

@@ -9,8 +9,8 @@ use super::super::exact::{JumpResponse, TransitionCache, TransitionTable};
 use super::super::outputs::View;
 use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
-use super::cursor::{RoadCursor, StepShape};
-use super::drive::{RoadDrive, UndoPoint};
+use super::cursor::{CursorMark, RoadCursor, StepShape};
+use super::drive::RoadDrive;
 use super::layout::{
     generated_road, set_ports, view_in, with_ports, BUMP_COS, BUMP_HALF_HEIGHT, BUMP_SIN,
     GENERATED_ACTUATOR, GENERATED_TOP_ACCELERATION, NOISE_INPUT, PLAIN_GENERATED_STATES,
@@ -47,6 +47,8 @@ pub(super) struct GeneratedDrive<const N: usize, const WK: usize> {
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     live: LiveSpeed<N>,
+    /// What [`RoadDrive::remember`] kept: the state, the wheel's place, the last speed.
+    before: (SVector<f64, N>, CursorMark, u64),
 }
 
 /// How a step with samples inside it will be read.
@@ -140,10 +142,12 @@ where
         cursor: RoadCursor,
         ports: Option<Ports>,
     ) -> Self {
+        let before = (SVector::zeros(), cursor.mark(), 0);
         Self {
             suspension,
             cursor,
             ports,
+            before,
             y: SVector::zeros(),
             cache: TransitionCache::default(),
             noise_response: None,
@@ -502,17 +506,15 @@ where
         (self.view_of(wk, &first), self.view_of(wk, &second))
     }
 
-    fn undo_point(&self) -> UndoPoint {
-        let road = (self.cursor.mark(), self.live.last_speed_bits());
-        UndoPoint::new(self.y.as_slice(), Some(road))
+    fn remember(&mut self) {
+        self.before = (self.y, self.cursor.mark(), self.live.last_speed_bits());
     }
 
-    fn undo(&mut self, point: &UndoPoint) {
-        self.y.as_mut_slice().copy_from_slice(point.state(N));
-        if let Some((mark, speed_bits)) = point.road() {
-            self.cursor.return_to(mark);
-            self.live.set_last_speed_bits(*speed_bits);
-        }
+    fn undo(&mut self) {
+        let (y, mark, speed_bits) = self.before;
+        self.y = y;
+        self.cursor.return_to(&mark);
+        self.live.set_last_speed_bits(speed_bits);
     }
 
     fn encode(&self, w: &mut Writer) {

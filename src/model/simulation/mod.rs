@@ -236,16 +236,28 @@ impl Simulation {
         if needs_ports(&input) && !self.drive.is_ported() {
             self.drive = self.drive.ported();
         }
-        let (distance_m, clock) = (self.distance_m, self.clock);
-        let point = with_drive!(&self.drive, d => d.undo_point());
+        // What the step may change, copied (the statistics only if it reaches a sample).
+        let (distance_m, time_mark) = (self.distance_m, self.clock.time_mark());
+        let statistics = self
+            .clock
+            .reaches_a_sample(step_s)
+            .then_some(self.clock.statistics);
+        with_drive!(&mut self.drive, d => d.remember());
         let events = self.step(step_s, speed_m_per_s, input);
-        let state_finite = with_drive!(&self.drive, d => d.state().iter().all(|v| v.is_finite()));
-        if state_finite && self.distance_m.is_finite() && self.clock.is_finite() {
+        // v * 0 is 0 for a finite v and NaN otherwise: one pass without branches.
+        let state_finite = with_drive!(&self.drive, d => {
+            d.state().iter().fold(0.0, |sum, v| sum + v * 0.0) == 0.0
+        });
+        let statistics_finite = statistics.is_none() || self.clock.statistics.is_finite();
+        if state_finite && statistics_finite && self.distance_m.is_finite() {
             return Ok(events);
         }
         self.distance_m = distance_m;
-        self.clock = clock;
-        with_drive!(&mut self.drive, d => d.undo(&point));
+        self.clock.rewind(time_mark);
+        if let Some(statistics) = statistics {
+            self.clock.statistics = statistics;
+        }
+        with_drive!(&mut self.drive, d => d.undo());
         Err(format!(
             "a step of {} s from t = {} s would take the quarter car's state or statistics beyond the range of floating point; the step is refused and the state kept",
             Shown(step_s),
