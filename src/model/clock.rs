@@ -97,12 +97,20 @@ impl SampledClock {
 
     /// Whether a step of `step_s` may be taken: it holds at most [`MOST_SAMPLES_PER_STEP`]
     /// samples (the reason it may not, otherwise).
+    #[inline]
     pub fn check_step(&self, step_s: f64) -> Result<(), String> {
         let ahead_s = self.time_s + step_s - self.next_sample_s();
-        let samples = ahead_s / self.statistics.plan.interval_s;
-        if samples <= MOST_SAMPLES_PER_STEP {
+        if ahead_s <= MOST_SAMPLES_PER_STEP * self.statistics.plan.interval_s {
             return Ok(());
         }
+        self.refuse_step(step_s, ahead_s)
+    }
+
+    /// Why a step holding `ahead_s / interval` samples is refused (out of line).
+    #[cold]
+    #[inline(never)]
+    fn refuse_step(&self, step_s: f64, ahead_s: f64) -> Result<(), String> {
+        let samples = ahead_s / self.statistics.plan.interval_s;
         Err(format!(
             "a step of {} s from t = {} s holds {samples:.3e} samples of the statistics (stats.interval = {} s), more than the {MOST_SAMPLES_PER_STEP:e} one step may hold: take it in shorter steps; the step is refused and the state kept",
             Shown(step_s),
