@@ -1,7 +1,7 @@
 //! The physics, in pure Rust with no FFI. The quarter car (QuarterCar.fmu) is the files here:
 //! validated parameters, its state space, exact stepping by matrix exponential, and the ISO 8608
 //! road generator. The vehicle's rigid body (VehicleBody.fmu) is `vehicle_body/`; it shares the
-//! comfort filter, the statistics and the codec.
+//! comfort filter, the clock with its statistics, the input ramps and the codec.
 
 #![forbid(unsafe_code)]
 
