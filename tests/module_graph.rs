@@ -156,12 +156,7 @@ fn inline_paths(code: &str) -> Vec<Vec<String>> {
 
 /// The module a path from `current` names: its longest prefix that is a module (`None` for
 /// another crate's paths).
-fn resolve(
-    current: &Module,
-    is_directory: bool,
-    path: &[String],
-    known: &BTreeMap<Module, PathBuf>,
-) -> Option<Module> {
+fn resolve(current: &Module, path: &[String], known: &BTreeMap<Module, PathBuf>) -> Option<Module> {
     let mut absolute: Module = match path.first().map(String::as_str) {
         Some("crate") => Vec::new(),
         Some("super") | Some("self") => current.clone(),
@@ -176,8 +171,6 @@ fn resolve(
         }
         None => return None,
     };
-    // A file `x.rs`'s `self` is module x; `super` of a file is its directory's module.
-    let _ = is_directory;
     let mut rest = path;
     if path[0] == "crate" || path[0] == "self" {
         rest = &path[1..];
@@ -203,9 +196,6 @@ pub fn graph(src: &Path) -> BTreeMap<Module, BTreeSet<Module>> {
     let mut edges = BTreeMap::new();
     for (module, path) in &known {
         let code = code_of(&std::fs::read_to_string(path).expect("read a module"));
-        let is_directory = path
-            .file_name()
-            .is_some_and(|n| n == "mod.rs" || n == "lib.rs");
         let mut targets = BTreeSet::new();
         for p in use_paths(&code).into_iter().chain(inline_paths(&code)) {
             // `use super::*` is an inline module's (tests) glob of its own file.
@@ -213,7 +203,7 @@ pub fn graph(src: &Path) -> BTreeMap<Module, BTreeSet<Module>> {
             {
                 continue;
             }
-            if let Some(target) = resolve(module, is_directory, &p, &known) {
+            if let Some(target) = resolve(module, &p, &known) {
                 if &target != module {
                     targets.insert(target);
                 }

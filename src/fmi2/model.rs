@@ -3,7 +3,7 @@
 //! physics to them in its own module (`quarter_car/`, `vehicle_body.rs`).
 
 use super::failure::Failure;
-use crate::contract::{Contract, Start, Variable};
+use crate::contract::{Causality, Contract, Start, Variable};
 use crate::model::parameters::require_between;
 use crate::model::ParameterError;
 use std::fmt::Debug;
@@ -74,6 +74,17 @@ pub trait ModelSettings: SettingSlots + Copy + PartialEq + Debug + Default {
     }
     /// The rule of one input (a Real).
     fn check_input(input: &Variable, value: f64) -> Result<(), ParameterError>;
+    /// Every input of `contract` by its rule (for `validate_values`).
+    fn check_inputs(&self, contract: &Contract) -> Result<(), ParameterError> {
+        for input in contract
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+        {
+            Self::check_input(input, self.real(input.value_reference).unwrap_or(f64::NAN))?;
+        }
+        Ok(())
+    }
 }
 
 /// The one rule of an input's value: finite and within the range its contract declares

@@ -86,13 +86,7 @@ impl ModelSettings for Settings {
     fn validate_values(&self) -> Result<(), ParameterError> {
         self.body.validate()?;
         require_sampling(self.stats_start_s, self.stats_interval_s)?;
-        for input in contract::VARIABLES
-            .iter()
-            .filter(|v| v.causality == crate::contract::Causality::Input)
-        {
-            Self::check_input(input, self.real(input.value_reference).unwrap_or(f64::NAN))?;
-        }
-        Ok(())
+        self.check_inputs(&contract::CONTRACT)
     }
 
     /// Every input is a corner force within ±1e12 N: far beyond any vehicle (a hundred million

@@ -99,7 +99,7 @@ impl SampledClock {
     /// samples (the reason it may not, otherwise).
     #[inline]
     pub fn check_step(&self, step_s: f64) -> Result<(), String> {
-        let ahead_s = self.time_s + step_s - self.next_sample_s();
+        let ahead_s = self.ahead_s(step_s);
         if ahead_s <= MOST_SAMPLES_PER_STEP * self.statistics.plan.interval_s {
             return Ok(());
         }
@@ -119,10 +119,16 @@ impl SampledClock {
         ))
     }
 
+    /// How far a step of `step_s` reaches past the next sample, s (negative: it ends before).
+    #[inline]
+    pub fn ahead_s(&self, step_s: f64) -> f64 {
+        self.time_s + step_s - self.next_sample_s()
+    }
+
     /// Whether a step of `step_s` may reach a sample (and so change the statistics).
     #[inline]
     pub fn reaches_a_sample(&self, step_s: f64) -> bool {
-        self.next_sample_s() <= self.time_s + step_s + self.tolerance_at(self.time_s + step_s)
+        self.ahead_s(step_s) >= -self.tolerance_at(self.time_s + step_s)
     }
 
     /// The time and its compensation, to go back to ([`Self::rewind`]).

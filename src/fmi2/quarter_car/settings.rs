@@ -1,8 +1,8 @@
 //! The values an importer sets (parameters and inputs), mapped from value references onto the
 //! model's parameter types, with the refusal rules of each variable.
 
-use crate::contract::quarter_car::{vr, CONTRACT, VARIABLES};
-use crate::contract::{Causality, Variable};
+use crate::contract::quarter_car::{vr, CONTRACT};
+use crate::contract::Variable;
 use crate::fmi2::model::{require_declared_range, with_start_values, ModelSettings};
 use crate::model::parameters::{require_non_negative, require_sampling};
 use crate::model::SamplingPlan;
@@ -109,10 +109,7 @@ impl ModelSettings for Settings {
         self.bump.validate()?;
         require_sampling(self.stats_start_s, self.stats_interval_s)?;
         require_non_negative("suspension.travelLimit", self.travel_limit_m)?;
-        for input in VARIABLES.iter().filter(|v| v.causality == Causality::Input) {
-            Self::check_input(input, self.real(input.value_reference).unwrap_or(f64::NAN))?;
-        }
-        Ok(())
+        self.check_inputs(&CONTRACT)
     }
 
     /// Everything, including the checks across values (done at fmi2ExitInitializationMode).
@@ -222,7 +219,8 @@ fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> Paramet
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::contract::ValueType;
+    use crate::contract::quarter_car::VARIABLES;
+    use crate::contract::{Causality, ValueType};
 
     #[test]
     fn every_parameter_and_input_has_a_slot_and_calculated_parameters_a_value() {

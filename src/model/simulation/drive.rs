@@ -21,8 +21,20 @@ pub(super) trait RoadDrive {
     /// The suspension parameters in use.
     fn suspension(&self) -> &SuspensionParameters;
 
+    /// The suspension parameters, to overwrite (only [`Self::set_suspension`] does).
+    fn suspension_mut(&mut self) -> &mut SuspensionParameters;
+
+    /// Forgets every table derived from the parameters (only [`Self::set_suspension`] and
+    /// decoding call it).
+    fn forget_tables(&mut self);
+
     /// Takes new (validated) suspension parameters, and forgets the tables of the old ones.
-    fn set_suspension(&mut self, suspension: SuspensionParameters);
+    fn set_suspension(&mut self, suspension: SuspensionParameters) {
+        if suspension != *self.suspension() {
+            *self.suspension_mut() = suspension;
+            self.forget_tables();
+        }
+    }
 
     /// The augmented state.
     fn state(&self) -> &[f64];

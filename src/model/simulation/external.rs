@@ -170,12 +170,13 @@ where
         &self.suspension
     }
 
-    fn set_suspension(&mut self, suspension: SuspensionParameters) {
-        if suspension != self.suspension {
-            self.suspension = suspension;
-            self.cache.clear();
-            self.sample_table = None;
-        }
+    fn suspension_mut(&mut self) -> &mut SuspensionParameters {
+        &mut self.suspension
+    }
+
+    fn forget_tables(&mut self) {
+        self.cache.clear();
+        self.sample_table = None;
     }
 
     fn state(&self) -> &[f64] {

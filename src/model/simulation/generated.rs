@@ -347,14 +347,6 @@ where
         }
         y
     }
-
-    /// Forgets every table derived from the parameters.
-    fn forget_tables(&mut self) {
-        self.live.forget_plant();
-        self.cache.clear();
-        self.noise_response = None;
-        self.sample_table = None;
-    }
 }
 
 impl<const N: usize, const WK: usize> RoadDrive for GeneratedDrive<N, WK>
@@ -369,11 +361,15 @@ where
         &self.suspension
     }
 
-    fn set_suspension(&mut self, suspension: SuspensionParameters) {
-        if suspension != self.suspension {
-            self.suspension = suspension;
-            self.forget_tables();
-        }
+    fn suspension_mut(&mut self) -> &mut SuspensionParameters {
+        &mut self.suspension
+    }
+
+    fn forget_tables(&mut self) {
+        self.live.forget_plant();
+        self.cache.clear();
+        self.noise_response = None;
+        self.sample_table = None;
     }
 
     fn state(&self) -> &[f64] {

@@ -72,7 +72,7 @@ impl<const N: usize> LiveSpeed<N>
 where
     Self: PlantOf,
 {
-    /// The same live speed for another layout (the plant is rebuilt for it).
+    /// The same live speed for another layout: the last speed kept, the plant rebuilt for it.
     pub(super) fn for_layout<const M: usize>(&self) -> LiveSpeed<M> {
         LiveSpeed {
             enabled: self.enabled,

@@ -203,9 +203,19 @@ impl Simulation {
     /// on the statistics grid inside the step are taken at their times; returns first lift-off
     /// or limit hits.
     pub fn step(&mut self, step_s: f64, speed_m_per_s: f64, input: Inputs) -> Events {
-        if needs_ports(&input) && !self.drive.is_ported() {
+        self.port_for(&input);
+        self.step_ported(step_s, speed_m_per_s, input)
+    }
+
+    /// The drive in the ported layout if `input` needs the ports' chains.
+    fn port_for(&mut self, input: &Inputs) {
+        if needs_ports(input) && !self.drive.is_ported() {
             self.drive = self.drive.ported();
         }
+    }
+
+    /// [`Self::step`] after [`Self::port_for`].
+    fn step_ported(&mut self, step_s: f64, speed_m_per_s: f64, input: Inputs) -> Events {
         let pieces = self.sub_steps(step_s, speed_m_per_s);
         if pieces <= 1 {
             return self.step_whole(step_s, speed_m_per_s, input);
@@ -233,9 +243,7 @@ impl Simulation {
         input: Inputs,
     ) -> Result<Events, String> {
         self.clock.check_step(step_s)?;
-        if needs_ports(&input) && !self.drive.is_ported() {
-            self.drive = self.drive.ported();
-        }
+        self.port_for(&input);
         // What the step may change, copied (the statistics only if it reaches a sample).
         let (distance_m, time_mark) = (self.distance_m, self.clock.time_mark());
         let statistics = self
@@ -243,7 +251,7 @@ impl Simulation {
             .reaches_a_sample(step_s)
             .then_some(self.clock.statistics);
         with_drive!(&mut self.drive, d => d.remember());
-        let events = self.step(step_s, speed_m_per_s, input);
+        let events = self.step_ported(step_s, speed_m_per_s, input);
         // v * 0 is 0 for a finite v and NaN otherwise: one pass without branches.
         let state_finite = with_drive!(&self.drive, d => {
             d.state().iter().fold(0.0, |sum, v| sum + v * 0.0) == 0.0
@@ -273,7 +281,7 @@ impl Simulation {
     /// the end of a piece, as a run in steps of `stats.interval` does.
     fn sub_steps(&self, step_s: f64, speed_m_per_s: f64) -> u64 {
         // Most steps on a fine grid hold no sample: decided before any division.
-        let ahead_s = self.clock.time_s() + step_s - self.clock.next_sample_s();
+        let ahead_s = self.clock.ahead_s(step_s);
         if ahead_s <= 0.0 {
             return 1;
         }
