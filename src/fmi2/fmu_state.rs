@@ -5,9 +5,21 @@
 use super::failure::{CallResult, Failure};
 use super::instance::Instance;
 use super::model::Model;
-use super::pointers::{input_slice, live_saved_state, output_slice, output_value};
+use super::pointers::{carries_mark, input_slice, output_slice, output_value};
 use super::saved_state::SavedState;
 use super::types::*;
+
+/// The saved state of model `M` behind `state`, or `None` for NULL, a misaligned pointer, or
+/// memory that does not carry the mark of a saved state of `M`.
+///
+/// # Safety
+/// `state` must be NULL or point to readable memory of at least 8 bytes.
+pub unsafe fn live_saved_state<M: Model>(
+    state: *mut std::ffi::c_void,
+) -> Option<*mut SavedState<M>> {
+    // SAFETY: forwarded contract.
+    unsafe { carries_mark(state, M::STATE_MAGIC) }.then_some(state as *mut SavedState<M>)
+}
 
 /// Stores `saved` where `state` points: over a live saved state there, else in a new one.
 ///

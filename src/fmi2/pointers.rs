@@ -3,8 +3,6 @@
 //! pointer to a [`Failure`] with the argument's name.
 
 use super::failure::Failure;
-use super::model::Model;
-use super::saved_state::SavedState;
 
 /// More elements than this in one array argument is taken as a corrupt count.
 const MAX_ARRAY_LENGTH: usize = 1 << 24;
@@ -20,18 +18,6 @@ pub unsafe fn carries_mark(pointer: *mut std::ffi::c_void, mark: u64) -> bool {
     let first = pointer as *const u64;
     // SAFETY: non-NULL and aligned are checked first; the caller promises readable memory.
     !first.is_null() && first.is_aligned() && unsafe { *first } == mark
-}
-
-/// The saved state of model `M` behind `state`, or `None` for NULL, a misaligned pointer, or
-/// memory that does not carry the mark of a saved state of `M`.
-///
-/// # Safety
-/// `state` must be NULL or point to readable memory of at least 8 bytes.
-pub unsafe fn live_saved_state<M: Model>(
-    state: *mut std::ffi::c_void,
-) -> Option<*mut SavedState<M>> {
-    // SAFETY: forwarded contract.
-    unsafe { carries_mark(state, M::STATE_MAGIC) }.then_some(state as *mut SavedState<M>)
 }
 
 fn check_array<T>(pointer: *const T, length: usize, what: &str) -> Result<(), Failure> {
