@@ -92,6 +92,7 @@ fn check_packaged(contract: &Contract, filled: &str) {
     let reread = parse(filled).unwrap_or_else(|e| fail(&format!("the packaged file: {e}")));
     let same = reread.variables.len() == contract.variables.len()
         && reread.outputs == contract.outputs
+        && reread.derivatives == contract.derivatives
         && reread.initial_unknowns == contract.initial_unknowns;
     if !same {
         fail("the packaged file's ModelStructure differs from the one the variables declare");
@@ -118,12 +119,13 @@ fn guid_of(text: &str) -> String {
     )
 }
 
-/// `road.class` becomes `ROAD_CLASS`, `bodyAcceleration` becomes `BODY_ACCELERATION`.
+/// `road.class` becomes `ROAD_CLASS`, `bodyAcceleration` becomes `BODY_ACCELERATION`,
+/// `der(state.wk[1])` becomes `DER_STATE_WK_1`.
 fn constant_name(name: &str) -> String {
     let mut out = String::new();
     let mut previous_lower = false;
     for ch in name.chars() {
-        if ch == '.' || ch == '[' || ch == ']' || ch == ' ' {
+        if matches!(ch, '.' | '[' | ']' | ' ' | '(' | ')') {
             if !out.ends_with('_') {
                 out.push('_');
             }
@@ -304,6 +306,28 @@ pub fn quantity(value_reference: u32) -> Option<Quantity> {{
         );
     }
     let _ = writeln!(code, "        _ => return None,\n    }})\n}}\n");
+    let value_references = |indices: Vec<usize>| -> Vec<u32> {
+        indices
+            .iter()
+            .map(|&i| contract.variables[i - 1].value_reference)
+            .collect()
+    };
+    let derivative_indices: Vec<usize> = contract.derivatives.iter().map(|u| u.index).collect();
+    let state_indices: Vec<usize> = derivative_indices
+        .iter()
+        .map(|&i| contract.variables[i - 1].derivative.unwrap_or_default())
+        .collect();
+    let _ = writeln!(
+        code,
+        "/// Whether the FMU declares Model Exchange.\npub const MODEL_EXCHANGE: bool = {};
+/// The continuous states' value references, in the order of the state vector.\npub const STATES: &[u32] = &{:?};
+/// Their derivatives' value references, in the same order.\npub const DERIVATIVES: &[u32] = &{:?};
+/// `numberOfEventIndicators`.\npub const EVENT_INDICATORS: usize = {};\n",
+        contract.model_exchange.is_some(),
+        value_references(state_indices),
+        value_references(derivative_indices),
+        contract.event_indicators
+    );
     let _ = writeln!(
         code,
         "/// The contract as one value, for the FMI layer that serves every model.
@@ -313,6 +337,10 @@ pub static CONTRACT: Contract = Contract {{
     model_description_xml: MODEL_DESCRIPTION_XML,
     variables: VARIABLES,
     variable_index,
+    model_exchange: MODEL_EXCHANGE,
+    states: STATES,
+    derivatives: DERIVATIVES,
+    event_indicators: EVENT_INDICATORS,
 }};"
     );
     code

@@ -31,6 +31,8 @@ pub struct ScalarVariable {
     pub initially_depends_on: Option<String>,
     /// Where a parameter or input is kept in the FMU's `Settings` (`field`), a Rust field path.
     pub field: Option<String>,
+    /// The index of the state whose derivative this is (FMI's `derivative` of `Real`).
+    pub derivative: Option<usize>,
 }
 
 /// The attributes of `ScalarVariable` that are this project's, not FMI's: the packaged
@@ -68,9 +70,15 @@ impl Unknown {
 pub struct Contract {
     pub model_identifier: Option<String>,
     pub capabilities: BTreeMap<String, String>,
+    /// The ModelExchange element's attributes, if the FMU declares that interface.
+    pub model_exchange: Option<BTreeMap<String, String>>,
+    /// `numberOfEventIndicators`.
+    pub event_indicators: usize,
     pub log_categories: Vec<String>,
     pub variables: Vec<ScalarVariable>,
     pub outputs: Vec<Unknown>,
+    /// The state derivatives, in the order of the continuous-state vector.
+    pub derivatives: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
     pub has_default_experiment: bool,
 }
@@ -149,13 +157,21 @@ pub fn parse(text: &str) -> Result<Contract, String> {
         let name: String = AsRef::<str>::as_ref(&element.name()).to_owned();
         let attrs = attributes(&element)?;
         let parent = path.last().map(String::as_str).unwrap_or("");
+        if name == "fmiModelDescription" {
+            contract.event_indicators = match attrs.get("numberOfEventIndicators") {
+                None => 0,
+                Some(n) => n
+                    .parse::<usize>()
+                    .map_err(|e| format!("numberOfEventIndicators = {n}: {e}"))?,
+            };
+        }
         match (parent, name.as_str()) {
             ("fmiModelDescription", "CoSimulation") => {
                 contract.model_identifier = attrs.get("modelIdentifier").cloned();
                 contract.capabilities = attrs.clone();
             }
             ("fmiModelDescription", "ModelExchange") => {
-                return Err("this FMU is Co-Simulation only: remove ModelExchange".into());
+                contract.model_exchange = Some(attrs.clone());
             }
             ("fmiModelDescription", "DefaultExperiment") => contract.has_default_experiment = true,
             ("LogCategories", "Category") => contract
@@ -205,14 +221,19 @@ pub fn parse(text: &str) -> Result<Contract, String> {
                 variable.min = attrs.get("min").cloned();
                 variable.max = attrs.get("max").cloned();
                 variable.unit = attrs.get("unit").cloned();
+                variable.derivative = match attrs.get("derivative") {
+                    None => None,
+                    Some(d) => Some(
+                        d.parse::<usize>()
+                            .map_err(|e| format!("{}: derivative {d}: {e}", variable.name))?,
+                    ),
+                };
             }
             ("Outputs", "Unknown") => contract.outputs.push(parse_unknown(&attrs)?),
             ("InitialUnknowns", "Unknown") => {
                 contract.initial_unknowns.push(parse_unknown(&attrs)?)
             }
-            ("ModelStructure", "Derivatives") => {
-                return Err("Derivatives make no sense in a Co-Simulation-only FMU".into())
-            }
+            ("Derivatives", "Unknown") => contract.derivatives.push(parse_unknown(&attrs)?),
             _ => {}
         }
         if !is_empty {
@@ -223,20 +244,56 @@ pub fn parse(text: &str) -> Result<Contract, String> {
         v.depends_on.is_some() || v.initially_depends_on.is_some() || v.quantity.is_some()
     });
     if declares_by_name {
-        if !contract.outputs.is_empty() || !contract.initial_unknowns.is_empty() {
+        if !contract.outputs.is_empty()
+            || !contract.derivatives.is_empty()
+            || !contract.initial_unknowns.is_empty()
+        {
             return Err(
                 "ModelStructure is generated from the variables' dependsOn and initiallyDependsOn: leave it empty (<ModelStructure/>)"
                     .into(),
             );
         }
+        derivatives_from_names(&mut contract)?;
         structure_from_names(&mut contract)?;
     }
     Ok(contract)
 }
 
-/// The ModelStructure that the variables declare by name: Outputs are the outputs and
-/// InitialUnknowns the outputs and calculated parameters, in the order of ModelVariables, so
-/// inserting a variable cannot shift an index.
+/// A variable named `der(x)` is the derivative of the variable `x`: the contract says it by
+/// the name alone, and the packaged file gets FMI's `derivative` index from it, so inserting a
+/// variable cannot shift one.
+fn derivatives_from_names(contract: &mut Contract) -> Result<(), String> {
+    let index_of: BTreeMap<String, usize> = contract
+        .variables
+        .iter()
+        .map(|v| (v.name.clone(), v.index))
+        .collect();
+    for v in &mut contract.variables {
+        if v.derivative.is_some() {
+            return Err(format!(
+                "{}: leave derivative out; build.rs writes it from the name der(x)",
+                v.name
+            ));
+        }
+        if let Some(state) = v
+            .name
+            .strip_prefix("der(")
+            .and_then(|n| n.strip_suffix(')'))
+        {
+            let index = index_of.get(state).copied().ok_or_else(|| {
+                format!("{}: there is no variable {state} to be its state", v.name)
+            })?;
+            v.derivative = Some(index);
+        }
+    }
+    Ok(())
+}
+
+/// The ModelStructure that the variables declare by name: Outputs are the outputs,
+/// Derivatives the variables with a `derivative` (in the order of ModelVariables, which is the
+/// order of the continuous-state vector), InitialUnknowns the outputs, calculated parameters,
+/// states and derivatives, so inserting a variable cannot shift an index. Dependencies are
+/// listed in ascending index order, their kinds with them.
 fn structure_from_names(contract: &mut Contract) -> Result<(), String> {
     let index_of: BTreeMap<&str, usize> = contract
         .variables
@@ -252,49 +309,94 @@ fn structure_from_names(contract: &mut Contract) -> Result<(), String> {
             })
             .collect()
     };
+    // An unknown's dependencies by name, sorted by index with their kinds.
+    let direct = |v: &ScalarVariable| -> Result<Unknown, String> {
+        let list = v.depends_on.as_deref().ok_or_else(|| {
+            format!(
+                "{}: an output or a derivative must say dependsOn (\"\" for none)",
+                v.name
+            )
+        })?;
+        let indices = resolve(&v.name, "dependsOn", list)?;
+        let kinds: Option<Vec<&str>> = v
+            .depends_on_kind
+            .as_deref()
+            .map(|k| k.split_whitespace().collect());
+        if kinds.as_ref().is_some_and(|k| k.len() != indices.len()) {
+            return Err(format!(
+                "{}: dependsOnKind has not one entry per dependency",
+                v.name
+            ));
+        }
+        let mut pairs: Vec<(usize, Option<&str>)> = indices
+            .iter()
+            .enumerate()
+            .map(|(i, &d)| (d, kinds.as_ref().map(|k| k[i])))
+            .collect();
+        pairs.sort_by_key(|&(d, _)| d);
+        Ok(Unknown {
+            index: v.index,
+            dependencies: Some(pairs.iter().map(|&(d, _)| d).collect()),
+            dependencies_kind: kinds.map(|_| {
+                pairs
+                    .iter()
+                    .map(|&(_, k)| k.unwrap_or_default())
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            }),
+        })
+    };
+    let states: BTreeSet<usize> = contract
+        .variables
+        .iter()
+        .filter_map(|v| v.derivative)
+        .collect();
     let mut outputs = Vec::new();
+    let mut derivatives = Vec::new();
     let mut initial_unknowns = Vec::new();
     for v in &contract.variables {
         let is_output = v.causality == "output";
-        let is_initial = is_output || v.causality == "calculatedParameter";
+        let is_state = states.contains(&v.index);
+        let is_derivative = v.derivative.is_some();
         if is_output {
-            let list = v.depends_on.as_deref().ok_or_else(|| {
-                format!("{}: an output must say dependsOn (\"\" for none)", v.name)
-            })?;
-            outputs.push(Unknown {
-                index: v.index,
-                dependencies: Some(resolve(&v.name, "dependsOn", list)?),
-                dependencies_kind: v.depends_on_kind.clone(),
-            });
-        } else if v.depends_on.is_some() || v.depends_on_kind.is_some() {
-            return Err(format!("{}: only outputs have dependsOn", v.name));
+            outputs.push(direct(v)?);
         }
-        if is_initial {
-            let list = v.initially_depends_on.as_deref().ok_or_else(|| {
-                format!(
-                    "{}: an output or calculatedParameter must say initiallyDependsOn (\"\" for none)",
-                    v.name
-                )
-            })?;
+        if is_derivative {
+            derivatives.push(direct(v)?);
+        }
+        if !is_output && !is_derivative && (v.depends_on.is_some() || v.depends_on_kind.is_some()) {
+            return Err(format!(
+                "{}: only outputs and derivatives have dependsOn",
+                v.name
+            ));
+        }
+        let must_say = is_output || v.causality == "calculatedParameter";
+        if must_say || is_state || is_derivative {
+            let dependencies = match v.initially_depends_on.as_deref() {
+                Some(list) => Some(resolve(&v.name, "initiallyDependsOn", list)?),
+                // A state or derivative may leave it out: it then depends on every known.
+                None if !must_say => None,
+                None => {
+                    return Err(format!(
+                        "{}: an output or calculatedParameter must say initiallyDependsOn (\"\" for none)",
+                        v.name
+                    ))
+                }
+            };
             initial_unknowns.push(Unknown {
                 index: v.index,
-                dependencies: Some(resolve(&v.name, "initiallyDependsOn", list)?),
+                dependencies,
                 dependencies_kind: None,
             });
         } else if v.initially_depends_on.is_some() {
             return Err(format!(
-                "{}: only outputs and calculated parameters have initiallyDependsOn",
+                "{}: only outputs, calculated parameters, states and derivatives have initiallyDependsOn",
                 v.name
             ));
         }
     }
-    if let Some(u) = outputs.iter().find(|u| !u.kinds_match()) {
-        return Err(format!(
-            "{}: dependsOnKind has not one entry per dependency",
-            contract.variables[u.index - 1].name
-        ));
-    }
     contract.outputs = outputs;
+    contract.derivatives = derivatives;
     contract.initial_unknowns = initial_unknowns;
     Ok(())
 }
@@ -312,6 +414,20 @@ pub fn packaged(text: &str, contract: &Contract) -> Result<String, String> {
             out.replace_range(at..at + pattern.len() + value_end + 1, "");
         }
     }
+    for v in contract.variables.iter().filter(|v| v.derivative.is_some()) {
+        let declaration = format!("<ScalarVariable name=\"{}\"", v.name);
+        let at = out
+            .find(&declaration)
+            .ok_or_else(|| format!("{}: its declaration is not found", v.name))?;
+        let real = out[at..]
+            .find("<Real")
+            .map(|offset| at + offset + "<Real".len())
+            .ok_or_else(|| format!("{}: a derivative is a Real", v.name))?;
+        out.insert_str(
+            real,
+            &format!(" derivative=\"{}\"", v.derivative.unwrap_or_default()),
+        );
+    }
     let placeholder = "<ModelStructure/>";
     if out.matches(placeholder).count() != 1 {
         return Err(format!(
@@ -320,13 +436,11 @@ pub fn packaged(text: &str, contract: &Contract) -> Result<String, String> {
     }
     let mut structure = String::from("<ModelStructure>\n    <Outputs>\n");
     let write = |structure: &mut String, u: &Unknown| {
-        let deps = u.dependencies.as_deref().unwrap_or_default();
-        let list: Vec<String> = deps.iter().map(usize::to_string).collect();
-        structure.push_str(&format!(
-            "      <Unknown index=\"{}\" dependencies=\"{}\"",
-            u.index,
-            list.join(" ")
-        ));
+        structure.push_str(&format!("      <Unknown index=\"{}\"", u.index));
+        if let Some(deps) = &u.dependencies {
+            let list: Vec<String> = deps.iter().map(usize::to_string).collect();
+            structure.push_str(&format!(" dependencies=\"{}\"", list.join(" ")));
+        }
         if let Some(kinds) = &u.dependencies_kind {
             structure.push_str(&format!(" dependenciesKind=\"{kinds}\""));
         }
@@ -335,7 +449,15 @@ pub fn packaged(text: &str, contract: &Contract) -> Result<String, String> {
     for u in &contract.outputs {
         write(&mut structure, u);
     }
-    structure.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    structure.push_str("    </Outputs>\n");
+    if !contract.derivatives.is_empty() {
+        structure.push_str("    <Derivatives>\n");
+        for u in &contract.derivatives {
+            write(&mut structure, u);
+        }
+        structure.push_str("    </Derivatives>\n");
+    }
+    structure.push_str("    <InitialUnknowns>\n");
     for u in &contract.initial_unknowns {
         write(&mut structure, u);
     }
@@ -373,29 +495,129 @@ pub fn check(contract: &Contract, model_name: &str) -> Result<(), String> {
         }
         check_variable(v)?;
     }
+    check_states(contract)?;
     check_unknowns(contract, &contract.outputs, "Outputs")?;
+    check_unknowns(contract, &contract.derivatives, "Derivatives")?;
     check_unknowns(contract, &contract.initial_unknowns, "InitialUnknowns")?;
     check_structure_lists(contract)?;
     check_log_categories(contract)
 }
 
+/// The indices of the continuous states: the variables a derivative names.
+fn state_indices(contract: &Contract) -> BTreeSet<usize> {
+    contract
+        .variables
+        .iter()
+        .filter_map(|v| v.derivative)
+        .collect()
+}
+
+/// Model Exchange: declared exactly when there are continuous states, with the same
+/// modelIdentifier; each derivative `der(x)` names the state `x`, once, both continuous Reals
+/// computed by the FMU; event indicators only with Model Exchange.
+fn check_states(contract: &Contract) -> Result<(), String> {
+    let derivatives: Vec<&ScalarVariable> = contract
+        .variables
+        .iter()
+        .filter(|v| v.derivative.is_some())
+        .collect();
+    match (&contract.model_exchange, derivatives.is_empty()) {
+        (Some(_), true) => {
+            return Err("ModelExchange is declared but no variable is a derivative (der(x) with derivative=\"index of x\")".into())
+        }
+        (None, false) => {
+            return Err(format!(
+                "{} is a derivative, but ModelExchange is not declared",
+                derivatives[0].name
+            ))
+        }
+        (None, true) if contract.event_indicators != 0 => {
+            return Err("numberOfEventIndicators must be 0 without ModelExchange".into())
+        }
+        (None, true) => return Ok(()),
+        // check_identity holds both identifiers to the model's name: one binary.
+        (Some(_), false) => {}
+    }
+    let mut seen = BTreeSet::new();
+    for d in derivatives {
+        let index = d.derivative.unwrap_or_default();
+        let state = contract
+            .variables
+            .get(index.wrapping_sub(1))
+            .ok_or_else(|| {
+                format!(
+                    "{}: derivative = {index} is out of 1..{}",
+                    d.name,
+                    contract.variables.len()
+                )
+            })?;
+        if d.name != format!("der({})", state.name) {
+            let right = contract
+                .variables
+                .iter()
+                .find(|v| format!("der({})", v.name) == d.name)
+                .map_or("no variable of that name".to_string(), |v| {
+                    format!("{} is index {}", v.name, v.index)
+                });
+            return Err(format!(
+                "{}: derivative = {index} names {}, not the state its name says ({right})",
+                d.name, state.name
+            ));
+        }
+        if !seen.insert(index) {
+            return Err(format!("{}: a second derivative of {}", d.name, state.name));
+        }
+        for v in [d, state] {
+            let computed = matches!(v.causality.as_str(), "local" | "output")
+                && v.variability == "continuous"
+                && v.value_type == "Real"
+                && v.initial.as_deref() == Some("calculated");
+            if !computed {
+                return Err(format!(
+                    "{}: a state or derivative is a continuous Real local or output with initial=\"calculated\"",
+                    v.name
+                ));
+            }
+        }
+        if state.derivative.is_some() {
+            return Err(format!("{}: a state cannot be a derivative", state.name));
+        }
+    }
+    Ok(())
+}
+
 /// The model identifier (the model's name, so that the binary's name in the FMU is the one its
 /// importers look for) and the default experiment.
 fn check_identity(contract: &Contract, model_name: &str) -> Result<(), String> {
-    let identifier = contract.model_identifier.as_deref().unwrap_or_default();
-    if identifier.is_empty()
-        || !identifier
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_')
-    {
-        return Err(format!(
-            "CoSimulation modelIdentifier \"{identifier}\" must be a non-empty C identifier"
-        ));
-    }
-    if identifier != model_name {
-        return Err(format!(
-            "CoSimulation modelIdentifier \"{identifier}\" must be the model's name, {model_name}"
-        ));
+    let model_exchange = contract
+        .model_exchange
+        .as_ref()
+        .map(|me| me.get("modelIdentifier").cloned().unwrap_or_default());
+    let interfaces = [
+        ("CoSimulation", contract.model_identifier.clone()),
+        ("ModelExchange", model_exchange),
+    ];
+    for (interface, identifier) in interfaces {
+        let Some(identifier) = identifier.or_else(|| {
+            // Co-Simulation is always declared; Model Exchange only where the FMU has it.
+            (interface == "CoSimulation").then(String::new)
+        }) else {
+            continue;
+        };
+        if identifier.is_empty()
+            || !identifier
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_')
+        {
+            return Err(format!(
+                "{interface} modelIdentifier \"{identifier}\" must be a non-empty C identifier"
+            ));
+        }
+        if identifier != model_name {
+            return Err(format!(
+                "{interface} modelIdentifier \"{identifier}\" must be the model's name, {model_name}"
+            ));
+        }
     }
     if !contract.has_default_experiment {
         return Err("DefaultExperiment is missing".into());
@@ -579,7 +801,11 @@ fn check_unknowns(contract: &Contract, list: &[Unknown], section: &str) -> Resul
                 )
             })?;
             let known = match section {
-                "Outputs" => dv.causality == "input" || dv.causality == "independent",
+                "Outputs" | "Derivatives" => {
+                    dv.causality == "input"
+                        || dv.causality == "independent"
+                        || state_indices(contract).contains(d)
+                }
                 _ => matches!(dv.causality.as_str(), "input" | "parameter" | "independent"),
             };
             if !known {
@@ -597,6 +823,8 @@ fn check_unknowns(contract: &Contract, list: &[Unknown], section: &str) -> Resul
 /// parameters, both in ascending order.
 fn check_structure_lists(contract: &Contract) -> Result<(), String> {
     let outputs: BTreeSet<usize> = contract.outputs.iter().map(|u| u.index).collect();
+    let derivatives: BTreeSet<usize> = contract.derivatives.iter().map(|u| u.index).collect();
+    let states = state_indices(contract);
     let initial: BTreeSet<usize> = contract.initial_unknowns.iter().map(|u| u.index).collect();
     for v in &contract.variables {
         let is_output = v.causality == "output";
@@ -611,16 +839,28 @@ fn check_structure_lists(contract: &Contract) -> Result<(), String> {
                 }
             ));
         }
-        let must_be_initial = is_output || v.causality == "calculatedParameter";
+        if v.derivative.is_some() != derivatives.contains(&v.index) {
+            return Err(format!(
+                "ModelStructure/Derivatives must list exactly the derivatives: {}",
+                v.name
+            ));
+        }
+        let must_be_initial = is_output
+            || v.causality == "calculatedParameter"
+            || v.derivative.is_some()
+            || states.contains(&v.index);
         if must_be_initial != initial.contains(&v.index) {
             return Err(format!(
-                "ModelStructure/InitialUnknowns must list every output and calculatedParameter, and nothing else: {}",
+                "ModelStructure/InitialUnknowns must list every output, calculatedParameter, state and derivative, and nothing else: {}",
                 v.name
             ));
         }
     }
     let sorted = |list: &[Unknown]| list.windows(2).all(|w| w[0].index < w[1].index);
-    if !sorted(&contract.outputs) || !sorted(&contract.initial_unknowns) {
+    if !sorted(&contract.outputs)
+        || !sorted(&contract.derivatives)
+        || !sorted(&contract.initial_unknowns)
+    {
         return Err("ModelStructure Unknowns must be in ascending index order".into());
     }
     Ok(())

@@ -11,7 +11,17 @@
   version="0.1.0"
   generationTool="quartercar build.rs"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="2">
+
+  <ModelExchange
+    modelIdentifier="QuarterCar"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
 
   <CoSimulation
     modelIdentifier="QuarterCar"
@@ -96,27 +106,27 @@
       <Real unit="N" start="0" min="-1e12" max="1e12"/></ScalarVariable>
     <ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" field="speed_m_per_s" description="Vehicle speed, 0 to 1000 m/s, held over each step">
       <Real unit="m/s" start="20" min="0" max="1000"/></ScalarVariable>
-    <ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="actuator.force" dependsOnKind="fixed" initiallyDependsOn="m2 body.source actuator.force" description="Body (sprung mass) vertical acceleration z2'' (0 when body.source = 2)">
+    <ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="actuator.force state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement" dependsOnKind="fixed tunable tunable tunable tunable" initiallyDependsOn="m2 body.source actuator.force" description="Body (sprung mass) vertical acceleration z2'' (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="suspensionDeflection" valueReference="41" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Suspension deflection z2 - z1">
+    <ScalarVariable name="suspensionDeflection" valueReference="41" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.bodyDisplacement state.wheelDisplacement" dependsOnKind="constant constant" initiallyDependsOn="" description="Suspension deflection z2 - z1">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="tireDynamicLoad" valueReference="42" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="zg" dependsOnKind="fixed" initiallyDependsOn="" description="Tire dynamic load kw (z1 - zg)">
+    <ScalarVariable name="tireDynamicLoad" valueReference="42" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="zg state.wheelDisplacement state.roadNoise state.roadDisplacement state.roadPosition" dependsOnKind="fixed fixed fixed fixed dependent" initiallyDependsOn="" description="Tire dynamic load kw (z1 - zg)">
       <Real unit="N"/></ScalarVariable>
-    <ScalarVariable name="roadDisplacement" valueReference="43" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="zg" dependsOnKind="constant" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Road displacement zg in effect (the input or the generated road)">
+    <ScalarVariable name="roadDisplacement" valueReference="43" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="zg state.roadNoise state.roadDisplacement state.roadPosition" dependsOnKind="constant constant constant dependent" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Road displacement zg in effect (the input or the generated road)">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="z1" valueReference="44" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Wheel (unsprung mass) displacement">
+    <ScalarVariable name="z1" valueReference="44" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.wheelDisplacement" dependsOnKind="constant" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Wheel (unsprung mass) displacement">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="z2" valueReference="45" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Body (sprung mass) displacement">
+    <ScalarVariable name="z2" valueReference="45" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.bodyDisplacement" dependsOnKind="constant" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Body (sprung mass) displacement">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="v1" valueReference="46" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Wheel (unsprung mass) velocity">
+    <ScalarVariable name="v1" valueReference="46" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.wheelVelocity" dependsOnKind="constant" initiallyDependsOn="" description="Wheel (unsprung mass) velocity">
       <Real unit="m/s"/></ScalarVariable>
-    <ScalarVariable name="v2" valueReference="47" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="strut.topVelocity" dependsOnKind="constant" initiallyDependsOn="body.source strut.topVelocity" description="Body (sprung mass) velocity; with body.source = 2 the top mount's, strut.topVelocity">
+    <ScalarVariable name="v2" valueReference="47" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="strut.topVelocity state.bodyVelocity" dependsOnKind="constant constant" initiallyDependsOn="body.source strut.topVelocity" description="Body (sprung mass) velocity; with body.source = 2 the top mount's, strut.topVelocity">
       <Real unit="m/s"/></ScalarVariable>
-    <ScalarVariable name="roadPosition" valueReference="48" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="road.offset" description="Position of the wheel on the road: road.offset plus the distance travelled">
+    <ScalarVariable name="roadPosition" valueReference="48" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.roadPosition" dependsOnKind="constant" initiallyDependsOn="road.offset" description="Position of the wheel on the road: road.offset plus the distance travelled">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="strut.topDisplacement" valueReference="87" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Displacement of the strut's top mount: z2, or with body.source = 2 the integral of strut.topVelocity">
+    <ScalarVariable name="strut.topDisplacement" valueReference="87" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.bodyDisplacement" dependsOnKind="constant" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Displacement of the strut's top mount: z2, or with body.source = 2 the integral of strut.topVelocity">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="strut.force" valueReference="88" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="strut.topVelocity actuator.force" dependsOnKind="tunable constant" initiallyDependsOn="c body.source strut.topVelocity actuator.force" description="Dynamic force of the strut on the body, upward: -ks (z_top - z1) - c (v_top - v1) + actuator.force (with body.source = 1: m2 bodyAcceleration)">
+    <ScalarVariable name="strut.force" valueReference="88" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="strut.topVelocity actuator.force state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement" dependsOnKind="tunable constant tunable tunable tunable tunable" initiallyDependsOn="c body.source strut.topVelocity actuator.force" description="Dynamic force of the strut on the body, upward: -ks (z_top - z1) - c (v_top - v1) + actuator.force (with body.source = 1: m2 bodyAcceleration)">
       <Real unit="N"/></ScalarVariable>
     <ScalarVariable name="stats.interval" valueReference="50" causality="parameter" variability="fixed" field="stats_interval_s" description="Sampling interval of the running statistics and comfort measures, on the FMU's own time grid (the paper's 0.005 s)">
       <Real unit="s" start="0.005" min="1e-6"/></ScalarVariable>
@@ -154,7 +164,7 @@
       <Real unit="N"/></ScalarVariable>
     <ScalarVariable name="stats.sampleCount" valueReference="72" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of statistics samples taken so far">
       <Integer/></ScalarVariable>
-    <ScalarVariable name="comfort.weightedAcceleration" valueReference="73" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Body acceleration weighted by ISO 2631-1 Wk (vertical, seated) (0 when body.source = 2)">
+    <ScalarVariable name="comfort.weightedAcceleration" valueReference="73" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.wk[5] state.wk[6] state.wk[7] state.wk[8]" dependsOnKind="constant constant constant constant" initiallyDependsOn="" description="Body acceleration weighted by ISO 2631-1 Wk (vertical, seated) (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="comfort.weightedRms" valueReference="74" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 frequency-weighted RMS acceleration aw over the samples so far (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
@@ -176,6 +186,71 @@
       <Integer/></ScalarVariable>
     <ScalarVariable name="suspension.limitHits" valueReference="86" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of times |suspensionDeflection| went beyond suspension.travelLimit at a statistics sample">
       <Integer/></ScalarVariable>
+
+    <!-- Model Exchange: the continuous states, then their derivatives. A variable der(x) is the
+         derivative of x (build.rs writes FMI's derivative index from the name); the order of
+         the derivatives is the order of the state vector. dependsOn on a derivative names the
+         states and inputs it depends on directly. -->
+    <ScalarVariable name="state.bodyVelocity" valueReference="100" causality="local" variability="continuous" initial="calculated" description="Continuous state: the body velocity z2&apos; (unused, held, with body.source = 2: the top mount moves with strut.topVelocity)">
+      <Real unit="m/s" nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.bodyDisplacement" valueReference="101" causality="local" variability="continuous" initial="calculated" description="Continuous state: the body displacement z2, or with body.source = 2 the top mount&apos;s (the integral of strut.topVelocity)">
+      <Real unit="m" nominal="0.01"/></ScalarVariable>
+    <ScalarVariable name="state.wheelVelocity" valueReference="102" causality="local" variability="continuous" initial="calculated" description="Continuous state: the wheel velocity z1&apos;">
+      <Real unit="m/s" nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wheelDisplacement" valueReference="103" causality="local" variability="continuous" initial="calculated" description="Continuous state: the wheel displacement z1">
+      <Real unit="m" nominal="0.01"/></ScalarVariable>
+    <ScalarVariable name="state.roadNoise" valueReference="104" causality="local" variability="continuous" initial="calculated" description="Continuous state: the generated road&apos;s filtered noise zn, zg without the bump (roadSource = 2; held otherwise)">
+      <Real unit="m" nominal="0.01"/></ScalarVariable>
+    <ScalarVariable name="state.roadDisplacement" valueReference="105" causality="local" variability="continuous" initial="calculated" description="Continuous state: the road displacement integrated from road.velocity (roadSource = 3; held otherwise)">
+      <Real unit="m" nominal="0.01"/></ScalarVariable>
+    <ScalarVariable name="state.roadPosition" valueReference="106" causality="local" variability="continuous" initial="calculated" description="Continuous state: the wheel&apos;s position on the road, road.offset plus the distance travelled (its derivative is speed)">
+      <Real unit="m" nominal="100"/></ScalarVariable>
+    <ScalarVariable name="state.wk[1]" valueReference="107" causality="local" variability="continuous" initial="calculated" description="Continuous state 1 of the ISO 2631-1 Wk weighting filter of the body acceleration (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[2]" valueReference="108" causality="local" variability="continuous" initial="calculated" description="Continuous state 2 of the ISO 2631-1 Wk weighting filter of the body acceleration (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[3]" valueReference="109" causality="local" variability="continuous" initial="calculated" description="Continuous state 3 of the ISO 2631-1 Wk weighting filter of the body acceleration (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[4]" valueReference="110" causality="local" variability="continuous" initial="calculated" description="Continuous state 4 of the ISO 2631-1 Wk weighting filter of the body acceleration (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[5]" valueReference="111" causality="local" variability="continuous" initial="calculated" description="Continuous state 5 of the ISO 2631-1 Wk weighting filter of the body acceleration (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[6]" valueReference="112" causality="local" variability="continuous" initial="calculated" description="Continuous state 6 of the ISO 2631-1 Wk weighting filter of the body acceleration (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[7]" valueReference="113" causality="local" variability="continuous" initial="calculated" description="Continuous state 7 of the ISO 2631-1 Wk weighting filter of the body acceleration (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[8]" valueReference="114" causality="local" variability="continuous" initial="calculated" description="Continuous state 8 of the ISO 2631-1 Wk weighting filter of the body acceleration (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="der(state.bodyVelocity)" valueReference="120" causality="local" variability="continuous" initial="calculated" dependsOn="state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement actuator.force" description="Time derivative of state.bodyVelocity">
+      <Real unit="m/s2"/></ScalarVariable>
+    <ScalarVariable name="der(state.bodyDisplacement)" valueReference="121" causality="local" variability="continuous" initial="calculated" dependsOn="state.bodyVelocity strut.topVelocity" description="Time derivative of state.bodyDisplacement">
+      <Real unit="m/s"/></ScalarVariable>
+    <ScalarVariable name="der(state.wheelVelocity)" valueReference="122" causality="local" variability="continuous" initial="calculated" dependsOn="state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement state.roadNoise state.roadDisplacement state.roadPosition zg strut.topVelocity actuator.force" description="Time derivative of state.wheelVelocity">
+      <Real unit="m/s2"/></ScalarVariable>
+    <ScalarVariable name="der(state.wheelDisplacement)" valueReference="123" causality="local" variability="continuous" initial="calculated" dependsOn="state.wheelVelocity" description="Time derivative of state.wheelDisplacement">
+      <Real unit="m/s"/></ScalarVariable>
+    <ScalarVariable name="der(state.roadNoise)" valueReference="124" causality="local" variability="continuous" initial="calculated" dependsOn="state.roadNoise speed" description="Time derivative of state.roadNoise">
+      <Real unit="m/s"/></ScalarVariable>
+    <ScalarVariable name="der(state.roadDisplacement)" valueReference="125" causality="local" variability="continuous" initial="calculated" dependsOn="road.velocity" description="Time derivative of state.roadDisplacement">
+      <Real unit="m/s"/></ScalarVariable>
+    <ScalarVariable name="der(state.roadPosition)" valueReference="126" causality="local" variability="continuous" initial="calculated" dependsOn="speed" description="Time derivative of state.roadPosition">
+      <Real unit="m/s"/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[1])" valueReference="127" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[2]" description="Time derivative of state.wk[1]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[2])" valueReference="128" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[1] state.wk[2] state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement actuator.force" description="Time derivative of state.wk[2]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[3])" valueReference="129" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[4]" description="Time derivative of state.wk[3]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[4])" valueReference="130" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[1] state.wk[2] state.wk[3] state.wk[4] state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement actuator.force" description="Time derivative of state.wk[4]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[5])" valueReference="131" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[6]" description="Time derivative of state.wk[5]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[6])" valueReference="132" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[3] state.wk[5] state.wk[6]" description="Time derivative of state.wk[6]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[7])" valueReference="133" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[8]" description="Time derivative of state.wk[7]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[8])" valueReference="134" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[5] state.wk[6] state.wk[7] state.wk[8]" description="Time derivative of state.wk[8]">
+      <Real/></ScalarVariable>
   </ModelVariables>
 
   <!-- build.rs writes the ModelStructure from the variables: Outputs lists every output with

@@ -101,6 +101,15 @@ pub struct Contract {
     pub variables: &'static [Variable],
     /// The position in `variables` of a value reference.
     pub variable_index: fn(u32) -> Option<usize>,
+    /// Whether the FMU declares Model Exchange (beside Co-Simulation).
+    pub model_exchange: bool,
+    /// The continuous states' value references, in the order of the state vector (Model
+    /// Exchange).
+    pub states: &'static [u32],
+    /// The value references of their derivatives, in the same order.
+    pub derivatives: &'static [u32],
+    /// The number of event indicators (Model Exchange).
+    pub event_indicators: usize,
 }
 
 impl Contract {

@@ -37,14 +37,23 @@ fn instantiate_refuses_a_wrong_guid_type_or_missing_arguments() {
         .unwrap()
         .iter()
         .any(|m| m.status == ERROR && m.text.contains("fmuGUID")));
-    let (c, log, _cb) = Fmu::try_new("x", contract::GUID, 0, false);
+    let (c, log, _cb) = Fmu::try_new("x", contract::GUID, 2, false);
     assert!(c.is_null());
     assert!(log
         .0
         .lock()
         .unwrap()
         .iter()
-        .any(|m| m.text.contains("fmuType = 0")));
+        .any(|m| m.text.contains("fmuType = 2")));
+    // VehicleBody declares Co-Simulation only: Model Exchange (0) is refused for it.
+    let (c, log, _cb) = Fmu::try_new("x", quartercar::contract::vehicle_body::GUID, 0, false);
+    assert!(c.is_null());
+    assert!(log
+        .0
+        .lock()
+        .unwrap()
+        .iter()
+        .any(|m| m.text.contains("Co-Simulation FMU only")));
     let a = api();
     let guid = CString::new(contract::GUID).unwrap();
     let c = (a.fmi2Instantiate)(

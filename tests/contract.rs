@@ -34,8 +34,10 @@ fn the_real_contract_is_accepted_and_its_packaged_form_reads_back() {
     }
     let reread = contract::parse(&packaged).expect("the packaged file parses");
     assert_eq!(reread.outputs, parsed.outputs);
+    assert_eq!(reread.derivatives, parsed.derivatives);
     assert_eq!(reread.initial_unknowns, parsed.initial_unknowns);
-    // By index: tireDynamicLoad depends on zg, as declared by name.
+    // By index: tireDynamicLoad depends on zg and the states of the wheel and the road, as
+    // declared by name; der(state.wheelDisplacement) names its state by FMI's index.
     let index_of = |name: &str| {
         parsed
             .variables
@@ -49,7 +51,25 @@ fn the_real_contract_is_accepted_and_its_packaged_form_reads_back() {
         .iter()
         .find(|u| u.index == index_of("tireDynamicLoad"))
         .unwrap();
-    assert_eq!(load.dependencies, Some(vec![index_of("zg")]));
+    let expected = [
+        "zg",
+        "state.wheelDisplacement",
+        "state.roadNoise",
+        "state.roadDisplacement",
+        "state.roadPosition",
+    ]
+    .map(index_of);
+    assert_eq!(load.dependencies, Some(expected.to_vec()));
+    let derivative = reread
+        .variables
+        .iter()
+        .find(|v| v.name == "der(state.wheelDisplacement)")
+        .unwrap();
+    assert_eq!(
+        derivative.derivative,
+        Some(index_of("state.wheelDisplacement"))
+    );
+    assert_eq!(reread.event_indicators, 2);
 }
 
 #[test]
@@ -68,31 +88,43 @@ fn inserting_a_variable_shifts_no_dependency() {
             .map(|&i| c.variables[i - 1].name.clone())
             .collect()
     };
-    for (old, new) in before.initial_unknowns.iter().zip(&after.initial_unknowns) {
+    let pairs = before
+        .initial_unknowns
+        .iter()
+        .zip(&after.initial_unknowns)
+        .chain(before.outputs.iter().zip(&after.outputs))
+        .chain(before.derivatives.iter().zip(&after.derivatives));
+    for (old, new) in pairs {
         assert_eq!(new.index, old.index + 1);
         assert_eq!(
             names(&after, &new.dependencies),
             names(&before, &old.dependencies)
         );
     }
+    // Each derivative still names its own state.
+    for v in after.variables.iter().filter(|v| v.derivative.is_some()) {
+        let state = &after.variables[v.derivative.unwrap() - 1];
+        assert_eq!(v.name, format!("der({})", state.name));
+    }
 }
 
 #[test]
 fn malformed_structure_declarations_are_refused_by_name() {
-    let cases: [(&str, &str, &str); 9] = [
+    const LOAD: &str = "dependsOn=\"zg state.wheelDisplacement state.roadNoise state.roadDisplacement state.roadPosition\" ";
+    let cases: [(&str, &str, &str); 14] = [
         (
-            "dependsOn=\"zg\" dependsOnKind=\"fixed\"",
-            "dependsOn=\"zgg\" dependsOnKind=\"fixed\"",
+            "dependsOn=\"zg state.wheelDisplacement",
+            "dependsOn=\"zgg state.wheelDisplacement",
             "dependsOn names zgg, which is not a variable",
         ),
         (
-            "dependsOn=\"zg\" dependsOnKind=\"fixed\"",
-            "dependsOnKind=\"fixed\"",
-            "tireDynamicLoad: an output must say dependsOn",
+            LOAD,
+            "",
+            "tireDynamicLoad: an output or a derivative must say dependsOn",
         ),
         (
-            "dependsOn=\"zg\" dependsOnKind=\"fixed\"",
-            "dependsOn=\"zg\" dependsOnKind=\"fixed fixed\"",
+            "dependsOnKind=\"fixed fixed fixed fixed dependent\"",
+            "dependsOnKind=\"fixed fixed\"",
             "not one entry per dependency",
         ),
         (
@@ -101,9 +133,35 @@ fn malformed_structure_declarations_are_refused_by_name() {
             "road.Gq: an output or calculatedParameter must say initiallyDependsOn",
         ),
         (
-            "dependsOn=\"zg\" dependsOnKind=\"fixed\"",
-            "dependsOn=\"m1\" dependsOnKind=\"fixed\"",
+            "dependsOn=\"zg state.wheelDisplacement",
+            "dependsOn=\"m1 state.wheelDisplacement",
             "tireDynamicLoad depends on m1, which is not a known there",
+        ),
+        // Model Exchange: derivatives by name, depending on states and inputs only.
+        (
+            "name=\"der(state.roadNoise)\"",
+            "name=\"der(state.roadNoyse)\"",
+            "der(state.roadNoyse): there is no variable state.roadNoyse to be its state",
+        ),
+        (
+            "dependsOn=\"state.roadNoise speed\"",
+            "dependsOn=\"state.roadNoise road.dx\"",
+            "der(state.roadNoise) depends on road.dx, which is not a known there",
+        ),
+        (
+            "name=\"der(state.roadNoise)\"",
+            "name=\"der(m1)\"",
+            "m1: a state or derivative is a continuous Real local or output with initial=\"calculated\"",
+        ),
+        (
+            "<Real unit=\"m\" nominal=\"0.01\"/></ScalarVariable>\n    <ScalarVariable name=\"state.wheelVelocity\"",
+            "<Real unit=\"m\" derivative=\"3\" nominal=\"0.01\"/></ScalarVariable>\n    <ScalarVariable name=\"state.wheelVelocity\"",
+            "leave derivative out",
+        ),
+        (
+            "numberOfEventIndicators=\"2\"",
+            "numberOfEventIndicators=\"two\"",
+            "numberOfEventIndicators = two",
         ),
         (
             "quantity=\"analytic\"",
@@ -143,7 +201,16 @@ fn malformed_structure_declarations_are_refused_by_name() {
         "name=\"m1\" valueReference=\"1\"",
         "name=\"m1\" dependsOn=\"\" valueReference=\"1\"",
     );
-    assert!(refusal(&depends).contains("m1: only outputs have dependsOn"));
+    assert!(refusal(&depends).contains("m1: only outputs and derivatives have dependsOn"));
+    // Model Exchange declared without states, or states without Model Exchange.
+    let cs_only = REAL.replacen("<ModelExchange", "<Other", 1);
+    assert!(refusal(&cs_only).contains("is a derivative, but ModelExchange is not declared"));
+    let me_identifier = edited(
+        "<ModelExchange\n    modelIdentifier=\"QuarterCar\"",
+        "<ModelExchange\n    modelIdentifier=\"Other\"",
+    );
+    assert!(refusal(&me_identifier)
+        .contains("ModelExchange modelIdentifier \"Other\" must be the model's name"));
 }
 
 /// The fuzzer's finding (`fuzz/corpus/contract_checker/dfb5741b…`): a contract whose
@@ -152,8 +219,8 @@ fn malformed_structure_declarations_are_refused_by_name() {
 #[test]
 fn a_model_identifier_other_than_the_models_name_is_refused() {
     let message = refusal(&edited(
-        "modelIdentifier=\"QuarterCar\"",
-        "modelIdentifier=\"Qua\"",
+        "<CoSimulation\n    modelIdentifier=\"QuarterCar\"",
+        "<CoSimulation\n    modelIdentifier=\"Qua\"",
     ));
     assert!(
         message.contains("modelIdentifier \"Qua\" must be the model's name, QuarterCar"),

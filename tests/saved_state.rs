@@ -126,7 +126,7 @@ fn a_stop_time_field_without_a_stop_time_is_refused() {
     let fmu = Fmu::new();
     fmu.initialize(None);
     let mut bytes = fuzzing::saved_bytes(&fmu);
-    let stop_at = fuzzing::payload_start(&bytes).expect("a header") + 1 + 8 + 8 + 1;
+    let stop_at = fuzzing::payload_start(&bytes).expect("a header") + 2 + 8 + 8 + 1;
     assert_eq!(bytes[stop_at - 1], 0, "no stop time was set");
     bytes[stop_at..stop_at + 8].copy_from_slice(&7.5f64.to_le_bytes());
     let (status, state) = deserialize(&fmu, &with_crc(bytes));

@@ -11,7 +11,7 @@ use super::logging::Category;
 use super::model::Model;
 use super::models::first_model_where;
 use super::pointers::carries_mark;
-use super::state::{FmiState, Function};
+use super::state::{FmiState, Function, Interface};
 use super::types::{fmi2Component, fmi2Status};
 use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -86,6 +86,11 @@ unsafe fn enter<M: Model>(
         // SAFETY: `pointer` is a live instance; the importer does not call one instance from
         // two threads at once (FMI 2.0, section 2.1.5).
         let instance = unsafe { &mut *pointer };
+        if let Some(interface) = function.interface() {
+            if interface != instance.core.interface {
+                return Err(refuse_interface(function, instance.core.interface));
+            }
+        }
         let state = instance.core.state;
         if !function.allowed_in().contains(state) {
             return Err(refuse_state(function, state));
@@ -113,6 +118,17 @@ fn refuse_state(function: Function, state: FmiState) -> Failure {
         "{} is not allowed in the {} state; nothing changed",
         function.name(),
         state.name()
+    ))
+}
+
+/// A call of the other interface's.
+#[cold]
+#[inline(never)]
+fn refuse_interface(function: Function, interface: Interface) -> Failure {
+    Failure::error(format!(
+        "{} is not a function of {}, which this instance was instantiated for; nothing changed",
+        function.name(),
+        interface.name()
     ))
 }
 

@@ -7,8 +7,8 @@ use super::fmu_state;
 use super::instance::Instance;
 use super::logging::Logger;
 use super::model::Model;
-use super::state::FmiState;
-use super::types::{fmi2Byte, fmi2FMUstate};
+use super::state::{FmiState, Interface};
+use super::types::{fmi2Boolean, fmi2Byte, fmi2EventInfo, fmi2FMUstate};
 use crate::contract::ValueType;
 
 /// An instance of some model, as the exports call it.
@@ -17,6 +17,32 @@ pub trait Component {
     fn logger(&mut self) -> &mut Logger;
     /// The instance's state in the FMI state machine.
     fn fmi_state(&self) -> FmiState;
+    /// The interface the instance was instantiated for.
+    fn interface(&self) -> Interface;
+    /// `fmi2SetTime`.
+    fn set_time(&mut self, time_s: f64) -> CallResult;
+    /// `fmi2SetContinuousStates`.
+    fn set_continuous_states(&mut self, x: &[f64]) -> CallResult;
+    /// `fmi2GetContinuousStates`.
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> CallResult;
+    /// `fmi2GetNominalsOfContinuousStates`.
+    fn nominals(&mut self, nominals: &mut [f64]) -> CallResult;
+    /// `fmi2GetDerivatives`.
+    fn get_derivatives(&mut self, derivatives: &mut [f64]) -> CallResult;
+    /// `fmi2GetEventIndicators`.
+    fn get_event_indicators(&mut self, indicators: &mut [f64]) -> CallResult;
+    /// `fmi2EnterEventMode`.
+    fn enter_event_mode(&mut self) -> CallResult;
+    /// `fmi2NewDiscreteStates`.
+    fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> CallResult;
+    /// `fmi2EnterContinuousTimeMode`.
+    fn enter_continuous_time_mode(&mut self) -> CallResult;
+    /// `fmi2CompletedIntegratorStep`.
+    fn completed_integrator_step(
+        &mut self,
+        enter_event_mode: &mut fmi2Boolean,
+        terminate_simulation: &mut fmi2Boolean,
+    ) -> CallResult;
     /// Puts the instance in the fatal state (a panic was caught).
     fn set_fatal(&mut self);
     /// Clears the instance's mark before it is freed.
@@ -117,6 +143,45 @@ impl<M: Model> Component for Instance<M> {
     }
     fn fmi_state(&self) -> FmiState {
         self.core.state
+    }
+    fn interface(&self) -> Interface {
+        self.core.interface
+    }
+    fn set_time(&mut self, time_s: f64) -> CallResult {
+        Instance::set_time(self, time_s)
+    }
+    #[inline(always)]
+    fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        Instance::set_continuous_states(self, x)
+    }
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> CallResult {
+        Instance::get_continuous_states(self, x)
+    }
+    fn nominals(&mut self, nominals: &mut [f64]) -> CallResult {
+        Instance::nominals(self, nominals)
+    }
+    #[inline(always)]
+    fn get_derivatives(&mut self, derivatives: &mut [f64]) -> CallResult {
+        Instance::get_derivatives(self, derivatives)
+    }
+    fn get_event_indicators(&mut self, indicators: &mut [f64]) -> CallResult {
+        Instance::get_event_indicators(self, indicators)
+    }
+    fn enter_event_mode(&mut self) -> CallResult {
+        Instance::enter_event_mode(self)
+    }
+    fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> CallResult {
+        Instance::new_discrete_states(self, info)
+    }
+    fn enter_continuous_time_mode(&mut self) -> CallResult {
+        Instance::enter_continuous_time_mode(self)
+    }
+    fn completed_integrator_step(
+        &mut self,
+        enter_event_mode: &mut fmi2Boolean,
+        terminate_simulation: &mut fmi2Boolean,
+    ) -> CallResult {
+        Instance::completed_integrator_step(self, enter_event_mode, terminate_simulation)
     }
     fn set_fatal(&mut self) {
         self.core.state = FmiState::Fatal;
@@ -226,6 +291,6 @@ impl<M: Model> Component for Instance<M> {
         state: *mut fmi2FMUstate,
     ) -> CallResult {
         // SAFETY: forwarded contract.
-        unsafe { fmu_state::deserialize::<M>(bytes, size, state) }
+        unsafe { fmu_state::deserialize::<M>(bytes, size, state, self.core.interface) }
     }
 }

@@ -5,7 +5,7 @@
 use super::failure::{CallResult, Failure};
 use super::instance::Instance;
 use super::model::Model;
-use super::state::FmiState;
+use super::state::{FmiState, Interface};
 use super::types::fmi2Status;
 use crate::contract::{Causality, ValueType};
 
@@ -105,6 +105,14 @@ impl<M: Model> Instance<M> {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> CallResult {
+        if matches!(
+            self.core.state,
+            FmiState::EventMode | FmiState::ContinuousTimeMode
+        ) || (self.core.interface == Interface::ModelExchange
+            && self.core.state == FmiState::Terminated)
+        {
+            return self.continuous_directional_derivative(unknowns, knowns, seed, sensitivity);
+        }
         for &known in knowns {
             let is_input = M::CONTRACT
                 .find(known, ValueType::Real)

@@ -7,6 +7,7 @@ use super::instance::Instance;
 use super::model::Model;
 use super::pointers::{carries_mark, input_slice, output_slice, output_value};
 use super::saved_state::SavedState;
+use super::state::Interface;
 use super::types::*;
 
 /// The saved state of model `M` behind `state`, or `None` for NULL, a misaligned pointer, or
@@ -145,6 +146,7 @@ pub(crate) unsafe fn deserialize<M: Model>(
     bytes: *const fmi2Byte,
     size: usize,
     state: *mut fmi2FMUstate,
+    interface: Interface,
 ) -> CallResult {
     // SAFETY: the importer's buffer and writable state pointer.
     let (input, _) = unsafe {
@@ -153,7 +155,7 @@ pub(crate) unsafe fn deserialize<M: Model>(
             output_value(state, "FMUstate")?,
         )
     };
-    let saved = SavedState::<M>::deserialize(input)
+    let saved = SavedState::<M>::deserialize(input, interface)
         .map_err(|e| Failure::error(format!("{e}; nothing changed")))?;
     // SAFETY: checked non-NULL above.
     unsafe { store_state(state, saved) };

@@ -4,7 +4,7 @@
 use super::failure::{CallResult, Failure};
 use super::logging::{Category, Logger};
 use super::model::{InputDerivatives, Model, ModelSettings, Source};
-use super::state::FmiState;
+use super::state::{FmiState, Interface};
 use super::types::fmi2Status;
 use crate::contract::{Causality, ValueType, Variability, Variable};
 
@@ -28,6 +28,7 @@ pub struct Instance<M: Model> {
 /// stay outside it.
 #[derive(Debug, Clone)]
 pub struct Core<M: Model> {
+    pub(crate) interface: Interface,
     pub(crate) state: FmiState,
     pub(crate) settings: M::Settings,
     /// Built at fmi2ExitInitializationMode; in initialization mode built on demand to answer
@@ -43,9 +44,10 @@ pub struct Core<M: Model> {
 }
 
 impl<M: Model> Core<M> {
-    /// A just-instantiated instance's.
-    pub fn new() -> Self {
+    /// A just-instantiated instance's, for `interface`.
+    pub fn new(interface: Interface) -> Self {
         Self {
+            interface,
             state: FmiState::Instantiated,
             settings: M::Settings::default(),
             simulation: None,
@@ -58,19 +60,13 @@ impl<M: Model> Core<M> {
     }
 }
 
-impl<M: Model> Default for Core<M> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
 impl<M: Model> Instance<M> {
-    /// A just-instantiated instance.
-    pub fn new(logger: Logger) -> Self {
+    /// A just-instantiated instance for `interface`.
+    pub fn new(logger: Logger, interface: Interface) -> Self {
         Self {
             magic: M::INSTANCE_MAGIC,
             logger,
-            core: Core::new(),
+            core: Core::new(interface),
             cache: M::Cache::default(),
         }
     }
@@ -88,7 +84,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2Reset`: back to the just-instantiated state; logging settings are kept.
     pub fn reset(&mut self) -> CallResult {
-        self.core = Core::new();
+        self.core = Core::new(self.core.interface);
         self.info("fmi2Reset: back to the instantiated state with the start values");
         Ok(fmi2Status::fmi2OK)
     }
@@ -128,9 +124,17 @@ impl<M: Model> Instance<M> {
             .settings
             .validate_all()
             .map_err(|e| Failure::error(format!("{e}; still in initialization mode")))?;
-        self.core.simulation = Some(M::build(&self.core.settings, self.core.time_s));
+        self.core.simulation = Some(M::build(
+            &self.core.settings,
+            self.core.time_s,
+            self.core.interface,
+        ));
         self.core.simulation_is_stale = false;
-        self.core.state = FmiState::StepComplete;
+        // Model Exchange begins with an event (FMI 2.0, section 3.2.3).
+        self.core.state = match self.core.interface {
+            Interface::ModelExchange => FmiState::EventMode,
+            Interface::CoSimulation => FmiState::StepComplete,
+        };
         let (information, warning) = M::initialized(&self.core.settings, self.core.time_s);
         self.info(&format!("fmi2ExitInitializationMode: {information}"));
         if let Some(warning) = warning {
@@ -170,8 +174,9 @@ impl<M: Model> Instance<M> {
         ))
     }
 
-    /// Whether `variable` may be set now (FMI 2.0 CS: fixed parameters only before
-    /// initialization ends; tunable parameters and inputs also between steps).
+    /// Whether `variable` may be set now (FMI 2.0: fixed parameters only before initialization
+    /// ends; tunable parameters and inputs also between steps and at events; in
+    /// continuous-time mode continuous inputs only).
     fn check_settable(&self, variable: &Variable) -> Result<(), Failure> {
         let refused = |why: &str| {
             Err(Failure::error(format!(
@@ -189,8 +194,15 @@ impl<M: Model> Instance<M> {
             self.core.state,
             FmiState::Instantiated | FmiState::InitializationMode
         );
-        let between_steps =
-            variable.causality == Causality::Input || variable.variability == Variability::Tunable;
+        let input = variable.causality == Causality::Input;
+        if self.core.state == FmiState::ContinuousTimeMode {
+            return if input && variable.variability == Variability::Continuous {
+                Ok(())
+            } else {
+                refused("in continuous-time mode: only continuous inputs may change there; set it in event mode (fmi2EnterEventMode)")
+            };
+        }
+        let between_steps = input || variable.variability == Variability::Tunable;
         if before_initialized || between_steps {
             Ok(())
         } else {
@@ -225,12 +237,18 @@ impl<M: Model> Instance<M> {
     #[inline]
     pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
         // The call a master makes every step: one valid input between steps.
-        if let ([reference], [value], FmiState::StepComplete) =
-            (value_references, values, self.core.state)
+        if let (
+            [reference],
+            [value],
+            FmiState::StepComplete | FmiState::EventMode | FmiState::ContinuousTimeMode,
+        ) = (value_references, values, self.core.state)
         {
             let input = M::CONTRACT
                 .find(*reference, ValueType::Real)
-                .filter(|variable| variable.causality == Causality::Input);
+                .filter(|variable| {
+                    variable.causality == Causality::Input
+                        && variable.variability == Variability::Continuous
+                });
             if input.is_some_and(|input| M::Settings::check_input(input, *value).is_ok()) {
                 self.core.settings.set_real(*reference, *value);
                 return Ok(fmi2Status::fmi2OK);
@@ -298,7 +316,11 @@ impl<M: Model> Instance<M> {
             self.core.settings.validate_all().map_err(|e| {
                 Failure::error(format!("the initial outputs cannot be computed: {e}"))
             })?;
-            self.core.simulation = Some(M::build(&self.core.settings, self.core.time_s));
+            self.core.simulation = Some(M::build(
+                &self.core.settings,
+                self.core.time_s,
+                self.core.interface,
+            ));
             self.core.simulation_is_stale = false;
         }
         let simulation = self
@@ -313,7 +335,10 @@ impl<M: Model> Instance<M> {
     #[inline]
     pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         // The call a master makes every step: state outputs after a step.
-        if let (FmiState::StepComplete, Some(simulation)) = (self.core.state, &self.core.simulation)
+        if let (
+            FmiState::StepComplete | FmiState::EventMode | FmiState::ContinuousTimeMode,
+            Some(simulation),
+        ) = (self.core.state, &self.core.simulation)
         {
             if M::state_outputs(simulation, &self.core.settings, value_references, values) {
                 return Ok(fmi2Status::fmi2OK);
@@ -327,6 +352,10 @@ impl<M: Model> Instance<M> {
     fn get_real_checked(&mut self, value_references: &[u32], values: &mut [f64]) -> CallResult {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
             let variable = self.variable(value_reference, ValueType::Real)?;
+            if let Some(computed) = self.continuous_value(variable)? {
+                *value = computed;
+                continue;
+            }
             let computed = match M::source(value_reference) {
                 Source::Simulation => {
                     let (simulation, settings) = self.current_simulation()?;
@@ -351,7 +380,7 @@ impl<M: Model> Instance<M> {
     /// Why a value that is not finite is refused rather than reported.
     #[cold]
     #[inline(never)]
-    fn not_finite(&self, value_reference: u32, value: f64) -> Failure {
+    pub(super) fn not_finite(&self, value_reference: u32, value: f64) -> Failure {
         let name = M::CONTRACT
             .find(value_reference, ValueType::Real)
             .map_or("a Real", |v| v.name);
@@ -406,17 +435,21 @@ impl<M: Model> Instance<M> {
             &self.core.input_derivatives,
         )
         .map_err(Failure::error)?;
-        if events != M::Events::default() {
-            self.warn_about(events);
-        }
         self.core.time_s = end_s;
         // Input derivatives hold for one step: without new ones the next step holds the inputs.
         self.core.input_derivatives = InputDerivatives::default();
-        Ok(if events == M::Events::default() {
-            fmi2Status::fmi2OK
-        } else {
-            fmi2Status::fmi2Warning
-        })
+        Ok(self.report(events))
+    }
+
+    /// The status of a step or an event that had `events`: a warning, logged, for each first
+    /// occurrence worth one.
+    #[inline]
+    pub(super) fn report(&self, events: M::Events) -> fmi2Status {
+        if events == M::Events::default() {
+            return fmi2Status::fmi2OK;
+        }
+        self.warn_about(events);
+        fmi2Status::fmi2Warning
     }
 
     /// Why `fmi2DoStep(communication_point_s, step_s)` is refused (out of line: the steps

@@ -22,6 +22,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod model_exchange;
 pub mod models;
 pub mod pointers;
 pub mod quarter_car;

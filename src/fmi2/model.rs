@@ -3,6 +3,7 @@
 //! physics to them in its own module (`quarter_car/`, `vehicle_body.rs`).
 
 use super::failure::Failure;
+use super::state::Interface;
 use crate::contract::{Causality, Contract, Start, Variable};
 use crate::model::parameters::require_between;
 use crate::model::ParameterError;
@@ -118,6 +119,21 @@ pub fn with_start_values<S: ModelSettings>(mut settings: S, contract: &Contract)
     settings
 }
 
+/// What an event in Model Exchange did (`fmi2NewDiscreteStates`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct EventUpdate<E> {
+    /// First occurrences worth a warning, as a step reports them.
+    pub events: E,
+    /// The next time event, s.
+    pub next_time_s: Option<f64>,
+    /// What the event changed, for the log (`None`: nothing worth saying).
+    pub note: Option<String>,
+}
+
+/// Why a model without Model Exchange refuses its calls (its contract does not declare the
+/// interface, so `fmi2Instantiate` never makes such an instance).
+const NO_MODEL_EXCHANGE: &str = "this model has no Model Exchange interface";
+
 /// A model served by the FMI layer. Models are uninhabited markers; `Clone` and `Debug` only
 /// let the generic instance and saved state derive theirs.
 pub trait Model: Clone + Debug + 'static {
@@ -143,8 +159,10 @@ pub trait Model: Clone + Debug + 'static {
     /// What a step reports beyond success (first occurrences worth a warning).
     type Events: Copy + Default + PartialEq + Debug;
 
-    /// The simulation `settings` describe (validated with `validate_all`), from `start_s`.
-    fn build(settings: &Self::Settings, start_s: f64) -> Self::Simulation;
+    /// The simulation `settings` describe (validated with `validate_all`), from `start_s`, for
+    /// `interface`: stepped exactly (Co-Simulation) or integrated by the importer (Model
+    /// Exchange).
+    fn build(settings: &Self::Settings, start_s: f64, interface: Interface) -> Self::Simulation;
     /// Whether a change from `old` to `new` before initialization ends changes the initial
     /// state (parameters always do; inputs only if the model starts from them).
     fn changes_initial_state(old: &Self::Settings, new: &Self::Settings) -> bool;
@@ -225,6 +243,62 @@ pub trait Model: Clone + Debug + 'static {
         unknowns: &[u32],
         sensitivity: &mut [f64],
     ) -> Result<(), Failure>;
+
+    /// The continuous states of Model Exchange, in the contract's order (`STATES`); a
+    /// Co-Simulation instance reports the same states of its exact state.
+    fn continuous_states(
+        simulation: &Self::Simulation,
+        settings: &Self::Settings,
+        out: &mut [f64],
+    ) {
+        let _ = (simulation, settings, out);
+    }
+    /// Model Exchange: sets the continuous states (refused, nothing changed, if one is not
+    /// finite).
+    fn set_continuous_states(simulation: &mut Self::Simulation, x: &[f64]) -> Result<(), String> {
+        let _ = (simulation, x);
+        Err(NO_MODEL_EXCHANGE.into())
+    }
+    /// Model Exchange: sets the time (refused before the last event).
+    fn set_time(simulation: &mut Self::Simulation, time_s: f64) -> Result<(), String> {
+        let _ = (simulation, time_s);
+        Err(NO_MODEL_EXCHANGE.into())
+    }
+    /// The time derivatives of the continuous states now, with the inputs as set (Model
+    /// Exchange; a Co-Simulation instance reports them too).
+    fn derivatives(simulation: &Self::Simulation, settings: &Self::Settings, out: &mut [f64]) {
+        let _ = (simulation, settings, out);
+    }
+    /// Model Exchange: the event indicators now.
+    fn event_indicators(simulation: &Self::Simulation, settings: &Self::Settings, out: &mut [f64]) {
+        let _ = (simulation, settings, out);
+    }
+    /// Model Exchange: the states' nominal magnitudes.
+    fn nominals() -> &'static [f64] {
+        &[]
+    }
+    /// Model Exchange: an event now (`fmi2NewDiscreteStates`): the discrete state follows the
+    /// continuous one, samples due are taken, the next time event is computed.
+    fn event(
+        simulation: &mut Self::Simulation,
+        settings: &Self::Settings,
+    ) -> Result<EventUpdate<Self::Events>, String> {
+        let _ = (simulation, settings);
+        Err(NO_MODEL_EXCHANGE.into())
+    }
+    /// Model Exchange: `dv_unknown = J dv_known` for unknowns among the outputs and the
+    /// derivatives (checked) and knowns among the inputs and the continuous states (checked).
+    fn continuous_directional_derivative(
+        simulation: &Self::Simulation,
+        settings: &Self::Settings,
+        knowns: &[u32],
+        seed: &[f64],
+        unknowns: &[u32],
+        sensitivity: &mut [f64],
+    ) -> Result<(), Failure> {
+        let _ = (simulation, settings, knowns, seed, unknowns, sensitivity);
+        Err(Failure::error(NO_MODEL_EXCHANGE))
+    }
 
     /// Writes the simulation's state (what follows from the settings is not written).
     fn encode(simulation: &Self::Simulation, w: &mut crate::model::codec::Writer);

@@ -4,7 +4,7 @@
 use super::failure::CallResult;
 use super::instance::{Core, Instance};
 use super::model::{InputDerivatives, Model, ModelSettings};
-use super::state::FmiState;
+use super::state::{FmiState, Interface};
 use super::types::fmi2Status;
 use crate::contract::{self, Causality, ValueType};
 use crate::model::codec::{Reader, Writer};
@@ -26,6 +26,8 @@ fn state_code(state: FmiState) -> u8 {
         FmiState::StepFailed => 3,
         FmiState::Terminated => 4,
         FmiState::Fatal => 5,
+        FmiState::EventMode => 6,
+        FmiState::ContinuousTimeMode => 7,
     }
 }
 
@@ -36,8 +38,36 @@ fn state_from_code(code: u8) -> Result<FmiState, String> {
         2 => FmiState::StepComplete,
         3 => FmiState::StepFailed,
         4 => FmiState::Terminated,
+        6 => FmiState::EventMode,
+        7 => FmiState::ContinuousTimeMode,
         other => return Err(format!("instance state {other} cannot be restored")),
     })
+}
+
+fn interface_code(interface: Interface) -> u8 {
+    match interface {
+        Interface::ModelExchange => 0,
+        Interface::CoSimulation => 1,
+    }
+}
+
+fn interface_from_code(code: u8) -> Result<Interface, String> {
+    match code {
+        0 => Ok(Interface::ModelExchange),
+        1 => Ok(Interface::CoSimulation),
+        other => Err(format!(
+            "interface {other} is neither Model Exchange (0) nor Co-Simulation (1) (corrupt)"
+        )),
+    }
+}
+
+/// Whether an instance of `interface` can be in `state`.
+fn state_of_interface(state: FmiState, interface: Interface) -> bool {
+    match state {
+        FmiState::EventMode | FmiState::ContinuousTimeMode => interface == Interface::ModelExchange,
+        FmiState::StepComplete | FmiState::StepFailed => interface == Interface::CoSimulation,
+        _ => true,
+    }
 }
 
 /// The parameters and inputs, in the order of the contract: what a saved state holds of the
@@ -85,6 +115,7 @@ impl<M: Model> SavedState<M> {
     /// payload, and a CRC-32 of everything before it.
     pub fn serialize(&self) -> Vec<u8> {
         let mut payload = Writer::default();
+        payload.u8(interface_code(self.core.interface));
         payload.u8(state_code(self.core.state));
         payload.f64s(&[self.core.time_s, self.core.start_time_s]);
         payload.u8(u8::from(self.core.stop_time_s.is_some()));
@@ -115,8 +146,9 @@ impl<M: Model> SavedState<M> {
         bytes
     }
 
-    /// Reads and checks serialized bytes; any mismatch is refused with the reason.
-    pub fn deserialize(bytes: &[u8]) -> Result<SavedState<M>, String> {
+    /// Reads and checks serialized bytes for an instance of `interface`; any mismatch is
+    /// refused with the reason.
+    pub fn deserialize(bytes: &[u8], interface: Interface) -> Result<SavedState<M>, String> {
         let header = M::SERIAL_MAGIC.len() + 4 + 2;
         if bytes.len() < header + 4 || &bytes[..8] != M::SERIAL_MAGIC {
             return Err(format!(
@@ -171,7 +203,22 @@ impl<M: Model> SavedState<M> {
             ));
         }
         let mut r = Reader::new(&bytes[payload_start..checksum_at]);
+        let saved_interface = interface_from_code(r.u8("the interface")?)?;
+        if saved_interface != interface {
+            return Err(format!(
+                "the state was saved by a {} instance; this one is for {}",
+                saved_interface.name(),
+                interface.name()
+            ));
+        }
         let state = state_from_code(r.u8("the instance state")?)?;
+        if !state_of_interface(state, interface) {
+            return Err(format!(
+                "the state is in {} for {} (corrupt)",
+                state.name(),
+                interface.name()
+            ));
+        }
         let time_s = r.finite("the time")?;
         let start_time_s = r.finite("the start time")?;
         let has_stop = r.bool("the stop-time flag")?;
@@ -196,7 +243,7 @@ impl<M: Model> SavedState<M> {
                 );
             }
             settings.validate_all().map_err(|e| e.to_string())?;
-            let mut simulation = M::build(&settings, start_time_s);
+            let mut simulation = M::build(&settings, start_time_s, interface);
             M::decode(&mut simulation, &mut r)?;
             Some(simulation)
         } else {
@@ -211,6 +258,7 @@ impl<M: Model> SavedState<M> {
         Ok(SavedState {
             magic: M::STATE_MAGIC,
             core: Core {
+                interface,
                 state,
                 settings,
                 simulation,
@@ -235,6 +283,13 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2SetFMUstate`: back to a saved state, bit for bit.
     pub fn restore(&mut self, saved: &SavedState<M>) -> CallResult {
+        if saved.core.interface != self.core.interface {
+            return Err(super::failure::Failure::error(format!(
+                "the state was saved by a {} instance; this one is for {}",
+                saved.core.interface.name(),
+                self.core.interface.name()
+            )));
+        }
         self.core = saved.core.clone();
         self.info(&format!(
             "fmi2SetFMUstate: restored the state at t = {} s",

@@ -1,14 +1,38 @@
-//! The FMI 2.0 state machine (FMI 2.0.4, section 4.2.4 for Co-Simulation): which function may
-//! be called in which state, as one table of state sets (the Reference FMUs' masks). A second
-//! interface adds its states to [`FmiState`] and their bits to the rows of [`Function::allowed_in`].
+//! The FMI 2.0 state machines (FMI 2.0.4, section 3.2.3 for Model Exchange, 4.2.4 for
+//! Co-Simulation): which function may be called in which state, as one table of state sets
+//! for both interfaces (the Reference FMUs' masks). The two share their first and last states;
+//! a function of one interface is refused in an instance of the other ([`Function::interface`]).
 
-/// The states of a Co-Simulation slave.
+/// The interface an instance was instantiated for (`fmuType`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    /// `fmi2ModelExchange`: the importer's solver integrates the continuous states.
+    ModelExchange,
+    /// `fmi2CoSimulation`: the FMU steps itself, exactly.
+    CoSimulation,
+}
+
+impl Interface {
+    /// The interface's name, for messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::ModelExchange => "Model Exchange",
+            Interface::CoSimulation => "Co-Simulation",
+        }
+    }
+}
+
+/// The states of an instance, of either interface.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FmiState {
     /// After `fmi2Instantiate` or `fmi2Reset`.
     Instantiated,
     /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
     InitializationMode,
+    /// Model Exchange: at an event (after initialization, `fmi2EnterEventMode`).
+    EventMode,
+    /// Model Exchange: between events, the solver integrating.
+    ContinuousTimeMode,
     /// Initialized; the last step (if any) completed.
     StepComplete,
     /// A step failed (`fmi2DoStep` returned `fmi2Error`/`fmi2Discard` after changing state).
@@ -53,6 +77,8 @@ impl FmiState {
         match self {
             FmiState::Instantiated => "instantiated",
             FmiState::InitializationMode => "initialization mode",
+            FmiState::EventMode => "event mode",
+            FmiState::ContinuousTimeMode => "continuous-time mode",
             FmiState::StepComplete => "step complete",
             FmiState::StepFailed => "step failed",
             FmiState::Terminated => "terminated",
@@ -127,6 +153,26 @@ pub enum Function {
     GetBooleanStatus,
     /// `fmi2GetStringStatus`.
     GetStringStatus,
+    /// `fmi2EnterEventMode`.
+    EnterEventMode,
+    /// `fmi2NewDiscreteStates`.
+    NewDiscreteStates,
+    /// `fmi2EnterContinuousTimeMode`.
+    EnterContinuousTimeMode,
+    /// `fmi2CompletedIntegratorStep`.
+    CompletedIntegratorStep,
+    /// `fmi2SetTime`.
+    SetTime,
+    /// `fmi2SetContinuousStates`.
+    SetContinuousStates,
+    /// `fmi2GetDerivatives`.
+    GetDerivatives,
+    /// `fmi2GetEventIndicators`.
+    GetEventIndicators,
+    /// `fmi2GetContinuousStates`.
+    GetContinuousStates,
+    /// `fmi2GetNominalsOfContinuousStates`.
+    GetNominalsOfContinuousStates,
 }
 
 impl Function {
@@ -163,16 +209,55 @@ impl Function {
             Function::GetIntegerStatus => "fmi2GetIntegerStatus",
             Function::GetBooleanStatus => "fmi2GetBooleanStatus",
             Function::GetStringStatus => "fmi2GetStringStatus",
+            Function::EnterEventMode => "fmi2EnterEventMode",
+            Function::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Function::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Function::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Function::SetTime => "fmi2SetTime",
+            Function::SetContinuousStates => "fmi2SetContinuousStates",
+            Function::GetDerivatives => "fmi2GetDerivatives",
+            Function::GetEventIndicators => "fmi2GetEventIndicators",
+            Function::GetContinuousStates => "fmi2GetContinuousStates",
+            Function::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+        }
+    }
+
+    /// The interface the function belongs to (`None`: both).
+    pub const fn interface(self) -> Option<Interface> {
+        match self {
+            Function::SetRealInputDerivatives
+            | Function::GetRealOutputDerivatives
+            | Function::DoStep
+            | Function::CancelStep
+            | Function::GetStatus
+            | Function::GetRealStatus
+            | Function::GetIntegerStatus
+            | Function::GetBooleanStatus
+            | Function::GetStringStatus => Some(Interface::CoSimulation),
+            Function::EnterEventMode
+            | Function::NewDiscreteStates
+            | Function::EnterContinuousTimeMode
+            | Function::CompletedIntegratorStep
+            | Function::SetTime
+            | Function::SetContinuousStates
+            | Function::GetDerivatives
+            | Function::GetEventIndicators
+            | Function::GetContinuousStates
+            | Function::GetNominalsOfContinuousStates => Some(Interface::ModelExchange),
+            _ => None,
         }
     }
 
     /// The states in which the standard allows the call (steps never run asynchronously,
-    /// so "step in progress" and "step canceled" never occur).
+    /// so "step in progress" and "step canceled" never occur). A state of the other interface
+    /// never occurs in an instance, so each row lists both interfaces' states.
     pub const fn allowed_in(self) -> States {
         match self {
             Function::SetDebugLogging | Function::Reset => States::of(&[
                 Instantiated,
                 InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
                 StepComplete,
                 StepFailed,
                 Terminated,
@@ -182,19 +267,33 @@ impl Function {
                 States::of(&[Instantiated])
             }
             Function::ExitInitializationMode => States::of(&[InitializationMode]),
-            Function::Terminate => States::of(&[StepComplete, StepFailed]),
+            Function::Terminate => {
+                States::of(&[EventMode, ContinuousTimeMode, StepComplete, StepFailed])
+            }
             Function::GetReal
             | Function::GetInteger
             | Function::GetBoolean
             | Function::GetString
-            | Function::GetDirectionalDerivative => {
-                States::of(&[InitializationMode, StepComplete, StepFailed, Terminated])
+            | Function::GetDirectionalDerivative => States::of(&[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                StepComplete,
+                StepFailed,
+                Terminated,
+            ]),
+            // In continuous-time mode only continuous inputs (checked per variable).
+            Function::SetReal => States::of(&[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                StepComplete,
+            ]),
+            Function::SetInteger | Function::SetBoolean | Function::SetString => {
+                States::of(&[Instantiated, InitializationMode, EventMode, StepComplete])
             }
-            Function::SetReal
-            | Function::SetInteger
-            | Function::SetBoolean
-            | Function::SetString
-            | Function::SetRealInputDerivatives => {
+            Function::SetRealInputDerivatives => {
                 States::of(&[Instantiated, InitializationMode, StepComplete])
             }
             Function::GetFMUstate
@@ -205,10 +304,31 @@ impl Function {
             | Function::DeSerializeFMUstate => States::of(&[
                 Instantiated,
                 InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
                 StepComplete,
                 StepFailed,
                 Terminated,
             ]),
+            Function::EnterEventMode | Function::SetTime => {
+                States::of(&[EventMode, ContinuousTimeMode])
+            }
+            Function::NewDiscreteStates | Function::EnterContinuousTimeMode => {
+                States::of(&[EventMode])
+            }
+            Function::CompletedIntegratorStep | Function::SetContinuousStates => {
+                States::of(&[ContinuousTimeMode])
+            }
+            Function::GetEventIndicators | Function::GetContinuousStates => States::of(&[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+            ]),
+            Function::GetDerivatives => States::of(&[EventMode, ContinuousTimeMode, Terminated]),
+            Function::GetNominalsOfContinuousStates => {
+                States::of(&[Instantiated, EventMode, ContinuousTimeMode, Terminated])
+            }
             Function::GetRealOutputDerivatives => {
                 States::of(&[StepComplete, StepFailed, Terminated])
             }

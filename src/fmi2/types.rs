@@ -112,3 +112,21 @@ pub struct fmi2CallbackFunctions {
     /// Passed back to the logger.
     pub component_environment: fmi2ComponentEnvironment,
 }
+
+/// `fmi2EventInfo`: what an event iteration tells the importer (`fmi2NewDiscreteStates`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct fmi2EventInfo {
+    /// Another `fmi2NewDiscreteStates` is needed at this time.
+    pub new_discrete_states_needed: fmi2Boolean,
+    /// The FMU asks to stop.
+    pub terminate_simulation: fmi2Boolean,
+    /// The nominals of the continuous states changed.
+    pub nominals_of_continuous_states_changed: fmi2Boolean,
+    /// The continuous states jumped (re-read them).
+    pub values_of_continuous_states_changed: fmi2Boolean,
+    /// `next_event_time` holds the next time event.
+    pub next_event_time_defined: fmi2Boolean,
+    /// The next time event, s.
+    pub next_event_time: fmi2Real,
+}

@@ -5,6 +5,7 @@ use super::failure::Failure;
 use super::model::{
     require_declared_range, with_start_values, InputDerivatives, Model, ModelSettings, Source,
 };
+use super::state::Interface;
 use crate::contract::vehicle_body::{self as contract, vr, Quantity};
 use crate::contract::{Contract, Variable};
 use crate::model::codec::{Reader, Writer};
@@ -110,7 +111,7 @@ impl Model for VehicleBody {
     const INSTANCE_MAGIC: u64 = 0x5642_4f44_464d_5532;
     const STATE_MAGIC: u64 = 0x5642_4f44_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"VBODSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 2;
+    const SERIAL_FORMAT_VERSION: u32 = 3;
     /// In the order of [`Settings::forces_n`].
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::FRONT_LEFT_FORCE,
@@ -124,7 +125,7 @@ impl Model for VehicleBody {
     type Cache = ();
     type Events = ();
 
-    fn build(settings: &Settings, start_s: f64) -> BodySimulation {
+    fn build(settings: &Settings, start_s: f64, _interface: Interface) -> BodySimulation {
         let plan = BodySimulation::plan(settings.stats_start_s, settings.stats_interval_s);
         BodySimulation::new(settings.body, plan, start_s, &settings.forces_n())
     }

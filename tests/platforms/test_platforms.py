@@ -25,7 +25,7 @@ from quartercar import value_references  # noqa: E402
 HERE = pathlib.Path(__file__).resolve().parent
 FOLDER = pathlib.Path(os.environ.get("QUARTERCAR_ALL_PLATFORMS", ROOT / "target" / "fmu-all-platforms"))
 MODELS = ("QuarterCar", "VehicleBody")
-FMI2_EXPORTS = 34
+FMI2_EXPORTS = 44  # the 34 of the common and Co-Simulation interfaces, 10 of Model Exchange
 MINGW = "x86_64-w64-mingw32-gcc-posix"
 WINE = shutil.which("wine64") or "/usr/lib/wine/wine64"
 LLVM = "/usr/lib/llvm-16/bin"
@@ -336,7 +336,7 @@ def test_win64_vehicle_body_with_ramped_forces(run, guids, fmus, tmp_path):
 
 def linux64_exports(fmus, model):
     """The fmi2 functions the linux64 binary exports (tests/python/test_fmu.py checks them
-    against the standard's 34): the other platforms must export exactly these."""
+    against the standard's 44): the other platforms must export exactly these."""
     library = fmus[model][1] / "binaries" / "linux64" / f"{model}.so"
     names = tool("llvm-nm", "-D", "--defined-only", "--just-symbol-name", library).split()
     assert len(names) == FMI2_EXPORTS and all(n.startswith("fmi2") for n in names), names
@@ -350,7 +350,7 @@ def tool(name, *arguments):
 
 @pytest.mark.parametrize("model", MODELS)
 def test_win64_dll_exports_and_imports(fmus, model):
-    """The DLL exports exactly the 34 fmi2 functions and imports only Windows' own DLLs (no
+    """The DLL exports exactly the 44 fmi2 functions and imports only Windows' own DLLs (no
     MinGW runtime to ship beside it)."""
     dll = fmus[model][1] / "binaries" / "win64" / f"{model}.dll"
     dump = tool("llvm-objdump", "-p", dll)

@@ -21,6 +21,10 @@ fmi2SerializedFMUstateSize fmi2SerializeFMUstate fmi2DeSerializeFMUstate
 fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives
 fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
 fmi2GetBooleanStatus fmi2GetStringStatus""".split()
+# FMI 2.0 for Model Exchange.
+FMI2_ME_FUNCTIONS = """fmi2EnterEventMode fmi2NewDiscreteStates fmi2EnterContinuousTimeMode
+fmi2CompletedIntegratorStep fmi2SetTime fmi2SetContinuousStates fmi2GetDerivatives
+fmi2GetEventIndicators fmi2GetContinuousStates fmi2GetNominalsOfContinuousStates""".split()
 
 
 def test_fmpy_validation_finds_no_problem(fmu_path):
@@ -43,15 +47,15 @@ def test_packaging(fmu_path, model_description):
 def test_binary_exports_the_34_functions_and_nothing_else(unzipdir):
     library = f"{unzipdir}/binaries/linux64/QuarterCar.so"
     dll = ctypes.CDLL(library)
-    assert len(FMI2_FUNCTIONS) == 34
-    for name in FMI2_FUNCTIONS:
+    assert len(FMI2_FUNCTIONS) == 34 and len(FMI2_ME_FUNCTIONS) == 10
+    for name in FMI2_FUNCTIONS + FMI2_ME_FUNCTIONS:
         getattr(dll, name)
     exported = subprocess.run(
         ["nm", "-D", "--defined-only", library], capture_output=True, text=True, check=True
     ).stdout.split()
     symbols = {word for word in exported if word.startswith("fmi2") or word[0].isalpha() and len(word) > 2}
     symbols = {s for s in symbols if s not in {"T", "D", "B", "R", "W", "V"}}
-    assert symbols == set(FMI2_FUNCTIONS)
+    assert symbols == set(FMI2_FUNCTIONS + FMI2_ME_FUNCTIONS)
 
 
 def test_model_description_contract(model_description):
@@ -62,13 +66,26 @@ def test_model_description_contract(model_description):
     default = model_description.defaultExperiment
     assert (float(default.startTime), float(default.stopTime), float(default.stepSize)) == (0, 5, 0.005)
     outputs = {u.variable.name: u for u in model_description.outputs}
-    assert [d.name for d in outputs["tireDynamicLoad"].dependencies] == ["zg"]
-    assert [d.name for d in outputs["bodyAcceleration"].dependencies] == ["actuator.force"]
-    assert [d.name for d in outputs["strut.force"].dependencies] == ["strut.topVelocity", "actuator.force"]
-    assert outputs["suspensionDeflection"].dependencies == []
+
+    def inputs_of(name):
+        return [d.name for d in outputs[name].dependencies if d.causality == "input"]
+
+    def states_of(name):
+        return [d.name for d in outputs[name].dependencies if d.causality != "input"]
+
+    assert inputs_of("tireDynamicLoad") == ["zg"]
+    assert inputs_of("bodyAcceleration") == ["actuator.force"]
+    assert inputs_of("strut.force") == ["strut.topVelocity", "actuator.force"]
+    assert inputs_of("suspensionDeflection") == []
+    # In Model Exchange the outputs depend on the continuous states too.
+    assert states_of("suspensionDeflection") == ["state.bodyDisplacement", "state.wheelDisplacement"]
+    assert states_of("z1") == ["state.wheelDisplacement"]
     initial = {u.variable.name for u in model_description.initialUnknowns}
+    states = {d.variable.derivative.name for d in model_description.derivatives}
+    derivatives = {d.variable.name for d in model_description.derivatives}
+    assert len(states) == len(derivatives) == 15
     expected = {v.name for v in model_description.modelVariables if v.causality in ("output", "calculatedParameter")}
-    assert initial == expected
+    assert initial == expected | states | derivatives
 
 
 def test_wrong_guid_is_refused(model_description, unzipdir):

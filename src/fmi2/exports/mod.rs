@@ -4,10 +4,12 @@
 
 mod derivatives;
 mod fmu_state;
+mod model_exchange;
 mod values;
 
 pub use derivatives::*;
 pub use fmu_state::*;
+pub use model_exchange::*;
 pub use values::*;
 
 use super::boundary::{live_instance, with_instance};
@@ -18,7 +20,7 @@ use super::logging::{log_to, sanitize, Category, Logger};
 use super::model::Model;
 use super::models::{first_model_where, model_guids};
 use super::pointers::{input_slice, output_value};
-use super::state::Function;
+use super::state::{Function, Interface};
 use super::types::*;
 use std::ffi::CStr;
 use std::os::raw::c_char;
@@ -50,13 +52,26 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// A new instance of model `M`, as the importer's opaque pointer.
-fn instantiate<M: Model>(logger: Logger, name: &str) -> fmi2Component {
-    let instance = Box::new(Instance::<M>::new(logger));
+/// A new instance of model `M` for `interface`, as the importer's opaque pointer; NULL, with
+/// the reason logged, for Model Exchange of a model that does not declare it.
+fn instantiate<M: Model>(logger: Logger, name: &str, interface: Interface) -> fmi2Component {
+    if interface == Interface::ModelExchange && !M::CONTRACT.model_exchange {
+        logger.log(
+            fmi2Status::fmi2Error,
+            Category::Error,
+            &format!(
+                "fmi2Instantiate: {} is a Co-Simulation FMU only: fmuType = fmi2ModelExchange refused",
+                M::CONTRACT.model_identifier
+            ),
+        );
+        return std::ptr::null_mut();
+    }
+    let instance = Box::new(Instance::<M>::new(logger, interface));
     instance.info(&format!(
-        "fmi2Instantiate: instance {name} of {} {} created",
+        "fmi2Instantiate: instance {name} of {} {} created for {}",
         M::CONTRACT.model_identifier,
-        M::CONTRACT.guid
+        M::CONTRACT.guid,
+        interface.name()
     ));
     Box::into_raw(instance) as fmi2Component
 }
@@ -100,14 +115,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(name) => name,
             Err(e) => return early_error("", &format!("fmi2Instantiate: {e}")),
         };
-        if fmu_type != FMI2_CO_SIMULATION {
-            return early_error(
-                &name,
-                &format!(
-                    "fmi2Instantiate: fmuType = {fmu_type} refused: this is a Co-Simulation FMU only (fmi2CoSimulation = 1)"
-                ),
-            );
-        }
+        let interface = match fmu_type {
+            FMI2_CO_SIMULATION => Interface::CoSimulation,
+            FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
+            _ => {
+                return early_error(
+                    &name,
+                    &format!(
+                        "fmi2Instantiate: fmuType = {fmu_type} refused: it is fmi2ModelExchange = 0 or fmi2CoSimulation = 1"
+                    ),
+                )
+            }
+        };
         // SAFETY: as above.
         let guid = match unsafe { string_argument(fmu_guid, "fmuGUID") } {
             Ok(guid) => guid,
@@ -122,7 +141,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             )
         };
         first_model_where!(
-            M: guid == M::CONTRACT.guid => instantiate::<M>(logger(), &name);
+            M: guid == M::CONTRACT.guid => instantiate::<M>(logger(), &name, interface);
             else early_error(
                 &name,
                 &format!(

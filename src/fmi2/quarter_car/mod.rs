@@ -1,16 +1,20 @@
 //! QuarterCar bound to the FMI layer: its settings (`settings.rs`) and how each call of the
 //! layer reaches the quarter car's physics in `src/model/`.
 
+pub mod run;
 pub mod settings;
 
 use super::failure::Failure;
-use super::model::{InputDerivatives, Model, Source};
+use super::model::{EventUpdate, InputDerivatives, Model, Source};
+use super::state::Interface;
 use crate::contract::quarter_car::{self as contract, vr, Quantity};
 use crate::contract::Contract;
 use crate::model::codec::{Reader, Writer};
 use crate::model::comfort::{WkFilter, WK_STATES};
 use crate::model::covariance::{analytic_rms, analytic_rms_speed_derivative, StationaryRms};
-use crate::model::{Events, Inputs, RoadParameters, Simulation, SuspensionParameters, View};
+use crate::model::simulation::continuous::{self as continuous, ContinuousInputs};
+use crate::model::{Events, Inputs, RoadParameters, SuspensionParameters, View};
+use run::{continuous_inputs, Run};
 use settings::Settings;
 
 /// The quarter car of the paper, as an FMU.
@@ -20,6 +24,23 @@ pub enum QuarterCar {}
 /// The analytic stationary RMS, with the inputs it was computed for (computed when first
 /// read after a parameter or the speed changed).
 pub type AnalyticCache = Option<((SuspensionParameters, RoadParameters, u64), StationaryRms)>;
+
+/// The continuous states' names, in the order of the state vector (for messages).
+static STATE_NAMES: std::sync::LazyLock<Vec<&'static str>> = std::sync::LazyLock::new(|| {
+    contract::STATES
+        .iter()
+        .map(|&s| contract::CONTRACT.variable(s).map_or("a state", |v| v.name))
+        .collect()
+});
+
+/// The Model Exchange quarter car of `run` (the layer calls the continuous-time primitives
+/// only on Model Exchange instances).
+fn integrated_mut(run: &mut Run) -> Result<&mut continuous::ContinuousQuarterCar, String> {
+    match run {
+        Run::Integrated(model) => Ok(model),
+        Run::Exact(_) => Err("not a Model Exchange instance".into()),
+    }
+}
 
 /// The inputs over the next step: as set, with the derivatives set for them.
 fn step_inputs(settings: &Settings, derivatives: &InputDerivatives) -> Inputs {
@@ -42,7 +63,7 @@ impl Model for QuarterCar {
     const INSTANCE_MAGIC: u64 = 0x5143_4152_464d_5532;
     const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"QCARSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 4;
+    const SERIAL_FORMAT_VERSION: u32 = 5;
     /// In the order of the ramps of [`step_inputs`].
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::ZG,
@@ -52,12 +73,15 @@ impl Model for QuarterCar {
     ];
 
     type Settings = Settings;
-    type Simulation = Simulation;
+    type Simulation = Run;
     type Cache = AnalyticCache;
     type Events = Events;
 
-    fn build(settings: &Settings, start_s: f64) -> Simulation {
-        settings.build_simulation(start_s)
+    fn build(settings: &Settings, start_s: f64, interface: Interface) -> Run {
+        match interface {
+            Interface::CoSimulation => Run::Exact(settings.build_simulation(start_s)),
+            Interface::ModelExchange => Run::Integrated(settings.build_continuous(start_s)),
+        }
     }
 
     fn changes_initial_state(old: &Settings, new: &Settings) -> bool {
@@ -65,7 +89,7 @@ impl Model for QuarterCar {
         old.zg_m != new.zg_m
     }
 
-    fn retune(simulation: &mut Simulation, old: &Settings, new: &Settings) {
+    fn retune(simulation: &mut Run, old: &Settings, new: &Settings) {
         if old.suspension != new.suspension {
             simulation.set_suspension(new.suspension);
         }
@@ -84,11 +108,14 @@ impl Model for QuarterCar {
 
     #[inline]
     fn step(
-        simulation: &mut Simulation,
+        simulation: &mut Run,
         settings: &Settings,
         step_s: f64,
         derivatives: &InputDerivatives,
     ) -> Result<Events, String> {
+        let Run::Exact(simulation) = simulation else {
+            return Err("a Model Exchange instance takes no steps".into());
+        };
         let input = step_inputs(settings, derivatives);
         simulation.checked_step(step_s, settings.speed_m_per_s, input)
     }
@@ -120,12 +147,12 @@ impl Model for QuarterCar {
 
     #[inline]
     fn state_outputs(
-        simulation: &Simulation,
+        simulation: &Run,
         settings: &Settings,
         value_references: &[u32],
         values: &mut [f64],
     ) -> bool {
-        let view = simulation.view(&settings.inputs());
+        let view = simulation.view(settings);
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
             match contract::quantity(value_reference) {
                 Some(Quantity::State(signal)) => {
@@ -143,15 +170,15 @@ impl Model for QuarterCar {
         true
     }
 
-    fn simulated_real(simulation: &Simulation, settings: &Settings, value_reference: u32) -> f64 {
+    fn simulated_real(simulation: &Run, settings: &Settings, value_reference: u32) -> f64 {
         match contract::quantity(value_reference) {
-            Some(Quantity::State(signal)) => signal.of(&simulation.view(&settings.inputs())),
+            Some(Quantity::State(signal)) => signal.of(&simulation.view(settings)),
             Some(Quantity::SampledReal(sampled)) => sampled.of(simulation.statistics()),
             _ => f64::NAN,
         }
     }
 
-    fn simulated_integer(simulation: &Simulation, value_reference: u32) -> i32 {
+    fn simulated_integer(simulation: &Run, value_reference: u32) -> i32 {
         match contract::quantity(value_reference) {
             Some(Quantity::SampledInteger(sampled)) => sampled.of(simulation.statistics()),
             _ => 0,
@@ -187,13 +214,17 @@ impl Model for QuarterCar {
     }
 
     fn output_derivatives(
-        simulation: &Simulation,
+        simulation: &Run,
         settings: &Settings,
         derivatives: &InputDerivatives,
         value_references: &[u32],
         orders: &[i32],
         values: &mut [f64],
     ) {
+        // A Co-Simulation function: the layer refuses it for Model Exchange instances.
+        let Run::Exact(simulation) = simulation else {
+            return;
+        };
         let input = step_inputs(settings, derivatives);
         let (first, second) = simulation.derivative_views(settings.speed_m_per_s, &input);
         for ((&value_reference, &order), value) in
@@ -292,11 +323,128 @@ impl Model for QuarterCar {
         Ok(())
     }
 
-    fn encode(simulation: &Simulation, w: &mut Writer) {
+    fn encode(simulation: &Run, w: &mut Writer) {
         simulation.encode(w);
     }
 
-    fn decode(simulation: &mut Simulation, r: &mut Reader) -> Result<(), String> {
+    fn decode(simulation: &mut Run, r: &mut Reader) -> Result<(), String> {
         simulation.decode(r)
+    }
+
+    fn continuous_states(simulation: &Run, settings: &Settings, out: &mut [f64]) {
+        match simulation {
+            Run::Integrated(model) => out.copy_from_slice(model.states()),
+            Run::Exact(simulation) => {
+                out.copy_from_slice(&simulation.continuous_values(&continuous_inputs(settings)).0)
+            }
+        }
+    }
+
+    fn set_continuous_states(simulation: &mut Run, x: &[f64]) -> Result<(), String> {
+        integrated_mut(simulation)?.set_states(x, &STATE_NAMES)
+    }
+
+    fn set_time(simulation: &mut Run, time_s: f64) -> Result<(), String> {
+        integrated_mut(simulation)?.set_time(time_s)
+    }
+
+    #[inline]
+    fn derivatives(simulation: &Run, settings: &Settings, out: &mut [f64]) {
+        let inputs = continuous_inputs(settings);
+        match (simulation, out.try_into()) {
+            (Run::Integrated(model), Ok(out)) => model.derivatives(&inputs, out),
+            (Run::Exact(simulation), Ok(out)) => *out = simulation.continuous_values(&inputs).1,
+            _ => {}
+        }
+    }
+
+    fn event_indicators(simulation: &Run, _settings: &Settings, out: &mut [f64]) {
+        if let (Run::Integrated(model), Ok(out)) = (simulation, out.try_into()) {
+            model.event_indicators(out);
+        }
+    }
+
+    fn nominals() -> &'static [f64] {
+        &continuous::NOMINALS
+    }
+
+    fn event(simulation: &mut Run, settings: &Settings) -> Result<EventUpdate<Events>, String> {
+        let model = integrated_mut(simulation)?;
+        let outcome = model.event(&continuous_inputs(settings));
+        let road = outcome.road;
+        let note = (road.cells_entered + road.bump_edges > 0).then(|| {
+            format!(
+                "at t = {} s the wheel entered {} noise cell(s), now cell {}, and reached {} bump edge(s)",
+                model.time_s(),
+                road.cells_entered,
+                road.cell,
+                road.bump_edges
+            )
+        });
+        Ok(EventUpdate {
+            events: outcome.events,
+            next_time_s: outcome.next_time_s,
+            note,
+        })
+    }
+
+    fn continuous_directional_derivative(
+        simulation: &Run,
+        settings: &Settings,
+        knowns: &[u32],
+        seed: &[f64],
+        unknowns: &[u32],
+        sensitivity: &mut [f64],
+    ) -> Result<(), Failure> {
+        let Run::Integrated(model) = simulation else {
+            return Err(Failure::error("not a Model Exchange instance"));
+        };
+        let mut dx = [0.0; continuous::CONTINUOUS_STATES];
+        let mut du = ContinuousInputs::default();
+        for (&known, &direction) in knowns.iter().zip(seed) {
+            if let Some(i) = contract::STATES.iter().position(|&s| s == known) {
+                dx[i] += direction;
+                continue;
+            }
+            let slot = match known {
+                vr::ZG => &mut du.zg_m,
+                vr::ROAD_VELOCITY => &mut du.road_velocity_m_per_s,
+                vr::STRUT_TOP_VELOCITY => &mut du.top_velocity_m_per_s,
+                vr::ACTUATOR_FORCE => &mut du.actuator_force_n,
+                vr::SPEED => &mut du.speed_m_per_s,
+                // The layer admits only the inputs and states.
+                _ => continue,
+            };
+            *slot += direction;
+        }
+        let inputs = continuous_inputs(settings);
+        let mut rates = [0.0; continuous::CONTINUOUS_STATES];
+        model.derivatives_along(&inputs, &dx, &du, &mut rates);
+        let view = model.view_along(&dx, &du);
+        for (&unknown, out) in unknowns.iter().zip(sensitivity.iter_mut()) {
+            if let Some(i) = contract::DERIVATIVES.iter().position(|&d| d == unknown) {
+                *out = rates[i];
+                continue;
+            }
+            *out = match contract::quantity(unknown) {
+                Some(Quantity::State(signal)) => signal.of(&view),
+                // The analytic values depend on the speed alone among the knowns: as in
+                // Co-Simulation.
+                Some(Quantity::Analytic(_)) => {
+                    let mut one = [0.0];
+                    Self::directional_derivative(
+                        settings,
+                        false,
+                        &[vr::SPEED],
+                        &[du.speed_m_per_s],
+                        &[unknown],
+                        &mut one,
+                    )?;
+                    one[0]
+                }
+                _ => 0.0,
+            };
+        }
+        Ok(())
     }
 }

@@ -205,6 +205,27 @@ impl Settings {
     }
 }
 
+impl Settings {
+    /// The quarter car these settings describe for an importer's solver (Model Exchange),
+    /// starting at `start_s` as [`Self::build_simulation`] starts.
+    pub fn build_continuous(
+        &self,
+        start_s: f64,
+    ) -> crate::model::simulation::continuous::ContinuousQuarterCar {
+        let generated =
+            (self.road_source() == RoadSource::Generated).then(|| (self.road(), self.bump));
+        crate::model::simulation::continuous::ContinuousQuarterCar::new(
+            self.suspension,
+            generated,
+            self.zg_m,
+            self.road.offset_m,
+            self.coupling(),
+            start_s,
+            self.sampling_plan(),
+        )
+    }
+}
+
 // `SettingSlots`: value reference to field, from the contract's `field`s.
 include!(concat!(env!("OUT_DIR"), "/QuarterCar/settings.rs"));
 

@@ -58,6 +58,12 @@ pub(super) trait RoadDrive {
         self.road_of(self.state())
     }
 
+    /// The generated road's filtered noise `zn` and its rate per unit speed, `zn' / speed`
+    /// (`None`: a road without noise).
+    fn road_noise(&self) -> Option<(f64, f64)> {
+        None
+    }
+
     /// Takes the inputs for the step ahead.
     fn set_input(&mut self, inputs: &Inputs);
 

@@ -392,6 +392,15 @@ where
         self.ports
     }
 
+    fn road_noise(&self) -> Option<(f64, f64)> {
+        let profile = &self.cursor.profile;
+        let noise = self.y[ROAD_NOISE];
+        Some((
+            noise,
+            -profile.decay_per_m * noise + profile.noise_gain * self.y[NOISE_INPUT],
+        ))
+    }
+
     fn set_input(&mut self, inputs: &Inputs) {
         if let Some(ports) = &self.ports {
             set_ports(self.y.as_mut_slice(), ports, inputs);

@@ -4,6 +4,7 @@
 //! `dispatch.rs`): the external input `zg` or `road.velocity` (`external.rs`) and the
 //! generated ISO 8608 road with the bump (`generated.rs`, on the road's `cursor.rs`).
 
+pub mod continuous;
 mod cursor;
 mod dispatch;
 mod drive;
@@ -23,6 +24,7 @@ use super::outputs::View;
 use super::parameters::{BumpParameters, RoadParameters, Shown, SuspensionParameters};
 use super::statistics::{Events, SamplingPlan, Statistics};
 use super::suspension::BODY_VELOCITY;
+use continuous::{ContinuousInputs, Equations, CONTINUOUS_STATES};
 use dispatch::{with_drive, Drive};
 use drive::RoadDrive;
 use external::{PlainExternal, PortedExternal};
@@ -443,6 +445,51 @@ impl Simulation {
             }
             view
         })
+    }
+
+    /// The Model Exchange form of the current state (the contract's `state.*`, see
+    /// [`continuous`]) and its time derivatives, with the inputs as set: what a
+    /// Co-Simulation instance reports of those variables.
+    pub fn continuous_values(
+        &self,
+        inputs: &ContinuousInputs,
+    ) -> ([f64; CONTINUOUS_STATES], [f64; CONTINUOUS_STATES]) {
+        let held = Inputs {
+            zg_m: Ramp::held(inputs.zg_m),
+            road_velocity_m_per_s: Ramp::held(inputs.road_velocity_m_per_s),
+            top_velocity_m_per_s: Ramp::held(inputs.top_velocity_m_per_s),
+            actuator_force_n: Ramp::held(inputs.actuator_force_n),
+        };
+        let view = self.view(&held);
+        let source = self.road_source();
+        let external_body = !view.body_outputs;
+        let mut x = [0.0; CONTINUOUS_STATES];
+        x[..4].copy_from_slice(&view.x);
+        if external_body {
+            // Model Exchange holds this state unused: the top mount moves with its input.
+            x[BODY_VELOCITY] = 0.0;
+        }
+        let noise = with_drive!(&self.drive, d => d.road_noise());
+        if let Some((zn, _)) = noise {
+            x[continuous::ROAD_NOISE] = zn;
+        }
+        if source == RoadSource::RoadVelocity {
+            x[continuous::ROAD_DISPLACEMENT] = view.road_m;
+        }
+        x[continuous::ROAD_POSITION] = view.road_position_m;
+        x[continuous::WK_FIRST..].copy_from_slice(&view.w);
+        let space = self.suspension().state_space();
+        let equations = Equations {
+            suspension: self.suspension(),
+            space: &space,
+            wk: &self.wk,
+            source,
+            external_body,
+        };
+        let noise_rate = noise.map_or(0.0, |(_, per_speed)| inputs.speed_m_per_s * per_speed);
+        let mut rates = [0.0; CONTINUOUS_STATES];
+        equations.rates(&x, view.road_m, noise_rate, inputs, &mut rates);
+        (x, rates)
     }
 
     /// The outputs now with `zg_input_m` the current `zg` and every other input 0.

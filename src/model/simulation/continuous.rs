@@ -1,0 +1,696 @@
+//! The quarter car as an ordinary differential equation, for Model Exchange: the importer's
+//! solver integrates the continuous states, this file gives their derivatives, the event
+//! indicators and what happens at an event. The equations are those the exact Co-Simulation
+//! step solves in closed form (docs/DESIGN.md, "The model" and "The road generator"):
+//!
+//! ```text
+//! m2 z2'' = -c (z2' - z1') - ks (z2 - z1) + u          (own body; else z2' is strut.topVelocity)
+//! m1 z1'' =  c (z2' - z1') + ks (z2 - z1) - kw (z1 - zg) - u
+//! zn'     =  speed (-2π n1 zn + gain ξ_k)               (generated road, ξ_k held on cell k)
+//! x'      =  speed                                      (the wheel's place on the road)
+//! w'      =  A_wk w + B_wk z2''                          (ISO 2631-1 Wk filter)
+//! ```
+//!
+//! On the generated road `zg = zn + (h/2) (1 - cos 2π (x - start) / L)` on the bump, `zn`
+//! elsewhere; on the external road `zg` is the input, or the state `∫ road.velocity dt`.
+//!
+//! The discrete state changes only at events: the noise `ξ_k` when the wheel enters a new
+//! cell, the bump's term at its edges (an event indicator each, on the travelled distance, and
+//! a time event for each predicted from the speed), and the statistics sampled at
+//! `stats.interval` (time events). No continuous state jumps: `zn` is continuous across cells
+//! and the bump's term is 0 at both edges.
+
+use super::super::clock::{ClockLabels, SampledClock};
+use super::super::codec::{Reader, Writer};
+use super::super::comfort::{WkFilter, WK_STATES};
+use super::super::outputs::{self, View};
+use super::super::parameters::{BumpParameters, RoadParameters, Shown, SuspensionParameters};
+use super::super::road::{NoiseStream, RoadProfile};
+use super::super::statistics::{Events, Sample, SamplingPlan, Statistics};
+use super::super::suspension::{
+    StateSpace, BODY_DISPLACEMENT, BODY_VELOCITY, STATES, WHEEL_DISPLACEMENT, WHEEL_VELOCITY,
+};
+use super::values::{Coupling, RoadSource};
+use std::f64::consts::TAU;
+
+/// `state.roadNoise`: the generated road's filtered noise `zn`, m.
+pub const ROAD_NOISE: usize = STATES;
+/// `state.roadDisplacement`: `∫ road.velocity dt` from `zg` (`roadSource` 3), m.
+pub const ROAD_DISPLACEMENT: usize = STATES + 1;
+/// `state.roadPosition`: `road.offset` plus the distance travelled, m.
+pub const ROAD_POSITION: usize = STATES + 2;
+/// Where the Wk filter's states begin.
+pub const WK_FIRST: usize = STATES + 3;
+/// The number of continuous states.
+pub const CONTINUOUS_STATES: usize = WK_FIRST + WK_STATES;
+/// The number of event indicators: the next cell boundary and the next bump edge.
+pub const EVENT_INDICATORS: usize = 2;
+
+/// The states' nominal magnitudes, in their order: the size of each in a vehicle's run
+/// (millimetres for displacements, centimetres per second for velocities), for a solver's
+/// error weights.
+pub const NOMINALS: [f64; CONTINUOUS_STATES] = [
+    0.1, 0.01, 0.1, 0.01, 0.01, 0.01, 100.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1,
+];
+
+/// What the saved continuous model calls its clock's values.
+const CLOCK_LABELS: ClockLabels = ClockLabels {
+    time: "the time",
+    compensation: "the time compensation",
+    sample: "sample",
+};
+
+/// The inputs at one instant (no ramps: the solver sets them where it evaluates).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ContinuousInputs {
+    /// `zg`, m (`roadSource` 1).
+    pub zg_m: f64,
+    /// `road.velocity`, m/s (`roadSource` 3).
+    pub road_velocity_m_per_s: f64,
+    /// `strut.topVelocity`, m/s (`body.source` 2).
+    pub top_velocity_m_per_s: f64,
+    /// `actuator.force`, N.
+    pub actuator_force_n: f64,
+    /// `speed`, m/s.
+    pub speed_m_per_s: f64,
+}
+
+/// Where the wheel is with respect to the bump.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum BumpPhase {
+    /// Before its start (or there is no bump).
+    Before,
+    /// On it.
+    On,
+    /// Past its end.
+    After,
+}
+
+impl BumpPhase {
+    fn code(self) -> u8 {
+        match self {
+            BumpPhase::Before => 0,
+            BumpPhase::On => 1,
+            BumpPhase::After => 2,
+        }
+    }
+
+    fn from_code(code: u8) -> Result<Self, String> {
+        match code {
+            0 => Ok(BumpPhase::Before),
+            1 => Ok(BumpPhase::On),
+            2 => Ok(BumpPhase::After),
+            other => Err(format!("bump phase {other} is none of 0, 1, 2 (corrupt)")),
+        }
+    }
+}
+
+/// The generated road's discrete state: the cell under the wheel with its noise, and where
+/// the wheel is with respect to the bump.
+#[derive(Debug, Clone)]
+struct GeneratedRoad {
+    profile: RoadProfile,
+    bump: BumpParameters,
+    noise: NoiseStream,
+    cell: i64,
+    xi: f64,
+    bump_phase: BumpPhase,
+}
+
+impl GeneratedRoad {
+    /// The road under a wheel at `position_m`.
+    fn at(road: RoadParameters, bump: BumpParameters, position_m: f64) -> Self {
+        let profile = RoadProfile::new(road);
+        let (cell, _) = profile.locate(position_m);
+        let mut noise = NoiseStream::new(road.seed);
+        let xi = noise.normal(cell);
+        let bump_phase = if !bump.is_active() || position_m < bump.start_m {
+            BumpPhase::Before
+        } else if position_m < bump.start_m + bump.length_m {
+            BumpPhase::On
+        } else {
+            BumpPhase::After
+        };
+        Self {
+            profile,
+            bump,
+            noise,
+            cell,
+            xi,
+            bump_phase,
+        }
+    }
+
+    /// Where the current cell ends, m.
+    fn cell_end_m(&self) -> f64 {
+        (self.cell + 1) as f64 * self.profile.parameters.cell_length_m
+    }
+
+    /// The next bump edge ahead of the wheel, m (`None`: no bump, or past it).
+    fn next_edge_m(&self) -> Option<f64> {
+        match self.bump_phase {
+            _ if !self.bump.is_active() => None,
+            BumpPhase::Before => Some(self.bump.start_m),
+            BumpPhase::On => Some(self.bump.start_m + self.bump.length_m),
+            BumpPhase::After => None,
+        }
+    }
+
+    /// Positions closer than this to an edge count as on it, m: the solver integrates the
+    /// distance, so at a predicted time event it lands on the edge within rounding.
+    fn tolerance_m(&self, edge_m: f64) -> f64 {
+        1e-9 * self.profile.parameters.cell_length_m + 8.0 * f64::EPSILON * edge_m.abs()
+    }
+
+    /// The bump's term of `zg` at `position_m` and its slope along the road (0 off the bump).
+    fn bump_m(&self, position_m: f64) -> (f64, f64) {
+        if self.bump_phase != BumpPhase::On {
+            return (0.0, 0.0);
+        }
+        let half_height = 0.5 * self.bump.height_m;
+        let rate = TAU / self.bump.length_m;
+        let phase = rate * (position_m - self.bump.start_m);
+        (
+            half_height * (1.0 - phase.cos()),
+            half_height * rate * phase.sin(),
+        )
+    }
+
+    /// Moves the discrete state to the wheel's place: the cells and the bump edges it has
+    /// reached, counted.
+    fn follow(&mut self, position_m: f64) -> RoadEvents {
+        let mut crossed = RoadEvents::default();
+        while position_m >= self.cell_end_m() - self.tolerance_m(self.cell_end_m()) {
+            self.cell += 1;
+            self.xi = self.noise.normal(self.cell);
+            crossed.cells_entered += 1;
+        }
+        // The start puts the wheel on the bump, the end takes it off (both in one event if
+        // the bump is shorter than the solver's step).
+        while let Some(edge) = self.next_edge_m() {
+            if position_m < edge - self.tolerance_m(edge) {
+                break;
+            }
+            self.bump_phase = match self.bump_phase {
+                BumpPhase::Before => BumpPhase::On,
+                _ => BumpPhase::After,
+            };
+            crossed.bump_edges += 1;
+        }
+        crossed.cell = self.cell;
+        crossed
+    }
+}
+
+/// The equations of the continuous states, for parameters and a coupling: what Model
+/// Exchange integrates, and what a Co-Simulation instance reports of the same states.
+#[derive(Debug, Clone, Copy)]
+pub struct Equations<'a> {
+    /// The suspension parameters.
+    pub suspension: &'a SuspensionParameters,
+    /// Their state space.
+    pub space: &'a StateSpace,
+    /// The Wk filter.
+    pub wk: &'a WkFilter,
+    /// Which road drives the tire.
+    pub source: RoadSource,
+    /// Whether the top mount is an external body's (`body.source` = 2).
+    pub external_body: bool,
+}
+
+impl Equations<'_> {
+    /// The suspension's rates and the Wk filter's for the suspension state `x` (top mount's
+    /// velocity in place), road `zg`, actuator force `u` and filter state `w`: linear, so
+    /// the same function gives the derivatives and their directional derivatives.
+    fn linear_rates(
+        &self,
+        x: [f64; STATES],
+        zg: f64,
+        actuator_n: f64,
+        w: &[f64],
+        out: &mut [f64; CONTINUOUS_STATES],
+    ) {
+        let rates = self.space.a * nalgebra::Vector4::from(x) + self.space.b * zg;
+        out[..STATES].copy_from_slice(rates.as_slice());
+        out[WHEEL_VELOCITY] -= actuator_n / self.suspension.unsprung_mass_kg;
+        let body_acceleration = if self.external_body {
+            // The top mount moves with its input; the body's motion is another FMU's.
+            out[BODY_VELOCITY] = 0.0;
+            0.0
+        } else {
+            out[BODY_VELOCITY] += actuator_n / self.suspension.sprung_mass_kg;
+            out[BODY_VELOCITY]
+        };
+        let w = nalgebra::SVector::<f64, WK_STATES>::from_column_slice(w);
+        let rates = self.wk.a * w + self.wk.b * body_acceleration;
+        out[WK_FIRST..].copy_from_slice(rates.as_slice());
+    }
+
+    /// The suspension state with the top mount's velocity in place: the body's own, or the
+    /// external body's input.
+    fn suspension_state(
+        &self,
+        x: &[f64; CONTINUOUS_STATES],
+        inputs: &ContinuousInputs,
+    ) -> [f64; STATES] {
+        [
+            if self.external_body {
+                inputs.top_velocity_m_per_s
+            } else {
+                x[BODY_VELOCITY]
+            },
+            x[BODY_DISPLACEMENT],
+            x[WHEEL_VELOCITY],
+            x[WHEEL_DISPLACEMENT],
+        ]
+    }
+
+    /// The time derivatives of the states `x` under the road `zg_m`, with `noise_rate` the
+    /// generated road's `zn'` (0 elsewhere).
+    pub fn rates(
+        &self,
+        x: &[f64; CONTINUOUS_STATES],
+        zg_m: f64,
+        noise_rate: f64,
+        inputs: &ContinuousInputs,
+        out: &mut [f64; CONTINUOUS_STATES],
+    ) {
+        let suspension = self.suspension_state(x, inputs);
+        self.linear_rates(
+            suspension,
+            zg_m,
+            inputs.actuator_force_n,
+            &x[WK_FIRST..],
+            out,
+        );
+        out[ROAD_NOISE] = noise_rate;
+        out[ROAD_DISPLACEMENT] = if self.source == RoadSource::RoadVelocity {
+            inputs.road_velocity_m_per_s
+        } else {
+            0.0
+        };
+        out[ROAD_POSITION] = inputs.speed_m_per_s;
+    }
+}
+
+/// The quarter car for an importer's solver: its continuous states as the solver last set
+/// them, the discrete state, and the statistics sampled at time events.
+#[derive(Debug, Clone)]
+pub struct ContinuousQuarterCar {
+    suspension: SuspensionParameters,
+    space: StateSpace,
+    wk: WkFilter,
+    source: RoadSource,
+    external_body: bool,
+    road: Option<GeneratedRoad>,
+    x: [f64; CONTINUOUS_STATES],
+    /// The time the solver set, with the statistics; the compensation stays 0.
+    clock: SampledClock,
+    /// The time of the last event: the solver may not go back before it.
+    event_time_s: f64,
+}
+
+/// What the road's discrete state did at an event.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct RoadEvents {
+    /// Noise cells entered.
+    pub cells_entered: u32,
+    /// Bump edges reached (its start, its end).
+    pub bump_edges: u32,
+    /// The noise cell under the wheel after the event.
+    pub cell: i64,
+}
+
+/// What an event left: first lift-off or limit hit among its samples, what the road did,
+/// and when the next time event is due.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EventOutcome {
+    /// First occurrences among the samples taken, for warnings.
+    pub events: Events,
+    /// What the road's discrete state did (all 0 on the external road).
+    pub road: RoadEvents,
+    /// The next time event, s.
+    pub next_time_s: Option<f64>,
+}
+
+impl ContinuousQuarterCar {
+    /// A quarter car at `start_s` in static equilibrium on the road under it, as
+    /// [`super::Simulation::new`] starts: on the generated road (`generated` gives its
+    /// parameters) or on the external road from `zg0_m`, coupled as `coupling` says.
+    pub fn new(
+        suspension: SuspensionParameters,
+        generated: Option<(RoadParameters, BumpParameters)>,
+        zg0_m: f64,
+        offset_m: f64,
+        coupling: Coupling,
+        start_s: f64,
+        sampling: SamplingPlan,
+    ) -> Self {
+        let (source, road, position_m) = match generated {
+            Some((road, bump)) => (
+                RoadSource::Generated,
+                Some(GeneratedRoad::at(road, bump, road.offset_m)),
+                road.offset_m,
+            ),
+            None if coupling.road_velocity_input => (RoadSource::RoadVelocity, None, offset_m),
+            None => (RoadSource::External, None, offset_m),
+        };
+        let mut x = [0.0; CONTINUOUS_STATES];
+        x[ROAD_POSITION] = position_m;
+        let zg0 = match &road {
+            Some(generated) => {
+                x[ROAD_NOISE] = generated.profile.displacement_at(position_m);
+                x[ROAD_NOISE] + generated.bump_m(position_m).0
+            }
+            None => zg0_m,
+        };
+        if source == RoadSource::RoadVelocity {
+            x[ROAD_DISPLACEMENT] = zg0;
+        }
+        x[BODY_DISPLACEMENT] = zg0;
+        x[WHEEL_DISPLACEMENT] = zg0;
+        let mut model = Self {
+            space: suspension.state_space(),
+            suspension,
+            wk: WkFilter::iso_2631(),
+            source,
+            external_body: coupling.external_body,
+            road,
+            x,
+            clock: SampledClock::new(sampling, start_s),
+            event_time_s: start_s,
+        };
+        if model.clock.sample_due_now() {
+            // The external road's zg is its start value here, as in Co-Simulation.
+            let inputs = ContinuousInputs {
+                zg_m: zg0_m,
+                ..ContinuousInputs::default()
+            };
+            model.take_sample(&inputs, &mut Events::default());
+        }
+        model
+    }
+
+    /// The suspension parameters in use.
+    pub fn suspension(&self) -> &SuspensionParameters {
+        &self.suspension
+    }
+
+    /// Takes new (validated) suspension parameters (tunable ones, in event mode).
+    pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
+        self.clock.statistics.plan.static_load_n = suspension.static_tire_load_n();
+        self.space = suspension.state_space();
+        self.suspension = suspension;
+    }
+
+    /// The time the solver last set, s.
+    pub fn time_s(&self) -> f64 {
+        self.clock.time_s()
+    }
+
+    /// The running statistics.
+    pub fn statistics(&self) -> &Statistics {
+        &self.clock.statistics
+    }
+
+    /// The continuous states, in the contract's order.
+    pub fn states(&self) -> &[f64; CONTINUOUS_STATES] {
+        &self.x
+    }
+
+    /// Sets the continuous states; refused (nothing changed) with a reason naming the state
+    /// if one is not finite.
+    pub fn set_states(&mut self, x: &[f64], names: &[&str]) -> Result<(), String> {
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "{} = {} refused: a continuous state must be finite (the solver has diverged); the states are kept",
+                names.get(i).copied().unwrap_or("a state"),
+                x[i]
+            ));
+        }
+        self.x.copy_from_slice(&x[..CONTINUOUS_STATES]);
+        Ok(())
+    }
+
+    /// Sets the time; refused before the last event (the discrete state belongs to the time
+    /// after it) or if not finite.
+    pub fn set_time(&mut self, time_s: f64) -> Result<(), String> {
+        let slack = 1e-12 * (self.event_time_s.abs() + 1.0);
+        if !(time_s.is_finite() && time_s >= self.event_time_s - slack) {
+            return Err(format!(
+                "time = {} s refused: it must be finite and not before the last event at {} s (time may not go back past an event); the time is kept",
+                Shown(time_s),
+                Shown(self.event_time_s)
+            ));
+        }
+        self.clock.set_time(time_s);
+        Ok(())
+    }
+
+    /// The top mount's velocity: the body's own, or the external body's input.
+    fn top_velocity(&self, inputs: &ContinuousInputs) -> f64 {
+        if self.external_body {
+            inputs.top_velocity_m_per_s
+        } else {
+            self.x[BODY_VELOCITY]
+        }
+    }
+
+    /// The road displacement under the tire, m.
+    pub fn road_displacement(&self, inputs: &ContinuousInputs) -> f64 {
+        match (&self.road, self.source) {
+            (Some(road), _) => self.x[ROAD_NOISE] + road.bump_m(self.x[ROAD_POSITION]).0,
+            (None, RoadSource::RoadVelocity) => self.x[ROAD_DISPLACEMENT],
+            (None, _) => inputs.zg_m,
+        }
+    }
+
+    /// The equations, for this model's parameters and coupling.
+    fn equations(&self) -> Equations<'_> {
+        Equations {
+            suspension: &self.suspension,
+            space: &self.space,
+            wk: &self.wk,
+            source: self.source,
+            external_body: self.external_body,
+        }
+    }
+
+    /// The time derivatives of the continuous states at the current time and states.
+    pub fn derivatives(&self, inputs: &ContinuousInputs, out: &mut [f64; CONTINUOUS_STATES]) {
+        let x = &self.x;
+        let noise_rate = self.road.as_ref().map_or(0.0, |road| {
+            inputs.speed_m_per_s
+                * (-road.profile.decay_per_m * x[ROAD_NOISE] + road.profile.noise_gain * road.xi)
+        });
+        let zg = self.road_displacement(inputs);
+        self.equations().rates(x, zg, noise_rate, inputs, out);
+    }
+
+    /// The directional derivative of [`Self::derivatives`] along the states' direction `dx`
+    /// and the inputs' `du`: exact (the equations are linear but for the speed's products and
+    /// the bump's cosine, which are differentiated here).
+    pub fn derivatives_along(
+        &self,
+        inputs: &ContinuousInputs,
+        dx: &[f64; CONTINUOUS_STATES],
+        du: &ContinuousInputs,
+        out: &mut [f64; CONTINUOUS_STATES],
+    ) {
+        let equations = self.equations();
+        let suspension = equations.suspension_state(dx, du);
+        let dzg = self.road_along(dx, du);
+        equations.linear_rates(suspension, dzg, du.actuator_force_n, &dx[WK_FIRST..], out);
+        let speed = inputs.speed_m_per_s;
+        out[ROAD_NOISE] = match &self.road {
+            Some(road) => {
+                let decay = road.profile.decay_per_m;
+                let level = -decay * self.x[ROAD_NOISE] + road.profile.noise_gain * road.xi;
+                speed * (-decay * dx[ROAD_NOISE]) + du.speed_m_per_s * level
+            }
+            None => 0.0,
+        };
+        out[ROAD_DISPLACEMENT] = if self.source == RoadSource::RoadVelocity {
+            du.road_velocity_m_per_s
+        } else {
+            0.0
+        };
+        out[ROAD_POSITION] = du.speed_m_per_s;
+    }
+
+    /// The directional derivative of the road displacement.
+    fn road_along(&self, dx: &[f64; CONTINUOUS_STATES], du: &ContinuousInputs) -> f64 {
+        match (&self.road, self.source) {
+            (Some(road), _) => {
+                dx[ROAD_NOISE] + road.bump_m(self.x[ROAD_POSITION]).1 * dx[ROAD_POSITION]
+            }
+            (None, RoadSource::RoadVelocity) => dx[ROAD_DISPLACEMENT],
+            (None, _) => du.zg_m,
+        }
+    }
+
+    /// The outputs' view of the current states and inputs.
+    pub fn view(&self, inputs: &ContinuousInputs) -> View<'_> {
+        let x = &self.x;
+        View {
+            suspension: &self.suspension,
+            wk: &self.wk,
+            x: [
+                self.top_velocity(inputs),
+                x[BODY_DISPLACEMENT],
+                x[WHEEL_VELOCITY],
+                x[WHEEL_DISPLACEMENT],
+            ],
+            w: std::array::from_fn(|i| x[WK_FIRST + i]),
+            road_m: self.road_displacement(inputs),
+            road_position_m: x[ROAD_POSITION],
+            actuator_n: inputs.actuator_force_n,
+            body_outputs: !self.external_body,
+        }
+    }
+
+    /// The view of a direction `dx`, `du`: the state outputs, linear in the view, evaluated
+    /// on it are their directional derivatives.
+    pub fn view_along(&self, dx: &[f64; CONTINUOUS_STATES], du: &ContinuousInputs) -> View<'_> {
+        View {
+            suspension: &self.suspension,
+            wk: &self.wk,
+            x: [
+                if self.external_body {
+                    du.top_velocity_m_per_s
+                } else {
+                    dx[BODY_VELOCITY]
+                },
+                dx[BODY_DISPLACEMENT],
+                dx[WHEEL_VELOCITY],
+                dx[WHEEL_DISPLACEMENT],
+            ],
+            w: std::array::from_fn(|i| dx[WK_FIRST + i]),
+            road_m: self.road_along(dx, du),
+            road_position_m: dx[ROAD_POSITION],
+            actuator_n: du.actuator_force_n,
+            body_outputs: !self.external_body,
+        }
+    }
+
+    /// The event indicators: the distance to the next cell boundary and to the next bump
+    /// edge (negative before it, crossing zero as the wheel reaches it); 1 where there is
+    /// none ahead.
+    pub fn event_indicators(&self, out: &mut [f64; EVENT_INDICATORS]) {
+        let position = self.x[ROAD_POSITION];
+        *out = match &self.road {
+            Some(road) => [
+                position - road.cell_end_m(),
+                road.next_edge_m().map_or(1.0, |edge| position - edge),
+            ],
+            None => [1.0, 1.0],
+        };
+    }
+
+    /// An event at the current time and states: the road follows the wheel to its place,
+    /// and the statistics take the samples due.
+    pub fn event(&mut self, inputs: &ContinuousInputs) -> EventOutcome {
+        let now_s = self.clock.time_s();
+        self.event_time_s = now_s;
+        let position = self.x[ROAD_POSITION];
+        let road = self
+            .road
+            .as_mut()
+            .map_or(RoadEvents::default(), |road| road.follow(position));
+        let mut events = Events::default();
+        while self.clock.sample_due_now() {
+            self.take_sample(inputs, &mut events);
+        }
+        EventOutcome {
+            events,
+            road,
+            next_time_s: Some(self.next_time_event(inputs.speed_m_per_s)),
+        }
+    }
+
+    /// The next sample, or an earlier road event predicted from the speed held (if the speed
+    /// changes, the event indicators still find the event; a predicted one that comes early
+    /// then changes nothing).
+    fn next_time_event(&self, speed_m_per_s: f64) -> f64 {
+        let now_s = self.clock.time_s();
+        let mut next_s = self.clock.next_sample_s();
+        if let (Some(road), true) = (&self.road, speed_m_per_s > 0.0) {
+            let position = self.x[ROAD_POSITION];
+            let ahead = [Some(road.cell_end_m()), road.next_edge_m()];
+            for edge in ahead.into_iter().flatten() {
+                let at_s = now_s + (edge - position).max(0.0) / speed_m_per_s;
+                if at_s.is_finite() {
+                    next_s = next_s.min(at_s);
+                }
+            }
+        }
+        next_s
+    }
+
+    fn take_sample(&mut self, inputs: &ContinuousInputs, events: &mut Events) {
+        let view = self.view(inputs);
+        let sample = Sample {
+            body_acceleration: outputs::body_acceleration(&view),
+            suspension_deflection: outputs::suspension_deflection(&view),
+            tire_dynamic_load: outputs::tire_dynamic_load(&view),
+            weighted_acceleration: outputs::comfort_weighted_acceleration(&view),
+        };
+        self.clock.statistics.take(sample, events);
+    }
+
+    /// Writes the dynamic state: the clock, the last event's time, the continuous states and
+    /// the road's discrete state (the cell and the bump phase; the noise follows from them).
+    pub fn encode(&self, w: &mut Writer) {
+        self.clock.encode(w);
+        w.f64(self.event_time_s);
+        w.f64s(&self.x);
+        if let Some(road) = &self.road {
+            w.i64(road.cell);
+            w.u8(road.bump_phase.code());
+        }
+    }
+
+    /// Reads what [`Self::encode`] wrote into a model built from the same parameters (`self`
+    /// changes only if every field reads back).
+    pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
+        let clock = SampledClock::decode(self.clock.statistics.plan, r, &CLOCK_LABELS)?;
+        let event_time_s = r.finite("the last event's time")?;
+        if event_time_s > clock.time_s() {
+            return Err(format!(
+                "the state's last event at {event_time_s} s is after its time {} s (corrupt)",
+                clock.time_s()
+            ));
+        }
+        let mut x = [0.0; CONTINUOUS_STATES];
+        r.finite_into(&mut x, "a continuous state")?;
+        let mut road = self.road.clone();
+        if let Some(road) = &mut road {
+            let cell = r.i64("the noise cell")?;
+            let bump_phase = BumpPhase::from_code(r.u8("the bump phase")?)?;
+            let dx = road.profile.parameters.cell_length_m;
+            let position = x[ROAD_POSITION];
+            // The cell the wheel is in, or the one it is about to leave at an event.
+            let start = cell as f64 * dx;
+            if !(start - road.tolerance_m(start)..=start + dx + road.tolerance_m(start + dx))
+                .contains(&position)
+            {
+                return Err(format!(
+                    "the state's noise cell {cell} does not hold its road position {position} m (corrupt)"
+                ));
+            }
+            if bump_phase != BumpPhase::Before && !road.bump.is_active() {
+                return Err(
+                    "the state is on or past a bump this instance does not have (corrupt)".into(),
+                );
+            }
+            road.cell = cell;
+            road.xi = road.noise.normal(cell);
+            road.bump_phase = bump_phase;
+        }
+        self.clock = clock;
+        self.event_time_s = event_time_s;
+        self.x = x;
+        self.road = road;
+        Ok(())
+    }
+}

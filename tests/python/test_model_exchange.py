@@ -1,0 +1,317 @@
+"""QuarterCar through FMI 2.0 for Model Exchange: fmpy's solvers integrate it, and the result is
+held against the exact Co-Simulation step of the same FMU (an independent method: closed-form
+transitions against a variable-step BDF solver), to the solver's tolerance; Euler converges at
+order 1; the event iteration enters every noise cell and both bump edges; the Jacobian is the
+known state matrix and matches finite differences; the state machine of section 3.2.3 and the
+value rules refuse what they must."""
+
+import ctypes
+import math
+import re
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy.fmi2 import FMU2Model, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+
+from conftest import PAPER, quarter_car_matrix
+
+SIGNALS = [
+    "bodyAcceleration",
+    "suspensionDeflection",
+    "tireDynamicLoad",
+    "roadDisplacement",
+    "z1",
+    "z2",
+    "v1",
+    "v2",
+    "comfort.weightedAcceleration",
+]
+STATISTICS = ["stats.bodyAcceleration.rms", "stats.tireDynamicLoad.max", "comfort.weightedRms", "comfort.vdv"]
+
+
+def relative_error(exact, other):
+    """Largest difference over the run, relative to the signal's largest magnitude."""
+    return np.max(np.abs(exact - other)) / max(np.max(np.abs(exact)), 1e-300)
+
+
+def on_grid(result, times, name):
+    """`name` of an ME result at `times`: fmpy records each event twice (before and after); the
+    value after it is the one a right-continuous sample reads."""
+    t = result["time"]
+    index = np.searchsorted(t, times, side="right") - 1
+    return result[name][index]
+
+
+def test_cvode_matches_the_exact_step_on_the_generated_road_and_enters_every_cell(fmu_path):
+    outputs = SIGNALS + STATISTICS + ["roadPosition", "stats.sampleCount"]
+    exact = fmpy.simulate_fmu(fmu_path, fmi_type="CoSimulation", output=outputs, output_interval=0.005)
+    notes = []
+
+    def log(environment, instance, status, category, message):
+        notes.append(message.decode())
+
+    integrated = fmpy.simulate_fmu(
+        fmu_path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-10,
+        output=outputs,
+        output_interval=0.005,
+        debug_logging=True,
+        logger=log,
+    )
+    times = exact["time"]
+    for name in SIGNALS + STATISTICS:
+        error = relative_error(exact[name], on_grid(integrated, times, name))
+        assert error < 1e-8, (name, error)
+    assert integrated["stats.sampleCount"][-1] == exact["stats.sampleCount"][-1] == 1001
+    # Every noise cell the wheel crosses is an event, and so are the bump's two edges.
+    cells = bumps = 0
+    for note in notes:
+        match = re.search(r"entered (\d+) noise cell\(s\), now cell (-?\d+), and reached (\d+) bump", note)
+        if match:
+            cells += int(match.group(1))
+            bumps += int(match.group(3))
+    dx = 0.1
+    end = exact["roadPosition"][-1]
+    assert end == pytest.approx(100.0)
+    assert cells == math.floor(end / dx + 1e-9) and bumps == 2
+
+
+def test_cvode_matches_the_exact_step_on_the_external_road(fmu_path, make_instance):
+    # A road that steps every 10 ms, 2.5 ms after the statistics' samples: fmpy makes each
+    # step an event (the table repeats the time) and holds the input between; the exact step
+    # holds it over each 2.5 ms step. (fmpy's CVode sets the inputs only at its root
+    # function's times, so a road that ramps inside a solver step would reach the derivatives
+    # inconsistently.)
+    segments = 200
+    rng = np.random.default_rng(8)
+    levels = np.cumsum(rng.normal(0.0, 4e-4, segments))
+    jumps = 0.01 * np.arange(1, segments) + 0.0025
+    rows = [(0.0, levels[0])]
+    for k, at in enumerate(jumps):
+        rows += [(at, levels[k]), (at, levels[k + 1])]
+    rows.append((0.01 * segments, levels[-1]))
+    signal = np.array(rows, dtype=[("time", np.float64), ("zg", np.float64)])
+    cs = make_instance({"roadSource": 1, "zg": levels[0]})
+    vr = cs.vr("zg")
+    exact = {name: [] for name in SIGNALS + STATISTICS}
+    h = 0.0025
+    for j in range(4 * segments):
+        cs.slave.setReal([vr], [levels[np.searchsorted(jumps, j * h + 1e-9, side="right")]])
+        cs.step(h)
+        if j % 2 == 1:
+            for name, value in zip(exact, cs.get_reals(list(exact))):
+                exact[name].append(value)
+    integrated = fmpy.simulate_fmu(
+        fmu_path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-10,
+        start_values={"roadSource": 1, "zg": levels[0]},
+        input=signal,
+        output=SIGNALS + STATISTICS,
+        stop_time=0.01 * segments,
+        output_interval=0.005,
+    )
+    times = 0.005 * np.arange(1, 2 * segments + 1)
+    for name in SIGNALS + STATISTICS:
+        error = relative_error(np.array(exact[name]), on_grid(integrated, times, name))
+        assert error < 1e-7, (name, error)
+
+
+def test_euler_converges_at_order_one(fmu_path):
+    # fmpy's Euler takes one step per output interval (and stops at every event).
+    exact = fmpy.simulate_fmu(fmu_path, fmi_type="CoSimulation", output=["z1"], stop_time=0.5, output_interval=0.005)
+    errors = []
+    for h in (2e-4, 1e-4):
+        euler = fmpy.simulate_fmu(
+            fmu_path, fmi_type="ModelExchange", solver="Euler", step_size=h, output=["z1"], stop_time=0.5, output_interval=h
+        )
+        errors.append(relative_error(exact["z1"], on_grid(euler, exact["time"], "z1")))
+    order = math.log2(errors[0] / errors[1])
+    assert 0.9 < order < 1.1, (errors, order)
+
+
+class ModelExchange:
+    """One ME instance driven call by call, its log kept."""
+
+    def __init__(self, fmu_path, name="me"):
+        self.md = fmpy.read_model_description(fmu_path)
+        self.unzipdir = fmpy.extract(fmu_path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+
+        def log(environment, instance, status, category, message):
+            self.messages.append(message.decode())
+
+        self._callbacks = fmi2CallbackFunctions()
+        self._callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        self.fmu = FMU2Model(
+            guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier="QuarterCar", instanceName=name
+        )
+        self.fmu.instantiate(callbacks=self._callbacks)
+        self.n = len(self.md.derivatives)
+        self.states = [d.variable.derivative.valueReference for d in self.md.derivatives]
+        self.derivatives = [d.variable.valueReference for d in self.md.derivatives]
+
+    def initialize(self, values=None):
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        for name, value in (values or {}).items():
+            if name in ("roadSource", "body.source", "road.class", "road.seed"):
+                self.fmu.setInteger([self.vr[name]], [int(value)])
+            else:
+                self.fmu.setReal([self.vr[name]], [float(value)])
+        self.fmu.exitInitializationMode()
+        info = self.fmu.newDiscreteStates()
+        self.fmu.enterContinuousTimeMode()
+        # (needed, terminate, nominals changed, values changed, next defined, next time)
+        return info
+
+    def x(self):
+        x = np.zeros(self.n)
+        self.fmu.getContinuousStates(x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), self.n)
+        return x
+
+    def dx(self):
+        dx = np.zeros(self.n)
+        self.fmu.getDerivatives(dx.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), self.n)
+        return dx
+
+    def set_x(self, x):
+        x = np.ascontiguousarray(x, dtype=np.float64)
+        self.fmu.setContinuousStates(x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), self.n)
+
+    def last_error(self):
+        return self.messages[-1] if self.messages else ""
+
+
+def test_the_jacobian_is_the_state_matrix_and_matches_finite_differences(fmu_path):
+    me = ModelExchange(fmu_path)
+    me.initialize({"actuator.force": 20.0})
+    # Move off equilibrium, onto the bump's slope (20 m along the road is the bump's start).
+    x = me.x()
+    x[:4] += [0.01, 0.002, -0.03, 0.001]
+    x[6] = 24.0
+    me.set_x(x)
+    me.fmu.setTime(0.2)
+    names = [d.variable.derivative.name for d in me.md.derivatives]
+    jacobian = np.array(
+        [me.fmu.getDirectionalDerivative(me.derivatives, [me.states[k]], [1.0]) for k in range(me.n)]
+    ).T
+    # The suspension block is the paper's A (docs/DESIGN.md), exactly.
+    assert np.array_equal(jacobian[:4, :4], quarter_car_matrix(PAPER))
+    # Every column against central differences of fmi2GetDerivatives; the derivatives are
+    # linear in the states but for the bump's cosine in the road position.
+    base = me.x()
+    for k in range(me.n):
+        step = 1e-6 * max(abs(base[k]), 1e-2)
+        plus, minus = base.copy(), base.copy()
+        plus[k] += step
+        minus[k] -= step
+        me.set_x(plus)
+        up = me.dx()
+        me.set_x(minus)
+        down = me.dx()
+        numeric = (up - down) / (2 * step)
+        scale = np.maximum(np.abs(numeric), 1e-6 * np.max(np.abs(numeric)) + 1e-12)
+        assert np.all(np.abs(jacobian[:, k] - numeric) <= 1e-6 * scale + 1e-9), names[k]
+    me.set_x(base)
+    # A nonzero partial derivative is one ModelStructure/Derivatives declares.
+    for row, unknown in enumerate(me.md.derivatives):
+        declared = {d.name for d in unknown.dependencies}
+        for column, name in enumerate(names):
+            if jacobian[row, column] != 0.0:
+                assert name in declared, f"{unknown.variable.name} depends on {name}"
+    # Inputs: d der(wheel velocity) / d actuator.force = -1/m1; d der(position) / d speed = 1.
+    d_force = me.fmu.getDirectionalDerivative(me.derivatives, [me.vr["actuator.force"]], [1.0])
+    assert d_force[2] == -1.0 / PAPER["m1"] and d_force[0] == 1.0 / PAPER["m2"]
+    d_speed = me.fmu.getDirectionalDerivative(me.derivatives, [me.vr["speed"]], [1.0])
+    assert d_speed[6] == 1.0
+
+
+def test_events_advance_time_and_the_state_machine_refuses_what_it_must(fmu_path):
+    me = ModelExchange(fmu_path)
+    info = me.initialize()
+    # The first time event is the next sample (5 ms), or the next cell boundary if sooner.
+    next_defined, next_time = info[4], info[5]
+    assert next_defined and 0.0 < next_time <= 0.005
+    # NaN from a solver is refused by name, the states kept.
+    before = me.x()
+    bad = before.copy()
+    bad[3] = float("nan")
+    with pytest.raises(Exception):
+        me.set_x(bad)
+    assert "state.wheelDisplacement = NaN refused" in me.last_error()
+    assert np.array_equal(me.x(), before)
+    # Wrong array lengths and the other interface's functions are refused.
+    with pytest.raises(Exception):
+        me.fmu.getContinuousStates(np.zeros(me.n).ctypes.data_as(ctypes.POINTER(ctypes.c_double)), me.n - 1)
+    assert "14 continuous states given; the model has 15" in me.last_error()
+    do_step = me.fmu.dll.fmi2DoStep
+    do_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+    assert do_step(me.fmu.component, 0.0, 0.001, 1) == 3
+    assert "fmi2DoStep is not a function of Model Exchange" in me.last_error()
+    # Time goes forward to the event, is handled, and may not go back before it.
+    me.fmu.setTime(next_time)
+    me.fmu.enterEventMode()
+    me.fmu.newDiscreteStates()
+    me.fmu.enterContinuousTimeMode()
+    with pytest.raises(Exception):
+        me.fmu.setTime(0.5 * next_time)
+    assert "may not go back past an event" in me.last_error()
+    # Fixed parameters are refused after initialization, tunable ones only in event mode.
+    with pytest.raises(Exception):
+        me.fmu.setReal([me.vr["ks"]], [20000.0])
+    assert "continuous-time mode" in me.last_error()
+    me.fmu.enterEventMode()
+    me.fmu.setReal([me.vr["ks"]], [20000.0])
+    me.fmu.newDiscreteStates()
+    me.fmu.enterContinuousTimeMode()
+    with pytest.raises(Exception):
+        me.fmu.enterContinuousTimeMode()
+    assert "not allowed in the continuous-time mode" in me.last_error()
+
+
+def test_a_model_exchange_state_round_trips_and_stays_with_its_interface(fmu_path, make_instance):
+    me = ModelExchange(fmu_path)
+    me.initialize()
+    x = me.x()
+    x[:4] += [0.01, 0.002, -0.03, 0.001]
+    me.set_x(x)
+    me.fmu.setTime(0.001)
+    state = me.fmu.getFMUstate()
+    serialized = me.fmu.serializeFMUstate(state)
+    expected = me.dx()
+    other = ModelExchange(fmu_path, name="other")
+    other.initialize()
+    restored = other.fmu.deSerializeFMUstate(serialized)
+    other.fmu.setFMUstate(restored)
+    assert np.array_equal(other.x(), x) and np.array_equal(other.dx(), expected)
+    assert bytes(other.fmu.serializeFMUstate(restored)) == bytes(serialized)
+    # A Co-Simulation instance refuses it, and the reverse.
+    cs = make_instance()
+    with pytest.raises(Exception):
+        cs.slave.deSerializeFMUstate(serialized)
+    assert any("saved by a Model Exchange instance; this one is for Co-Simulation" in m for _, _, m in cs.messages)
+    cs_state = cs.slave.serializeFMUstate(cs.slave.getFMUstate())
+    with pytest.raises(Exception):
+        other.fmu.deSerializeFMUstate(cs_state)
+    assert "saved by a Co-Simulation instance" in other.last_error()
+
+
+def test_co_simulation_reports_the_same_states_and_derivatives(fmu_path, make_instance):
+    # libcosim reads every variable: the states and their derivatives have values in
+    # Co-Simulation too, the same functions of the exact state as in Model Exchange.
+    cs = make_instance({"road.offset": 3.7})
+    me = ModelExchange(fmu_path)
+    me.initialize({"road.offset": 3.7})
+    names = [d.variable.derivative.name for d in me.md.derivatives]
+    derivative_names = [d.variable.name for d in me.md.derivatives]
+    assert cs.get_reals(names) == list(me.x())
+    assert np.allclose(cs.get_reals(derivative_names), me.dx(), rtol=1e-14, atol=1e-300)
+    cs.step(0.0123)
+    x = np.array(cs.get_reals(names))
+    assert x[6] == pytest.approx(3.7 + 20.0 * 0.0123, rel=1e-15)
