@@ -13,6 +13,16 @@
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 
+  <ModelExchange
+    modelIdentifier="VehicleBody"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
+
   <CoSimulation
     modelIdentifier="VehicleBody"
     needsExecutionTool="false"
@@ -84,34 +94,34 @@
       <Real unit="N" start="0" min="-1e12" max="1e12"/></ScalarVariable>
     <ScalarVariable name="rearRight.force" valueReference="23" causality="input" variability="continuous" field="rear_right_force_n" description="Upward dynamic force of the rear right strut on the body (a QuarterCar corner's strut.force, gravity and the static load excluded); held, or ramped with its derivatives">
       <Real unit="N" start="0" min="-1e12" max="1e12"/></ScalarVariable>
-    <ScalarVariable name="frontLeft.velocity" valueReference="30" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical velocity of the body at the front left strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">
+    <ScalarVariable name="frontLeft.velocity" valueReference="30" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="heaveVelocity pitchRate rollRate" dependsOnKind="fixed fixed fixed" initiallyDependsOn="" description="Vertical velocity of the body at the front left strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">
       <Real unit="m/s"/></ScalarVariable>
-    <ScalarVariable name="frontRight.velocity" valueReference="31" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical velocity of the body at the front right strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">
+    <ScalarVariable name="frontRight.velocity" valueReference="31" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="heaveVelocity pitchRate rollRate" dependsOnKind="fixed fixed fixed" initiallyDependsOn="" description="Vertical velocity of the body at the front right strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">
       <Real unit="m/s"/></ScalarVariable>
-    <ScalarVariable name="rearLeft.velocity" valueReference="32" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical velocity of the body at the rear left strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">
+    <ScalarVariable name="rearLeft.velocity" valueReference="32" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="heaveVelocity pitchRate rollRate" dependsOnKind="fixed fixed fixed" initiallyDependsOn="" description="Vertical velocity of the body at the rear left strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">
       <Real unit="m/s"/></ScalarVariable>
-    <ScalarVariable name="rearRight.velocity" valueReference="33" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical velocity of the body at the rear right strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">
+    <ScalarVariable name="rearRight.velocity" valueReference="33" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="heaveVelocity pitchRate rollRate" dependsOnKind="fixed fixed fixed" initiallyDependsOn="" description="Vertical velocity of the body at the rear right strut's top mount, heaveVelocity + x pitchRate + y rollRate: a QuarterCar corner's strut.topVelocity">
       <Real unit="m/s"/></ScalarVariable>
-    <ScalarVariable name="frontLeft.displacement" valueReference="34" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical displacement of the body at the front left strut's top mount from static equilibrium, heave + x pitch + y roll">
+    <ScalarVariable name="frontLeft.displacement" valueReference="34" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="heave pitch roll" dependsOnKind="fixed fixed fixed" initiallyDependsOn="" description="Vertical displacement of the body at the front left strut's top mount from static equilibrium, heave + x pitch + y roll">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="frontRight.displacement" valueReference="35" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical displacement of the body at the front right strut's top mount from static equilibrium, heave + x pitch + y roll">
+    <ScalarVariable name="frontRight.displacement" valueReference="35" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="heave pitch roll" dependsOnKind="fixed fixed fixed" initiallyDependsOn="" description="Vertical displacement of the body at the front right strut's top mount from static equilibrium, heave + x pitch + y roll">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="rearLeft.displacement" valueReference="36" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical displacement of the body at the rear left strut's top mount from static equilibrium, heave + x pitch + y roll">
+    <ScalarVariable name="rearLeft.displacement" valueReference="36" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="heave pitch roll" dependsOnKind="fixed fixed fixed" initiallyDependsOn="" description="Vertical displacement of the body at the rear left strut's top mount from static equilibrium, heave + x pitch + y roll">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="rearRight.displacement" valueReference="37" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical displacement of the body at the rear right strut's top mount from static equilibrium, heave + x pitch + y roll">
+    <ScalarVariable name="rearRight.displacement" valueReference="37" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="heave pitch roll" dependsOnKind="fixed fixed fixed" initiallyDependsOn="" description="Vertical displacement of the body at the rear right strut's top mount from static equilibrium, heave + x pitch + y roll">
       <Real unit="m"/></ScalarVariable>
     <ScalarVariable name="heave" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical displacement of the centre of gravity from static equilibrium, up">
-      <Real unit="m"/></ScalarVariable>
+      <Real unit="m" nominal="0.01"/></ScalarVariable>
     <ScalarVariable name="pitch" valueReference="41" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Pitch angle, nose up (small angles)">
-      <Real unit="rad"/></ScalarVariable>
+      <Real unit="rad" nominal="0.01"/></ScalarVariable>
     <ScalarVariable name="roll" valueReference="42" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Roll angle, left side up (small angles)">
-      <Real unit="rad"/></ScalarVariable>
+      <Real unit="rad" nominal="0.01"/></ScalarVariable>
     <ScalarVariable name="heaveVelocity" valueReference="43" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Vertical velocity of the centre of gravity">
-      <Real unit="m/s"/></ScalarVariable>
+      <Real unit="m/s" nominal="0.1"/></ScalarVariable>
     <ScalarVariable name="pitchRate" valueReference="44" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Pitch rate">
-      <Real unit="rad/s"/></ScalarVariable>
+      <Real unit="rad/s" nominal="0.1"/></ScalarVariable>
     <ScalarVariable name="rollRate" valueReference="45" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Roll rate">
-      <Real unit="rad/s"/></ScalarVariable>
+      <Real unit="rad/s" nominal="0.1"/></ScalarVariable>
     <ScalarVariable name="heaveAcceleration" valueReference="46" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="frontLeft.force frontRight.force rearLeft.force rearRight.force" dependsOnKind="fixed fixed fixed fixed" initiallyDependsOn="mass frontLeft.force frontRight.force rearLeft.force rearRight.force" description="Vertical acceleration of the centre of gravity: the sum of the corner forces over mass">
       <Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="pitchAcceleration" valueReference="47" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="frontLeft.force frontRight.force rearLeft.force rearRight.force" dependsOnKind="fixed fixed fixed fixed" initiallyDependsOn="inertia.pitch cg.toFrontAxle wheelbase frontLeft.force frontRight.force rearLeft.force rearRight.force" description="Pitch acceleration: the corner forces' moment about the lateral axis over inertia.pitch">
@@ -120,7 +130,7 @@
       <Real unit="rad/s2"/></ScalarVariable>
     <ScalarVariable name="seat.acceleration" valueReference="50" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="frontLeft.force frontRight.force rearLeft.force rearRight.force" dependsOnKind="fixed fixed fixed fixed" initiallyDependsOn="mass inertia.pitch inertia.roll cg.toFrontAxle wheelbase track.front track.rear seat.x seat.y frontLeft.force frontRight.force rearLeft.force rearRight.force" description="Vertical acceleration at the seat (seat.x, seat.y): heaveAcceleration + seat.x pitchAcceleration + seat.y rollAcceleration">
       <Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="comfort.weightedAcceleration" valueReference="51" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="" initiallyDependsOn="" description="Seat acceleration weighted by ISO 2631-1 Wk (vertical, seated)">
+    <ScalarVariable name="comfort.weightedAcceleration" valueReference="51" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.wk[5] state.wk[6] state.wk[7] state.wk[8]" dependsOnKind="constant constant constant constant" initiallyDependsOn="" description="Seat acceleration weighted by ISO 2631-1 Wk (vertical, seated)">
       <Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="comfort.weightedRms" valueReference="52" causality="output" variability="continuous" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="ISO 2631-1 frequency-weighted RMS seat acceleration aw over the samples so far">
       <Real unit="m/s2"/></ScalarVariable>
@@ -130,6 +140,54 @@
       <Integer min="1" max="6"/></ScalarVariable>
     <ScalarVariable name="stats.sampleCount" valueReference="55" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of comfort samples taken so far">
       <Integer/></ScalarVariable>
+
+    <!-- Model Exchange: heave, pitch, roll and their rates are the outputs of those names; the
+         seat's Wk filter states follow, then every state's derivative. A variable der(x) is
+         the derivative of x (build.rs writes FMI's derivative index from the name). -->
+    <ScalarVariable name="state.wk[1]" valueReference="100" causality="local" variability="continuous" initial="calculated" description="Continuous state 1 of the seat acceleration's ISO 2631-1 Wk weighting filter (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[2]" valueReference="101" causality="local" variability="continuous" initial="calculated" description="Continuous state 2 of the seat acceleration's ISO 2631-1 Wk weighting filter (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[3]" valueReference="102" causality="local" variability="continuous" initial="calculated" description="Continuous state 3 of the seat acceleration's ISO 2631-1 Wk weighting filter (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[4]" valueReference="103" causality="local" variability="continuous" initial="calculated" description="Continuous state 4 of the seat acceleration's ISO 2631-1 Wk weighting filter (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[5]" valueReference="104" causality="local" variability="continuous" initial="calculated" description="Continuous state 5 of the seat acceleration's ISO 2631-1 Wk weighting filter (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[6]" valueReference="105" causality="local" variability="continuous" initial="calculated" description="Continuous state 6 of the seat acceleration's ISO 2631-1 Wk weighting filter (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[7]" valueReference="106" causality="local" variability="continuous" initial="calculated" description="Continuous state 7 of the seat acceleration's ISO 2631-1 Wk weighting filter (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="state.wk[8]" valueReference="107" causality="local" variability="continuous" initial="calculated" description="Continuous state 8 of the seat acceleration's ISO 2631-1 Wk weighting filter (four second-order sections, two states each)">
+      <Real nominal="0.1"/></ScalarVariable>
+    <ScalarVariable name="der(heave)" valueReference="120" causality="local" variability="continuous" initial="calculated" dependsOn="heaveVelocity" description="Time derivative of heave">
+      <Real unit="m/s"/></ScalarVariable>
+    <ScalarVariable name="der(pitch)" valueReference="121" causality="local" variability="continuous" initial="calculated" dependsOn="pitchRate" description="Time derivative of pitch">
+      <Real unit="rad/s"/></ScalarVariable>
+    <ScalarVariable name="der(roll)" valueReference="122" causality="local" variability="continuous" initial="calculated" dependsOn="rollRate" description="Time derivative of roll">
+      <Real unit="rad/s"/></ScalarVariable>
+    <ScalarVariable name="der(heaveVelocity)" valueReference="123" causality="local" variability="continuous" initial="calculated" dependsOn="frontLeft.force frontRight.force rearLeft.force rearRight.force" description="Time derivative of heaveVelocity">
+      <Real unit="m/s2"/></ScalarVariable>
+    <ScalarVariable name="der(pitchRate)" valueReference="124" causality="local" variability="continuous" initial="calculated" dependsOn="frontLeft.force frontRight.force rearLeft.force rearRight.force" description="Time derivative of pitchRate">
+      <Real unit="rad/s2"/></ScalarVariable>
+    <ScalarVariable name="der(rollRate)" valueReference="125" causality="local" variability="continuous" initial="calculated" dependsOn="frontLeft.force frontRight.force rearLeft.force rearRight.force" description="Time derivative of rollRate">
+      <Real unit="rad/s2"/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[1])" valueReference="126" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[2]" description="Time derivative of state.wk[1]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[2])" valueReference="127" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[1] state.wk[2] frontLeft.force frontRight.force rearLeft.force rearRight.force" description="Time derivative of state.wk[2]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[3])" valueReference="128" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[4]" description="Time derivative of state.wk[3]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[4])" valueReference="129" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[1] state.wk[2] state.wk[3] state.wk[4] frontLeft.force frontRight.force rearLeft.force rearRight.force" description="Time derivative of state.wk[4]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[5])" valueReference="130" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[6]" description="Time derivative of state.wk[5]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[6])" valueReference="131" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[3] state.wk[5] state.wk[6]" description="Time derivative of state.wk[6]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[7])" valueReference="132" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[8]" description="Time derivative of state.wk[7]">
+      <Real/></ScalarVariable>
+    <ScalarVariable name="der(state.wk[8])" valueReference="133" causality="local" variability="continuous" initial="calculated" dependsOn="state.wk[5] state.wk[6] state.wk[7] state.wk[8]" description="Time derivative of state.wk[8]">
+      <Real/></ScalarVariable>
   </ModelVariables>
 
   <!-- build.rs writes the ModelStructure from the variables: Outputs lists every output with

@@ -45,15 +45,10 @@ fn instantiate_refuses_a_wrong_guid_type_or_missing_arguments() {
         .unwrap()
         .iter()
         .any(|m| m.text.contains("fmuType = 2")));
-    // VehicleBody declares Co-Simulation only: Model Exchange (0) is refused for it.
-    let (c, log, _cb) = Fmu::try_new("x", quartercar::contract::vehicle_body::GUID, 0, false);
-    assert!(c.is_null());
-    assert!(log
-        .0
-        .lock()
-        .unwrap()
-        .iter()
-        .any(|m| m.text.contains("Co-Simulation FMU only")));
+    // Model Exchange (0) is an instance like any other.
+    let (c, _log, _cb) = Fmu::try_new("x", contract::GUID, 0, false);
+    assert!(!c.is_null());
+    (api().fmi2FreeInstance)(c);
     let a = api();
     let guid = CString::new(contract::GUID).unwrap();
     let c = (a.fmi2Instantiate)(
@@ -553,4 +548,15 @@ fn one_library_serves_both_models_and_keeps_their_states_apart() {
         .unwrap()
         .iter()
         .any(|m| m.text.contains("QuarterCar {") && m.text.contains("VehicleBody {")));
+}
+
+#[test]
+fn every_model_fits_the_layers_state_buffers() {
+    use quartercar::contract::vehicle_body;
+    use quartercar::fmi2::model_exchange::MAX_STATES;
+    for contract in [&contract::CONTRACT, &vehicle_body::CONTRACT] {
+        assert!(contract.model_exchange);
+        assert!(contract.states.len() <= MAX_STATES);
+        assert_eq!(contract.states.len(), contract.derivatives.len());
+    }
 }

@@ -253,8 +253,8 @@ pub trait Model: Clone + Debug + 'static {
     ) {
         let _ = (simulation, settings, out);
     }
-    /// Model Exchange: sets the continuous states (refused, nothing changed, if one is not
-    /// finite).
+    /// Model Exchange: sets the continuous states (the layer has checked that they are
+    /// finite and as many as the contract's).
     fn set_continuous_states(simulation: &mut Self::Simulation, x: &[f64]) -> Result<(), String> {
         let _ = (simulation, x);
         Err(NO_MODEL_EXCHANGE.into())

@@ -45,8 +45,23 @@ impl<M: Model> Instance<M> {
     /// `fmi2SetContinuousStates`: all finite, or none taken.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
         Self::check_length(x.len(), M::CONTRACT.states.len(), "continuous states")?;
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(self.not_a_state(i, x[i]));
+        }
         M::set_continuous_states(self.initialized_simulation()?, x).map_err(Failure::error)?;
         Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Why a continuous state that is not finite is refused (out of line).
+    #[cold]
+    #[inline(never)]
+    fn not_a_state(&self, index: usize, value: f64) -> Failure {
+        let name = M::CONTRACT
+            .variable(M::CONTRACT.states[index])
+            .map_or("a continuous state", |v| v.name);
+        Failure::error(format!(
+            "{name} = {value} refused: a continuous state must be finite (the solver has diverged); the states are kept"
+        ))
     }
 
     /// `fmi2GetContinuousStates` (in initialization mode: the initial states the values set
@@ -208,19 +223,5 @@ impl<M: Model> Instance<M> {
             sensitivity,
         )?;
         Ok(fmi2Status::fmi2OK)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::MAX_STATES;
-    use crate::contract::{quarter_car, vehicle_body};
-
-    #[test]
-    fn every_model_fits_the_layers_buffers() {
-        for contract in [&quarter_car::CONTRACT, &vehicle_body::CONTRACT] {
-            assert!(contract.states.len() <= MAX_STATES);
-            assert_eq!(contract.states.len(), contract.derivatives.len());
-        }
     }
 }

@@ -3,7 +3,8 @@
 
 use super::failure::Failure;
 use super::model::{
-    require_declared_range, with_start_values, InputDerivatives, Model, ModelSettings, Source,
+    require_declared_range, with_start_values, EventUpdate, InputDerivatives, Model, ModelSettings,
+    Source,
 };
 use super::state::Interface;
 use crate::contract::vehicle_body::{self as contract, vr, Quantity};
@@ -11,7 +12,9 @@ use crate::contract::{Contract, Variable};
 use crate::model::codec::{Reader, Writer};
 use crate::model::comfort::WkFilter;
 use crate::model::parameters::require_sampling;
-use crate::model::vehicle_body::{seed_view, BodyParameters, BodySimulation, CORNERS};
+use crate::model::vehicle_body::{
+    seed_view, BodyParameters, BodySimulation, CONTINUOUS_STATES, CORNERS, NOMINALS,
+};
 use crate::model::{ParameterError, Ramp};
 
 /// The rigid body of the 7-DOF vehicle, as an FMU.
@@ -253,6 +256,79 @@ impl Model for VehicleBody {
 
     fn encode(simulation: &BodySimulation, w: &mut Writer) {
         simulation.encode(w);
+    }
+
+    // Model Exchange: one body serves both interfaces (its states are the same).
+    fn continuous_states(simulation: &BodySimulation, _settings: &Settings, out: &mut [f64]) {
+        out.copy_from_slice(&simulation.continuous_states());
+    }
+
+    fn set_continuous_states(simulation: &mut BodySimulation, x: &[f64]) -> Result<(), String> {
+        let x = x
+            .try_into()
+            .map_err(|_| "not the model's number of states")?;
+        simulation.set_continuous_states(x);
+        Ok(())
+    }
+
+    fn set_time(simulation: &mut BodySimulation, time_s: f64) -> Result<(), String> {
+        simulation.set_time(time_s)
+    }
+
+    #[inline]
+    fn derivatives(simulation: &BodySimulation, settings: &Settings, out: &mut [f64]) {
+        let rates = simulation.rates(&simulation.continuous_states(), &settings.forces_n());
+        out.copy_from_slice(&rates);
+    }
+
+    fn nominals() -> &'static [f64] {
+        &NOMINALS
+    }
+
+    fn event(
+        simulation: &mut BodySimulation,
+        settings: &Settings,
+    ) -> Result<EventUpdate<()>, String> {
+        let next_time_s = simulation.event(&settings.forces_n());
+        Ok(EventUpdate {
+            events: (),
+            next_time_s: Some(next_time_s),
+            note: None,
+        })
+    }
+
+    fn continuous_directional_derivative(
+        simulation: &BodySimulation,
+        _settings: &Settings,
+        knowns: &[u32],
+        seed: &[f64],
+        unknowns: &[u32],
+        sensitivity: &mut [f64],
+    ) -> Result<(), Failure> {
+        let mut dx = [0.0; CONTINUOUS_STATES];
+        let mut dforces_n = [0.0; CORNERS];
+        for (&known, &direction) in knowns.iter().zip(seed) {
+            if let Some(i) = contract::STATES.iter().position(|&s| s == known) {
+                dx[i] += direction;
+            } else if let Some(corner) = Self::INTERPOLATED_INPUTS.iter().position(|&i| i == known)
+            {
+                dforces_n[corner] += direction;
+            }
+        }
+        // The equations and the outputs are linear: along a direction, they are its values.
+        let rates = simulation.rates(&dx, &dforces_n);
+        let view = simulation.view_along(&dx, &dforces_n);
+        for (&unknown, out) in unknowns.iter().zip(sensitivity.iter_mut()) {
+            *out = if let Some(i) = contract::DERIVATIVES.iter().position(|&d| d == unknown) {
+                rates[i]
+            } else {
+                match contract::quantity(unknown) {
+                    Some(Quantity::State(signal)) => signal.of(&view),
+                    _ => 0.0,
+                }
+            };
+        }
+        Ok(())
     }
 
     fn decode(simulation: &mut BodySimulation, r: &mut Reader) -> Result<(), String> {

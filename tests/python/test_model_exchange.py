@@ -12,9 +12,9 @@ import re
 import fmpy
 import numpy as np
 import pytest
-from fmpy.fmi2 import FMU2Model, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 from conftest import PAPER, quarter_car_matrix
+from model_exchange import ModelExchange
 
 SIGNALS = [
     "bodyAcceleration",
@@ -132,60 +132,6 @@ def test_euler_converges_at_order_one(fmu_path):
         errors.append(relative_error(exact["z1"], on_grid(euler, exact["time"], "z1")))
     order = math.log2(errors[0] / errors[1])
     assert 0.9 < order < 1.1, (errors, order)
-
-
-class ModelExchange:
-    """One ME instance driven call by call, its log kept."""
-
-    def __init__(self, fmu_path, name="me"):
-        self.md = fmpy.read_model_description(fmu_path)
-        self.unzipdir = fmpy.extract(fmu_path)
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.messages = []
-
-        def log(environment, instance, status, category, message):
-            self.messages.append(message.decode())
-
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(log)
-        self.fmu = FMU2Model(
-            guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier="QuarterCar", instanceName=name
-        )
-        self.fmu.instantiate(callbacks=self._callbacks)
-        self.n = len(self.md.derivatives)
-        self.states = [d.variable.derivative.valueReference for d in self.md.derivatives]
-        self.derivatives = [d.variable.valueReference for d in self.md.derivatives]
-
-    def initialize(self, values=None):
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        for name, value in (values or {}).items():
-            if name in ("roadSource", "body.source", "road.class", "road.seed"):
-                self.fmu.setInteger([self.vr[name]], [int(value)])
-            else:
-                self.fmu.setReal([self.vr[name]], [float(value)])
-        self.fmu.exitInitializationMode()
-        info = self.fmu.newDiscreteStates()
-        self.fmu.enterContinuousTimeMode()
-        # (needed, terminate, nominals changed, values changed, next defined, next time)
-        return info
-
-    def x(self):
-        x = np.zeros(self.n)
-        self.fmu.getContinuousStates(x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), self.n)
-        return x
-
-    def dx(self):
-        dx = np.zeros(self.n)
-        self.fmu.getDerivatives(dx.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), self.n)
-        return dx
-
-    def set_x(self, x):
-        x = np.ascontiguousarray(x, dtype=np.float64)
-        self.fmu.setContinuousStates(x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), self.n)
-
-    def last_error(self):
-        return self.messages[-1] if self.messages else ""
 
 
 def test_the_jacobian_is_the_state_matrix_and_matches_finite_differences(fmu_path):
@@ -315,3 +261,50 @@ def test_co_simulation_reports_the_same_states_and_derivatives(fmu_path, make_in
     cs.step(0.0123)
     x = np.array(cs.get_reals(names))
     assert x[6] == pytest.approx(3.7 + 20.0 * 0.0123, rel=1e-15)
+
+
+def test_the_seven_dof_vehicle_integrated_as_one_system_is_the_monolithic_model(fmu_path):
+    """VehicleBody and four QuarterCar corners, all Model Exchange, integrated as one ODE by a
+    strongly coupled master (tests/python/model_exchange.py) on held random roads: the top
+    mounts' displacements equal the monolithic 7-DOF model's (tests/python/seven_dof.py, by
+    matrix exponential) to the solver's tolerance, where a co-simulation at 1.25 ms is off by
+    about 1 % of scale (tests/python/test_vehicle.py, test_omsimulator.py)."""
+    from model_exchange import vehicle_as_one_system
+    from seven_dof import CORNER_PARAMETERS, CORNERS, corner_displacements, monolithic
+    from test_vehicle import BODY_FMU, zg_schedule
+
+    duration, hold = 0.5, 0.02
+    full_size = zg_schedule(31, duration, hold)
+    zg_of = lambda t: 0.2 * full_size(t)  # noqa: E731
+    times = np.arange(0, int(round(duration / 0.005)) + 1) * 0.005
+    ours = vehicle_as_one_system(BODY_FMU, fmu_path, CORNERS, CORNER_PARAMETERS, zg_of, hold, times, rtol=1e-10)
+    exact = corner_displacements(monolithic(times, zg_of))
+    scale = np.max(np.abs(exact))
+    error = np.max(np.abs(ours - exact)) / scale
+    print(f"7-DOF vehicle as one ME system, DOP853 at rtol 1e-10: largest top-mount error {error:.2e} of scale ({scale:.3e} m)")
+    assert error < 1e-6, error
+
+
+def test_the_body_in_model_exchange_has_the_rigid_body_jacobian_and_its_nominals(fmu_path):
+    from test_vehicle import BODY_FMU
+
+    body = ModelExchange(BODY_FMU, "body")
+    body.initialize()
+    x = body.x()
+    assert len(x) == 14 and not x.any()
+    nominals = body.nominals()
+    declared = [d.variable.derivative.nominal for d in body.md.derivatives]
+    assert [float(n) if n is not None else 1.0 for n in declared][:6] == list(nominals[:6])
+    # der(heave) = heaveVelocity, and so on: the identity block; the forces' columns give the
+    # accelerations of a unit force at each corner.
+    jacobian = np.array([body.fmu.getDirectionalDerivative(body.derivatives, [s], [1.0]) for s in body.states]).T
+    assert np.array_equal(jacobian[0:3, 3:6], np.eye(3)) and not jacobian[3:6].any()
+    d_force = body.fmu.getDirectionalDerivative(body.derivatives, [body.vr["frontLeft.force"]], [1.0])
+    assert d_force[3] == 1.0 / 1450.0 and d_force[4] == pytest.approx(0.9 / 1761.75, rel=1e-15)
+    # A step in time with a force, integrated by fmpy's CVode, equals the exact step.
+    forces = np.array([(0.0, 100.0), (0.3, 100.0)], dtype=[("time", np.float64), ("frontLeft.force", np.float64)])
+    exact = fmpy.simulate_fmu(str(BODY_FMU), fmi_type="CoSimulation", input=forces, output=["heave", "pitch", "comfort.weightedRms"], stop_time=0.3, output_interval=0.005)
+    integrated = fmpy.simulate_fmu(str(BODY_FMU), fmi_type="ModelExchange", relative_tolerance=1e-10, input=forces, output=["heave", "pitch", "comfort.weightedRms"], stop_time=0.3, output_interval=0.005)
+    # (heave and pitch are double integrals of the force: the solver's local errors add up.)
+    for name in ["heave", "pitch", "comfort.weightedRms"]:
+        assert relative_error(exact[name], on_grid(integrated, exact["time"], name)) < 1e-7, name

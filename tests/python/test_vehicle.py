@@ -207,7 +207,8 @@ def test_the_body_s_derivatives_state_and_structure(make_body):
     # ModelStructure says the same.
     md = fmpy.read_model_description(str(BODY_FMU))
     index = {v.name: i + 1 for i, v in enumerate(md.modelVariables)}
-    deps = {u.variable.name: sorted(index[d.name] for d in u.dependencies) for u in md.outputs}
+    # (in Model Exchange the outputs depend on the continuous states too: the inputs here)
+    deps = {u.variable.name: sorted(index[d.name] for d in u.dependencies if d.causality == "input") for u in md.outputs}
     forces_index = sorted(index[f"{c}.force"] for c in CORNERS)
     for name in ACCELERATIONS + ["seat.acceleration"]:
         assert deps[name] == forces_index

@@ -25,14 +25,6 @@ pub enum QuarterCar {}
 /// read after a parameter or the speed changed).
 pub type AnalyticCache = Option<((SuspensionParameters, RoadParameters, u64), StationaryRms)>;
 
-/// The continuous states' names, in the order of the state vector (for messages).
-static STATE_NAMES: std::sync::LazyLock<Vec<&'static str>> = std::sync::LazyLock::new(|| {
-    contract::STATES
-        .iter()
-        .map(|&s| contract::CONTRACT.variable(s).map_or("a state", |v| v.name))
-        .collect()
-});
-
 /// The Model Exchange quarter car of `run` (the layer calls the continuous-time primitives
 /// only on Model Exchange instances).
 fn integrated_mut(run: &mut Run) -> Result<&mut continuous::ContinuousQuarterCar, String> {
@@ -341,7 +333,11 @@ impl Model for QuarterCar {
     }
 
     fn set_continuous_states(simulation: &mut Run, x: &[f64]) -> Result<(), String> {
-        integrated_mut(simulation)?.set_states(x, &STATE_NAMES)
+        let x = x
+            .try_into()
+            .map_err(|_| "not the model's number of states")?;
+        integrated_mut(simulation)?.set_states(x);
+        Ok(())
     }
 
     fn set_time(simulation: &mut Run, time_s: f64) -> Result<(), String> {

@@ -418,18 +418,9 @@ impl ContinuousQuarterCar {
         &self.x
     }
 
-    /// Sets the continuous states; refused (nothing changed) with a reason naming the state
-    /// if one is not finite.
-    pub fn set_states(&mut self, x: &[f64], names: &[&str]) -> Result<(), String> {
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-            return Err(format!(
-                "{} = {} refused: a continuous state must be finite (the solver has diverged); the states are kept",
-                names.get(i).copied().unwrap_or("a state"),
-                x[i]
-            ));
-        }
-        self.x.copy_from_slice(&x[..CONTINUOUS_STATES]);
-        Ok(())
+    /// Sets the continuous states (finite: the FMI layer refuses others).
+    pub fn set_states(&mut self, x: &[f64; CONTINUOUS_STATES]) {
+        self.x = *x;
     }
 
     /// Sets the time; refused before the last event (the discrete state belongs to the time

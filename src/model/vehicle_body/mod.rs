@@ -29,6 +29,16 @@ use nalgebra::{SMatrix, SVector};
 pub use body::{dot, BodyParameters, Generalized, CORNERS, DEGREES_OF_FREEDOM};
 pub use outputs::View;
 
+/// The continuous states of Model Exchange: heave, pitch, roll, their rates, the seat's Wk
+/// filter.
+pub const CONTINUOUS_STATES: usize = 2 * DEGREES_OF_FREEDOM + WK_STATES;
+
+/// The states' nominal magnitudes, in their order: centimetres and centiradians, and their
+/// rates per second; the filter's states at the size of a weighted acceleration.
+pub const NOMINALS: [f64; CONTINUOUS_STATES] = [
+    0.01, 0.01, 0.01, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1,
+];
+
 /// The seat acceleration's chain `[a, a', a'']` over a step.
 const CHAIN: usize = 3;
 
@@ -83,6 +93,8 @@ pub struct BodySimulation {
     motion: Motion,
     /// `e^{M τ}` of the seat's filter augmented with its input's chain, per step length.
     transitions: TransitionCache<AUGMENTED>,
+    /// Model Exchange: the time of the last event, before which the solver may not go back.
+    event_time_s: f64,
 }
 
 impl BodySimulation {
@@ -104,6 +116,7 @@ impl BodySimulation {
                 w: SVector::zeros(),
             },
             transitions: TransitionCache::default(),
+            event_time_s: start_s,
         };
         if simulation.motion.clock.sample_due_now() {
             simulation.take_sample(forces_n);
@@ -264,9 +277,87 @@ impl BodySimulation {
         (view(self.motion.velocity, a0, a1, w1), view(a0, a1, a2, w2))
     }
 
+    /// Model Exchange: the continuous states, `[heave, pitch, roll, their rates, w]`.
+    pub fn continuous_states(&self) -> [f64; CONTINUOUS_STATES] {
+        let mut x = [0.0; CONTINUOUS_STATES];
+        x[..DEGREES_OF_FREEDOM].copy_from_slice(&self.motion.position);
+        x[DEGREES_OF_FREEDOM..2 * DEGREES_OF_FREEDOM].copy_from_slice(&self.motion.velocity);
+        x[2 * DEGREES_OF_FREEDOM..].copy_from_slice(self.motion.w.as_slice());
+        x
+    }
+
+    /// Model Exchange: sets the continuous states (finite: the FMI layer refuses others).
+    pub fn set_continuous_states(&mut self, x: &[f64; CONTINUOUS_STATES]) {
+        let (position, rest) = x.split_at(DEGREES_OF_FREEDOM);
+        let (velocity, w) = rest.split_at(DEGREES_OF_FREEDOM);
+        self.motion.position.copy_from_slice(position);
+        self.motion.velocity.copy_from_slice(velocity);
+        self.motion.w.copy_from_slice(w);
+    }
+
+    /// Model Exchange: the time derivatives of the states `x` under corner forces `forces_n`:
+    /// linear, so along a direction (`dx`, `dforces_n`) the same function gives the
+    /// directional derivative.
+    pub fn rates(
+        &self,
+        x: &[f64; CONTINUOUS_STATES],
+        forces_n: &[f64; CORNERS],
+    ) -> [f64; CONTINUOUS_STATES] {
+        let accelerations = self.body.accelerations(forces_n);
+        let seat = dot(&self.body.seat_row(), &accelerations);
+        let w = SVector::<f64, WK_STATES>::from_column_slice(&x[2 * DEGREES_OF_FREEDOM..]);
+        let w_rate = self.wk.a * w + self.wk.b * seat;
+        let mut rates = [0.0; CONTINUOUS_STATES];
+        rates[..DEGREES_OF_FREEDOM].copy_from_slice(&x[DEGREES_OF_FREEDOM..2 * DEGREES_OF_FREEDOM]);
+        rates[DEGREES_OF_FREEDOM..2 * DEGREES_OF_FREEDOM].copy_from_slice(&accelerations);
+        rates[2 * DEGREES_OF_FREEDOM..].copy_from_slice(w_rate.as_slice());
+        rates
+    }
+
+    /// Model Exchange: sets the time; refused before the last event or if not finite.
+    pub fn set_time(&mut self, time_s: f64) -> Result<(), String> {
+        let slack = 1e-12 * (self.event_time_s.abs() + 1.0);
+        if !(time_s.is_finite() && time_s >= self.event_time_s - slack) {
+            return Err(format!(
+                "time = {time_s} s refused: it must be finite and not before the last event at {} s (time may not go back past an event); the time is kept",
+                self.event_time_s
+            ));
+        }
+        self.motion.clock.set_time(time_s);
+        Ok(())
+    }
+
+    /// Model Exchange: an event now, under `forces_n`: the comfort samples due are taken.
+    /// Returns the next one's time (the next time event).
+    pub fn event(&mut self, forces_n: &[f64; CORNERS]) -> f64 {
+        self.event_time_s = self.motion.clock.time_s();
+        while self.motion.clock.sample_due_now() {
+            self.take_sample(forces_n);
+        }
+        self.motion.clock.next_sample_s()
+    }
+
+    /// The view of a direction: positions, rates and filter states of `dx`, accelerations of
+    /// the forces `dforces_n` (the outputs are linear in the view).
+    pub fn view_along(
+        &self,
+        dx: &[f64; CONTINUOUS_STATES],
+        dforces_n: &[f64; CORNERS],
+    ) -> View<'_> {
+        View {
+            body: &self.body,
+            wk: &self.wk,
+            position: std::array::from_fn(|i| dx[i]),
+            velocity: std::array::from_fn(|i| dx[DEGREES_OF_FREEDOM + i]),
+            acceleration: self.body.accelerations(dforces_n),
+            w: std::array::from_fn(|i| dx[2 * DEGREES_OF_FREEDOM + i]),
+        }
+    }
+
     /// Writes the state (the parameters follow from the settings).
     pub fn encode(&self, w: &mut Writer) {
         self.motion.clock.encode(w);
+        w.f64(self.event_time_s);
         w.f64s(&self.motion.position);
         w.f64s(&self.motion.velocity);
         w.f64s(self.motion.w.as_slice());
@@ -277,10 +368,18 @@ impl BodySimulation {
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
         let mut motion = self.motion;
         motion.clock = SampledClock::decode(motion.clock.statistics.plan, r, &CLOCK_LABELS)?;
+        let event_time_s = r.finite("the body's last event time")?;
+        if event_time_s > motion.clock.time_s() {
+            return Err(format!(
+                "the body's last event at {event_time_s} s is after its time {} s (corrupt)",
+                motion.clock.time_s()
+            ));
+        }
         r.finite_into(&mut motion.position, "the body's position")?;
         r.finite_into(&mut motion.velocity, "the body's velocity")?;
         r.finite_into(motion.w.as_mut_slice(), "a comfort filter state")?;
         self.motion = motion;
+        self.event_time_s = event_time_s;
         Ok(())
     }
 }
