@@ -36,6 +36,55 @@ def all_platforms(fmu, all_platform_fmu, runs):
           f"(target < 2 ms; {sizes[all_platform_fmu]:.2f} MB against {sizes[fmu]:.2f} MB)")
 
 
+def model_exchange(fmu, runs):
+    """fmpy's Model Exchange run (CVode) of the default experiment beside VanDerPol's (both
+    5 s, 2 outputs every 5 ms), and the cost of one fmi2GetDerivatives through ctypes."""
+    import ctypes
+
+    from fmpy.fmi2 import FMU2Model
+
+    pairs = [(fmu, ["bodyAcceleration", "tireDynamicLoad"]), (str(VANDERPOL), ["x0", "x1"])]
+    samples = {name: [] for name, _ in pairs}
+    for _ in range(max(runs, 5)):
+        for name, outputs in pairs:
+            started = time.perf_counter()
+            fmpy.simulate_fmu(name, fmi_type="ModelExchange", output=outputs, output_interval=0.005, stop_time=5.0)
+            samples[name].append(time.perf_counter() - started)
+    ours, theirs = (median_ms(samples[name]) for name, _ in pairs)
+    label = "fmpy ME (CVode) 0-5 s, 2 outputs at 5 ms"
+    print(f"{label:<42} {ours:9.1f} ms  VanDerPol {theirs:.1f} ms  ratio {ours / theirs:.2f}x"
+          "  (ours: 15 states, events at every 5 ms sample and 0.1 m noise cell)")
+    md = fmpy.read_model_description(fmu)
+    model = FMU2Model(guid=md.guid, unzipDirectory=fmpy.extract(fmu), modelIdentifier="QuarterCar", instanceName="bench")
+    model.instantiate()
+    model.setupExperiment(startTime=0.0)
+    model.enterInitializationMode()
+    model.exitInitializationMode()
+    model.newDiscreteStates()
+    model.enterContinuousTimeMode()
+    n = len(md.derivatives)
+
+    def per_call_ns(name, size):
+        function = getattr(model.dll, name)
+        function.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.c_size_t]
+        buffer, calls, samples = (ctypes.c_double * size)(), 200_000, []
+        for _ in range(max(runs, 5)):
+            started = time.perf_counter()
+            for _ in range(calls):
+                function(model.component, buffer, size)
+            samples.append((time.perf_counter() - started) / calls)
+        return statistics.median(samples) * 1e9
+
+    derivatives = per_call_ns("fmi2GetDerivatives", n)
+    # The same call through ctypes that only copies the two event indicators: its cost is
+    # ctypes' and the boundary's, so the difference is the derivatives' own.
+    indicators = per_call_ns("fmi2GetEventIndicators", 2)
+    print(f"{'one fmi2GetDerivatives (15 states), ctypes':<42} {derivatives:9.0f} ns  "
+          f"(fmi2GetEventIndicators, the same call's floor: {indicators:.0f} ns; difference {derivatives - indicators:.0f} ns)")
+    model.terminate()
+    model.freeInstance()
+
+
 def main(fmu, runs, all_platform_fmu=None):
     fmpy.simulate_fmu(fmu)  # extract once and warm up
     times = []
@@ -56,6 +105,8 @@ def main(fmu, runs, all_platform_fmu=None):
         ours, theirs = (median_ms(samples[name]) for name, _ in pairs)
         label = f"fmpy 0-5 s at {interval * 1e3:g} ms, 2 outputs"
         print(f"{label:<42} {ours:9.1f} ms  VanDerPol {theirs:.1f} ms  ratio {ours / theirs:.2f}x  (target <= 1.1x)")
+
+    model_exchange(fmu, runs)
 
     if all_platform_fmu and pathlib.Path(all_platform_fmu).exists():
         all_platforms(fmu, all_platform_fmu, runs)

@@ -10,8 +10,9 @@ use quartercar::contract::quarter_car::{self as contract, vr};
 use std::ffi::{c_char, c_void, CStr, CString};
 
 #[test]
-fn exports_all_34_functions() {
-    assert_eq!(SYMBOL_COUNT, 34);
+fn exports_all_44_functions() {
+    // The common and Co-Simulation interfaces' 34, and Model Exchange's 10.
+    assert_eq!(SYMBOL_COUNT, 44);
     let a = api();
     assert_eq!(
         unsafe { CStr::from_ptr((a.fmi2GetVersion)()) }

@@ -8,6 +8,7 @@ use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::sync::Mutex;
 
 pub const OK: c_int = 0;
+pub const WARNING: c_int = 1;
 pub const DISCARD: c_int = 2;
 pub const ERROR: c_int = 3;
 
@@ -117,7 +118,20 @@ symbols! {
     fmi2GetIntegerStatus: extern "C" fn(Component, c_int, *mut c_int) -> Status,
     fmi2GetBooleanStatus: extern "C" fn(Component, c_int, *mut c_int) -> Status,
     fmi2GetStringStatus: extern "C" fn(Component, c_int, *mut *const c_char) -> Status,
+    fmi2EnterEventMode: extern "C" fn(Component) -> Status,
+    fmi2NewDiscreteStates: extern "C" fn(Component, *mut EventInfo) -> Status,
+    fmi2EnterContinuousTimeMode: extern "C" fn(Component) -> Status,
+    fmi2CompletedIntegratorStep: extern "C" fn(Component, c_int, *mut c_int, *mut c_int) -> Status,
+    fmi2SetTime: extern "C" fn(Component, f64) -> Status,
+    fmi2SetContinuousStates: extern "C" fn(Component, *const f64, usize) -> Status,
+    fmi2GetDerivatives: extern "C" fn(Component, *mut f64, usize) -> Status,
+    fmi2GetEventIndicators: extern "C" fn(Component, *mut f64, usize) -> Status,
+    fmi2GetContinuousStates: extern "C" fn(Component, *mut f64, usize) -> Status,
+    fmi2GetNominalsOfContinuousStates: extern "C" fn(Component, *mut f64, usize) -> Status,
 }
+
+/// `fmi2EventInfo`.
+pub type EventInfo = quartercar::fmi2::types::fmi2EventInfo;
 
 pub fn library_path() -> std::path::PathBuf {
     if let Ok(path) = std::env::var("QUARTERCAR_LIBRARY") {
@@ -184,6 +198,17 @@ impl Fmu {
 
     pub fn new() -> Fmu {
         Fmu::of(contract::GUID)
+    }
+
+    /// A QuarterCar instance for Model Exchange.
+    pub fn model_exchange() -> Fmu {
+        let (component, log, callbacks) = Fmu::try_new("me", contract::GUID, 0, false);
+        assert!(!component.is_null(), "{:?}", log.0.lock().unwrap());
+        Fmu {
+            component,
+            log,
+            _callbacks: callbacks,
+        }
     }
 
     /// An instance of the model whose GUID is `guid` (the library serves QuarterCar and
