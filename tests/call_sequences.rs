@@ -75,7 +75,7 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
         );
         let before = readable.then(|| observe(&fmu));
         let errors_before = fmu.messages().iter().filter(|m| m.status >= ERROR).count();
-        let (status, expected_ok) = match *op {
+        let outcome = match *op {
             Op::Setup => (
                 (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
                 model.state == State::Instantiated,
@@ -188,43 +188,11 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
                 )
             }
         };
-        if expected_ok {
-            prop_assert_eq!(
-                status,
-                OK,
-                "op {} {:?} in {:?}: {}",
-                index,
-                op,
-                model.state,
-                fmu.last_error()
-            );
-        } else {
-            prop_assert_eq!(
-                status,
-                ERROR,
-                "op {} {:?} in {:?} should be refused",
-                index,
-                op,
-                model.state
-            );
-            let errors_after = fmu.messages().iter().filter(|m| m.status >= ERROR).count();
-            prop_assert!(
-                errors_after > errors_before,
-                "op {} {:?}: refused without a message",
-                index,
-                op
-            );
-            if let Some(before) = before {
-                prop_assert_eq!(
-                    observe(&fmu),
-                    before,
-                    "op {} {:?}: a refused call changed something",
-                    index,
-                    op
-                );
-            }
-        }
-        prop_assert!(fmu.messages().iter().all(|m| !m.text.contains('%')));
+        let what = format!("op {index} {op:?} in {:?}", model.state);
+        check_outcome(&fmu, &what, outcome, errors_before, before, || {
+            observe(&fmu)
+        })
+        .map_err(TestCaseError::fail)?;
     }
     Ok(())
 }

@@ -54,3 +54,8 @@ fn contract_checker_corpus_replays() {
 fn body_calls_corpus_replays() {
     replay("body_calls", fuzzing::body_calls);
 }
+
+#[test]
+fn model_exchange_calls_corpus_replays() {
+    replay("model_exchange_calls", fuzzing::model_exchange_calls);
+}

@@ -309,3 +309,41 @@ impl Drop for Fmu {
         (api().fmi2FreeInstance)(self.component);
     }
 }
+
+/// The result of one call of a call-sequence test, which expects it to succeed
+/// (`expected_ok`: fmi2OK) or to be refused (fmi2Error with a new message in the log, and
+/// nothing changed: `after()` equals `before` where that could be read). No message ever
+/// carries a `%` (it would reach the importer's printf-style logger).
+pub fn check_outcome<T: PartialEq + std::fmt::Debug>(
+    fmu: &Fmu,
+    what: &str,
+    (status, expected_ok): (Status, bool),
+    errors_before: usize,
+    before: Option<T>,
+    after: impl Fn() -> T,
+) -> Result<(), String> {
+    let fail = |message: String| Err(format!("{what}: {message}"));
+    if expected_ok && status != OK {
+        return fail(format!("status {status}, not fmi2OK: {}", fmu.last_error()));
+    }
+    if !expected_ok {
+        if status != ERROR {
+            return fail(format!("status {status}: it should be refused"));
+        }
+        if fmu.messages().iter().filter(|m| m.status >= ERROR).count() <= errors_before {
+            return fail("refused without a message".into());
+        }
+        if let Some(before) = before {
+            let now = after();
+            if now != before {
+                return fail(format!(
+                    "a refused call changed something: {before:?} -> {now:?}"
+                ));
+            }
+        }
+    }
+    if fmu.messages().iter().any(|m| m.text.contains('%')) {
+        return fail("a message carries a %".into());
+    }
+    Ok(())
+}

@@ -22,7 +22,6 @@ use std::ffi::{c_char, c_int, c_uint, c_void};
 use std::sync::OnceLock;
 
 /// The fmi2Status values.
-const WARNING: Status = 1;
 const FATAL: Status = 4;
 const LAST_SUCCESSFUL_TIME: c_int = 2;
 
@@ -1275,34 +1274,7 @@ pub fn body_calls(data: &[u8]) {
                 }
                 status
             }
-            BodyOp::SerializeRoundTrip => {
-                let mut state: *mut c_void = std::ptr::null_mut();
-                let status = (a.fmi2GetFMUstate)(c, &mut state);
-                if status == OK {
-                    let bytes = serialize(&fmu, state);
-                    let mut decoded: *mut c_void = std::ptr::null_mut();
-                    let status = (a.fmi2DeSerializeFMUstate)(
-                        c,
-                        bytes.as_ptr() as *const c_char,
-                        bytes.len(),
-                        &mut decoded,
-                    );
-                    assert_eq!(
-                        status,
-                        OK,
-                        "{what}: its own bytes refused: {}",
-                        fmu.last_error()
-                    );
-                    assert_eq!(
-                        serialize(&fmu, decoded),
-                        bytes,
-                        "{what}: the round trip changed the bytes"
-                    );
-                    assert_eq!((a.fmi2FreeFMUstate)(c, &mut decoded), OK);
-                    assert_eq!((a.fmi2FreeFMUstate)(c, &mut state), OK);
-                }
-                status
-            }
+            BodyOp::SerializeRoundTrip => serialize_round_trip(&fmu, &what),
         };
         check_status(&fmu, &what, status, errors);
         if status == ERROR && !matches!(op, BodyOp::Step { .. } | BodyOp::Reset) {
@@ -1310,6 +1282,245 @@ pub fn body_calls(data: &[u8]) {
                 observe_of(&fmu, model),
                 before,
                 "{what}: a refused call changed a Real"
+            );
+        }
+    }
+}
+
+/// Saves the instance's state, serializes it and reads the bytes back: its own bytes are
+/// accepted and serialize to the same bytes. Returns fmi2GetFMUstate's status.
+fn serialize_round_trip(fmu: &Fmu, what: &str) -> Status {
+    let (a, c) = (api(), fmu.component);
+    let mut state: *mut c_void = std::ptr::null_mut();
+    let status = (a.fmi2GetFMUstate)(c, &mut state);
+    if status == OK {
+        let bytes = serialize(fmu, state);
+        let mut decoded: *mut c_void = std::ptr::null_mut();
+        let status = (a.fmi2DeSerializeFMUstate)(
+            c,
+            bytes.as_ptr() as *const c_char,
+            bytes.len(),
+            &mut decoded,
+        );
+        assert_eq!(
+            status,
+            OK,
+            "{what}: its own bytes refused: {}",
+            fmu.last_error()
+        );
+        assert_eq!(
+            serialize(fmu, decoded),
+            bytes,
+            "{what}: the round trip changed the bytes"
+        );
+        assert_eq!((a.fmi2FreeFMUstate)(c, &mut decoded), OK);
+        assert_eq!((a.fmi2FreeFMUstate)(c, &mut state), OK);
+    }
+    status
+}
+
+/// One Model Exchange call, for [`model_exchange_calls`].
+#[derive(Debug, Clone, Arbitrary)]
+enum ExchangeOp {
+    Setup,
+    Enter,
+    Exit,
+    Terminate,
+    Reset,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime {
+        forward: u8,
+        back: bool,
+    },
+    SetState {
+        which: u8,
+        value: Real,
+    },
+    SetReal {
+        reference: Reference,
+        value: Real,
+    },
+    SetInteger {
+        reference: Reference,
+        value: i32,
+    },
+    GetStates {
+        length: u8,
+    },
+    GetDerivatives {
+        length: u8,
+    },
+    GetIndicators {
+        length: u8,
+    },
+    GetReal {
+        reference: Reference,
+    },
+    Directional {
+        unknown: Reference,
+        known: Reference,
+        seed: Real,
+    },
+    DoStep,
+    SaveRestore,
+    SerializeRoundTrip,
+}
+
+/// The continuous states of an instance (`None` where the state does not allow reading them).
+fn continuous_states_of(fmu: &Fmu) -> Option<Vec<u64>> {
+    let mut x = [0.0; 15];
+    let status = (api().fmi2GetContinuousStates)(fmu.component, x.as_mut_ptr(), x.len());
+    (status == OK).then(|| x.iter().map(|v| v.to_bits()).collect())
+}
+
+/// Target 5: up to 200 Model Exchange calls of a QuarterCar in any order with any values and
+/// lengths. Every call answers with a status (never fmi2Fatal); a refusal logs a message and
+/// changes neither a readable Real nor a continuous state; a value reported is finite; a saved
+/// state restores the states and derivatives bit for bit; a serialized state decodes to a
+/// state that serializes to the same bytes.
+pub fn model_exchange_calls(data: &[u8]) {
+    let mut u = Unstructured::new(data);
+    let ops: Vec<ExchangeOp> = match u.arbitrary() {
+        Ok(ops) => ops,
+        Err(_) => return,
+    };
+    let a = api();
+    let fmu = Fmu::model_exchange();
+    let c = fmu.component;
+    let mut time = 0.0f64;
+    let derivatives_of = |fmu: &Fmu| -> (Status, Vec<u64>) {
+        let mut dx = [0.0; 15];
+        let status = (api().fmi2GetDerivatives)(fmu.component, dx.as_mut_ptr(), dx.len());
+        (status, dx.iter().map(|v| v.to_bits()).collect())
+    };
+    for (index, op) in ops.iter().take(200).enumerate() {
+        let before = (observe(&fmu), continuous_states_of(&fmu));
+        let errors = error_count(&fmu);
+        let what = format!("op {index} {op:?}");
+        let finite = |status: Status, values: &[f64]| {
+            assert!(
+                status != OK || values.iter().all(|v| v.is_finite()),
+                "{what}: {values:?} reported"
+            );
+        };
+        let status = match *op {
+            ExchangeOp::Setup => (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            ExchangeOp::Enter => (a.fmi2EnterInitializationMode)(c),
+            ExchangeOp::Exit => (a.fmi2ExitInitializationMode)(c),
+            ExchangeOp::Terminate => (a.fmi2Terminate)(c),
+            ExchangeOp::Reset => {
+                time = 0.0;
+                (a.fmi2Reset)(c)
+            }
+            ExchangeOp::EnterEventMode => (a.fmi2EnterEventMode)(c),
+            ExchangeOp::NewDiscreteStates => {
+                let mut info = EventInfo::default();
+                let status = (a.fmi2NewDiscreteStates)(c, &mut info);
+                assert!(
+                    status > WARNING
+                        || info.next_event_time_defined == 0
+                        || info.next_event_time >= time,
+                    "{what}: the next event {} is before the time {time}",
+                    info.next_event_time
+                );
+                status
+            }
+            ExchangeOp::EnterContinuousTimeMode => (a.fmi2EnterContinuousTimeMode)(c),
+            ExchangeOp::CompletedIntegratorStep => {
+                let (mut enter, mut stop) = (0, 0);
+                (a.fmi2CompletedIntegratorStep)(c, 1, &mut enter, &mut stop)
+            }
+            ExchangeOp::SetTime { forward, back } => {
+                let to = time + if back { -1e-3 } else { 1e-3 } * f64::from(forward);
+                let status = (a.fmi2SetTime)(c, to);
+                if status == OK {
+                    time = to;
+                }
+                status
+            }
+            ExchangeOp::SetState { which, value } => {
+                let mut x = [0.0; 15];
+                (a.fmi2GetContinuousStates)(c, x.as_mut_ptr(), x.len());
+                x[usize::from(which) % x.len()] = value.value();
+                (a.fmi2SetContinuousStates)(c, x.as_ptr(), x.len())
+            }
+            ExchangeOp::SetReal { reference, value } => {
+                let (reference, value) = (reference.get(), value.value());
+                (a.fmi2SetReal)(c, &reference, 1, &value)
+            }
+            ExchangeOp::SetInteger { reference, value } => {
+                let reference = reference.get();
+                (a.fmi2SetInteger)(c, &reference, 1, &value)
+            }
+            ExchangeOp::GetStates { length } => {
+                let mut x = [0.0; 16];
+                let n = usize::from(length % 17);
+                let status = (a.fmi2GetContinuousStates)(c, x.as_mut_ptr(), n);
+                finite(status, &x[..n]);
+                status
+            }
+            ExchangeOp::GetDerivatives { length } => {
+                let mut dx = [0.0; 16];
+                let n = usize::from(length % 17);
+                let status = (a.fmi2GetDerivatives)(c, dx.as_mut_ptr(), n);
+                finite(status, &dx[..n]);
+                status
+            }
+            ExchangeOp::GetIndicators { length } => {
+                let mut z = [0.0; 4];
+                let n = usize::from(length % 5);
+                let status = (a.fmi2GetEventIndicators)(c, z.as_mut_ptr(), n);
+                finite(status, &z[..n]);
+                status
+            }
+            ExchangeOp::GetReal { reference } => {
+                let reference = reference.get();
+                let mut value = 0.0;
+                let status = (a.fmi2GetReal)(c, &reference, 1, &mut value);
+                finite(status, &[value]);
+                status
+            }
+            ExchangeOp::Directional {
+                unknown,
+                known,
+                seed,
+            } => {
+                let (unknown, known) = (unknown.get(), known.get());
+                let (seed, mut out) = (seed.value(), 0.0);
+                (a.fmi2GetDirectionalDerivative)(c, &unknown, 1, &known, 1, &seed, &mut out)
+            }
+            ExchangeOp::DoStep => (a.fmi2DoStep)(c, time, 0.001, 1),
+            ExchangeOp::SaveRestore => {
+                let mut state: *mut c_void = std::ptr::null_mut();
+                let status = (a.fmi2GetFMUstate)(c, &mut state);
+                if status == OK {
+                    let saved = (continuous_states_of(&fmu), derivatives_of(&fmu));
+                    let mut x = [0.0; 15];
+                    if (a.fmi2GetContinuousStates)(c, x.as_mut_ptr(), x.len()) == OK {
+                        x[0] += 1.0;
+                        (a.fmi2SetContinuousStates)(c, x.as_ptr(), x.len());
+                    }
+                    assert_eq!((a.fmi2SetFMUstate)(c, state), OK, "{what}: restore");
+                    assert_eq!(
+                        (continuous_states_of(&fmu), derivatives_of(&fmu)),
+                        saved,
+                        "{what}: the restored state differs"
+                    );
+                    assert_eq!((a.fmi2FreeFMUstate)(c, &mut state), OK);
+                }
+                status
+            }
+            ExchangeOp::SerializeRoundTrip => serialize_round_trip(&fmu, &what),
+        };
+        check_status(&fmu, &what, status, errors);
+        if status == ERROR && !matches!(op, ExchangeOp::Reset) {
+            assert_eq!(
+                (observe(&fmu), continuous_states_of(&fmu)),
+                before,
+                "{what}: a refused call changed a Real or a state"
             );
         }
     }
