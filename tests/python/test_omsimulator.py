@@ -459,3 +459,44 @@ def test_quartercar_on_an_external_road_from_a_table_equals_the_same_steps_in_fm
     assert np.max(np.abs(ours[:, 0])) > 1e-4, "the road moves the wheel"
     for i, name in enumerate(names):
         assert_close(oms[f"road.road.unit.{name}"], ours[:, i], name, tolerance=1e-10)
+
+
+def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_path):
+    """The same vehicle with its five FMUs imported for Model Exchange into one strongly coupled
+    OMSimulator system (CVODE). OMSimulator 3.0.0.post114 passes the connections between the
+    FMUs once per solver step, not inside CVODE's right-hand side (its current sources do), so
+    the error follows the maximum step, not the tolerance (docs/model-exchange.md): the run is
+    checked to work, to shrink its error with the step, and at 0.1 ms to beat the co-simulated
+    vehicle at 1.25 ms. tests/python/test_model_exchange.py integrates the same FMUs as one ODE
+    to the solver's tolerance."""
+    from seven_dof import corner_displacements, monolithic
+    from test_vehicle import zg_schedule
+
+    duration, hold = 2.0, 0.02
+    full_size = zg_schedule(31, duration, hold)
+    zg_of = lambda t: 0.2 * full_size(t)  # noqa: E731
+    errors = {}
+    for maximum_step in (0.001, 0.0001):
+        solver = (f'<oms:VariableStepSolver description="cvode" absoluteTolerance="1e-12" relativeTolerance="1e-9" '
+                  f'minimumStepSize="1e-12" maximumStepSize="{maximum_step!r}" initialStepSize="1e-06"/>')
+        text = re.sub(r"<oms:FixedStepMaster[^>]*/>", solver, external_road_ssd(table=True))
+        assert "VariableStepSolver" in text
+        roads = road_table(tmp_path / "roads.csv", [f"zg_{c}" for c in CORNERS], zg_of, duration, hold, 1e-4)
+        ssp = pack(text, [FMU_PATH, BODY_FMU, roads], tmp_path / f"vehicle-sc-{maximum_step!r}.ssp")
+        run_ok(ssp, tmp_path / f"sc-{maximum_step!r}", f"--stopTime={duration!r}", "--resultFile=vehicle.mat")
+        result = read_mat(tmp_path / f"sc-{maximum_step!r}" / "vehicle.mat")
+        times = np.asarray(result["time"])
+        ours = np.column_stack([result[f"full_vehicle.full_vehicle.body.{c}.displacement"] for c in CORNERS])
+        errors[maximum_step] = np.max(np.abs(ours - corner_displacements(monolithic(times, zg_of))))
+    # The co-simulated vehicle (OMSimulator's fixed-step master) at 1.25 ms, on the same roads.
+    h = 0.00125
+    ssp = vehicle_on_tables_ssp(tmp_path, zg_of, duration, hold, h)
+    run_ok(ssp, tmp_path / "wc", f"--stopTime={duration!r}", "--resultFile=vehicle.mat")
+    result = read_mat(tmp_path / "wc" / "vehicle.mat")
+    co_simulated = np.column_stack([result[f"full_vehicle.full_vehicle.body.{c}.displacement"] for c in CORNERS])
+    exact = corner_displacements(monolithic(np.arange(int(round(duration / h)) + 1) * h, zg_of))
+    co_simulated_error = np.max(np.abs(co_simulated - exact))
+    print(f"7-DOF vehicle, OMSimulator strongly coupled, largest top-mount error (m) by maximum step: {errors}; "
+          f"co-simulated at 1.25 ms: {co_simulated_error:.3e}")
+    assert errors[0.0001] <= errors[0.001] * 1.01
+    assert errors[0.0001] < co_simulated_error
