@@ -438,15 +438,6 @@ impl ContinuousQuarterCar {
         Ok(())
     }
 
-    /// The top mount's velocity: the body's own, or the external body's input.
-    fn top_velocity(&self, inputs: &ContinuousInputs) -> f64 {
-        if self.external_body {
-            inputs.top_velocity_m_per_s
-        } else {
-            self.x[BODY_VELOCITY]
-        }
-    }
-
     /// The road displacement under the tire, m.
     pub fn road_displacement(&self, inputs: &ContinuousInputs) -> f64 {
         match (&self.road, self.source) {
@@ -522,44 +513,30 @@ impl ContinuousQuarterCar {
 
     /// The outputs' view of the current states and inputs.
     pub fn view(&self, inputs: &ContinuousInputs) -> View<'_> {
-        let x = &self.x;
-        View {
-            suspension: &self.suspension,
-            wk: &self.wk,
-            x: [
-                self.top_velocity(inputs),
-                x[BODY_DISPLACEMENT],
-                x[WHEEL_VELOCITY],
-                x[WHEEL_DISPLACEMENT],
-            ],
-            w: std::array::from_fn(|i| x[WK_FIRST + i]),
-            road_m: self.road_displacement(inputs),
-            road_position_m: x[ROAD_POSITION],
-            actuator_n: inputs.actuator_force_n,
-            body_outputs: !self.external_body,
-        }
+        self.view_of(&self.x, inputs, self.road_displacement(inputs))
     }
 
     /// The view of a direction `dx`, `du`: the state outputs, linear in the view, evaluated
     /// on it are their directional derivatives.
     pub fn view_along(&self, dx: &[f64; CONTINUOUS_STATES], du: &ContinuousInputs) -> View<'_> {
+        self.view_of(dx, du, self.road_along(dx, du))
+    }
+
+    /// The view of states `x` under `inputs` and the road `zg_m` (values or a direction).
+    fn view_of(
+        &self,
+        x: &[f64; CONTINUOUS_STATES],
+        inputs: &ContinuousInputs,
+        zg_m: f64,
+    ) -> View<'_> {
         View {
             suspension: &self.suspension,
             wk: &self.wk,
-            x: [
-                if self.external_body {
-                    du.top_velocity_m_per_s
-                } else {
-                    dx[BODY_VELOCITY]
-                },
-                dx[BODY_DISPLACEMENT],
-                dx[WHEEL_VELOCITY],
-                dx[WHEEL_DISPLACEMENT],
-            ],
-            w: std::array::from_fn(|i| dx[WK_FIRST + i]),
-            road_m: self.road_along(dx, du),
-            road_position_m: dx[ROAD_POSITION],
-            actuator_n: du.actuator_force_n,
+            x: self.equations().suspension_state(x, inputs),
+            w: std::array::from_fn(|i| x[WK_FIRST + i]),
+            road_m: zg_m,
+            road_position_m: x[ROAD_POSITION],
+            actuator_n: inputs.actuator_force_n,
             body_outputs: !self.external_body,
         }
     }
