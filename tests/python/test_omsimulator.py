@@ -464,8 +464,9 @@ def test_quartercar_on_an_external_road_from_a_table_equals_the_same_steps_in_fm
 def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_path):
     """The same vehicle with its five FMUs imported for Model Exchange into one strongly coupled
     OMSimulator system (CVODE). OMSimulator 3.0.0.post114 passes the connections between the
-    FMUs once per solver step, not inside CVODE's right-hand side (its current sources do), so
-    the error follows the maximum step, not the tolerance (docs/model-exchange.md): the run is
+    FMUs once per solver step, not inside CVODE's right-hand side (its current sources do), and
+    sets a table's time only at steps, so the error follows the maximum step, not the tolerance
+    (docs/model-exchange.md): the run is
     checked to work, to shrink its error with the step, and at 0.1 ms to beat the co-simulated
     vehicle at 1.25 ms. tests/python/test_model_exchange.py integrates the same FMUs as one ODE
     to the solver's tolerance."""
@@ -483,7 +484,10 @@ def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_p
         assert "VariableStepSolver" in text
         roads = road_table(tmp_path / "roads.csv", [f"zg_{c}" for c in CORNERS], zg_of, duration, hold, 1e-4)
         ssp = pack(text, [FMU_PATH, BODY_FMU, roads], tmp_path / f"vehicle-sc-{maximum_step!r}.ssp")
-        run_ok(ssp, tmp_path / f"sc-{maximum_step!r}", f"--stopTime={duration!r}", "--resultFile=vehicle.mat")
+        # The command line's --tolerance and --stepSize (defaults 1e-4 and 1e-3) win over the
+        # annotation's, as --stopTime wins over the DefaultExperiment: pass them here too.
+        run_ok(ssp, tmp_path / f"sc-{maximum_step!r}", f"--stopTime={duration!r}", "--resultFile=vehicle.mat",
+               "--tolerance=1e-9", f"--stepSize={maximum_step!r}")
         result = read_mat(tmp_path / f"sc-{maximum_step!r}" / "vehicle.mat")
         times = np.asarray(result["time"])
         ours = np.column_stack([result[f"full_vehicle.full_vehicle.body.{c}.displacement"] for c in CORNERS])
