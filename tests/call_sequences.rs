@@ -74,7 +74,7 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
             State::Initialization | State::StepComplete | State::Terminated
         );
         let before = readable.then(|| observe(&fmu));
-        let errors_before = fmu.messages().iter().filter(|m| m.status >= ERROR).count();
+        let errors_before = fmu.error_count();
         let outcome = match *op {
             Op::Setup => (
                 (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),

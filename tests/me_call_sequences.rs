@@ -146,7 +146,7 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
             State::Event | State::Continuous | State::Terminated
         );
         let before = initialized.then(|| bits(&states_of(&fmu).1));
-        let errors_before = fmu.messages().iter().filter(|m| m.status >= ERROR).count();
+        let errors_before = fmu.error_count();
         let outcome = match *op {
             Op::Setup => (
                 (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),

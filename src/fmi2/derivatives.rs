@@ -97,7 +97,8 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2GetDirectionalDerivative`: `dv_unknown = J dv_known` with `J` the exact partial
     /// derivatives of the outputs (in initialization mode: the initial unknowns) with respect
-    /// to the inputs.
+    /// to the inputs; in Model Exchange after initialization also of the state derivatives, and
+    /// with respect to the continuous states.
     pub fn directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -105,54 +106,75 @@ impl<M: Model> Instance<M> {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> CallResult {
-        if matches!(
-            self.core.state,
-            FmiState::EventMode | FmiState::ContinuousTimeMode
-        ) || (self.core.interface == Interface::ModelExchange
-            && self.core.state == FmiState::Terminated)
-        {
-            return self.continuous_directional_derivative(unknowns, knowns, seed, sensitivity);
-        }
+        let contract = M::CONTRACT;
+        let initializing = self.core.state == FmiState::InitializationMode;
+        let continuous = self.core.interface == Interface::ModelExchange && !initializing;
         for &known in knowns {
-            let is_input = M::CONTRACT
-                .find(known, ValueType::Real)
-                .filter(|v| v.causality == Causality::Input);
-            if is_input.is_none() {
-                let name = M::CONTRACT
+            let variable = contract.find(known, ValueType::Real);
+            let allowed = variable.is_some_and(|v| v.causality == Causality::Input)
+                || (continuous && contract.states.contains(&known));
+            if !allowed {
+                let name = contract
                     .variable(known)
                     .map_or(format!("value reference {known}"), |v| v.name.to_string());
-                let inputs: Vec<&str> = M::CONTRACT
+                let inputs: Vec<&str> = contract
                     .variables
                     .iter()
                     .filter(|v| v.causality == Causality::Input)
                     .map(|v| v.name)
                     .collect();
+                let states = if continuous {
+                    " and the continuous states"
+                } else {
+                    ""
+                };
                 return Err(Failure::error(format!(
-                    "{name} is not a known here: directional derivatives are with respect to the inputs ({})",
+                    "{name} is not a known here: directional derivatives are with respect to the inputs ({}){states}",
                     inputs.join(", ")
                 )));
             }
         }
-        let initializing = self.core.state == FmiState::InitializationMode;
         for &unknown in unknowns {
             let variable = self.variable(unknown, ValueType::Real)?;
             let allowed = variable.causality == Causality::Output
-                || (initializing && variable.causality == Causality::CalculatedParameter);
+                || (initializing && variable.causality == Causality::CalculatedParameter)
+                || (continuous && contract.derivatives.contains(&unknown));
             if !allowed {
+                let what = if continuous {
+                    "an output or a state derivative"
+                } else {
+                    "an output, or in initialization mode a calculatedParameter"
+                };
                 return Err(Failure::error(format!(
-                    "{} is not an unknown here (an output, or in initialization mode a calculatedParameter)",
+                    "{} is not an unknown here ({what})",
                     variable.name
                 )));
             }
         }
-        M::directional_derivative(
-            &self.core.settings,
-            initializing,
-            knowns,
-            seed,
-            unknowns,
-            sensitivity,
-        )?;
+        if continuous {
+            let simulation = self
+                .core
+                .simulation
+                .as_ref()
+                .ok_or_else(|| Failure::error("not initialized"))?;
+            M::continuous_directional_derivative(
+                simulation,
+                &self.core.settings,
+                knowns,
+                seed,
+                unknowns,
+                sensitivity,
+            )?;
+        } else {
+            M::directional_derivative(
+                &self.core.settings,
+                initializing,
+                knowns,
+                seed,
+                unknowns,
+                sensitivity,
+            )?;
+        }
         Ok(fmi2Status::fmi2OK)
     }
 }

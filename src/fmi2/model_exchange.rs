@@ -8,7 +8,7 @@ use super::instance::Instance;
 use super::model::Model;
 use super::state::FmiState;
 use super::types::{fmi2Boolean, fmi2EventInfo, fmi2Status, FMI2_FALSE, FMI2_TRUE};
-use crate::contract::{Causality, ValueType, Variable};
+use crate::contract::Variable;
 
 /// The most continuous states a model may have (the layer's buffers; a test checks every
 /// contract against it).
@@ -179,49 +179,5 @@ impl<M: Model> Instance<M> {
         }
         M::derivatives(simulation, settings, &mut values[..count]);
         Ok(derivative.map(|i| values[i]))
-    }
-
-    /// `fmi2GetDirectionalDerivative` in Model Exchange after initialization: unknowns among
-    /// the outputs and the derivatives, knowns among the inputs and the continuous states.
-    pub(super) fn continuous_directional_derivative(
-        &mut self,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        sensitivity: &mut [f64],
-    ) -> CallResult {
-        let contract = M::CONTRACT;
-        for &known in knowns {
-            let variable = self.variable(known, ValueType::Real)?;
-            if variable.causality != Causality::Input && !contract.states.contains(&known) {
-                return Err(Failure::error(format!(
-                    "{} is not a known here: directional derivatives are with respect to the inputs and the continuous states",
-                    variable.name
-                )));
-            }
-        }
-        for &unknown in unknowns {
-            let variable = self.variable(unknown, ValueType::Real)?;
-            if variable.causality != Causality::Output && !contract.derivatives.contains(&unknown) {
-                return Err(Failure::error(format!(
-                    "{} is not an unknown here (an output or a state derivative)",
-                    variable.name
-                )));
-            }
-        }
-        let simulation = self
-            .core
-            .simulation
-            .as_ref()
-            .ok_or_else(|| Failure::error("not initialized"))?;
-        M::continuous_directional_derivative(
-            simulation,
-            &self.core.settings,
-            knowns,
-            seed,
-            unknowns,
-            sensitivity,
-        )?;
-        Ok(fmi2Status::fmi2OK)
     }
 }

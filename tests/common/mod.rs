@@ -228,6 +228,11 @@ impl Fmu {
         }
     }
 
+    /// How many errors (and worse) the instance has logged.
+    pub fn error_count(&self) -> usize {
+        self.messages().iter().filter(|m| m.status >= ERROR).count()
+    }
+
     pub fn messages(&self) -> Vec<Message> {
         self.log.0.lock().unwrap().clone()
     }
@@ -330,7 +335,7 @@ pub fn check_outcome<T: PartialEq + std::fmt::Debug>(
         if status != ERROR {
             return fail(format!("status {status}: it should be refused"));
         }
-        if fmu.messages().iter().filter(|m| m.status >= ERROR).count() <= errors_before {
+        if fmu.error_count() <= errors_before {
             return fail("refused without a message".into());
         }
         if let Some(before) = before {

@@ -48,10 +48,6 @@ const SPECIAL_REALS: [f64; 14] = [
     -f64::MAX,
 ];
 
-fn error_count(fmu: &Fmu) -> usize {
-    fmu.messages().iter().filter(|m| m.status >= ERROR).count()
-}
-
 /// QuarterCar's Real variables, in the order [`observe`] reads them.
 fn reals() -> impl Iterator<Item = &'static Variable> {
     reals_of(&contract::CONTRACT)
@@ -92,7 +88,7 @@ fn check_status(fmu: &Fmu, what: &str, status: Status, errors_before: usize) {
     );
     if status == ERROR || status == DISCARD {
         assert!(
-            error_count(fmu) > errors_before || status == DISCARD,
+            fmu.error_count() > errors_before || status == DISCARD,
             "{what}: refused without a message"
         );
     }
@@ -342,7 +338,7 @@ fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8], model: &'static Contract) {
     assert_eq!((a.fmi2SetFMUstate)(fmu.component, base as *mut c_void), OK);
     fmu.take_messages();
     let before = observe_of(fmu, model);
-    let errors = error_count(fmu);
+    let errors = fmu.error_count();
     let mut state: *mut c_void = std::ptr::null_mut();
     let status = (a.fmi2DeSerializeFMUstate)(
         fmu.component,
@@ -373,7 +369,7 @@ fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8], model: &'static Contract) {
             payload_start(bytes)
         );
     }
-    let errors = error_count(fmu);
+    let errors = fmu.error_count();
     let status = (a.fmi2SetFMUstate)(fmu.component, state);
     check_status(fmu, "fmi2SetFMUstate", status, errors);
     assert_eq!(
@@ -384,10 +380,10 @@ fn decode_into(fmu: &Fmu, base: usize, bytes: &[u8], model: &'static Contract) {
     );
     // Whatever the state, the instance answers every call with a status, never a panic.
     let mut time = f64::NAN;
-    let errors = error_count(fmu);
+    let errors = fmu.error_count();
     let status = (a.fmi2GetRealStatus)(fmu.component, LAST_SUCCESSFUL_TIME, &mut time);
     check_status(fmu, "fmi2GetRealStatus", status, errors);
-    let errors = error_count(fmu);
+    let errors = fmu.error_count();
     let status = (a.fmi2DoStep)(fmu.component, time, 0.01, 1);
     check_status(fmu, "fmi2DoStep after a decoded state", status, errors);
     if let (OK | WARNING, Some(values)) = (status, observe_of(fmu, model)) {
@@ -648,7 +644,7 @@ pub fn call_sequence(data: &[u8]) {
     let mut model = Model::new();
     for (index, op) in ops.iter().take(200).enumerate() {
         let before = model.readable().then(|| observe(&fmu)).flatten();
-        let errors = error_count(&fmu);
+        let errors = fmu.error_count();
         let what = format!("op {index} {op:?} in {:?}", model.state);
         // (status, Some(expected success) where the reference predicts it, changes state)
         let (status, expected): (Status, Option<bool>) = match op {
@@ -1187,7 +1183,7 @@ pub fn body_calls(data: &[u8]) {
     let mut time = 0.0;
     for (index, op) in ops.iter().take(200).enumerate() {
         let before = observe_of(&fmu, model);
-        let errors = error_count(&fmu);
+        let errors = fmu.error_count();
         let what = format!("op {index} {op:?}");
         let status = match *op {
             BodyOp::Setup => (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
@@ -1398,7 +1394,7 @@ pub fn model_exchange_calls(data: &[u8]) {
     };
     for (index, op) in ops.iter().take(200).enumerate() {
         let before = (observe(&fmu), continuous_states_of(&fmu));
-        let errors = error_count(&fmu);
+        let errors = fmu.error_count();
         let what = format!("op {index} {op:?}");
         let finite = |status: Status, values: &[f64]| {
             assert!(
