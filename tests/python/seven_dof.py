@@ -73,6 +73,36 @@ def monolithic(times, zg_of, body=BODY, corners=CORNER_PARAMETERS):
     return np.array(out)
 
 
+def monolithic_on_table(times, table_times, table_roads, body=BODY, corners=CORNER_PARAMETERS):
+    """The exact states at `times` (increasing, from 0) with the roads interpolated linearly
+    between the rows of a table (`table_times` increasing, `table_roads` one row of four roads
+    for each), as OMSimulator's table component reads it; from rest in static equilibrium on
+    zg = 0. Between consecutive breakpoints (table rows and requested times) the road is
+    `u + s (t - t0)`, so the extended system `[x, u, s]' = [A x + B u, s, 0]` is integrated
+    exactly by one matrix exponential."""
+    A, B = seven_dof(body, corners)
+    M = np.zeros((22, 22))
+    M[:14, :14] = A
+    M[:14, 14:18] = B
+    M[14:18, 18:22] = np.eye(4)
+    table_times = np.asarray(table_times, dtype=float)
+    table_roads = np.asarray(table_roads, dtype=float)
+
+    def road(t):
+        return np.array([np.interp(t, table_times, table_roads[:, i]) for i in range(4)])
+
+    times = np.asarray(times, dtype=float)
+    inside = table_times[(table_times > times[0]) & (table_times < times[-1])]
+    breakpoints = np.union1d(times, inside)
+    states = np.zeros((len(breakpoints), 14))
+    for k, (t0, t1) in enumerate(zip(breakpoints[:-1], breakpoints[1:])):
+        u0, u1 = road(t0), road(t1)
+        E = expm(M * (t1 - t0))
+        states[k + 1] = E[:14, :14] @ states[k] + E[:14, 14:18] @ u0 + E[:14, 18:22] @ ((u1 - u0) / (t1 - t0))
+    # A result file may hold a time twice (before and after an event): each row its state.
+    return states[np.searchsorted(breakpoints, times)]
+
+
 def corner_displacements(states, body=BODY):
     """The body's displacement at the four top mounts, from the monolithic states."""
     return states[:, 0:3] @ corner_rows(body).T

@@ -463,35 +463,38 @@ def test_quartercar_on_an_external_road_from_a_table_equals_the_same_steps_in_fm
 
 def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_path):
     """The same vehicle with its five FMUs imported for Model Exchange into one strongly coupled
-    OMSimulator system (CVODE). OMSimulator 3.0.0.post114 passes the connections between the
-    FMUs once per solver step, not inside CVODE's right-hand side (its current sources do), and
-    sets a table's time only at steps, so the error follows the maximum step, not the tolerance
-    (docs/model-exchange.md): the run is
-    checked to work, to shrink its error with the step, and at 0.1 ms to beat the co-simulated
-    vehicle at 1.25 ms. tests/python/test_model_exchange.py integrates the same FMUs as one ODE
-    to the solver's tolerance."""
-    from seven_dof import corner_displacements, monolithic
+    OMSimulator system (CVODE, the vendored build with patches/strongly-coupled-rhs.patch, which
+    passes the connections and the table's time inside the right-hand side) against the
+    monolithic 7-DOF model on the table's own roads (linear between its rows): within 1e-6 of
+    scale at CVODE's relative tolerance 1e-9, whatever the maximum step, and its error follows
+    the tolerance; the co-simulated vehicle at 1.25 ms is printed beside it."""
+    from seven_dof import corner_displacements, monolithic, monolithic_on_table
     from test_vehicle import zg_schedule
 
     duration, hold = 2.0, 0.02
     full_size = zg_schedule(31, duration, hold)
     zg_of = lambda t: 0.2 * full_size(t)  # noqa: E731
-    errors = {}
-    for maximum_step in (0.001, 0.0001):
-        solver = (f'<oms:VariableStepSolver description="cvode" absoluteTolerance="1e-12" relativeTolerance="1e-9" '
+    roads = road_table(tmp_path / "roads.csv", [f"zg_{c}" for c in CORNERS], zg_of, duration, hold, 1e-4)
+    table = np.loadtxt(roads, delimiter=",", skiprows=1)
+    errors, scale = {}, 0.0
+    for tolerance, maximum_step in ((1e-6, 0.001), (1e-9, 0.001), (1e-9, 0.0001)):
+        solver = (f'<oms:VariableStepSolver description="cvode" absoluteTolerance="1e-12" relativeTolerance="{tolerance!r}" '
                   f'minimumStepSize="1e-12" maximumStepSize="{maximum_step!r}" initialStepSize="1e-06"/>')
         text = re.sub(r"<oms:FixedStepMaster[^>]*/>", solver, external_road_ssd(table=True))
         assert "VariableStepSolver" in text
-        roads = road_table(tmp_path / "roads.csv", [f"zg_{c}" for c in CORNERS], zg_of, duration, hold, 1e-4)
-        ssp = pack(text, [FMU_PATH, BODY_FMU, roads], tmp_path / f"vehicle-sc-{maximum_step!r}.ssp")
+        name = f"sc-{tolerance!r}-{maximum_step!r}"
+        ssp = pack(text, [FMU_PATH, BODY_FMU, roads], tmp_path / f"{name}.ssp")
         # The command line's --tolerance and --stepSize (defaults 1e-4 and 1e-3) win over the
         # annotation's, as --stopTime wins over the DefaultExperiment: pass them here too.
-        run_ok(ssp, tmp_path / f"sc-{maximum_step!r}", f"--stopTime={duration!r}", "--resultFile=vehicle.mat",
-               "--tolerance=1e-9", f"--stepSize={maximum_step!r}")
-        result = read_mat(tmp_path / f"sc-{maximum_step!r}" / "vehicle.mat")
+        run_ok(ssp, tmp_path / name, f"--stopTime={duration!r}", "--resultFile=vehicle.mat",
+               f"--tolerance={tolerance!r}", f"--stepSize={maximum_step!r}")
+        result = read_mat(tmp_path / name / "vehicle.mat")
         times = np.asarray(result["time"])
+        assert times[-1] == pytest.approx(duration)
         ours = np.column_stack([result[f"full_vehicle.full_vehicle.body.{c}.displacement"] for c in CORNERS])
-        errors[maximum_step] = np.max(np.abs(ours - corner_displacements(monolithic(times, zg_of))))
+        exact = corner_displacements(monolithic_on_table(times, table[:, 0], table[:, 1:]))
+        scale = max(scale, np.max(np.abs(exact)))
+        errors[(tolerance, maximum_step)] = np.max(np.abs(ours - exact))
     # The co-simulated vehicle (OMSimulator's fixed-step master) at 1.25 ms, on the same roads.
     h = 0.00125
     ssp = vehicle_on_tables_ssp(tmp_path, zg_of, duration, hold, h)
@@ -500,7 +503,10 @@ def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_p
     co_simulated = np.column_stack([result[f"full_vehicle.full_vehicle.body.{c}.displacement"] for c in CORNERS])
     exact = corner_displacements(monolithic(np.arange(int(round(duration / h)) + 1) * h, zg_of))
     co_simulated_error = np.max(np.abs(co_simulated - exact))
-    print(f"7-DOF vehicle, OMSimulator strongly coupled, largest top-mount error (m) by maximum step: {errors}; "
-          f"co-simulated at 1.25 ms: {co_simulated_error:.3e}")
-    assert errors[0.0001] <= errors[0.001] * 1.01
-    assert errors[0.0001] < co_simulated_error
+    print(f"7-DOF vehicle, OMSimulator strongly coupled, largest top-mount error (m) by (rtol, maximum step): "
+          f"{errors}, scale {scale:.4e} m; co-simulated at 1.25 ms: {co_simulated_error:.3e}")
+    for (tolerance, _), error in errors.items():
+        assert error <= 1e3 * tolerance * scale, errors
+    assert errors[(1e-9, 0.001)] <= 1e-6 * scale and errors[(1e-9, 0.0001)] <= 1e-6 * scale, errors
+    assert errors[(1e-9, 0.001)] < errors[(1e-6, 0.001)] / 10, errors
+    assert errors[(1e-9, 0.001)] < co_simulated_error / 1000, errors

@@ -17,7 +17,7 @@ from fmpy.validation import validate_fmu
 from conftest import FMU_PATH
 from quartercar import Instance
 from reference import exact_step, right_sided_derivatives, wk_state_space
-from seven_dof import BODY, CORNERS, Vehicle, corner_displacements, corner_rows, inverse_inertia, monolithic, seven_dof
+from seven_dof import BODY, CORNERS, Vehicle, corner_displacements, corner_rows, inverse_inertia, monolithic, monolithic_on_table, seven_dof
 
 BODY_FMU = FMU_PATH.with_name("VehicleBody.fmu")
 MOTION = ["heave", "pitch", "roll", "heaveVelocity", "pitchRate", "rollRate"]
@@ -343,6 +343,28 @@ def one_track_run(h, duration, speed):
         _, _, values = observer.time_series_real_samples(slave_index=index[slave], value_reference=ref, from_step=1, sample_count=steps)
         columns.append(np.array(values))
     return np.array(columns).T
+
+
+def test_the_monolithic_model_on_a_table_tends_to_the_held_roads_as_its_ramps_shrink():
+    """The reference for roads read from a table (linear between rows, each jump a ramp):
+    against the held roads its top-mount error is linear in the ramp's length (a road that
+    differs by a triangle of height dz and width r moves the vehicle by O(dz r)), from 1e-4 s
+    to 1e-10 s."""
+    duration, hold = 1.0, 0.02
+    full_size = zg_schedule(31, duration, hold)
+    times = np.arange(201) * 0.005
+    held = corner_displacements(monolithic(times, full_size))
+    errors = []
+    for ramp in (1e-4, 1e-7, 1e-10):
+        rows = [(j * hold + offset, full_size(j * hold)) for j in range(int(round(duration / hold)) + 1)
+                for offset in (0.0, hold - ramp)]
+        table_times = np.array([t for t, _ in rows])
+        table_roads = np.array([zg for _, zg in rows])
+        errors.append(np.max(np.abs(corner_displacements(monolithic_on_table(times, table_times, table_roads)) - held)))
+    scale = np.max(np.abs(held))
+    assert errors[0] > 1e-4 * scale, errors
+    for coarse, fine in zip(errors, errors[1:]):
+        assert 1e3 * 0.99 < coarse / fine < 1e3 * 1.01, errors
 
 
 def test_wheelbase_filtering_notches_the_heave_and_peaks_the_pitch():
