@@ -134,6 +134,21 @@ def test_euler_converges_at_order_one(fmu_path):
     assert 0.9 < order < 1.1, (errors, order)
 
 
+def assert_declared(me, jacobian, names):
+    """Every nonzero partial derivative `jacobian[row, column]` of der(state `row`) with
+    respect to `names[column]` is one ModelStructure/Derivatives declares."""
+    for row, unknown in enumerate(me.md.derivatives):
+        declared = {d.name for d in unknown.dependencies}
+        for column, name in enumerate(names):
+            if jacobian[row, column] != 0.0:
+                assert name in declared, f"{unknown.variable.name} depends on {name}"
+
+
+def input_columns(me, inputs):
+    """The directional derivatives of every state derivative along each of `inputs`."""
+    return np.array([me.fmu.getDirectionalDerivative(me.derivatives, [me.vr[name]], [1.0]) for name in inputs]).T
+
+
 def test_the_jacobian_is_the_state_matrix_and_matches_finite_differences(fmu_path):
     me = ModelExchange(fmu_path)
     me.initialize({"actuator.force": 20.0})
@@ -165,12 +180,9 @@ def test_the_jacobian_is_the_state_matrix_and_matches_finite_differences(fmu_pat
         scale = np.maximum(np.abs(numeric), 1e-6 * np.max(np.abs(numeric)) + 1e-12)
         assert np.all(np.abs(jacobian[:, k] - numeric) <= 1e-6 * scale + 1e-9), names[k]
     me.set_x(base)
-    # A nonzero partial derivative is one ModelStructure/Derivatives declares.
-    for row, unknown in enumerate(me.md.derivatives):
-        declared = {d.name for d in unknown.dependencies}
-        for column, name in enumerate(names):
-            if jacobian[row, column] != 0.0:
-                assert name in declared, f"{unknown.variable.name} depends on {name}"
+    assert_declared(me, jacobian, names)
+    assert_declared(me, input_columns(me, ["zg", "road.velocity", "strut.topVelocity", "actuator.force", "speed"]),
+                    ["zg", "road.velocity", "strut.topVelocity", "actuator.force", "speed"])
     # Inputs: d der(wheel velocity) / d actuator.force = -1/m1; d der(position) / d speed = 1.
     d_force = me.fmu.getDirectionalDerivative(me.derivatives, [me.vr["actuator.force"]], [1.0])
     assert d_force[2] == -1.0 / PAPER["m1"] and d_force[0] == 1.0 / PAPER["m2"]
@@ -286,6 +298,7 @@ def test_the_seven_dof_vehicle_integrated_as_one_system_is_the_monolithic_model(
 
 
 def test_the_body_in_model_exchange_has_the_rigid_body_jacobian_and_its_nominals(fmu_path):
+    from seven_dof import CORNERS
     from test_vehicle import BODY_FMU
 
     body = ModelExchange(BODY_FMU, "body")
@@ -299,6 +312,11 @@ def test_the_body_in_model_exchange_has_the_rigid_body_jacobian_and_its_nominals
     # accelerations of a unit force at each corner.
     jacobian = np.array([body.fmu.getDirectionalDerivative(body.derivatives, [s], [1.0]) for s in body.states]).T
     assert np.array_equal(jacobian[0:3, 3:6], np.eye(3)) and not jacobian[3:6].any()
+    forces = [f"{c}.force" for c in CORNERS]
+    assert_declared(body, jacobian, [d.variable.derivative.name for d in body.md.derivatives])
+    force_columns = input_columns(body, forces)
+    assert force_columns[3:6].all()
+    assert_declared(body, force_columns, forces)
     d_force = body.fmu.getDirectionalDerivative(body.derivatives, [body.vr["frontLeft.force"]], [1.0])
     assert d_force[3] == 1.0 / 1450.0 and d_force[4] == pytest.approx(0.9 / 1761.75, rel=1e-15)
     # A step in time with a force, integrated by fmpy's CVode, equals the exact step.
