@@ -11,7 +11,7 @@
   version="0.1.0"
   generationTool="quartercar build.rs"
   variableNamingConvention="structured"
-  numberOfEventIndicators="2">
+  numberOfEventIndicators="3">
 
   <ModelExchange
     modelIdentifier="QuarterCar"
@@ -70,6 +70,10 @@
       <Real unit="N/m" start="17155.7" min="0" max="1e9"/></ScalarVariable>
     <ScalarVariable name="c" valueReference="5" causality="parameter" variability="tunable" field="suspension.damping_n_s_per_m" description="Damper coefficient">
       <Real unit="N.s/m" start="2165.5" min="0" max="1e7"/></ScalarVariable>
+    <ScalarVariable name="c.compressionFactor" valueReference="6" causality="parameter" variability="tunable" field="suspension.compression_damping_factor" description="Damper asymmetry: in compression (the wheel moving up toward the body, der(z2 - z1) &lt; 0) the damper coefficient is c times this. 1 with c.reboundFactor = 1 is the paper's linear damper; unequal factors make each change of stroke an event, located exactly inside a step">
+      <Real start="1" min="0"/></ScalarVariable>
+    <ScalarVariable name="c.reboundFactor" valueReference="7" causality="parameter" variability="tunable" field="suspension.rebound_damping_factor" description="Damper asymmetry: in rebound (the wheel moving away from the body, der(z2 - z1) &gt; 0) the damper coefficient is c times this">
+      <Real start="1" min="0"/></ScalarVariable>
     <ScalarVariable name="roadSource" valueReference="20" causality="parameter" variability="fixed" field="road_source" description="Road input: 1 external (input zg), 2 generated (ISO 8608 random road with the bump), 3 external velocity (input road.velocity, integrated from the zg of the end of initialization)">
       <Integer start="2" min="1" max="3"/></ScalarVariable>
     <ScalarVariable name="road.class" valueReference="21" causality="parameter" variability="fixed" field="road_class" description="ISO 8608 road class: 1 A, 2 B, 3 C, 4 D, 5 E, 6 F, 7 G, 8 H, 9 custom (road.GqCustom)">

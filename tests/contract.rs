@@ -69,7 +69,7 @@ fn the_real_contract_is_accepted_and_its_packaged_form_reads_back() {
         derivative.derivative,
         Some(index_of("state.wheelDisplacement"))
     );
-    assert_eq!(reread.event_indicators, 2);
+    assert_eq!(reread.event_indicators, 3);
 }
 
 #[test]
@@ -159,7 +159,7 @@ fn malformed_structure_declarations_are_refused_by_name() {
             "leave derivative out",
         ),
         (
-            "numberOfEventIndicators=\"2\"",
+            "numberOfEventIndicators=\"3\"",
             "numberOfEventIndicators=\"two\"",
             "numberOfEventIndicators = two",
         ),

@@ -283,12 +283,13 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
                 let mut z = [0.0; EVENT_INDICATORS];
                 let status = (a.fmi2GetEventIndicators)(c, z.as_mut_ptr(), z.len());
                 if ok && initialized {
-                    let mut expected = [0.0; 2];
+                    let mut expected = [0.0; EVENT_INDICATORS];
+                    let inputs = model.inputs();
                     model
                         .mirror
                         .as_ref()
                         .unwrap()
-                        .event_indicators(&mut expected);
+                        .event_indicators(&inputs, &mut expected);
                     prop_assert_eq!(bits(&z), bits(&expected));
                 }
                 (status, ok)

@@ -13,6 +13,7 @@ fn nondefault() -> SuspensionParameters {
         tire_stiffness_n_per_m: 210_000.0,
         suspension_stiffness_n_per_m: 23_500.0,
         damping_n_s_per_m: 1_750.0,
+        ..SuspensionParameters::PAPER
     }
 }
 

@@ -143,6 +143,80 @@ pub struct SuspensionParameters {
     pub suspension_stiffness_n_per_m: f64,
     /// `c`: damper coefficient, N·s/m.
     pub damping_n_s_per_m: f64,
+    /// `c.compressionFactor`: the damper's coefficient in compression (the wheel moving up
+    /// toward the body) is `c` times this.
+    pub compression_damping_factor: f64,
+    /// `c.reboundFactor`: the damper's coefficient in rebound (the wheel moving away from the
+    /// body) is `c` times this.
+    pub rebound_damping_factor: f64,
+    /// Which of the two coefficients acts: a state of the run, not a parameter. The linear
+    /// system in effect (and every table a drive derives from it) is that of this stroke.
+    pub stroke: DamperStroke,
+}
+
+/// The damper's stroke: which coefficient acts. Compression while the deflection `z2 - z1`
+/// shrinks (its rate `z2' - z1'` < 0), rebound while it grows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DamperStroke {
+    /// `z2' - z1' < 0`: `c · c.compressionFactor`.
+    Compression,
+    /// `z2' - z1' > 0`: `c · c.reboundFactor` (also at rest, where either gives the same force).
+    #[default]
+    Rebound,
+}
+
+impl DamperStroke {
+    /// The stroke for the interval ahead of a deflection rate `rate_m_per_s` whose own rate is
+    /// `acceleration_m_per_s2`; `current` where both are 0 (at rest either acts).
+    pub fn ahead(rate_m_per_s: f64, acceleration_m_per_s2: f64, current: DamperStroke) -> Self {
+        let leading = if rate_m_per_s != 0.0 {
+            rate_m_per_s
+        } else {
+            acceleration_m_per_s2
+        };
+        if leading < 0.0 {
+            DamperStroke::Compression
+        } else if leading > 0.0 {
+            DamperStroke::Rebound
+        } else {
+            current
+        }
+    }
+
+    /// The other stroke.
+    pub fn other(self) -> Self {
+        match self {
+            DamperStroke::Compression => DamperStroke::Rebound,
+            DamperStroke::Rebound => DamperStroke::Compression,
+        }
+    }
+
+    /// +1 where the deflection rate is >= 0 in this stroke, -1 where it is <= 0.
+    pub fn sign(self) -> f64 {
+        match self {
+            DamperStroke::Compression => -1.0,
+            DamperStroke::Rebound => 1.0,
+        }
+    }
+
+    /// The byte a saved state holds.
+    pub fn code(self) -> u8 {
+        match self {
+            DamperStroke::Compression => 0,
+            DamperStroke::Rebound => 1,
+        }
+    }
+
+    /// The stroke of a saved byte.
+    pub fn from_code(code: u8) -> Result<Self, String> {
+        match code {
+            0 => Ok(DamperStroke::Compression),
+            1 => Ok(DamperStroke::Rebound),
+            other => Err(format!(
+                "damper stroke {other} is neither compression (0) nor rebound (1) (corrupt)"
+            )),
+        }
+    }
 }
 
 impl SuspensionParameters {
@@ -153,7 +227,31 @@ impl SuspensionParameters {
         tire_stiffness_n_per_m: 192_000.0,
         suspension_stiffness_n_per_m: 17_155.7,
         damping_n_s_per_m: 2_165.5,
+        compression_damping_factor: 1.0,
+        rebound_damping_factor: 1.0,
+        stroke: DamperStroke::Rebound,
     };
+
+    /// The damper coefficient of the current stroke, N·s/m.
+    #[inline]
+    pub fn stroke_damping_n_s_per_m(&self) -> f64 {
+        self.damping_n_s_per_m
+            * match self.stroke {
+                DamperStroke::Compression => self.compression_damping_factor,
+                DamperStroke::Rebound => self.rebound_damping_factor,
+            }
+    }
+
+    /// Whether compression and rebound damp differently: only then is the stroke an event.
+    #[inline]
+    pub fn is_asymmetric(&self) -> bool {
+        self.compression_damping_factor != self.rebound_damping_factor
+    }
+
+    /// The same parameters in `stroke`.
+    pub fn in_stroke(self, stroke: DamperStroke) -> Self {
+        Self { stroke, ..self }
+    }
 
     /// Standard gravity, m/s² (for the static tire load).
     pub const GRAVITY_M_PER_S2: f64 = 9.80665;
@@ -197,7 +295,26 @@ impl SuspensionParameters {
             self.damping_n_s_per_m,
             DAMPING_RANGE_N_S_PER_M,
             physical,
-        )
+        )?;
+        for (name, factor) in [
+            ("c.compressionFactor", self.compression_damping_factor),
+            ("c.reboundFactor", self.rebound_damping_factor),
+        ] {
+            require_non_negative(name, factor)?;
+            // The stroke's coefficient stays in the range `c` has.
+            let limit = DAMPING_RANGE_N_S_PER_M.1;
+            if self.damping_n_s_per_m * factor > limit {
+                return Err(refuse(
+                    name,
+                    factor,
+                    format!(
+                        "c times it must be at most {limit} N.s/m ({physical}); c = {}",
+                        Shown(self.damping_n_s_per_m)
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 }
 

@@ -63,7 +63,7 @@ impl SuspensionParameters {
         let (kw, ks, c) = (
             self.tire_stiffness_n_per_m,
             self.suspension_stiffness_n_per_m,
-            self.damping_n_s_per_m,
+            self.stroke_damping_n_s_per_m(),
         );
         #[rustfmt::skip]
         let a = SMatrix::<f64, 4, 4>::new(
@@ -143,7 +143,7 @@ impl SuspensionParameters {
     pub fn strut_force(&self, x: &[f64], actuator_n: f64) -> f64 {
         let relative_velocity = x[BODY_VELOCITY] - x[WHEEL_VELOCITY];
         let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];
-        -(self.damping_n_s_per_m * relative_velocity
+        -(self.stroke_damping_n_s_per_m() * relative_velocity
             + self.suspension_stiffness_n_per_m * deflection)
             + actuator_n
     }
@@ -152,7 +152,7 @@ impl SuspensionParameters {
     pub fn body_acceleration(&self, x: &[f64]) -> f64 {
         let relative_velocity = x[BODY_VELOCITY] - x[WHEEL_VELOCITY];
         let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];
-        -(self.damping_n_s_per_m * relative_velocity
+        -(self.stroke_damping_n_s_per_m() * relative_velocity
             + self.suspension_stiffness_n_per_m * deflection)
             / self.sprung_mass_kg
     }

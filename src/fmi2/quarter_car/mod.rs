@@ -55,7 +55,7 @@ impl Model for QuarterCar {
     const INSTANCE_MAGIC: u64 = 0x5143_4152_464d_5532;
     const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"QCARSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 5;
+    const SERIAL_FORMAT_VERSION: u32 = 6;
     /// In the order of the ramps of [`step_inputs`].
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::ZG,
@@ -354,9 +354,9 @@ impl Model for QuarterCar {
         }
     }
 
-    fn event_indicators(simulation: &Run, _settings: &Settings, out: &mut [f64]) {
+    fn event_indicators(simulation: &Run, settings: &Settings, out: &mut [f64]) {
         if let (Run::Integrated(model), Ok(out)) = (simulation, out.try_into()) {
-            model.event_indicators(out);
+            model.event_indicators(&continuous_inputs(settings), out);
         }
     }
 

@@ -24,7 +24,9 @@ use super::super::clock::{ClockLabels, SampledClock};
 use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::outputs::{self, View};
-use super::super::parameters::{BumpParameters, RoadParameters, Shown, SuspensionParameters};
+use super::super::parameters::{
+    BumpParameters, DamperStroke, RoadParameters, Shown, SuspensionParameters,
+};
 use super::super::road::{NoiseStream, RoadProfile};
 use super::super::statistics::{Events, Sample, SamplingPlan, Statistics};
 use super::super::suspension::{
@@ -43,8 +45,9 @@ pub const ROAD_POSITION: usize = STATES + 2;
 pub const WK_FIRST: usize = STATES + 3;
 /// The number of continuous states.
 pub const CONTINUOUS_STATES: usize = WK_FIRST + WK_STATES;
-/// The number of event indicators: the next cell boundary and the next bump edge.
-pub const EVENT_INDICATORS: usize = 2;
+/// The number of event indicators: the next cell boundary, the next bump edge, and the
+/// deflection rate (the asymmetric damper's change of stroke).
+pub const EVENT_INDICATORS: usize = 3;
 
 /// The states' nominal magnitudes, in their order: the size of each in a vehicle's run
 /// (millimetres for displacements, centimetres per second for velocities), for a solver's
@@ -397,10 +400,25 @@ impl ContinuousQuarterCar {
     }
 
     /// Takes new (validated) suspension parameters (tunable ones, in event mode).
+    /// The damper's stroke is the run's: it is kept.
     pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
         self.clock.statistics.plan.static_load_n = suspension.static_tire_load_n();
+        let suspension = suspension.in_stroke(self.suspension.stroke);
         self.space = suspension.state_space();
         self.suspension = suspension;
+    }
+
+    /// The deflection rate `z2' - z1'` (the top mount's velocity for an external body), m/s,
+    /// and its rate, m/s² (without the top mount's acceleration, which Model Exchange does
+    /// not know), under `inputs`.
+    fn deflection_rates(&self, inputs: &ContinuousInputs) -> (f64, f64) {
+        let x = self.view(inputs).x;
+        let mut rates = [0.0; CONTINUOUS_STATES];
+        self.derivatives(inputs, &mut rates);
+        (
+            x[BODY_VELOCITY] - x[WHEEL_VELOCITY],
+            rates[BODY_VELOCITY] - rates[WHEEL_VELOCITY],
+        )
     }
 
     /// The time the solver last set, s.
@@ -542,17 +560,25 @@ impl ContinuousQuarterCar {
     }
 
     /// The event indicators: the distance to the next cell boundary and to the next bump
-    /// edge (negative before it, crossing zero as the wheel reaches it); 1 where there is
-    /// none ahead.
-    pub fn event_indicators(&self, out: &mut [f64; EVENT_INDICATORS]) {
+    /// edge (negative before it, crossing zero as the wheel reaches it), 1 where there is
+    /// none ahead; and with an asymmetric damper the deflection rate, whose sign is the
+    /// stroke (1 with a symmetric one).
+    pub fn event_indicators(&self, inputs: &ContinuousInputs, out: &mut [f64; EVENT_INDICATORS]) {
         let position = self.x[ROAD_POSITION];
-        *out = match &self.road {
+        let [cell, edge] = match &self.road {
             Some(road) => [
                 position - road.cell_end_m(),
                 road.next_edge_m().map_or(1.0, |edge| position - edge),
             ],
             None => [1.0, 1.0],
         };
+        let stroke = if self.suspension.is_asymmetric() {
+            let x = self.view(inputs).x;
+            x[BODY_VELOCITY] - x[WHEEL_VELOCITY]
+        } else {
+            1.0
+        };
+        *out = [cell, edge, stroke];
     }
 
     /// An event at the current time and states: the road follows the wheel to its place,
@@ -565,6 +591,14 @@ impl ContinuousQuarterCar {
             .road
             .as_mut()
             .map_or(RoadEvents::default(), |road| road.follow(position));
+        if self.suspension.is_asymmetric() {
+            let (rate, acceleration) = self.deflection_rates(inputs);
+            let stroke = DamperStroke::ahead(rate, acceleration, self.suspension.stroke);
+            if stroke != self.suspension.stroke {
+                self.suspension.stroke = stroke;
+                self.space = self.suspension.state_space();
+            }
+        }
         let mut events = Events::default();
         while self.clock.sample_due_now() {
             self.take_sample(inputs, &mut events);
@@ -611,6 +645,7 @@ impl ContinuousQuarterCar {
     pub fn encode(&self, w: &mut Writer) {
         self.clock.encode(w);
         w.f64(self.event_time_s);
+        w.u8(self.suspension.stroke.code());
         w.f64s(&self.x);
         if let Some(road) = &self.road {
             w.i64(road.cell);
@@ -629,6 +664,7 @@ impl ContinuousQuarterCar {
                 clock.time_s()
             ));
         }
+        let stroke = DamperStroke::from_code(r.u8("the damper stroke")?)?;
         let mut x = [0.0; CONTINUOUS_STATES];
         r.finite_into(&mut x, "a continuous state")?;
         let mut road = self.road.clone();
@@ -657,6 +693,8 @@ impl ContinuousQuarterCar {
         }
         self.clock = clock;
         self.event_time_s = event_time_s;
+        self.suspension.stroke = stroke;
+        self.space = self.suspension.state_space();
         self.x = x;
         self.road = road;
         Ok(())

@@ -113,7 +113,17 @@ pub(super) trait RoadDrive {
         inputs: &Inputs,
     ) -> (View<'a>, View<'a>);
 
-    /// Keeps what a step changes (the state, the wheel's place), for [`Self::undo`].
+    /// What a step changes (the state, the wheel's place), as a value.
+    type Mark: Copy;
+
+    /// The drive's [`Self::Mark`] now.
+    fn mark(&self) -> Self::Mark;
+
+    /// Back to a [`Self::mark`] of this drive (in this layout).
+    fn return_to(&mut self, mark: &Self::Mark);
+
+    /// Keeps what a step changes, for [`Self::undo`] (the checked step's one copy; an event
+    /// search inside the step keeps its own [`Self::mark`]).
     fn remember(&mut self);
 
     /// Back to what [`Self::remember`] kept (in this layout).

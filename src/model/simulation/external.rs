@@ -272,12 +272,23 @@ where
         (self.view_of(wk, &first), self.view_of(wk, &second))
     }
 
+    type Mark = SVector<f64, N>;
+
+    fn mark(&self) -> Self::Mark {
+        self.y
+    }
+
+    fn return_to(&mut self, mark: &Self::Mark) {
+        self.y = *mark;
+    }
+
     fn remember(&mut self) {
-        self.before = self.y;
+        self.before = self.mark();
     }
 
     fn undo(&mut self) {
-        self.y = self.before;
+        let before = self.before;
+        self.return_to(&before);
     }
 
     fn encode(&self, w: &mut Writer) {

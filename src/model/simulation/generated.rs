@@ -511,15 +511,26 @@ where
         (self.view_of(wk, &first), self.view_of(wk, &second))
     }
 
+    type Mark = (SVector<f64, N>, CursorMark, u64);
+
+    fn mark(&self) -> Self::Mark {
+        (self.y, self.cursor.mark(), self.live.last_speed_bits())
+    }
+
+    fn return_to(&mut self, mark: &Self::Mark) {
+        let (y, cursor, speed_bits) = mark;
+        self.y = *y;
+        self.cursor.return_to(cursor);
+        self.live.set_last_speed_bits(*speed_bits);
+    }
+
     fn remember(&mut self) {
-        self.before = (self.y, self.cursor.mark(), self.live.last_speed_bits());
+        self.before = self.mark();
     }
 
     fn undo(&mut self) {
-        let (y, mark, speed_bits) = self.before;
-        self.y = y;
-        self.cursor.return_to(&mark);
-        self.live.set_last_speed_bits(speed_bits);
+        let before = self.before;
+        self.return_to(&before);
     }
 
     fn encode(&self, w: &mut Writer) {

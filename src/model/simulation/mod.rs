@@ -14,6 +14,7 @@ mod layout;
 mod live_speed;
 mod observe;
 mod plant;
+mod strokes;
 mod tables;
 mod values;
 
@@ -21,7 +22,9 @@ use super::clock::{ClockLabels, ClockStep, SampledClock};
 use super::codec::{Reader, Writer};
 use super::comfort::WkFilter;
 use super::outputs::View;
-use super::parameters::{BumpParameters, RoadParameters, Shown, SuspensionParameters};
+use super::parameters::{
+    BumpParameters, DamperStroke, RoadParameters, Shown, SuspensionParameters,
+};
 use super::statistics::{Events, SamplingPlan, Statistics};
 use super::suspension::BODY_VELOCITY;
 use continuous::{ContinuousInputs, Equations, CONTINUOUS_STATES};
@@ -31,6 +34,7 @@ use external::{PlainExternal, PortedExternal};
 use generated::{PlainGenerated, PortedGenerated};
 use layout::{view_in, with_ports};
 use observe::{observe, rebind, sample_of, take_samples_within};
+use strokes::StrokeAdvance;
 pub use values::{Coupling, Inputs, Outputs, Ramp, RoadSource};
 
 /// The most (noise jump, sample) pairs one piece of a step superposes; see
@@ -196,8 +200,10 @@ impl Simulation {
     }
 
     /// Changes the (validated) suspension parameters between steps; the state is kept.
+    /// The damper's stroke is the run's: it is kept.
     pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
         self.clock.statistics.plan.static_load_n = suspension.static_tire_load_n();
+        let suspension = suspension.in_stroke(self.suspension().stroke);
         with_drive!(&mut self.drive, d => d.set_suspension(suspension));
     }
 
@@ -314,7 +320,11 @@ impl Simulation {
                 self.clock.set_time(step.end_s);
                 self.take_sample(&mut events);
             }
-        } else if !self.step_sampling_within(step_s, speed_m_per_s, &step, &mut events) {
+        } else if self.suspension().is_asymmetric()
+            || !self.step_sampling_within(step_s, speed_m_per_s, &step, &mut events)
+        {
+            // (Samples read inside one propagation need one linear system over the step: an
+            // asymmetric damper's may change, so its steps go piece by piece.)
             self.step_in_pieces(step_s, speed_m_per_s, &step, &mut events);
         }
         self.clock.finish(&step);
@@ -400,7 +410,11 @@ impl Simulation {
             return;
         }
         let wk = &self.wk;
-        with_drive!(&mut self.drive, d => d.advance(wk, duration_s, speed_m_per_s));
+        if self.suspension().is_asymmetric() {
+            with_drive!(&mut self.drive, d => d.advance_with_strokes(wk, duration_s, speed_m_per_s));
+        } else {
+            with_drive!(&mut self.drive, d => d.advance(wk, duration_s, speed_m_per_s));
+        }
     }
 
     fn take_sample(&mut self, events: &mut Events) {
@@ -534,6 +548,7 @@ impl Simulation {
         self.clock.encode(w);
         w.u8(self.road_source().code());
         w.u8(u8::from(self.drive.is_ported()));
+        w.u8(self.suspension().stroke.code());
         with_drive!(&self.drive, d => d.encode(w));
     }
 
@@ -561,6 +576,9 @@ impl Simulation {
                 )
             }
         };
+        let stroke = DamperStroke::from_code(r.u8("the damper stroke")?)?;
+        let suspension = self.suspension().in_stroke(stroke);
+        with_drive!(&mut drive, d => d.set_suspension(suspension));
         let position_m = self.offset_m + distance;
         with_drive!(&mut drive, d => d.decode(r, position_m))?;
         self.distance_m = distance;
