@@ -164,6 +164,35 @@ int main(int argc, char **argv) {
         }
         printf("%-42s %9.3f s  (target < 0.5 s)\n", "one hour of driving at 1 ms, 17 m/s", median(times, runs));
     }
+    /* The asymmetric damper (c.compressionFactor 0.4, c.reboundFactor 2.5) on the generated
+     * road at 20 m/s, class B and E: each change of stroke is located inside its step. */
+    {
+        const unsigned VR_FACTORS[2] = {6, 7}, VR_CLASS = 21;
+        const double factors[2] = {0.4, 2.5};
+        const int classes[2] = {2, 5};
+        long n = steps < 200000 ? steps : 200000;
+        for (int k = 0; k < 2; k++) {
+            double linear[64], asymmetric[64];
+            for (int r = 0; r < runs; r++) {
+                for (int asym = 0; asym < 2; asym++) {
+                    void *c = a.instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
+                    if (!c) { fprintf(stderr, "instantiate failed\n"); exit(2); }
+                    a.setup(c, 0, 0.0, 0.0, 0, 0.0);
+                    a.set_integer(c, &VR_CLASS, 1, &classes[k]);
+                    if (asym) a.set_real(c, VR_FACTORS, 2, factors);
+                    a.enter(c);
+                    a.exit_init(c);
+                    double t = drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 20.0, n, h, &sink) / n;
+                    (asym ? asymmetric : linear)[r] = t;
+                    a.free_instance(c);
+                }
+            }
+            double l = median(linear, runs), m = median(asymmetric, runs);
+            char name[64];
+            snprintf(name, sizeof name, "asymmetric damper, class %c, 20 m/s", classes[k] == 2 ? 'B' : 'E');
+            printf("%-42s %9.1f ns  vs %.1f ns linear: %.2fx (per 1 ms step; no target)\n", name, 1e9 * m, 1e9 * l, m / l);
+        }
+    }
     /* Steps that do not divide stats.interval (5 ms): samples fall inside steps. */
     {
         double times[64];

@@ -11,9 +11,14 @@ use super::super::parameters::DamperStroke;
 use super::super::suspension::{BODY_VELOCITY, WHEEL_VELOCITY};
 use super::drive::RoadDrive;
 
-/// The most stroke changes one advance locates: a guard against an endless search (a
-/// 5 ms advance holds a handful at the most).
-const MOST_STROKE_CHANGES: usize = 10_000;
+/// The most stroke changes one advance locates per second of it (a vehicle's deflection
+/// rate changes sign tens of times a second), beyond [`MOST_STROKE_CHANGES`]: a guard against
+/// a search without end where the rate grazes 0. Past it the rest of the advance keeps its
+/// stroke; both strokes' damper forces are then near 0.
+const MOST_STROKE_CHANGES_PER_S: f64 = 1e5;
+
+/// The stroke changes any advance may locate, however short.
+const MOST_STROKE_CHANGES: f64 = 1e4;
 
 /// The finest time a change is located to, s: below it the rounding of each trial's matrix
 /// exponential (about 1e-15 m/s of deflection rate, at rates of change near 1 m/s²) decides
@@ -90,7 +95,14 @@ fn advance_with_strokes<D: RoadDrive>(
 ) -> bool {
     let mut searched = false;
     let mut left_s = duration_s;
-    for _ in 0..MOST_STROKE_CHANGES {
+    let most_changes = MOST_STROKE_CHANGES + MOST_STROKE_CHANGES_PER_S * duration_s;
+    let mut changes = 0.0;
+    loop {
+        if changes >= most_changes {
+            d.advance(wk, left_s, speed_m_per_s);
+            return searched;
+        }
+        changes += 1.0;
         enter_stroke_ahead(d);
         let stroke = d.suspension().stroke;
         // `h = sign · rate` is >= 0 while the stroke holds.
@@ -197,7 +209,6 @@ fn advance_with_strokes<D: RoadDrive>(
             return searched;
         }
     }
-    searched
 }
 
 /// Where on `s` in (0, 1) the cubic Hermite interpolant of the values `p0`, `p1` and the
