@@ -239,7 +239,7 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
                 let status = (a.fmi2SetTime)(c, to);
                 if ok {
                     time = to;
-                    model.mirror.as_mut().unwrap().set_time(to).unwrap();
+                    model.mirror.as_mut().unwrap().set_time(to);
                 }
                 (status, ok)
             }

@@ -126,11 +126,25 @@ fn a_stop_time_field_without_a_stop_time_is_refused() {
     let fmu = Fmu::new();
     fmu.initialize(None);
     let mut bytes = fuzzing::saved_bytes(&fmu);
-    let stop_at = fuzzing::payload_start(&bytes).expect("a header") + 2 + 8 + 8 + 1;
+    // After the interface and state bytes: the time, the last event's time, the start time
+    // and the stop-time flag.
+    let stop_at = fuzzing::payload_start(&bytes).expect("a header") + 2 + 8 + 8 + 8 + 1;
     assert_eq!(bytes[stop_at - 1], 0, "no stop time was set");
     bytes[stop_at..stop_at + 8].copy_from_slice(&7.5f64.to_le_bytes());
     let (status, state) = deserialize(&fmu, &with_crc(bytes));
     fmu.assert_refused(status, &["stop-time field", "7.5"]);
+    assert!(state.is_null());
+}
+
+#[test]
+fn a_last_event_after_the_time_is_refused() {
+    let fmu = Fmu::new();
+    fmu.initialize(None);
+    let mut bytes = fuzzing::saved_bytes(&fmu);
+    let event_at = fuzzing::payload_start(&bytes).expect("a header") + 2 + 8;
+    bytes[event_at..event_at + 8].copy_from_slice(&3.25f64.to_le_bytes());
+    let (status, state) = deserialize(&fmu, &with_crc(bytes));
+    fmu.assert_refused(status, &["last event at 3.25 s", "after its time"]);
     assert!(state.is_null());
 }
 

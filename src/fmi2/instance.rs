@@ -36,6 +36,9 @@ pub struct Core<M: Model> {
     pub(crate) simulation: Option<M::Simulation>,
     pub(crate) simulation_is_stale: bool,
     pub(crate) time_s: f64,
+    /// Model Exchange: the time of the last event (the end of initialization, then each
+    /// fmi2NewDiscreteStates); fmi2SetTime may not go back before it.
+    pub(crate) event_time_s: f64,
     pub(crate) start_time_s: f64,
     pub(crate) stop_time_s: Option<f64>,
     /// The inputs' derivatives for the next step (fmi2SetRealInputDerivatives); cleared by
@@ -53,6 +56,7 @@ impl<M: Model> Core<M> {
             simulation: None,
             simulation_is_stale: true,
             time_s: 0.0,
+            event_time_s: 0.0,
             start_time_s: 0.0,
             stop_time_s: None,
             input_derivatives: InputDerivatives::default(),
@@ -106,6 +110,7 @@ impl<M: Model> Instance<M> {
         self.core.start_time_s = start_s;
         self.core.stop_time_s = stop_s;
         self.core.time_s = start_s;
+        self.core.event_time_s = start_s;
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -130,6 +135,7 @@ impl<M: Model> Instance<M> {
             self.core.interface,
         ));
         self.core.simulation_is_stale = false;
+        self.core.event_time_s = self.core.time_s;
         // Model Exchange begins with an event (FMI 2.0, section 3.2.3).
         self.core.state = match self.core.interface {
             Interface::ModelExchange => FmiState::EventMode,

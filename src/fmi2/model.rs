@@ -259,7 +259,8 @@ pub trait Model: Clone + Debug + 'static {
         let _ = (simulation, x);
         Err(NO_MODEL_EXCHANGE.into())
     }
-    /// Model Exchange: sets the time (refused before the last event).
+    /// Model Exchange: sets the time (finite, and not before the last event: the layer has
+    /// checked).
     fn set_time(simulation: &mut Self::Simulation, time_s: f64) -> Result<(), String> {
         let _ = (simulation, time_s);
         Err(NO_MODEL_EXCHANGE.into())

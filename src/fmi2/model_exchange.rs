@@ -9,6 +9,7 @@ use super::model::Model;
 use super::state::FmiState;
 use super::types::{fmi2Boolean, fmi2EventInfo, fmi2Status, FMI2_FALSE, FMI2_TRUE};
 use crate::contract::Variable;
+use crate::model::parameters::Shown;
 
 /// The most continuous states a model may have (the layer's buffers; a test checks every
 /// contract against it).
@@ -34,9 +35,19 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| Failure::error("not initialized"))
     }
 
-    /// `fmi2SetTime`: not before the last event (a solver may evaluate past the stop time,
-    /// to interpolate back to it).
+    /// `fmi2SetTime`: finite and not before the last event, whose discrete state belongs to
+    /// the time after it (a solver may evaluate past the stop time, to interpolate back to
+    /// it). Refused with the time kept.
     pub fn set_time(&mut self, time_s: f64) -> CallResult {
+        let last_s = self.core.event_time_s;
+        let slack_s = 1e-12 * (last_s.abs() + 1.0);
+        if !(time_s.is_finite() && time_s >= last_s - slack_s) {
+            return Err(Failure::error(format!(
+                "time = {} s refused: it must be finite and not before the last event at {} s (time may not go back past an event); the time is kept",
+                Shown(time_s),
+                Shown(last_s)
+            )));
+        }
         M::set_time(self.initialized_simulation()?, time_s).map_err(Failure::error)?;
         self.core.time_s = time_s;
         Ok(fmi2Status::fmi2OK)
@@ -125,6 +136,7 @@ impl<M: Model> Instance<M> {
             .as_mut()
             .ok_or_else(|| Failure::error("not initialized"))?;
         let update = M::event(simulation, &self.core.settings).map_err(Failure::error)?;
+        self.core.event_time_s = self.core.time_s;
         if let Some(note) = &update.note {
             self.info(&format!("fmi2NewDiscreteStates: {note}"));
         }

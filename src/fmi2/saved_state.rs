@@ -117,7 +117,11 @@ impl<M: Model> SavedState<M> {
         let mut payload = Writer::default();
         payload.u8(interface_code(self.core.interface));
         payload.u8(state_code(self.core.state));
-        payload.f64s(&[self.core.time_s, self.core.start_time_s]);
+        payload.f64s(&[
+            self.core.time_s,
+            self.core.event_time_s,
+            self.core.start_time_s,
+        ]);
         payload.u8(u8::from(self.core.stop_time_s.is_some()));
         payload.f64(self.core.stop_time_s.unwrap_or(0.0));
         encode_settings::<M>(&mut payload, &self.core.settings);
@@ -220,6 +224,12 @@ impl<M: Model> SavedState<M> {
             ));
         }
         let time_s = r.finite("the time")?;
+        let event_time_s = r.finite("the last event's time")?;
+        if event_time_s > time_s {
+            return Err(format!(
+                "the state's last event at {event_time_s} s is after its time {time_s} s (corrupt)"
+            ));
+        }
         let start_time_s = r.finite("the start time")?;
         let has_stop = r.bool("the stop-time flag")?;
         let stop = r.finite("the stop time")?;
@@ -264,6 +274,7 @@ impl<M: Model> SavedState<M> {
                 simulation,
                 simulation_is_stale,
                 time_s,
+                event_time_s,
                 start_time_s,
                 stop_time_s: has_stop.then_some(stop),
                 input_derivatives,

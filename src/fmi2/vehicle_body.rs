@@ -114,7 +114,7 @@ impl Model for VehicleBody {
     const INSTANCE_MAGIC: u64 = 0x5642_4f44_464d_5532;
     const STATE_MAGIC: u64 = 0x5642_4f44_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"VBODSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 3;
+    const SERIAL_FORMAT_VERSION: u32 = 4;
     /// In the order of [`Settings::forces_n`].
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::FRONT_LEFT_FORCE,
@@ -272,7 +272,8 @@ impl Model for VehicleBody {
     }
 
     fn set_time(simulation: &mut BodySimulation, time_s: f64) -> Result<(), String> {
-        simulation.set_time(time_s)
+        simulation.set_time(time_s);
+        Ok(())
     }
 
     #[inline]

@@ -99,10 +99,11 @@ def test_corrupt_truncated_and_foreign_states_are_refused(make_instance):
         new_errors = fmu.errors()[count:]
         assert new_errors and any(needle in m or "truncated" in m for m in new_errors), (needle, new_errors)
     # A value out of its domain inside a well-formed state is refused too: m1 is the first
-    # payload field after the interface, the instance state and the times.
+    # payload field after the interface, the instance state and the times (the time, the last
+    # event's, the start time, the stop-time flag and field).
     payload_at = guid_at + len(fmu.md.guid) + 8
     negative_mass = bytearray(blob)
-    m1_at = payload_at + 2 + 8 + 8 + 1 + 8
+    m1_at = payload_at + 2 + 8 + 8 + 8 + 1 + 8
     assert struct.unpack("<d", negative_mass[m1_at:m1_at + 8])[0] == 32.5
     negative_mass[m1_at:m1_at + 8] = struct.pack("<d", -32.5)
     with pytest.raises(Exception):

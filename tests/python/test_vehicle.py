@@ -432,12 +432,13 @@ def test_a_corrupt_body_state_with_a_valid_checksum_is_refused(make_body):
     state = body.slave.getFMUstate()
     serialized = bytes(body.slave.serializeFMUstate(state))
     # The layout (src/fmi2/saved_state.rs): magic, version, GUID, payload length; then the
-    # instance (interface, state, time, start, stop flag and time, every parameter and input,
-    # the input derivatives, two flags) and the body, whose time comes first.
+    # instance (interface, state, time, last event's time, start, stop flag and time, every
+    # parameter and input, the input derivatives, two flags) and the body, whose time comes
+    # first.
     guid_length = struct.unpack("<H", serialized[12:14])[0]
     md = fmpy.read_model_description(str(BODY_FMU))
     settings = sum(v.causality in ("parameter", "input") for v in md.modelVariables)
-    at = 14 + guid_length + 8 + 2 + 16 + 9 + 8 * settings + 8 * 8 + 2
+    at = 14 + guid_length + 8 + 2 + 24 + 9 + 8 * settings + 8 * 8 + 2
     assert abs(struct.unpack("<d", serialized[at : at + 8])[0] - body.time) < 1e-12
     for corrupt_time in (100.0, -3.0):
         edited = serialized[:at] + struct.pack("<d", corrupt_time) + serialized[at + 8 : -4]

@@ -25,7 +25,7 @@ use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::outputs::{self, View};
 use super::super::parameters::{
-    BumpParameters, DamperStroke, RoadParameters, Shown, SuspensionParameters,
+    BumpParameters, DamperStroke, RoadParameters, SuspensionParameters,
 };
 use super::super::road::{NoiseStream, RoadProfile};
 use super::super::statistics::{Events, Sample, SamplingPlan, Statistics};
@@ -309,8 +309,6 @@ pub struct ContinuousQuarterCar {
     x: [f64; CONTINUOUS_STATES],
     /// The time the solver set, with the statistics; the compensation stays 0.
     clock: SampledClock,
-    /// The time of the last event: the solver may not go back before it.
-    event_time_s: f64,
 }
 
 /// What the road's discrete state did at an event.
@@ -381,7 +379,6 @@ impl ContinuousQuarterCar {
             road,
             x,
             clock: SampledClock::new(sampling, start_s),
-            event_time_s: start_s,
         };
         if model.clock.sample_due_now() {
             // The external road's zg is its start value here, as in Co-Simulation.
@@ -441,19 +438,9 @@ impl ContinuousQuarterCar {
         self.x = *x;
     }
 
-    /// Sets the time; refused before the last event (the discrete state belongs to the time
-    /// after it) or if not finite.
-    pub fn set_time(&mut self, time_s: f64) -> Result<(), String> {
-        let slack = 1e-12 * (self.event_time_s.abs() + 1.0);
-        if !(time_s.is_finite() && time_s >= self.event_time_s - slack) {
-            return Err(format!(
-                "time = {} s refused: it must be finite and not before the last event at {} s (time may not go back past an event); the time is kept",
-                Shown(time_s),
-                Shown(self.event_time_s)
-            ));
-        }
+    /// Sets the time (finite, and not before the last event: the FMI layer checks both).
+    pub fn set_time(&mut self, time_s: f64) {
         self.clock.set_time(time_s);
-        Ok(())
     }
 
     /// The road displacement under the tire, m.
@@ -584,8 +571,6 @@ impl ContinuousQuarterCar {
     /// An event at the current time and states: the road follows the wheel to its place,
     /// and the statistics take the samples due.
     pub fn event(&mut self, inputs: &ContinuousInputs) -> EventOutcome {
-        let now_s = self.clock.time_s();
-        self.event_time_s = now_s;
         let position = self.x[ROAD_POSITION];
         let road = self
             .road
@@ -644,7 +629,6 @@ impl ContinuousQuarterCar {
     /// the road's discrete state (the cell and the bump phase; the noise follows from them).
     pub fn encode(&self, w: &mut Writer) {
         self.clock.encode(w);
-        w.f64(self.event_time_s);
         w.u8(self.suspension.stroke.code());
         w.f64s(&self.x);
         if let Some(road) = &self.road {
@@ -657,13 +641,6 @@ impl ContinuousQuarterCar {
     /// changes only if every field reads back).
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
         let clock = SampledClock::decode(self.clock.statistics.plan, r, &CLOCK_LABELS)?;
-        let event_time_s = r.finite("the last event's time")?;
-        if event_time_s > clock.time_s() {
-            return Err(format!(
-                "the state's last event at {event_time_s} s is after its time {} s (corrupt)",
-                clock.time_s()
-            ));
-        }
         let stroke = DamperStroke::from_code(r.u8("the damper stroke")?)?;
         let mut x = [0.0; CONTINUOUS_STATES];
         r.finite_into(&mut x, "a continuous state")?;
@@ -692,7 +669,6 @@ impl ContinuousQuarterCar {
             road.bump_phase = bump_phase;
         }
         self.clock = clock;
-        self.event_time_s = event_time_s;
         self.suspension.stroke = stroke;
         self.space = self.suspension.state_space();
         self.x = x;

@@ -93,8 +93,6 @@ pub struct BodySimulation {
     motion: Motion,
     /// `e^{M τ}` of the seat's filter augmented with its input's chain, per step length.
     transitions: TransitionCache<AUGMENTED>,
-    /// Model Exchange: the time of the last event, before which the solver may not go back.
-    event_time_s: f64,
 }
 
 impl BodySimulation {
@@ -116,7 +114,6 @@ impl BodySimulation {
                 w: SVector::zeros(),
             },
             transitions: TransitionCache::default(),
-            event_time_s: start_s,
         };
         if simulation.motion.clock.sample_due_now() {
             simulation.take_sample(forces_n);
@@ -314,23 +311,15 @@ impl BodySimulation {
         rates
     }
 
-    /// Model Exchange: sets the time; refused before the last event or if not finite.
-    pub fn set_time(&mut self, time_s: f64) -> Result<(), String> {
-        let slack = 1e-12 * (self.event_time_s.abs() + 1.0);
-        if !(time_s.is_finite() && time_s >= self.event_time_s - slack) {
-            return Err(format!(
-                "time = {time_s} s refused: it must be finite and not before the last event at {} s (time may not go back past an event); the time is kept",
-                self.event_time_s
-            ));
-        }
+    /// Model Exchange: sets the time (finite, and not before the last event: the FMI layer
+    /// checks both).
+    pub fn set_time(&mut self, time_s: f64) {
         self.motion.clock.set_time(time_s);
-        Ok(())
     }
 
     /// Model Exchange: an event now, under `forces_n`: the comfort samples due are taken.
     /// Returns the next one's time (the next time event).
     pub fn event(&mut self, forces_n: &[f64; CORNERS]) -> f64 {
-        self.event_time_s = self.motion.clock.time_s();
         while self.motion.clock.sample_due_now() {
             self.take_sample(forces_n);
         }
@@ -357,7 +346,6 @@ impl BodySimulation {
     /// Writes the state (the parameters follow from the settings).
     pub fn encode(&self, w: &mut Writer) {
         self.motion.clock.encode(w);
-        w.f64(self.event_time_s);
         w.f64s(&self.motion.position);
         w.f64s(&self.motion.velocity);
         w.f64s(self.motion.w.as_slice());
@@ -368,18 +356,10 @@ impl BodySimulation {
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
         let mut motion = self.motion;
         motion.clock = SampledClock::decode(motion.clock.statistics.plan, r, &CLOCK_LABELS)?;
-        let event_time_s = r.finite("the body's last event time")?;
-        if event_time_s > motion.clock.time_s() {
-            return Err(format!(
-                "the body's last event at {event_time_s} s is after its time {} s (corrupt)",
-                motion.clock.time_s()
-            ));
-        }
         r.finite_into(&mut motion.position, "the body's position")?;
         r.finite_into(&mut motion.velocity, "the body's velocity")?;
         r.finite_into(motion.w.as_mut_slice(), "a comfort filter state")?;
         self.motion = motion;
-        self.event_time_s = event_time_s;
         Ok(())
     }
 }
