@@ -165,11 +165,12 @@ int main(int argc, char **argv) {
         printf("%-42s %9.3f s  (target < 0.5 s)\n", "one hour of driving at 1 ms, 17 m/s", median(times, runs));
     }
     /* The asymmetric damper (c.compressionFactor 0.4, c.reboundFactor 2.5) on the generated
-     * road at 20 m/s, class B and E: each change of stroke is located inside its step. */
+     * road at 20 m/s, class B and C (rougher roads lift the tire off: warnings), each change
+     * of stroke located inside its step. */
     {
         const unsigned VR_FACTORS[2] = {6, 7}, VR_CLASS = 21;
         const double factors[2] = {0.4, 2.5};
-        const int classes[2] = {2, 5};
+        const int classes[2] = {2, 3};
         long n = steps < 200000 ? steps : 200000;
         for (int k = 0; k < 2; k++) {
             double linear[64], asymmetric[64];
@@ -189,7 +190,7 @@ int main(int argc, char **argv) {
             }
             double l = median(linear, runs), m = median(asymmetric, runs);
             char name[64];
-            snprintf(name, sizeof name, "asymmetric damper, class %c, 20 m/s", classes[k] == 2 ? 'B' : 'E');
+            snprintf(name, sizeof name, "asymmetric damper, class %c, 20 m/s", classes[k] == 2 ? 'B' : 'C');
             printf("%-42s %9.1f ns  vs %.1f ns linear: %.2fx (per 1 ms step; no target)\n", name, 1e9 * m, 1e9 * l, m / l);
         }
     }
