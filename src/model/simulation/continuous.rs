@@ -569,7 +569,8 @@ impl ContinuousQuarterCar {
     }
 
     /// An event at the current time and states: the road follows the wheel to its place,
-    /// and the statistics take the samples due.
+    /// an asymmetric damper takes the stroke of the deflection rate's sign ahead, and the
+    /// statistics take the samples due.
     pub fn event(&mut self, inputs: &ContinuousInputs) -> EventOutcome {
         let position = self.x[ROAD_POSITION];
         let road = self
