@@ -516,12 +516,15 @@ enum Op {
 }
 
 /// Settable Reals: (value reference, tunable or input, a valid value, an invalid value).
-pub const REALS: [(u32, bool, f64, f64); 5] = [
+pub const REALS: [(u32, bool, f64, f64); 7] = [
     (vr::KS, true, 19_000.0, -1.0),
     (vr::C, true, 1_800.0, f64::NAN),
     (vr::M1, false, 36.0, 0.0),
     (vr::SPEED, true, 13.0, -5.0),
     (vr::ZG, true, 0.004, f64::INFINITY),
+    // The asymmetric damper: its strokes change inside steps from the first unequal pair.
+    (vr::C_COMPRESSION_FACTOR, true, 0.3, -0.5),
+    (vr::C_REBOUND_FACTOR, true, 2.8, 1e9),
 ];
 
 const STEPS: [f64; 6] = [0.001, 0.0025, 0.007, 1e-9, 0.13, 1.7];
@@ -617,6 +620,8 @@ impl Model {
             vr::KS => &mut self.suspension.suspension_stiffness_n_per_m,
             vr::C => &mut self.suspension.damping_n_s_per_m,
             vr::M1 => &mut self.suspension.unsprung_mass_kg,
+            vr::C_COMPRESSION_FACTOR => &mut self.suspension.compression_damping_factor,
+            vr::C_REBOUND_FACTOR => &mut self.suspension.rebound_damping_factor,
             vr::SPEED => &mut self.speed,
             _ => &mut self.zg,
         }
@@ -711,7 +716,8 @@ pub fn call_sequence(data: &[u8]) {
                 (status, Some(ok))
             }
             Op::SetReal { which, valid } => {
-                let (reference, between_steps, good, bad) = REALS[usize::from(*which) % 5];
+                let (reference, between_steps, good, bad) =
+                    REALS[usize::from(*which) % REALS.len()];
                 let value = if *valid { good } else { bad };
                 let settable = match model.state {
                     State::Instantiated | State::Initialization => true,
