@@ -1408,6 +1408,15 @@ pub fn model_exchange_calls(data: &[u8]) {
                 "{what}: {values:?} reported"
             );
         };
+        // An array getter asked for `length % 17` values (any length, right or wrong): what it
+        // reports must be finite.
+        let read = |get: extern "C" fn(Component, *mut f64, usize) -> Status, length: u8| {
+            let mut values = [0.0; 16];
+            let n = usize::from(length % 17);
+            let status = get(c, values.as_mut_ptr(), n);
+            finite(status, &values[..n]);
+            status
+        };
         let status = match *op {
             ExchangeOp::Setup => (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
             ExchangeOp::Enter => (a.fmi2EnterInitializationMode)(c),
@@ -1457,27 +1466,9 @@ pub fn model_exchange_calls(data: &[u8]) {
                 let reference = reference.get();
                 (a.fmi2SetInteger)(c, &reference, 1, &value)
             }
-            ExchangeOp::GetStates { length } => {
-                let mut x = [0.0; 16];
-                let n = usize::from(length % 17);
-                let status = (a.fmi2GetContinuousStates)(c, x.as_mut_ptr(), n);
-                finite(status, &x[..n]);
-                status
-            }
-            ExchangeOp::GetDerivatives { length } => {
-                let mut dx = [0.0; 16];
-                let n = usize::from(length % 17);
-                let status = (a.fmi2GetDerivatives)(c, dx.as_mut_ptr(), n);
-                finite(status, &dx[..n]);
-                status
-            }
-            ExchangeOp::GetIndicators { length } => {
-                let mut z = [0.0; 4];
-                let n = usize::from(length % 5);
-                let status = (a.fmi2GetEventIndicators)(c, z.as_mut_ptr(), n);
-                finite(status, &z[..n]);
-                status
-            }
+            ExchangeOp::GetStates { length } => read(a.fmi2GetContinuousStates, length),
+            ExchangeOp::GetDerivatives { length } => read(a.fmi2GetDerivatives, length),
+            ExchangeOp::GetIndicators { length } => read(a.fmi2GetEventIndicators, length),
             ExchangeOp::GetReal { reference } => {
                 let reference = reference.get();
                 let mut value = 0.0;

@@ -10,17 +10,17 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from conftest import FMU_PATH, PAPER
+from reference import quarter_car_matrix
 
 STATES = ["v2", "z2", "v1", "z1"]
 COMPRESSION, REBOUND = 0.4, 2.5
 
 
 def rates(x, zg, c):
-    """The quarter car's equations (docs/DESIGN.md) with the damper coefficient c."""
-    m1, m2, kw, ks = PAPER["m1"], PAPER["m2"], PAPER["kw"], PAPER["ks"]
-    v2, z2, v1, z1 = x
-    strut = -c * (v2 - v1) - ks * (z2 - z1)
-    return np.array([strut / m2, v2, (-strut - kw * (z1 - zg)) / m1, v1])
+    """The quarter car's equations (tests/python/reference.py's `A`, `zg` through `kw / m1`)
+    with the damper coefficient c."""
+    road = np.array([0.0, 0.0, PAPER["kw"] / PAPER["m1"] * zg, 0.0])
+    return quarter_car_matrix({**PAPER, "c": c}) @ x + road
 
 
 def event_located_reference(times, zg_of, compression, rebound):
