@@ -113,7 +113,7 @@ pub(super) trait RoadDrive {
         inputs: &Inputs,
     ) -> (View<'a>, View<'a>);
 
-    /// What a step changes (the state, the wheel's place), as a value.
+    /// What a step changes (the state, the wheel's place, the damper's stroke), as a value.
     type Mark: Copy;
 
     /// The drive's [`Self::Mark`] now.

@@ -12,7 +12,7 @@ use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::exact::{TransitionCache, TransitionTable};
 use super::super::outputs::View;
-use super::super::parameters::SuspensionParameters;
+use super::super::parameters::{DamperStroke, SuspensionParameters};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::drive::RoadDrive;
 use super::layout::{set_ports, view_in, with_ports};
@@ -45,7 +45,7 @@ pub(super) struct ExternalDrive<const N: usize, const WK: usize> {
     /// `e^{M σ}` within a step, for samples inside steps, for the last step length keyed.
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     /// The state [`RoadDrive::remember`] kept.
-    before: SVector<f64, N>,
+    before: (SVector<f64, N>, DamperStroke),
 }
 
 impl PlainExternal {
@@ -88,7 +88,7 @@ where
             y,
             cache: TransitionCache::default(),
             sample_table: None,
-            before: SVector::zeros(),
+            before: (SVector::zeros(), suspension.stroke),
         }
     }
 
@@ -272,14 +272,16 @@ where
         (self.view_of(wk, &first), self.view_of(wk, &second))
     }
 
-    type Mark = SVector<f64, N>;
+    type Mark = (SVector<f64, N>, DamperStroke);
 
     fn mark(&self) -> Self::Mark {
-        self.y
+        (self.y, self.suspension.stroke)
     }
 
     fn return_to(&mut self, mark: &Self::Mark) {
-        self.y = *mark;
+        let (y, stroke) = *mark;
+        self.y = y;
+        self.set_suspension(self.suspension.in_stroke(stroke));
     }
 
     fn remember(&mut self) {

@@ -7,7 +7,9 @@ use super::super::codec::{Reader, Writer};
 use super::super::comfort::WkFilter;
 use super::super::exact::{JumpResponse, TransitionCache, TransitionTable};
 use super::super::outputs::View;
-use super::super::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
+use super::super::parameters::{
+    BumpParameters, DamperStroke, RoadParameters, SuspensionParameters,
+};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::cursor::{CursorMark, RoadCursor, StepShape};
 use super::drive::RoadDrive;
@@ -47,8 +49,9 @@ pub(super) struct GeneratedDrive<const N: usize, const WK: usize> {
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     live: LiveSpeed<N>,
-    /// What [`RoadDrive::remember`] kept: the state, the wheel's place, the last speed.
-    before: (SVector<f64, N>, CursorMark, u64),
+    /// What [`RoadDrive::remember`] kept: the state, the wheel's place, the last speed, the
+    /// stroke.
+    before: (SVector<f64, N>, CursorMark, u64, DamperStroke),
 }
 
 /// How a step with samples inside it will be read.
@@ -142,7 +145,7 @@ where
         cursor: RoadCursor,
         ports: Option<Ports>,
     ) -> Self {
-        let before = (SVector::zeros(), cursor.mark(), 0);
+        let before = (SVector::zeros(), cursor.mark(), 0, suspension.stroke);
         Self {
             suspension,
             cursor,
@@ -511,17 +514,24 @@ where
         (self.view_of(wk, &first), self.view_of(wk, &second))
     }
 
-    type Mark = (SVector<f64, N>, CursorMark, u64);
+    type Mark = (SVector<f64, N>, CursorMark, u64, DamperStroke);
 
     fn mark(&self) -> Self::Mark {
-        (self.y, self.cursor.mark(), self.live.last_speed_bits())
+        let speed_bits = self.live.last_speed_bits();
+        (
+            self.y,
+            self.cursor.mark(),
+            speed_bits,
+            self.suspension.stroke,
+        )
     }
 
     fn return_to(&mut self, mark: &Self::Mark) {
-        let (y, cursor, speed_bits) = mark;
+        let (y, cursor, speed_bits, stroke) = mark;
         self.y = *y;
         self.cursor.return_to(cursor);
         self.live.set_last_speed_bits(*speed_bits);
+        self.set_suspension(self.suspension.in_stroke(*stroke));
     }
 
     fn remember(&mut self) {

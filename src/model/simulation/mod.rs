@@ -259,8 +259,6 @@ impl Simulation {
             .reaches_a_sample(step_s)
             .then_some(self.clock.statistics);
         with_drive!(&mut self.drive, d => d.remember());
-        // The damper's stroke too: a refused step leaves the stroke of its start.
-        let stroke = self.suspension().stroke;
         let events = self.step_ported(step_s, speed_m_per_s, input);
         // v * 0 is 0 for a finite v and NaN otherwise: one pass without branches.
         let state_finite = with_drive!(&self.drive, d => {
@@ -276,8 +274,6 @@ impl Simulation {
             self.clock.statistics = statistics;
         }
         with_drive!(&mut self.drive, d => d.undo());
-        let suspension = self.suspension().in_stroke(stroke);
-        with_drive!(&mut self.drive, d => d.set_suspension(suspension));
         Err(format!(
             "a step of {} s from t = {} s would take the quarter car's state or statistics beyond the range of floating point; the step is refused and the state kept",
             Shown(step_s),
@@ -414,11 +410,14 @@ impl Simulation {
             return;
         }
         let wk = &self.wk;
-        if self.suspension().is_asymmetric() {
-            with_drive!(&mut self.drive, d => d.advance_with_strokes(wk, duration_s, speed_m_per_s));
-        } else {
-            with_drive!(&mut self.drive, d => d.advance(wk, duration_s, speed_m_per_s));
-        }
+        // One dispatch: the common step pays one comparison for the damper.
+        with_drive!(&mut self.drive, d => {
+            if d.suspension().is_asymmetric() {
+                d.advance_with_strokes(wk, duration_s, speed_m_per_s);
+            } else {
+                d.advance(wk, duration_s, speed_m_per_s);
+            }
+        });
     }
 
     fn take_sample(&mut self, events: &mut Events) {

@@ -56,15 +56,17 @@ fn rounding_m_per_s<D: RoadDrive>(d: &D) -> f64 {
 }
 
 /// Puts the drive in the stroke its state is about to move in (the sign of the deflection
-/// rate, or of its rate where the first is 0).
-pub(super) fn enter_stroke_ahead<D: RoadDrive>(d: &mut D) {
-    let (rate, acceleration) = deflection_rates(d);
+/// rate, or of its rate where the first is 0); returns the rates in that stroke.
+fn enter_stroke_ahead<D: RoadDrive>(d: &mut D) -> (f64, f64) {
+    let rates = deflection_rates(d);
     let current = d.suspension().stroke;
-    let ahead = DamperStroke::ahead(rate, acceleration, current);
-    if ahead != current {
-        let suspension = d.suspension().in_stroke(ahead);
-        d.set_suspension(suspension);
+    let ahead = DamperStroke::ahead(rates.0, rates.1, current);
+    if ahead == current {
+        return rates;
     }
+    let suspension = d.suspension().in_stroke(ahead);
+    d.set_suspension(suspension);
+    deflection_rates(d)
 }
 
 /// Every drive advances with strokes (a method, so that a boxed drive calls it too).
@@ -103,7 +105,7 @@ fn advance_with_strokes<D: RoadDrive>(
             return searched;
         }
         changes += 1.0;
-        enter_stroke_ahead(d);
+        let (rate, acceleration) = enter_stroke_ahead(d);
         let stroke = d.suspension().stroke;
         // `h = sign · rate` is >= 0 while the stroke holds.
         let h = |d: &D| {
@@ -111,7 +113,7 @@ fn advance_with_strokes<D: RoadDrive>(
             (stroke.sign() * rate, stroke.sign() * acceleration)
         };
         let start = d.mark();
-        let (h0, dh0) = h(d);
+        let (h0, dh0) = (stroke.sign() * rate, stroke.sign() * acceleration);
         d.advance(wk, left_s, speed_m_per_s);
         let (h1, dh1) = h(d);
         let change_before_s = if h1 < 0.0 {
