@@ -11,7 +11,7 @@
   version="0.1.0"
   generationTool="quartercar build.rs"
   variableNamingConvention="structured"
-  numberOfEventIndicators="3">
+  numberOfEventIndicators="4">
 
   <ModelExchange
     modelIdentifier="QuarterCar"
@@ -74,6 +74,8 @@
       <Real start="1" min="0"/></ScalarVariable>
     <ScalarVariable name="c.reboundFactor" valueReference="7" causality="parameter" variability="tunable" field="suspension.rebound_damping_factor" description="Damper asymmetry: in rebound (the wheel moving away from the body, der(z2 - z1) &gt; 0) the damper coefficient is c times this">
       <Real start="1" min="0"/></ScalarVariable>
+    <ScalarVariable name="tire.contact" valueReference="8" causality="parameter" variability="fixed" field="tire_contact" description="Tire: 1 unilateral, the road pushes the tire and never pulls it (where the linear tire's force tire.staticLoad - kw (z1 - zg) would turn negative the wheel flies, under gravity and the strut alone, until it meets the road again; lift-off and landing are events, located exactly inside a step); 2 the paper's linear tire, which holds the wheel to the road">
+      <Integer start="1" min="1" max="2"/></ScalarVariable>
     <ScalarVariable name="roadSource" valueReference="20" causality="parameter" variability="fixed" field="road_source" description="Road input: 1 external (input zg), 2 generated (ISO 8608 random road with the bump), 3 external velocity (input road.velocity, integrated from the zg of the end of initialization)">
       <Integer start="2" min="1" max="3"/></ScalarVariable>
     <ScalarVariable name="road.class" valueReference="21" causality="parameter" variability="fixed" field="road_class" description="ISO 8608 road class: 1 A, 2 B, 3 C, 4 D, 5 E, 6 F, 7 G, 8 H, 9 custom (road.GqCustom)">
@@ -114,7 +116,7 @@
       <Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="suspensionDeflection" valueReference="41" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.bodyDisplacement state.wheelDisplacement" dependsOnKind="constant constant" initiallyDependsOn="" description="Suspension deflection z2 - z1">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="tireDynamicLoad" valueReference="42" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="zg state.wheelDisplacement state.roadNoise state.roadDisplacement state.roadPosition" dependsOnKind="fixed fixed fixed fixed dependent" initiallyDependsOn="" description="Tire dynamic load kw (z1 - zg)">
+    <ScalarVariable name="tireDynamicLoad" valueReference="42" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="zg state.wheelDisplacement state.roadNoise state.roadDisplacement state.roadPosition" dependsOnKind="discrete discrete discrete discrete dependent" initiallyDependsOn="" description="Tire dynamic load, the change of the road's force on the tire from tire.staticLoad (positive unloading it): kw (z1 - zg) on the road; tire.staticLoad in flight (tire.contact = 1), where the road's force is 0">
       <Real unit="N"/></ScalarVariable>
     <ScalarVariable name="roadDisplacement" valueReference="43" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="zg state.roadNoise state.roadDisplacement state.roadPosition" dependsOnKind="constant constant constant dependent" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Road displacement zg in effect (the input or the generated road)">
       <Real unit="m"/></ScalarVariable>
@@ -186,8 +188,10 @@
       <Real unit="m"/></ScalarVariable>
     <ScalarVariable name="analytic.weightedRms" valueReference="84" causality="output" variability="continuous" initial="calculated" quantity="analytic" dependsOn="speed" dependsOnKind="dependent" initiallyDependsOn="m1 m2 kw ks c road.class road.GqCustom road.n0 road.n1 road.dx speed" description="Stationary ISO 2631-1 weighted RMS body acceleration on the generated road (of the passive suspension; 0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="tire.liftOffCount" valueReference="85" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of times the tire left the road (tireDynamicLoad above tire.staticLoad) at a statistics sample">
+    <ScalarVariable name="tire.liftOffCount" valueReference="85" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of times the tire left the road: with tire.contact = 1 its flights, each lift-off located exactly; with the linear tire (tire.contact = 2) the episodes of tireDynamicLoad above tire.staticLoad begun at a statistics sample">
       <Integer/></ScalarVariable>
+    <ScalarVariable name="tire.flightTime" valueReference="89" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Time the wheel has spent in flight so far (tire.contact = 1; 0 with the linear tire): exact at each communication point in Co-Simulation; in Model Exchange updated at each event (every landing and every statistics sample)">
+      <Real unit="s"/></ScalarVariable>
     <ScalarVariable name="suspension.limitHits" valueReference="86" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of times |suspensionDeflection| went beyond suspension.travelLimit at a statistics sample">
       <Integer/></ScalarVariable>
 

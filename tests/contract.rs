@@ -69,7 +69,7 @@ fn the_real_contract_is_accepted_and_its_packaged_form_reads_back() {
         derivative.derivative,
         Some(index_of("state.wheelDisplacement"))
     );
-    assert_eq!(reread.event_indicators, 3);
+    assert_eq!(reread.event_indicators, 4);
 }
 
 #[test]
@@ -123,7 +123,7 @@ fn malformed_structure_declarations_are_refused_by_name() {
             "tireDynamicLoad: an output or a derivative must say dependsOn",
         ),
         (
-            "dependsOnKind=\"fixed fixed fixed fixed dependent\"",
+            "dependsOnKind=\"discrete discrete discrete discrete dependent\"",
             "dependsOnKind=\"fixed fixed\"",
             "not one entry per dependency",
         ),
@@ -159,7 +159,7 @@ fn malformed_structure_declarations_are_refused_by_name() {
             "leave derivative out",
         ),
         (
-            "numberOfEventIndicators=\"3\"",
+            "numberOfEventIndicators=\"4\"",
             "numberOfEventIndicators=\"two\"",
             "numberOfEventIndicators = two",
         ),

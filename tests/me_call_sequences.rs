@@ -102,6 +102,8 @@ impl Reference {
     fn suspension(&self) -> SuspensionParameters {
         SuspensionParameters {
             suspension_stiffness_n_per_m: self.stiffness,
+            // The contract's start value tire.contact = 1.
+            unilateral_tire: true,
             ..SuspensionParameters::PAPER
         }
     }

@@ -19,8 +19,8 @@ use std::ffi::{c_char, c_void};
 const TIME: usize = 8;
 const BODY_MEAN: usize = 40;
 const BODY_MAX: usize = 56;
-/// After the statistics (24 + 8 + 4 x 40 + 8 + 4 + 4 + 1 + 1) come the road tag and the states.
-const TAG: usize = 210;
+/// After the statistics (24 + 8 + 4 x 40 + 8 + 4 + 8 + 4 + 1 + 1) come the road tag and the states.
+const TAG: usize = 218;
 
 fn generated_run() -> Simulation {
     let suspension = SuspensionParameters::PAPER;
@@ -93,10 +93,10 @@ fn a_time_that_does_not_fit_the_next_sample_is_refused() {
 #[test]
 fn a_road_cell_away_from_the_distance_travelled_is_refused() {
     let mut bytes = encoded(&generated_run());
-    // After the road tag and the layout flag, the generated road's augmented state in its
-    // plain layout: [X, zn, bc, bs, xi, hb] and the Wk filter's 8.
+    // After the road tag, the layout flag and the two modes (stroke, contact), the generated
+    // road's augmented state in its plain layout: [X, zn, bc, bs, xi, hb] and the Wk filter's 8.
     let states = 9 + 8;
-    let cell_at = TAG + 2 + 8 * states;
+    let cell_at = TAG + 4 + 8 * states;
     let cell = i64::from_le_bytes(bytes[cell_at..cell_at + 8].try_into().unwrap());
     bytes[cell_at..cell_at + 8].copy_from_slice(&(cell + 1000).to_le_bytes());
     let error = decode(&bytes).expect_err("a cell 100 m away");

@@ -167,6 +167,7 @@ impl<M: Model> Instance<M> {
             )?;
         } else {
             M::directional_derivative(
+                self.core.simulation.as_ref(),
                 &self.core.settings,
                 initializing,
                 knowns,

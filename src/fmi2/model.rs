@@ -234,8 +234,10 @@ pub trait Model: Clone + Debug + 'static {
     );
     /// `dv_unknown = J dv_known`: the exact partial derivatives of the `unknowns` (checked to
     /// be outputs, or calculated parameters in initialization mode) with respect to the
-    /// inputs `knowns` (checked to be inputs), times `seed`.
+    /// inputs `knowns` (checked to be inputs), times `seed`; at the simulation's current
+    /// modes (`None` before it is built, in initialization mode).
     fn directional_derivative(
+        simulation: Option<&Self::Simulation>,
         settings: &Self::Settings,
         initializing: bool,
         knowns: &[u32],

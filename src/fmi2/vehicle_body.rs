@@ -228,6 +228,7 @@ impl Model for VehicleBody {
     }
 
     fn directional_derivative(
+        _simulation: Option<&Self::Simulation>,
         settings: &Settings,
         _initializing: bool,
         knowns: &[u32],

@@ -10,16 +10,32 @@
 
 use nalgebra::{Const, DMatrix, DimMin, SMatrix, SVector};
 
-/// Whether a table made for steps of `held_s` serves a step of `step_s`: equal to within 1e-9
-/// of it. Masters that keep their time in integer nanoseconds (libcosim) pass steps that differ
-/// in the last bits; the one rule for every table of a step length.
-#[inline]
-pub fn near_step(held_s: f64, step_s: f64) -> bool {
-    (held_s - step_s).abs() <= 1e-9 * step_s
-}
-
 /// How many (step length, speed) transition matrices are kept.
 const CAPACITY: usize = 4;
+
+/// The mantissa bits a step length's base keeps (see `TransitionCache::transition`): lengths
+/// within 2^-31 (5e-10) of one another share a base.
+const BASE_BITS: u32 = 30;
+
+/// The largest `‖M δ‖` (infinity norm) whose third-order Taylor series is exact in floating
+/// point: its first omitted term is below 1e-21.
+const TAYLOR_NORM: f64 = 1e-5;
+
+/// `τ` (> 0) rounded to the nearest value with [`BASE_BITS`] mantissa bits.
+fn rounded_to_base(duration_s: f64) -> f64 {
+    let dropped = 52 - BASE_BITS;
+    let half = 1u64 << (dropped - 1);
+    f64::from_bits(((duration_s.to_bits() + half) >> dropped) << dropped)
+}
+
+/// The span a table for steps of `τ` (> 0) covers: `τ` rounded up to [`BASE_BITS`] mantissa
+/// bits. Steps within 2^-30 of one another share it, and the table is a function of the span
+/// alone, whichever of them built it (a restored state reads the same bits).
+pub fn covering_span(duration_s: f64) -> f64 {
+    let dropped = 52 - BASE_BITS;
+    let below = (1u64 << dropped) - 1;
+    f64::from_bits(((duration_s.to_bits() + below) >> dropped) << dropped)
+}
 
 /// A small cache of transition matrices `e^{M τ}`, keyed by the bits of `τ` and of the speed.
 #[derive(Debug, Clone)]
@@ -91,23 +107,47 @@ where
         leading: usize,
         generator: impl FnOnce() -> SMatrix<f64, N, N>,
     ) -> usize {
-        // Masters that keep their time in integer nanoseconds (libcosim) pass steps that
-        // differ from one another in the last bits: such a step is a cached one times
-        // `e^{M δ}` for the tiny difference `δ`, whose Taylor series to the third power is
-        // exact in floating point (`‖M δ‖` below 1e-6), instead of a new exponential. The
-        // product keeps the structure's zeros exactly.
-        let near = self
-            .entries
-            .iter()
-            .find(|(t, s, _)| *s == key.1 && near_step(f64::from_bits(*t), duration_s));
-        let transition = match near {
-            Some((t, _, cached)) => {
-                let small = generator() * (duration_s - f64::from_bits(*t));
-                let square = small * small;
-                cached * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
+        let transition = self.transition(key.1, duration_s, driven, leading, generator());
+        self.store(key, transition)
+    }
+
+    /// `e^{M τ}` for `τ = duration_s`, a function of `M` and `τ` alone (whatever the cache
+    /// holds, so that a restored state steps in the same bits as the run it was saved from).
+    ///
+    /// Masters that keep their time in integer nanoseconds (libcosim), and steps split at
+    /// samples or events, give step lengths that differ in the last bits: each is taken as
+    /// `e^{M τc} e^{M δ}` from the length `τc` of `τ` rounded to [`BASE_BITS`] bits (cached: the
+    /// neighbours share it) and the Taylor series of the tiny `δ = τ - τc` to the third power,
+    /// exact in floating point where `‖M δ‖` is below [`TAYLOR_NORM`]; else, and where `τ` is
+    /// its own `τc`, one exponential. The product keeps the structure's zeros exactly.
+    fn transition(
+        &mut self,
+        speed_bits: u64,
+        duration_s: f64,
+        driven: usize,
+        leading: usize,
+        generator: SMatrix<f64, N, N>,
+    ) -> SMatrix<f64, N, N> {
+        let base_s = rounded_to_base(duration_s);
+        let small = generator * (duration_s - base_s);
+        if base_s == duration_s || infinity_norm(&small) > TAYLOR_NORM {
+            return structured_exp(&(generator * duration_s), driven, leading);
+        }
+        let base_key = (base_s.to_bits(), speed_bits);
+        let base = match self.entries.iter().find(|(t, s, _)| (*t, *s) == base_key) {
+            Some((_, _, cached)) => *cached,
+            None => {
+                let base = structured_exp(&(generator * base_s), driven, leading);
+                self.store(base_key, base);
+                base
             }
-            None => structured_exp(&(generator() * duration_s), driven, leading),
         };
+        let square = small * small;
+        base * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
+    }
+
+    /// Keeps `transition` under `key`, in a free slot or in place of the oldest; its slot.
+    fn store(&mut self, key: (u64, u64), transition: SMatrix<f64, N, N>) -> usize {
         if self.entries.len() < CAPACITY {
             self.entries.push((key.0, key.1, transition));
             self.entries.len() - 1

@@ -36,6 +36,20 @@ pub struct View<'a> {
     /// Whether the sprung mass is this FMU's (false with an external body, whose
     /// accelerations are not this FMU's to know: those outputs read 0).
     pub body_outputs: bool,
+    /// With the tire in flight, its dynamic load: the static load in a view of values, 0 in
+    /// a view of derivatives (it is constant in flight). `None` on the road.
+    pub flight_load_n: Option<f64>,
+}
+
+impl View<'_> {
+    /// This view as one of time derivatives or directions (the constant flight load is 0
+    /// there).
+    pub fn of_derivatives(self) -> Self {
+        Self {
+            flight_load_n: self.flight_load_n.map(|_| 0.0),
+            ..self
+        }
+    }
 }
 
 /// `z2''`, m/s²: the strut's force over the sprung mass (0 with an external body).
@@ -61,9 +75,10 @@ pub fn suspension_deflection(view: &View) -> f64 {
     view.suspension.suspension_deflection(&view.x)
 }
 
-/// `kw (z1 - zg)`, N.
+/// `kw (z1 - zg)` on the road, the static load in flight, N.
 pub fn tire_dynamic_load(view: &View) -> f64 {
-    view.suspension.tire_dynamic_load(&view.x, view.road_m)
+    view.flight_load_n
+        .unwrap_or_else(|| view.suspension.tire_dynamic_load(&view.x, view.road_m))
 }
 
 /// The `zg` in effect, m.
@@ -190,6 +205,11 @@ pub fn comfort_class(statistics: &Statistics) -> i32 {
 /// Episodes of the tire leaving the road.
 pub fn tire_lift_off_count(statistics: &Statistics) -> i32 {
     statistics.lift_off_count
+}
+
+/// Time the wheel spent in flight, s.
+pub fn tire_flight_time(statistics: &Statistics) -> f64 {
+    statistics.flight_time_s
 }
 
 /// Episodes of the suspension travel limit exceeded.

@@ -149,9 +149,88 @@ pub struct SuspensionParameters {
     /// `c.reboundFactor`: the damper's coefficient in rebound (the wheel moving away from the
     /// body) is `c` times this.
     pub rebound_damping_factor: f64,
-    /// Which of the two coefficients acts: a state of the run, not a parameter. The linear
-    /// system in effect (and every table a drive derives from it) is that of this stroke.
+    /// `tire.contact` = 1: the road pushes the tire and never pulls it, so the wheel flies
+    /// where the linear tire's force would turn negative; false (`tire.contact` = 2) is the
+    /// paper's linear tire, which holds the wheel to the road.
+    pub unilateral_tire: bool,
+    /// Which stroke and which contact are in effect: states of the run, not parameters. The
+    /// linear system in effect (and every table a drive derives from it) is that of these
+    /// modes.
+    pub modes: Modes,
+}
+
+/// The modes of a run's piecewise-linear corner: each is a linear system of its own, and a
+/// switch between them is an event located exactly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Modes {
+    /// Which damper coefficient acts.
     pub stroke: DamperStroke,
+    /// Whether the tire touches the road.
+    pub contact: TireContact,
+}
+
+impl Modes {
+    /// The bytes a saved state holds: the stroke's code, then the contact's.
+    pub fn codes(self) -> [u8; 2] {
+        [self.stroke.code(), self.contact.code()]
+    }
+
+    /// The modes of two saved bytes.
+    pub fn from_codes(stroke: u8, contact: u8) -> Result<Self, String> {
+        Ok(Self {
+            stroke: DamperStroke::from_code(stroke)?,
+            contact: TireContact::from_code(contact)?,
+        })
+    }
+}
+
+/// Whether the tire touches the road. The switching function is the linear tire's force
+/// `tire.staticLoad - kw (z1 - zg)`: >= 0 on the road (where it is the contact force), <= 0 in
+/// flight (where it is minus the gap to the road times `kw`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TireContact {
+    /// On the road: the tire's force is `tire.staticLoad - kw (z1 - zg)`.
+    #[default]
+    Road,
+    /// In flight: no force from the road (gravity and the strut alone move the wheel).
+    Flight,
+}
+
+impl TireContact {
+    /// The other contact.
+    pub fn other(self) -> Self {
+        match self {
+            TireContact::Road => TireContact::Flight,
+            TireContact::Flight => TireContact::Road,
+        }
+    }
+
+    /// +1 where the switching function is >= 0 in this contact, -1 where it is <= 0.
+    pub fn sign(self) -> f64 {
+        match self {
+            TireContact::Road => 1.0,
+            TireContact::Flight => -1.0,
+        }
+    }
+
+    /// The byte a saved state holds.
+    pub fn code(self) -> u8 {
+        match self {
+            TireContact::Road => 0,
+            TireContact::Flight => 1,
+        }
+    }
+
+    /// The contact of a saved byte.
+    pub fn from_code(code: u8) -> Result<Self, String> {
+        match code {
+            0 => Ok(TireContact::Road),
+            1 => Ok(TireContact::Flight),
+            other => Err(format!(
+                "tire contact {other} is neither on the road (0) nor in flight (1) (corrupt)"
+            )),
+        }
+    }
 }
 
 /// The damper's stroke: which coefficient acts. Compression while the deflection `z2 - z1`
@@ -229,14 +308,18 @@ impl SuspensionParameters {
         damping_n_s_per_m: 2_165.5,
         compression_damping_factor: 1.0,
         rebound_damping_factor: 1.0,
-        stroke: DamperStroke::Rebound,
+        unilateral_tire: false,
+        modes: Modes {
+            stroke: DamperStroke::Rebound,
+            contact: TireContact::Road,
+        },
     };
 
     /// The damper coefficient of the current stroke, N·s/m.
     #[inline]
     pub fn stroke_damping_n_s_per_m(&self) -> f64 {
         self.damping_n_s_per_m
-            * match self.stroke {
+            * match self.modes.stroke {
                 DamperStroke::Compression => self.compression_damping_factor,
                 DamperStroke::Rebound => self.rebound_damping_factor,
             }
@@ -248,9 +331,38 @@ impl SuspensionParameters {
         self.compression_damping_factor != self.rebound_damping_factor
     }
 
+    /// Whether the corner is piecewise linear: an asymmetric damper or a unilateral tire,
+    /// whose switches are events inside a step.
+    #[inline]
+    pub fn switches(&self) -> bool {
+        self.is_asymmetric() || self.unilateral_tire
+    }
+
+    /// Whether the wheel is off the road now.
+    #[inline]
+    pub fn in_flight(&self) -> bool {
+        self.modes.contact == TireContact::Flight
+    }
+
+    /// The same parameters in `modes`.
+    pub fn in_modes(self, modes: Modes) -> Self {
+        Self { modes, ..self }
+    }
+
     /// The same parameters in `stroke`.
     pub fn in_stroke(self, stroke: DamperStroke) -> Self {
-        Self { stroke, ..self }
+        self.in_modes(Modes {
+            stroke,
+            ..self.modes
+        })
+    }
+
+    /// The same parameters in `contact`.
+    pub fn in_contact(self, contact: TireContact) -> Self {
+        self.in_modes(Modes {
+            contact,
+            ..self.modes
+        })
     }
 
     /// Standard gravity, m/s² (for the static tire load).

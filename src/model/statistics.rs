@@ -143,6 +143,9 @@ pub struct SamplingPlan {
     /// Whether the sprung mass is this FMU's (false with an external body: the body's
     /// statistics then read 0).
     pub body_outputs: bool,
+    /// Whether the tire is unilateral: its lift-offs are then located events, counted where
+    /// they happen, not at samples.
+    pub unilateral_tire: bool,
 }
 
 impl SamplingPlan {
@@ -154,6 +157,7 @@ impl SamplingPlan {
             static_load_n: suspension.static_tire_load_n(),
             travel_limit_m: 0.08,
             body_outputs: true,
+            unilateral_tire: suspension.unilateral_tire,
         }
     }
 }
@@ -198,8 +202,11 @@ pub struct Statistics {
     pub weighted_acceleration: RunningStatistics,
     /// `Σ aw⁴ Δt`, m⁴/s⁷.
     pub fourth_power_dose: f64,
-    /// Lift-off episodes begun at a sample.
+    /// Lift-off episodes: flights of a unilateral tire, or with the linear tire episodes of a
+    /// negative contact force begun at a sample.
     pub lift_off_count: i32,
+    /// Time the unilateral tire spent in flight, s.
+    pub flight_time_s: f64,
     /// Travel-limit episodes begun at a sample.
     pub limit_hits: i32,
     lifted: bool,
@@ -219,6 +226,7 @@ impl Statistics {
             weighted_acceleration: RunningStatistics::default(),
             fourth_power_dose: 0.0,
             lift_off_count: 0,
+            flight_time_s: 0.0,
             limit_hits: 0,
             lifted: false,
             beyond_limit: false,
@@ -270,7 +278,8 @@ impl Statistics {
         self.weighted_acceleration
             .push_counted(sample.weighted_acceleration, reciprocal_count);
         self.fourth_power_dose += sample.weighted_acceleration.powi(4) * self.plan.interval_s;
-        let lifted = sample.tire_dynamic_load > self.plan.static_load_n;
+        let lifted =
+            !self.plan.unilateral_tire && sample.tire_dynamic_load > self.plan.static_load_n;
         if lifted && !self.lifted {
             if self.lift_off_count == 0 {
                 events.first_lift_off_s = Some(time);
@@ -288,6 +297,25 @@ impl Statistics {
         self.beyond_limit = beyond;
     }
 
+    /// Counts `lift_offs` flights of the unilateral tire (the first at `first_s`, for a
+    /// warning if it is the run's first) and `flight_s` seconds in flight.
+    pub fn record_flights(
+        &mut self,
+        lift_offs: u32,
+        first_s: Option<f64>,
+        flight_s: f64,
+        events: &mut Events,
+    ) {
+        if lift_offs > 0 {
+            if self.lift_off_count == 0 {
+                events.first_lift_off_s = events.first_lift_off_s.or(first_s);
+            }
+            let added = i32::try_from(lift_offs).unwrap_or(i32::MAX);
+            self.lift_off_count = self.lift_off_count.saturating_add(added);
+        }
+        self.flight_time_s += flight_s;
+    }
+
     /// Writes everything but the plan (which follows from the parameters).
     pub fn encode(&self, w: &mut Writer) {
         w.u64(self.next_index);
@@ -301,6 +329,7 @@ impl Statistics {
         }
         w.f64(self.fourth_power_dose);
         w.i32(self.lift_off_count);
+        w.f64(self.flight_time_s);
         w.i32(self.limit_hits);
         w.u8(u8::from(self.lifted));
         w.u8(u8::from(self.beyond_limit));
@@ -319,6 +348,7 @@ impl Statistics {
             weighted_acceleration: RunningStatistics::decode(r)?,
             fourth_power_dose: r.non_negative("the dose")?,
             lift_off_count: r.count_i32("the lift-off count")?,
+            flight_time_s: r.non_negative("the time in flight")?,
             limit_hits: r.count_i32("the limit hits")?,
             lifted: r.bool("the lift-off flag")?,
             beyond_limit: r.bool("the limit flag")?,
@@ -333,7 +363,9 @@ impl Statistics {
             &self.tire_dynamic_load,
             &self.weighted_acceleration,
         ];
-        self.fourth_power_dose.is_finite() && all.iter().all(|s| s.is_finite())
+        self.fourth_power_dose.is_finite()
+            && self.flight_time_s.is_finite()
+            && all.iter().all(|s| s.is_finite())
     }
 
     /// Number of samples taken.

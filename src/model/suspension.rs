@@ -37,13 +37,17 @@ pub const TIRE_DYNAMIC_LOAD_ROW: usize = 2;
 pub struct Ports {
     /// Index of `u`, N.
     pub actuator: usize,
+    /// Index of a state held at 1: the column of the modes' constant forces (flight).
+    pub unit: usize,
     /// Index of the top mount's acceleration, m/s².
     pub top_acceleration: usize,
     /// Whether an external body moves the top mount (`body.source` = 2).
     pub external_body: bool,
 }
 
-/// `X' = A X + B zg`, `Y = C X + D zg` with `Y = [z2'', z2 - z1, kw (z1 - zg)]`.
+/// `X' = A X + B zg + E`, `Y = C X + D zg + F` with `Y = [z2'', z2 - z1, tire dynamic load]`:
+/// on the road (the paper's linear system) `E` and `F` are 0; in flight the tire's force
+/// `kw (zg - z1)` leaves `A` and `B`, and the static load it carried is `E` and `F`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {
     /// System matrix, 1/s and 1/s².
@@ -54,14 +58,19 @@ pub struct StateSpace {
     pub c: SMatrix<f64, 3, 4>,
     /// Feedthrough of `zg` into the outputs.
     pub d: SVector<f64, 3>,
+    /// Constant rates (the wheel's weight in flight), m/s².
+    pub e: SVector<f64, 4>,
+    /// Constant outputs (the tire's dynamic load in flight, its static load).
+    pub f: SVector<f64, 3>,
 }
 
 impl SuspensionParameters {
     /// The continuous-time state space of the quarter car.
     pub fn state_space(&self) -> StateSpace {
         let (m1, m2) = (self.unsprung_mass_kg, self.sprung_mass_kg);
+        // In flight the road does not touch the tire: no stiffness between wheel and road.
         let (kw, ks, c) = (
-            self.tire_stiffness_n_per_m,
+            self.contact_stiffness_n_per_m(),
             self.suspension_stiffness_n_per_m,
             self.stroke_damping_n_s_per_m(),
         );
@@ -80,7 +89,34 @@ impl SuspensionParameters {
             0.0,      0.0,     0.0,    kw,
         );
         let d = SVector::<f64, 3>::new(0.0, 0.0, -kw);
-        StateSpace { a, b, c: c_out, d }
+        let mut e = SVector::<f64, 4>::zeros();
+        let mut f = SVector::<f64, 3>::zeros();
+        if self.in_flight() {
+            // The road no longer carries the static load: the wheel's share of it, the
+            // weight of both masses, pulls the wheel down (the body's weight stays balanced
+            // by the strut's static force, which rides on the wheel).
+            e[WHEEL_VELOCITY] = -self.static_tire_load_n() / m1;
+            f[TIRE_DYNAMIC_LOAD_ROW] = self.static_tire_load_n();
+        }
+        StateSpace {
+            a,
+            b,
+            c: c_out,
+            d,
+            e,
+            f,
+        }
+    }
+
+    /// The tire's stiffness against the road in the current contact, N/m: `kw` on the road,
+    /// 0 in flight.
+    #[inline]
+    pub fn contact_stiffness_n_per_m(&self) -> f64 {
+        if self.in_flight() {
+            0.0
+        } else {
+            self.tire_stiffness_n_per_m
+        }
     }
 
     /// Writes the suspension rows of an augmented generator matrix whose first four states
@@ -103,8 +139,15 @@ impl SuspensionParameters {
             generator[(WHEEL_VELOCITY, index)] += space.b[WHEEL_VELOCITY] * weight;
         }
         let Some(ports) = ports else {
+            debug_assert!(
+                space.e.iter().all(|v| *v == 0.0),
+                "a mode with a constant force needs ports"
+            );
             return;
         };
+        for row in 0..STATES {
+            generator[(row, ports.unit)] = space.e[row];
+        }
         // The actuator pushes body and wheel apart: +u on the body, -u on the wheel.
         generator[(WHEEL_VELOCITY, ports.actuator)] = -1.0 / self.unsprung_mass_kg;
         generator[(ports.actuator, ports.actuator + 1)] = 1.0;
@@ -162,8 +205,26 @@ impl SuspensionParameters {
         x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT]
     }
 
-    /// Tire dynamic load `kw (z1 - zg)`, N.
+    /// The linear tire's dynamic load `kw (z1 - zg)`, N (whatever the contact).
     pub fn tire_dynamic_load(&self, x: &[f64], road_displacement_m: f64) -> f64 {
         self.tire_stiffness_n_per_m * (x[WHEEL_DISPLACEMENT] - road_displacement_m)
+    }
+
+    /// The tire's dynamic load in the current contact, N: `kw (z1 - zg)` on the road, the
+    /// static load in flight (the road's force on the tire is then 0).
+    pub fn contact_dynamic_load(&self, x: &[f64], road_displacement_m: f64) -> f64 {
+        if self.in_flight() {
+            self.static_tire_load_n()
+        } else {
+            self.tire_dynamic_load(x, road_displacement_m)
+        }
+    }
+
+    /// The switching function of the tire's contact, N: the linear tire's force on the wheel,
+    /// `tire.staticLoad - kw (z1 - zg)`. On the road it is the contact force (the wheel
+    /// leaves where it reaches 0); in flight, minus `kw` times the gap (the wheel lands
+    /// where it reaches 0).
+    pub fn linear_tire_force_n(&self, x: &[f64], road_displacement_m: f64) -> f64 {
+        self.static_tire_load_n() - self.tire_dynamic_load(x, road_displacement_m)
     }
 }

@@ -557,7 +557,11 @@ impl Model {
     pub fn new() -> Self {
         Self {
             state: State::Instantiated,
-            suspension: SuspensionParameters::PAPER,
+            // The contract's start values: the unilateral tire (tire.contact = 1).
+            suspension: SuspensionParameters {
+                unilateral_tire: true,
+                ..SuspensionParameters::PAPER
+            },
             road_source: 2,
             speed: 20.0,
             zg: 0.0,

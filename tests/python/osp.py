@@ -137,7 +137,8 @@ def ground_and_car(fmus, car_fmu, h, steps):
     shutil.copy(car_fmu, folder / "QuarterCar.fmu")
     simulators = {
         "ground": ("ground.fmu", {}),
-        "car": ("QuarterCar.fmu", {"roadSource": 3, **TRUCK}),
+        # OSP's quarter truck is linear: so is the tire of the QuarterCar it is compared with.
+        "car": ("QuarterCar.fmu", {"roadSource": 3, "tire.contact": 2, **TRUCK}),
     }
     connections = [(("ground", "p.f"), ("car", "road.velocity")), (("car", "tireDynamicLoad"), ("ground", "p.e"))]
     system(folder, h, simulators, connections)

@@ -117,7 +117,9 @@ class Vehicle:
 
     def __init__(self, make_body, make_corner, derivatives, body_values=None):
         self.body = make_body(body_values or {})
-        self.corners = [make_corner({**p, "body.source": 2, "roadSource": 1}, name) for p, name in zip(CORNER_PARAMETERS, CORNERS)]
+        # The monolithic reference is linear: the corners' tires too (the test roads' held
+        # centimetre jumps would make a unilateral tire fly).
+        self.corners = [make_corner({**p, "body.source": 2, "roadSource": 1, "tire.contact": 2}, name) for p, name in zip(CORNER_PARAMETERS, CORNERS)]
         self.derivatives = derivatives
         self.velocity_refs = [self.body.vr(f"{c}.velocity") for c in CORNERS]
         self.force_refs = [self.body.vr(f"{c}.force") for c in CORNERS]

@@ -107,7 +107,9 @@ def test_random_held_input_over_random_steps_is_exact(make_instance, params):
     steps = rng.uniform(1e-4, 0.03, 400)
     zg = np.concatenate([[0.004], rng.normal(0.0, 0.01, 399)])
     expected, _ = exact_solution(params, zg, steps)
-    fmu = make_instance({"roadSource": 1, "zg": zg[0], **params})
+    # Centimetres of held road, jumping at every step: beyond the linear tire's reach on the
+    # unilateral tire (the wheel would fly), so the reference's linear tire is chosen.
+    fmu = make_instance({"roadSource": 1, "zg": zg[0], "tire.contact": 2, **params})
     scale_a, scale_d, scale_f = 1.0, 0.01, 1000.0
     worst = 0.0
     for k, h in enumerate(steps):

@@ -42,7 +42,8 @@ def check(fmu_value, exact, scale, name):
 @pytest.mark.parametrize("ramped", [False, True])
 def test_actuator_force_on_the_external_road_is_exact(make_instance, ramped):
     p = NONDEFAULT
-    fmu = make_instance({**p, "roadSource": 1})
+    # The reference is the linear corner: its tire holds the wheel to the road.
+    fmu = make_instance({**p, "roadSource": 1, "tire.contact": 2})
     A, b_zg, b_u = corner_matrices(p, external_body=False)
     rng = np.random.default_rng(11)
     x = np.zeros(4)
@@ -102,7 +103,9 @@ def test_the_road_velocity_is_integrated_exactly(make_instance, ramped):
 @pytest.mark.parametrize("ramped", [False, True])
 def test_an_external_body_moves_the_top_mount_exactly(make_instance, ramped):
     p = NONDEFAULT
-    fmu = make_instance({**p, "roadSource": 1, "body.source": 2}, logging_on=True)
+    fmu = make_instance(
+        {**p, "roadSource": 1, "body.source": 2, "tire.contact": 2}, logging_on=True
+    )
     notes = [m for s, c, m in fmu.messages if "body.source = 2" in m]
     assert len(notes) == 1 and "read 0" in notes[0]
     A, b_zg, b_u = corner_matrices(p, external_body=True)

@@ -55,7 +55,7 @@ impl Model for QuarterCar {
     const INSTANCE_MAGIC: u64 = 0x5143_4152_464d_5532;
     const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"QCARSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 7;
+    const SERIAL_FORMAT_VERSION: u32 = 8;
     /// In the order of the ramps of [`step_inputs`].
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::ZG,
@@ -83,7 +83,7 @@ impl Model for QuarterCar {
 
     fn retune(simulation: &mut Run, old: &Settings, new: &Settings) {
         if old.suspension != new.suspension {
-            simulation.set_suspension(new.suspension);
+            simulation.set_suspension(new.model_suspension());
         }
     }
 
@@ -115,10 +115,16 @@ impl Model for QuarterCar {
     fn warnings(events: Events, settings: &Settings) -> Vec<String> {
         let mut warnings = Vec::new();
         if let Some(at) = events.first_lift_off_s {
-            warnings.push(format!(
-                "at t = {at} s the tire left the road for the first time: tireDynamicLoad exceeded tire.staticLoad = {} N, so the contact force would be negative and the linear model (paper assumption 3) no longer holds; tire.liftOffCount counts such episodes",
-                settings.suspension.static_tire_load_n()
-            ));
+            let load_n = settings.suspension.static_tire_load_n();
+            warnings.push(if settings.model_suspension().unilateral_tire {
+                format!(
+                    "at t = {at} s the tire left the road for the first time: its dynamic load reached tire.staticLoad = {load_n} N and the wheel flies until it meets the road again; tire.liftOffCount counts the flights and tire.flightTime their time"
+                )
+            } else {
+                format!(
+                    "at t = {at} s the tire left the road for the first time: tireDynamicLoad exceeded tire.staticLoad = {load_n} N, so the contact force would be negative and the linear tire (tire.contact = 2, paper assumption 3) no longer holds; tire.liftOffCount counts such episodes (tire.contact = 1 lets the wheel fly)"
+                )
+            });
         }
         if let Some(at) = events.first_limit_hit_s {
             warnings.push(format!(
@@ -233,6 +239,7 @@ impl Model for QuarterCar {
     }
 
     fn directional_derivative(
+        simulation: Option<&Run>,
         settings: &Settings,
         initializing: bool,
         knowns: &[u32],
@@ -286,6 +293,10 @@ impl Model for QuarterCar {
             road_position_m: 0.0,
             actuator_n: seeds.actuator_force_n.value,
             body_outputs: !coupling.external_body,
+            // In flight the tire's load is the static load whatever the inputs.
+            flight_load_n: simulation
+                .is_some_and(|run| run.suspension().in_flight())
+                .then_some(0.0),
         };
         let speed_derivative = if speed_seed != 0.0 && !coupling.external_body {
             analytic_rms_speed_derivative(
@@ -430,6 +441,7 @@ impl Model for QuarterCar {
                 Some(Quantity::Analytic(_)) => {
                     let mut one = [0.0];
                     Self::directional_derivative(
+                        None,
                         settings,
                         false,
                         &[vr::SPEED],

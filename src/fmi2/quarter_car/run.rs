@@ -47,7 +47,16 @@ impl Run {
         }
     }
 
-    /// Takes new (validated) suspension parameters between steps or at an event.
+    /// The suspension parameters in use, with the run's modes.
+    pub fn suspension(&self) -> &SuspensionParameters {
+        match self {
+            Run::Exact(simulation) => simulation.suspension(),
+            Run::Integrated(model) => model.suspension(),
+        }
+    }
+
+    /// Takes new (validated) suspension parameters between steps or at an event, keeping
+    /// the run's modes.
     pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
         match self {
             Run::Exact(simulation) => simulation.set_suspension(suspension),

@@ -14,8 +14,11 @@ use crate::model::{
 /// Every settable value of one instance, as last accepted.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
-    /// `m1`, `m2`, `kw`, `ks`, `c`.
+    /// `m1`, `m2`, `kw`, `ks`, `c` and the damper's factors (the tire's contact is
+    /// `tire_contact`'s: see [`Self::model_suspension`]).
     pub suspension: SuspensionParameters,
+    /// `tire.contact`: 1 unilateral (the road only pushes), 2 the paper's linear tire.
+    pub tire_contact: i32,
     /// `roadSource`: 1 external `zg`, 2 generated, 3 external `road.velocity`.
     pub road_source: i32,
     /// `body.source`: 1 own sprung mass, 2 external body.
@@ -51,6 +54,7 @@ impl Default for Settings {
     fn default() -> Self {
         let settings = Settings {
             suspension: SuspensionParameters::PAPER,
+            tire_contact: 0,
             road_source: 0,
             body_source: 0,
             road_class: 0,
@@ -83,6 +87,13 @@ impl ModelSettings for Settings {
     /// Every value in its own domain (what a single `fmi2Set*` may refuse).
     fn validate_values(&self) -> Result<(), ParameterError> {
         self.suspension.validate()?;
+        if !(1..=2).contains(&self.tire_contact) {
+            return Err(integer_refusal(
+                "tire.contact",
+                self.tire_contact,
+                "must be 1 (unilateral: the road pushes the tire, never pulls it) or 2 (the paper's linear tire)",
+            ));
+        }
         if !(1..=3).contains(&self.road_source) {
             return Err(integer_refusal(
                 "roadSource",
@@ -181,6 +192,15 @@ impl Settings {
             static_load_n: self.suspension.static_tire_load_n(),
             travel_limit_m: self.travel_limit_m,
             body_outputs: self.body_source != 2,
+            unilateral_tire: self.model_suspension().unilateral_tire,
+        }
+    }
+
+    /// The suspension parameters as the model takes them: with the tire's contact.
+    pub fn model_suspension(&self) -> SuspensionParameters {
+        SuspensionParameters {
+            unilateral_tire: self.tire_contact != 2,
+            ..self.suspension
         }
     }
 
@@ -201,7 +221,7 @@ impl Settings {
                 coupling,
             },
         };
-        Simulation::new(self.suspension, track, start_s, plan)
+        Simulation::new(self.model_suspension(), track, start_s, plan)
     }
 }
 
@@ -215,7 +235,7 @@ impl Settings {
         let generated =
             (self.road_source() == RoadSource::Generated).then(|| (self.road(), self.bump));
         crate::model::simulation::continuous::ContinuousQuarterCar::new(
-            self.suspension,
+            self.model_suspension(),
             generated,
             self.zg_m,
             self.road.offset_m,

@@ -5,7 +5,8 @@
 //!
 //! ```text
 //! m2 z2'' = -c (z2' - z1') - ks (z2 - z1) + u          (own body; else z2' is strut.topVelocity)
-//! m1 z1'' =  c (z2' - z1') + ks (z2 - z1) - kw (z1 - zg) - u
+//! m1 z1'' =  c (z2' - z1') + ks (z2 - z1) - kw (z1 - zg) - u   (on the road; in flight the
+//!                                                          tire's term is -tire.staticLoad)
 //! zn'     =  speed (-2π n1 zn + gain ξ_k)               (generated road, ξ_k held on cell k)
 //! x'      =  speed                                      (the wheel's place on the road)
 //! w'      =  A_wk w + B_wk z2''                          (ISO 2631-1 Wk filter)
@@ -17,15 +18,17 @@
 //! The discrete state changes only at events: the noise `ξ_k` when the wheel enters a new
 //! cell, the bump's term at its edges (an event indicator each, on the travelled distance, and
 //! a time event for each predicted from the speed), and the statistics sampled at
-//! `stats.interval` (time events). No continuous state jumps: `zn` is continuous across cells
-//! and the bump's term is 0 at both edges.
+//! `stats.interval` (time events); so do the corner's modes (the damper's stroke, the tire's
+//! contact), each at the zero of its event indicator. No continuous state jumps: `zn` is
+//! continuous across cells, the bump's term is 0 at both edges, and the modes' forces agree
+//! where they switch.
 
 use super::super::clock::{ClockLabels, SampledClock};
 use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::outputs::{self, View};
 use super::super::parameters::{
-    BumpParameters, DamperStroke, RoadParameters, SuspensionParameters,
+    BumpParameters, DamperStroke, Modes, RoadParameters, SuspensionParameters, TireContact,
 };
 use super::super::road::{NoiseStream, RoadProfile};
 use super::super::statistics::{Events, Sample, SamplingPlan, Statistics};
@@ -45,9 +48,10 @@ pub const ROAD_POSITION: usize = STATES + 2;
 pub const WK_FIRST: usize = STATES + 3;
 /// The number of continuous states.
 pub const CONTINUOUS_STATES: usize = WK_FIRST + WK_STATES;
-/// The number of event indicators: the next cell boundary, the next bump edge, and the
-/// deflection rate (the asymmetric damper's change of stroke).
-pub const EVENT_INDICATORS: usize = 3;
+/// The number of event indicators: the next cell boundary, the next bump edge, the
+/// deflection rate (the asymmetric damper's change of stroke), and the linear tire's force
+/// (the unilateral tire's lift-off and landing).
+pub const EVENT_INDICATORS: usize = 4;
 
 /// The states' nominal magnitudes, in their order: the size of each in a vehicle's run
 /// (millimetres for displacements, centimetres per second for velocities), for a solver's
@@ -286,6 +290,10 @@ impl Equations<'_> {
             &x[WK_FIRST..],
             out,
         );
+        // The modes' constant forces (the static load a tire in flight no longer carries).
+        for (rate, constant) in out[..STATES].iter_mut().zip(self.space.e.iter()) {
+            *rate += constant;
+        }
         out[ROAD_NOISE] = noise_rate;
         out[ROAD_DISPLACEMENT] = if self.source == RoadSource::RoadVelocity {
             inputs.road_velocity_m_per_s
@@ -309,6 +317,8 @@ pub struct ContinuousQuarterCar {
     x: [f64; CONTINUOUS_STATES],
     /// The time the solver set, with the statistics; the compensation stays 0.
     clock: SampledClock,
+    /// The time of the last event, s: the modes hold since (for the time in flight).
+    last_event_s: f64,
 }
 
 /// What the road's discrete state did at an event.
@@ -379,6 +389,7 @@ impl ContinuousQuarterCar {
             road,
             x,
             clock: SampledClock::new(sampling, start_s),
+            last_event_s: start_s,
         };
         if model.clock.sample_due_now() {
             // The external road's zg is its start value here, as in Co-Simulation.
@@ -397,10 +408,10 @@ impl ContinuousQuarterCar {
     }
 
     /// Takes new (validated) suspension parameters (tunable ones, in event mode).
-    /// The damper's stroke is the run's: it is kept.
+    /// The modes (the damper's stroke, the tire's contact) are the run's: they are kept.
     pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
         self.clock.statistics.plan.static_load_n = suspension.static_tire_load_n();
-        let suspension = suspension.in_stroke(self.suspension.stroke);
+        let suspension = suspension.in_modes(self.suspension.modes);
         self.space = suspension.state_space();
         self.suspension = suspension;
     }
@@ -525,6 +536,7 @@ impl ContinuousQuarterCar {
     /// on it are their directional derivatives.
     pub fn view_along(&self, dx: &[f64; CONTINUOUS_STATES], du: &ContinuousInputs) -> View<'_> {
         self.view_of(dx, du, self.road_along(dx, du))
+            .of_derivatives()
     }
 
     /// The view of states `x` under `inputs` and the road `zg_m` (values or a direction).
@@ -543,6 +555,10 @@ impl ContinuousQuarterCar {
             road_position_m: x[ROAD_POSITION],
             actuator_n: inputs.actuator_force_n,
             body_outputs: !self.external_body,
+            flight_load_n: self
+                .suspension
+                .in_flight()
+                .then(|| self.suspension.static_tire_load_n()),
         }
     }
 
@@ -559,13 +575,75 @@ impl ContinuousQuarterCar {
             ],
             None => [1.0, 1.0],
         };
+        let view = self.view(inputs);
         let stroke = if self.suspension.is_asymmetric() {
-            let x = self.view(inputs).x;
-            x[BODY_VELOCITY] - x[WHEEL_VELOCITY]
+            view.x[BODY_VELOCITY] - view.x[WHEEL_VELOCITY]
         } else {
             1.0
         };
-        *out = [cell, edge, stroke];
+        let contact = if self.suspension.unilateral_tire {
+            self.suspension.linear_tire_force_n(&view.x, view.road_m)
+        } else {
+            1.0
+        };
+        *out = [cell, edge, stroke, contact];
+    }
+
+    /// The linear tire's force `tire.staticLoad - kw (z1 - zg)`, N, and its rate, N/s, under
+    /// `inputs` (the external road's `zg` held: its rate is the importer's to announce by an
+    /// event).
+    fn contact_rates(&self, inputs: &ContinuousInputs) -> (f64, f64) {
+        let view = self.view(inputs);
+        let mut rates = [0.0; CONTINUOUS_STATES];
+        self.derivatives(inputs, &mut rates);
+        let road_rate = match (&self.road, self.source) {
+            (Some(road), _) => {
+                rates[ROAD_NOISE] + road.bump_m(self.x[ROAD_POSITION]).1 * rates[ROAD_POSITION]
+            }
+            (None, RoadSource::RoadVelocity) => rates[ROAD_DISPLACEMENT],
+            (None, _) => 0.0,
+        };
+        (
+            self.suspension.linear_tire_force_n(&view.x, view.road_m),
+            -self.suspension.tire_stiffness_n_per_m * (view.x[WHEEL_VELOCITY] - road_rate),
+        )
+    }
+
+    /// Puts the corner in the modes its state is about to move in (as the Co-Simulation step
+    /// does at each change it locates): the contact first, then the stroke, whose rate sees
+    /// the wheel's acceleration in the new contact. Counts a lift-off at the current time.
+    fn enter_modes_ahead(&mut self, inputs: &ContinuousInputs, events: &mut Events) {
+        if self.suspension.unilateral_tire {
+            let (force, rate) = self.contact_rates(inputs);
+            let leading = if force != 0.0 { force } else { rate };
+            let contact = match self.suspension.modes.contact {
+                _ if leading > 0.0 => TireContact::Road,
+                _ if leading < 0.0 => TireContact::Flight,
+                current => current,
+            };
+            if contact != self.suspension.modes.contact {
+                self.set_modes(self.suspension.in_contact(contact).modes);
+                if contact == TireContact::Flight {
+                    let now_s = self.clock.time_s();
+                    self.clock
+                        .statistics
+                        .record_flights(1, Some(now_s), 0.0, events);
+                }
+            }
+        }
+        if self.suspension.is_asymmetric() {
+            let (rate, acceleration) = self.deflection_rates(inputs);
+            let stroke = DamperStroke::ahead(rate, acceleration, self.suspension.modes.stroke);
+            self.set_modes(self.suspension.in_stroke(stroke).modes);
+        }
+    }
+
+    /// Takes `modes` and the linear system they make.
+    fn set_modes(&mut self, modes: Modes) {
+        if modes != self.suspension.modes {
+            self.suspension.modes = modes;
+            self.space = self.suspension.state_space();
+        }
     }
 
     /// An event at the current time and states: the road follows the wheel to its place,
@@ -577,15 +655,17 @@ impl ContinuousQuarterCar {
             .road
             .as_mut()
             .map_or(RoadEvents::default(), |road| road.follow(position));
-        if self.suspension.is_asymmetric() {
-            let (rate, acceleration) = self.deflection_rates(inputs);
-            let stroke = DamperStroke::ahead(rate, acceleration, self.suspension.stroke);
-            if stroke != self.suspension.stroke {
-                self.suspension.stroke = stroke;
-                self.space = self.suspension.state_space();
-            }
-        }
         let mut events = Events::default();
+        // The time in flight since the last event (the contact holds between events).
+        let now_s = self.clock.time_s();
+        if self.suspension.in_flight() {
+            let flown_s = (now_s - self.last_event_s).max(0.0);
+            self.clock
+                .statistics
+                .record_flights(0, None, flown_s, &mut events);
+        }
+        self.last_event_s = now_s;
+        self.enter_modes_ahead(inputs, &mut events);
         while self.clock.sample_due_now() {
             self.take_sample(inputs, &mut events);
         }
@@ -630,7 +710,10 @@ impl ContinuousQuarterCar {
     /// the road's discrete state (the cell and the bump phase; the noise follows from them).
     pub fn encode(&self, w: &mut Writer) {
         self.clock.encode(w);
-        w.u8(self.suspension.stroke.code());
+        w.f64(self.last_event_s);
+        for code in self.suspension.modes.codes() {
+            w.u8(code);
+        }
         w.f64s(&self.x);
         if let Some(road) = &self.road {
             w.i64(road.cell);
@@ -642,7 +725,14 @@ impl ContinuousQuarterCar {
     /// changes only if every field reads back).
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
         let clock = SampledClock::decode(self.clock.statistics.plan, r, &CLOCK_LABELS)?;
-        let stroke = DamperStroke::from_code(r.u8("the damper stroke")?)?;
+        let last_event_s = r.finite("the last event's time")?;
+        let modes = Modes::from_codes(r.u8("the damper stroke")?, r.u8("the tire contact")?)?;
+        if modes.contact == TireContact::Flight && !self.suspension.unilateral_tire {
+            return Err(
+                "the state has the tire in flight, but this instance's tire is linear (tire.contact = 2) (corrupt)"
+                    .into(),
+            );
+        }
         let mut x = [0.0; CONTINUOUS_STATES];
         r.finite_into(&mut x, "a continuous state")?;
         let mut road = self.road.clone();
@@ -670,7 +760,8 @@ impl ContinuousQuarterCar {
             road.bump_phase = bump_phase;
         }
         self.clock = clock;
-        self.suspension.stroke = stroke;
+        self.last_event_s = last_event_s;
+        self.suspension.modes = modes;
         self.space = self.suspension.state_space();
         self.x = x;
         self.road = road;

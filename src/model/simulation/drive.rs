@@ -48,6 +48,10 @@ pub(super) trait RoadDrive {
     /// The road displacement `zg` of an augmented state (or of its time derivative).
     fn road_of(&self, y: &[f64]) -> f64;
 
+    /// The road's rate `zg'`, m/s, of an augmented state at `speed_m_per_s` (in the interval
+    /// ahead).
+    fn road_rate_of(&self, y: &[f64], speed_m_per_s: f64) -> f64;
+
     /// Where the actuator and the top mount sit in the state (`None`: a layout without them).
     fn ports(&self) -> Option<Ports>;
 
@@ -113,7 +117,7 @@ pub(super) trait RoadDrive {
         inputs: &Inputs,
     ) -> (View<'a>, View<'a>);
 
-    /// What a step changes (the state, the wheel's place, the damper's stroke), as a value.
+    /// What a step changes (the state, the wheel's place, the corner's modes), as a value.
     type Mark: Copy;
 
     /// The drive's [`Self::Mark`] now.

@@ -3,19 +3,20 @@
 //! when its derivatives are given.
 //!
 //! Two layouts of one drive: the plain quarter car `[X, zg, zg', zg'', w]`, and the ported one
-//! `[X, zg, zg', zg'', zg''', u, u', u'', a_top, j_top, w]` with the actuator force `u`, the
-//! top mount's acceleration and jerk (external body) and the road's third derivative
-//! (`road.velocity` ramped). A run starts plain unless its coupling needs the ports, and
+//! `[X, zg, zg', zg'', zg''', u, u', u'', a_top, j_top, 1, w]` with the actuator force `u`, the
+//! top mount's acceleration and jerk (external body), the road's third derivative
+//! (`road.velocity` ramped) and the unit state of the modes' constant forces (a tire in
+//! flight). A run starts plain unless its coupling needs the ports, and
 //! becomes ported the first time an actuator force is given: the common step stays small.
 
 use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::exact::{TransitionCache, TransitionTable};
 use super::super::outputs::View;
-use super::super::parameters::{DamperStroke, SuspensionParameters};
+use super::super::parameters::{Modes, SuspensionParameters};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::drive::RoadDrive;
-use super::layout::{set_ports, view_in, with_ports};
+use super::layout::{check_unit, set_ports, view_in, with_ports};
 use super::tables::{keyed, Keyed, TableStart};
 use super::values::{Coupling, Inputs, RoadSource};
 use nalgebra::{Const, DimMin, SMatrix, SVector};
@@ -28,11 +29,12 @@ const ROAD_ACCELERATION: usize = 6;
 const ROAD_JERK: usize = 7;
 const ACTUATOR: usize = 8;
 const TOP_ACCELERATION: usize = 11;
+const UNIT: usize = 13;
 
 /// The plain layout: `[X, zg, zg', zg'', w]`.
 pub(super) type PlainExternal = ExternalDrive<{ 7 + WK_STATES }, 7>;
 /// The ported layout, with the actuator's and the top mount's chains.
-pub(super) type PortedExternal = ExternalDrive<{ 13 + WK_STATES }, 13>;
+pub(super) type PortedExternal = ExternalDrive<{ 14 + WK_STATES }, 14>;
 
 /// The quarter car on the external road, in a layout of `N` states whose Wk filter states
 /// begin at `WK`.
@@ -45,7 +47,7 @@ pub(super) struct ExternalDrive<const N: usize, const WK: usize> {
     /// `e^{M σ}` within a step, for samples inside steps, for the last step length keyed.
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     /// The state [`RoadDrive::remember`] kept.
-    before: (SVector<f64, N>, DamperStroke),
+    before: (SVector<f64, N>, Modes),
 }
 
 impl PlainExternal {
@@ -54,11 +56,21 @@ impl PlainExternal {
         Self::at_rest(suspension, zg0_m, Coupling::default())
     }
 
-    /// The same state in the ported layout (the ports' chains 0).
+    /// The same state in the ported layout (the ports' chains 0), with what
+    /// [`RoadDrive::remember`] kept.
     pub(super) fn ported(&self) -> PortedExternal {
         let mut ported = PortedExternal::at_rest(self.suspension, 0.0, self.coupling);
-        ported.y.as_mut_slice()[..ROAD_JERK].copy_from_slice(&self.y.as_slice()[..ROAD_JERK]);
-        ported.y.as_mut_slice()[13..].copy_from_slice(&self.y.as_slice()[7..]);
+        ported.y = Self::ported_state(&self.y);
+        ported.before = (Self::ported_state(&self.before.0), self.before.1);
+        ported
+    }
+
+    /// A plain layout's state in the ported layout: the ports' chains 0, the unit state 1.
+    fn ported_state(y: &SVector<f64, { 7 + WK_STATES }>) -> SVector<f64, { 14 + WK_STATES }> {
+        let mut ported = SVector::<f64, { 14 + WK_STATES }>::zeros();
+        ported.as_mut_slice()[..ROAD_JERK].copy_from_slice(&y.as_slice()[..ROAD_JERK]);
+        ported.as_mut_slice()[14..].copy_from_slice(&y.as_slice()[7..]);
+        ported[UNIT] = 1.0;
         ported
     }
 }
@@ -82,13 +94,16 @@ where
         y[BODY_DISPLACEMENT] = zg0_m;
         y[WHEEL_DISPLACEMENT] = zg0_m;
         y[ROAD] = zg0_m;
+        if Self::PORTED {
+            y[UNIT] = 1.0;
+        }
         Self {
             suspension,
             coupling,
             y,
             cache: TransitionCache::default(),
             sample_table: None,
-            before: (SVector::zeros(), suspension.stroke),
+            before: (y, suspension.modes),
         }
     }
 
@@ -106,6 +121,7 @@ where
         Self::PORTED.then_some(Ports {
             actuator: ACTUATOR,
             top_acceleration: TOP_ACCELERATION,
+            unit: UNIT,
             external_body: coupling.external_body,
         })
     }
@@ -195,6 +211,10 @@ where
         y[ROAD]
     }
 
+    fn road_rate_of(&self, y: &[f64], _speed_m_per_s: f64) -> f64 {
+        y[ROAD_RATE]
+    }
+
     fn ports(&self) -> Option<Ports> {
         Self::port_layout(self.coupling)
     }
@@ -227,10 +247,9 @@ where
     ) -> Option<TableStart<N, WK>> {
         // The external road's dynamics do not depend on the speed: one table for every speed.
         let _ = speed_m_per_s;
-        let key = (step_s.to_bits(), 0);
         let (suspension, coupling) = (&self.suspension, self.coupling);
-        let table = Arc::clone(keyed(&mut self.sample_table, key, || {
-            TransitionTable::new(&Self::generator(suspension, wk, coupling), step_s)
+        let table = Arc::clone(keyed(&mut self.sample_table, step_s, 0, |span_s| {
+            TransitionTable::new(&Self::generator(suspension, wk, coupling), span_s)
         }));
         Some(TableStart {
             start: self.y,
@@ -269,19 +288,22 @@ where
         let m = Self::generator(&self.suspension, wk, self.coupling);
         let first = m * y;
         let second = m * first;
-        (self.view_of(wk, &first), self.view_of(wk, &second))
+        (
+            self.view_of(wk, &first).of_derivatives(),
+            self.view_of(wk, &second).of_derivatives(),
+        )
     }
 
-    type Mark = (SVector<f64, N>, DamperStroke);
+    type Mark = (SVector<f64, N>, Modes);
 
     fn mark(&self) -> Self::Mark {
-        (self.y, self.suspension.stroke)
+        (self.y, self.suspension.modes)
     }
 
     fn return_to(&mut self, mark: &Self::Mark) {
-        let (y, stroke) = *mark;
+        let (y, modes) = *mark;
         self.y = y;
-        self.set_suspension(self.suspension.in_stroke(stroke));
+        self.set_suspension(self.suspension.in_modes(modes));
     }
 
     fn remember(&mut self) {
@@ -298,6 +320,10 @@ where
     }
 
     fn decode(&mut self, r: &mut Reader, _position_m: f64) -> Result<(), String> {
-        r.finite_into(self.y.as_mut_slice(), "a state")
+        r.finite_into(self.y.as_mut_slice(), "a state")?;
+        if Self::PORTED {
+            check_unit(self.y[UNIT])?;
+        }
+        Ok(())
     }
 }

@@ -7,16 +7,15 @@ use super::super::codec::{Reader, Writer};
 use super::super::comfort::WkFilter;
 use super::super::exact::{JumpResponse, TransitionCache, TransitionTable};
 use super::super::outputs::View;
-use super::super::parameters::{
-    BumpParameters, DamperStroke, RoadParameters, SuspensionParameters,
-};
+use super::super::parameters::{BumpParameters, Modes, RoadParameters, SuspensionParameters};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::cursor::{CursorMark, RoadCursor, StepShape};
 use super::drive::RoadDrive;
 use super::layout::{
-    generated_road, set_ports, view_in, with_ports, BUMP_COS, BUMP_HALF_HEIGHT, BUMP_SIN,
-    GENERATED_ACTUATOR, GENERATED_TOP_ACCELERATION, NOISE_INPUT, PLAIN_GENERATED_STATES,
-    PLAIN_GENERATED_WK, PORTED_GENERATED_STATES, PORTED_GENERATED_WK, ROAD_NOISE,
+    check_unit, generated_road, set_ports, view_in, with_ports, BUMP_COS, BUMP_HALF_HEIGHT,
+    BUMP_SIN, GENERATED_ACTUATOR, GENERATED_TOP_ACCELERATION, GENERATED_UNIT, NOISE_INPUT,
+    PLAIN_GENERATED_STATES, PLAIN_GENERATED_WK, PORTED_GENERATED_STATES, PORTED_GENERATED_WK,
+    ROAD_NOISE,
 };
 use super::live_speed::{LivePlan, LiveSpeed, LiveStep, PlantOf};
 use super::tables::{keyed, Keyed, TableStart};
@@ -29,7 +28,7 @@ use std::sync::Arc;
 /// its body is external, and becomes ported the first time an actuator force is given, so the
 /// common step stays small.
 pub(super) type PlainGenerated = GeneratedDrive<PLAIN_GENERATED_STATES, PLAIN_GENERATED_WK>;
-/// The ported layout `[X, zn, bc, bs, ξ, hb, u, u', u'', a_top, j_top, w]`.
+/// The ported layout `[X, zn, bc, bs, ξ, hb, u, u', u'', a_top, j_top, 1, w]`.
 pub(super) type PortedGenerated = GeneratedDrive<PORTED_GENERATED_STATES, PORTED_GENERATED_WK>;
 
 /// The quarter car on the generated road, in a layout of `N` states whose Wk filter states
@@ -51,7 +50,7 @@ pub(super) struct GeneratedDrive<const N: usize, const WK: usize> {
     live: LiveSpeed<N>,
     /// What [`RoadDrive::remember`] kept: the state, the wheel's place, the last speed, the
     /// stroke.
-    before: (SVector<f64, N>, CursorMark, u64, DamperStroke),
+    before: (SVector<f64, N>, CursorMark, u64, Modes),
 }
 
 /// How a step with samples inside it will be read.
@@ -82,17 +81,31 @@ impl PlainGenerated {
         Self::at_rest(suspension, road, bump, None)
     }
 
-    /// The same state in the ported layout (the ports' chains 0, no tables yet).
+    /// The same state in the ported layout (the ports' chains 0, no tables yet), with what
+    /// [`RoadDrive::remember`] kept.
     pub(super) fn ported(&self) -> PortedGenerated {
-        let y = self.y.as_slice();
         let mut ported = PortedGenerated::assemble(
             self.suspension,
             self.cursor.clone(),
             PortedGenerated::layout(false),
         );
         ported.live = self.live.for_layout();
-        ported.y.as_mut_slice()[..GENERATED_ACTUATOR].copy_from_slice(&y[..GENERATED_ACTUATOR]);
-        ported.y.as_mut_slice()[PORTED_GENERATED_WK..].copy_from_slice(&y[PLAIN_GENERATED_WK..]);
+        ported.y = Self::ported_state(&self.y);
+        let (y, cursor, speed_bits, modes) = self.before;
+        ported.before = (Self::ported_state(&y), cursor, speed_bits, modes);
+        ported
+    }
+
+    /// A plain layout's state in the ported layout: the ports' chains 0, the unit state 1.
+    fn ported_state(
+        y: &SVector<f64, PLAIN_GENERATED_STATES>,
+    ) -> SVector<f64, PORTED_GENERATED_STATES> {
+        let mut ported = SVector::<f64, PORTED_GENERATED_STATES>::zeros();
+        ported.as_mut_slice()[..GENERATED_ACTUATOR]
+            .copy_from_slice(&y.as_slice()[..GENERATED_ACTUATOR]);
+        ported.as_mut_slice()[PORTED_GENERATED_WK..]
+            .copy_from_slice(&y.as_slice()[PLAIN_GENERATED_WK..]);
+        ported[GENERATED_UNIT] = 1.0;
         ported
     }
 }
@@ -113,6 +126,7 @@ impl PortedGenerated {
         Some(Ports {
             actuator: GENERATED_ACTUATOR,
             top_acceleration: GENERATED_TOP_ACCELERATION,
+            unit: GENERATED_UNIT,
             external_body,
         })
     }
@@ -145,13 +159,17 @@ where
         cursor: RoadCursor,
         ports: Option<Ports>,
     ) -> Self {
-        let before = (SVector::zeros(), cursor.mark(), 0, suspension.stroke);
+        let mut y = SVector::zeros();
+        if let Some(ports) = &ports {
+            y[ports.unit] = 1.0;
+        }
+        let before = (y, cursor.mark(), 0, suspension.modes);
         Self {
             suspension,
             cursor,
             ports,
             before,
-            y: SVector::zeros(),
+            y,
             cache: TransitionCache::default(),
             noise_response: None,
             jumps: Vec::with_capacity(8),
@@ -240,14 +258,18 @@ where
     /// The table that carries the current state to the samples inside a step of `step_s` at
     /// `speed`.
     fn table_start(&mut self, wk: &WkFilter, step_s: f64, speed: f64) -> TableStart<N, WK> {
-        let key = (step_s.to_bits(), speed.to_bits());
         let (cursor, ports, suspension) = (&self.cursor, &self.ports, &self.suspension);
-        let table = Arc::clone(keyed(&mut self.sample_table, key, || {
-            TransitionTable::new(
-                &Self::generator(cursor, ports, suspension, wk, speed),
-                step_s,
-            )
-        }));
+        let table = Arc::clone(keyed(
+            &mut self.sample_table,
+            step_s,
+            speed.to_bits(),
+            |span_s| {
+                TransitionTable::new(
+                    &Self::generator(cursor, ports, suspension, wk, speed),
+                    span_s,
+                )
+            },
+        ));
         TableStart {
             start: self.y,
             table,
@@ -314,10 +336,11 @@ where
         let (cursor, ports, suspension) = (&self.cursor, &self.ports, &self.suspension);
         let response = keyed(
             &mut self.noise_response,
-            (step_s.to_bits(), speed.to_bits()),
-            || {
+            step_s,
+            speed.to_bits(),
+            |span_s| {
                 let generator = Self::generator(cursor, ports, suspension, wk, speed);
-                JumpResponse::new(&generator, NOISE_INPUT, step_s)
+                JumpResponse::new(&generator, NOISE_INPUT, span_s)
             },
         );
         let (y, jumps) = (&mut self.y, &mut self.jumps);
@@ -393,6 +416,18 @@ where
 
     fn ports(&self) -> Option<Ports> {
         self.ports
+    }
+
+    fn road_rate_of(&self, y: &[f64], speed_m_per_s: f64) -> f64 {
+        // zg = zn + hb - bc: the noise filter's rate, and the bump's phase turning.
+        let (profile, bump) = (&self.cursor.profile, &self.cursor.bump);
+        let noise_rate = -profile.decay_per_m * y[ROAD_NOISE] + profile.noise_gain * y[NOISE_INPUT];
+        let bump_rate = if bump.is_active() {
+            TAU / bump.length_m * y[BUMP_SIN]
+        } else {
+            0.0
+        };
+        speed_m_per_s * (noise_rate + bump_rate)
     }
 
     fn road_noise(&self) -> Option<(f64, f64)> {
@@ -511,10 +546,13 @@ where
         }
         let first = m * y;
         let second = m * first;
-        (self.view_of(wk, &first), self.view_of(wk, &second))
+        (
+            self.view_of(wk, &first).of_derivatives(),
+            self.view_of(wk, &second).of_derivatives(),
+        )
     }
 
-    type Mark = (SVector<f64, N>, CursorMark, u64, DamperStroke);
+    type Mark = (SVector<f64, N>, CursorMark, u64, Modes);
 
     fn mark(&self) -> Self::Mark {
         let speed_bits = self.live.last_speed_bits();
@@ -522,16 +560,16 @@ where
             self.y,
             self.cursor.mark(),
             speed_bits,
-            self.suspension.stroke,
+            self.suspension.modes,
         )
     }
 
     fn return_to(&mut self, mark: &Self::Mark) {
-        let (y, cursor, speed_bits, stroke) = mark;
+        let (y, cursor, speed_bits, modes) = mark;
         self.y = *y;
         self.cursor.return_to(cursor);
         self.live.set_last_speed_bits(*speed_bits);
-        self.set_suspension(self.suspension.in_stroke(*stroke));
+        self.set_suspension(self.suspension.in_modes(*modes));
     }
 
     fn remember(&mut self) {
@@ -551,6 +589,9 @@ where
 
     fn decode(&mut self, r: &mut Reader, position_m: f64) -> Result<(), String> {
         r.finite_into(self.y.as_mut_slice(), "a state")?;
+        if let Some(ports) = &self.ports {
+            check_unit(self.y[ports.unit])?;
+        }
         self.cursor.decode(r, position_m)?;
         self.live
             .set_last_speed_bits(r.i64("the speed of the last step")? as u64);

@@ -25,13 +25,15 @@ pub(super) const NOISE_INPUT: usize = STATES + 3;
 pub(super) const BUMP_HALF_HEIGHT: usize = STATES + 4;
 /// The plain generated layout `[X, zn, bc, bs, ξ, hb, w]`: where its Wk filter begins.
 pub(super) const PLAIN_GENERATED_WK: usize = STATES + GENERATED_ROAD_STATES;
-/// The ported generated layout `[X, zn, bc, bs, ξ, hb, u, u', u'', a_top, j_top, w]`: the
-/// actuator force's chain `u` first.
+/// The ported generated layout `[X, zn, bc, bs, ξ, hb, u, u', u'', a_top, j_top, 1, w]`: the
+/// actuator force's chain `u` first, the unit state (see [`Ports::unit`]) last.
 pub(super) const GENERATED_ACTUATOR: usize = PLAIN_GENERATED_WK;
 /// The top mount's acceleration and jerk (external body), after the actuator's chain.
 pub(super) const GENERATED_TOP_ACCELERATION: usize = GENERATED_ACTUATOR + 3;
+/// The state held at 1 (the modes' constant forces), after the top mount's chain.
+pub(super) const GENERATED_UNIT: usize = GENERATED_TOP_ACCELERATION + 2;
 /// Where the ported generated layout's Wk filter begins.
-pub(super) const PORTED_GENERATED_WK: usize = GENERATED_TOP_ACCELERATION + 2;
+pub(super) const PORTED_GENERATED_WK: usize = GENERATED_UNIT + 1;
 /// The plain generated layout's size.
 pub(super) const PLAIN_GENERATED_STATES: usize = PLAIN_GENERATED_WK + WK_STATES;
 /// The ported generated layout's size.
@@ -63,6 +65,9 @@ pub(super) fn view_in<'a>(
         road_position_m,
         actuator_n: 0.0,
         body_outputs: true,
+        flight_load_n: suspension
+            .in_flight()
+            .then(|| suspension.static_tire_load_n()),
     }
 }
 
@@ -90,4 +95,16 @@ pub(super) fn with_ports<'a>(mut view: View<'a>, y: &[f64], ports: Option<&Ports
         view.body_outputs = !ports.external_body;
     }
     view
+}
+
+/// A saved state's unit state (see [`Ports::unit`]) must read back as 1: any other value would
+/// scale the modes' constant forces.
+pub(super) fn check_unit(value: f64) -> Result<(), String> {
+    if value == 1.0 {
+        Ok(())
+    } else {
+        Err(format!(
+            "the state's unit state is {value}, not 1 (corrupt)"
+        ))
+    }
 }

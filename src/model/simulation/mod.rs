@@ -14,7 +14,7 @@ mod layout;
 mod live_speed;
 mod observe;
 mod plant;
-mod strokes;
+mod switches;
 mod tables;
 mod values;
 
@@ -23,7 +23,7 @@ use super::codec::{Reader, Writer};
 use super::comfort::WkFilter;
 use super::outputs::View;
 use super::parameters::{
-    BumpParameters, DamperStroke, RoadParameters, Shown, SuspensionParameters,
+    BumpParameters, Modes, RoadParameters, Shown, SuspensionParameters, TireContact,
 };
 use super::statistics::{Events, SamplingPlan, Statistics};
 use super::suspension::BODY_VELOCITY;
@@ -34,7 +34,7 @@ use external::{PlainExternal, PortedExternal};
 use generated::{PlainGenerated, PortedGenerated};
 use layout::{view_in, with_ports};
 use observe::{observe, rebind, sample_of, take_samples_within};
-use strokes::StrokeAdvance;
+use switches::SwitchAdvance;
 pub use values::{Coupling, Inputs, Outputs, Ramp, RoadSource};
 
 /// The most (noise jump, sample) pairs one piece of a step superposes; see
@@ -200,10 +200,10 @@ impl Simulation {
     }
 
     /// Changes the (validated) suspension parameters between steps; the state is kept.
-    /// The damper's stroke is the run's: it is kept.
+    /// The modes (the damper's stroke, the tire's contact) are the run's: they are kept.
     pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
         self.clock.statistics.plan.static_load_n = suspension.static_tire_load_n();
-        let suspension = suspension.in_stroke(self.suspension().stroke);
+        let suspension = suspension.in_modes(self.suspension().modes);
         with_drive!(&mut self.drive, d => d.set_suspension(suspension));
     }
 
@@ -315,16 +315,16 @@ impl Simulation {
         if step.end_s - sample_s <= step.tolerance_s {
             // No sample inside the step. One due within rounding of its end is taken at the
             // end: the whole step is integrated, no sliver of time is skipped or added.
-            self.advance(step_s, speed_m_per_s);
+            self.advance(step.start_s, step_s, speed_m_per_s, &mut events);
             if sample_s <= step.end_s + step.tolerance_s {
                 self.clock.set_time(step.end_s);
                 self.take_sample(&mut events);
             }
-        } else if self.suspension().is_asymmetric()
+        } else if self.suspension().switches()
             || !self.step_sampling_within(step_s, speed_m_per_s, &step, &mut events)
         {
-            // (Samples read inside one propagation need one linear system over the step: an
-            // asymmetric damper's may change, so its steps go piece by piece.)
+            // (Samples read inside one propagation need one linear system over the step: a
+            // corner with switches may change its, so its steps go piece by piece.)
             self.step_in_pieces(step_s, speed_m_per_s, &step, &mut events);
         }
         self.clock.finish(&step);
@@ -385,7 +385,12 @@ impl Simulation {
         loop {
             let sample_s = self.clock.next_sample_s();
             if sample_s > step.end_s + step.tolerance_s {
-                self.advance(step_s - elapsed_s, speed_m_per_s);
+                self.advance(
+                    step.start_s + elapsed_s,
+                    step_s - elapsed_s,
+                    speed_m_per_s,
+                    events,
+                );
                 break;
             }
             let at_end = step.end_s - sample_s <= step.tolerance_s;
@@ -394,7 +399,7 @@ impl Simulation {
             } else {
                 (sample_s - step.start_s) - elapsed_s
             };
-            self.advance(piece_s, speed_m_per_s);
+            self.advance(step.start_s + elapsed_s, piece_s, speed_m_per_s, events);
             elapsed_s += piece_s;
             self.clock
                 .set_time(if at_end { step.end_s } else { sample_s });
@@ -405,19 +410,38 @@ impl Simulation {
         }
     }
 
-    fn advance(&mut self, duration_s: f64, speed_m_per_s: f64) {
+    /// Advances the drive by `duration_s` from `start_s` (the run's time, s), its modes
+    /// switching on the way; the tire's flights go to the statistics.
+    fn advance(&mut self, start_s: f64, duration_s: f64, speed_m_per_s: f64, events: &mut Events) {
         if duration_s <= 0.0 {
             return;
         }
-        let wk = &self.wk;
-        // One dispatch: the common step pays one comparison for the damper.
-        with_drive!(&mut self.drive, d => {
-            if d.suspension().is_asymmetric() {
-                d.advance_with_strokes(wk, duration_s, speed_m_per_s);
-            } else {
-                d.advance(wk, duration_s, speed_m_per_s);
+        let mut left_s = duration_s;
+        while left_s > 0.0 {
+            let wk = &self.wk;
+            // One dispatch: the linear corner's step pays one comparison for its modes.
+            let switched = with_drive!(&mut self.drive, d => {
+                if d.suspension().switches() {
+                    d.advance_with_switches(wk, left_s, speed_m_per_s)
+                } else {
+                    d.advance(wk, left_s, speed_m_per_s);
+                    return;
+                }
+            });
+            let at_s = start_s + (duration_s - left_s);
+            self.clock.statistics.record_flights(
+                switched.lift_offs,
+                switched.first_lift_off_s.map(|t| at_s + t),
+                switched.flight_s,
+                events,
+            );
+            if switched.left_s > 0.0 {
+                // The tire left the road: its flight's constant force needs the ported
+                // layout's unit state.
+                self.drive = self.drive.ported();
             }
-        });
+            left_s = switched.left_s;
+        }
     }
 
     fn take_sample(&mut self, events: &mut Events) {
@@ -551,7 +575,9 @@ impl Simulation {
         self.clock.encode(w);
         w.u8(self.road_source().code());
         w.u8(u8::from(self.drive.is_ported()));
-        w.u8(self.suspension().stroke.code());
+        for code in self.suspension().modes.codes() {
+            w.u8(code);
+        }
         with_drive!(&self.drive, d => d.encode(w));
     }
 
@@ -579,8 +605,16 @@ impl Simulation {
                 )
             }
         };
-        let stroke = DamperStroke::from_code(r.u8("the damper stroke")?)?;
-        let suspension = self.suspension().in_stroke(stroke);
+        let modes = Modes::from_codes(r.u8("the damper stroke")?, r.u8("the tire contact")?)?;
+        if modes.contact == TireContact::Flight
+            && !(self.suspension().unilateral_tire && drive.is_ported())
+        {
+            return Err(
+                "the state has the tire in flight, but this instance's tire is linear (tire.contact = 2) or the state has no ports (corrupt)"
+                    .into(),
+            );
+        }
+        let suspension = self.suspension().in_modes(modes);
         with_drive!(&mut drive, d => d.set_suspension(suspension));
         let position_m = self.offset_m + distance;
         with_drive!(&mut drive, d => d.decode(r, position_m))?;

@@ -24,6 +24,7 @@ pub(super) fn rebind<'a>(
         road_position_m: view.road_position_m,
         actuator_n: view.actuator_n,
         body_outputs: view.body_outputs,
+        flight_load_n: view.flight_load_n,
     }
 }
 

@@ -36,8 +36,8 @@ const SEPARATION: f64 = 1e-4;
 
 /// The plain layout's plant, `[X, w]` (and its augmented form).
 pub(super) type PlainPlant = Plant<12, 13, 4>;
-/// The ported layout's plant, `[X, u, u', u'', a_top, j_top, w]`.
-pub(super) type PortedPlant = Plant<17, 18, 9>;
+/// The ported layout's plant, `[X, u, u', u'', a_top, j_top, 1, w]`.
+pub(super) type PortedPlant = Plant<18, 19, 10>;
 
 /// The plant of a generated-road drive, for the drive (its size is the drive's layout's).
 pub(crate) trait LivePlant: std::fmt::Debug + Send + Sync {

@@ -1,7 +1,7 @@
 //! Tables derived from the bits of (step length, speed), one kept per slot for the last key
 //! asked for: the drives' sample tables and jump responses.
 
-use super::super::exact::{near_step, TransitionTable};
+use super::super::exact::{covering_span, TransitionTable};
 use super::super::suspension::STATES;
 use nalgebra::{Const, DimMin, SVector};
 use std::sync::Arc;
@@ -10,25 +10,25 @@ use std::sync::Arc;
 /// shared, not copied, by saved states (it follows from the parameters).
 pub(super) type Keyed<T> = Option<((u64, u64), Arc<T>)>;
 
-/// The table of `slot` for `key`, built by `build` (out of line) if the slot holds another.
+/// The table of `slot` for steps of `step_s` at the speed of `speed_bits`, built by `build`
+/// (out of line) over the span it is given if the slot holds another: the step's
+/// [`covering_span`], which its neighbours in the last bits share (masters that keep their
+/// time in integer nanoseconds pass such steps).
 #[inline]
-pub(super) fn keyed<T>(slot: &mut Keyed<T>, key: (u64, u64), build: impl FnOnce() -> T) -> &Arc<T> {
-    if slot
-        .as_ref()
-        .is_some_and(|(held, _)| !same_step(*held, key))
-    {
+pub(super) fn keyed<T>(
+    slot: &mut Keyed<T>,
+    step_s: f64,
+    speed_bits: u64,
+    build: impl FnOnce(f64) -> T,
+) -> &Arc<T> {
+    let span_s = covering_span(step_s);
+    let key = (span_s.to_bits(), speed_bits);
+    if slot.as_ref().is_some_and(|(held, _)| *held != key) {
         *slot = None;
     }
     &slot
-        .get_or_insert_with(|| (key, Arc::new(out_of_line(build))))
+        .get_or_insert_with(|| (key, Arc::new(out_of_line(|| build(span_s)))))
         .1
-}
-
-/// Whether a table built for `held` serves `key`: the same speed and a step length near it
-/// ([`near_step`]). The tables hold `e^{M σ}` exactly at any `σ` up to their span and a hair
-/// beyond (the last knot's Taylor series), so such a step needs no new table.
-fn same_step(held: (u64, u64), key: (u64, u64)) -> bool {
-    held == key || (held.1 == key.1 && near_step(f64::from_bits(held.0), f64::from_bits(key.0)))
 }
 
 /// Runs `build` in a frame of its own, so that its workspace (matrix exponentials) does not

@@ -129,6 +129,7 @@ impl BodySimulation {
             static_load_n: f64::INFINITY,
             travel_limit_m: f64::INFINITY,
             body_outputs: true,
+            unilateral_tire: false,
         }
     }
 

@@ -1,0 +1,447 @@
+//! The corner's switches in an exact step: the asymmetric damper's stroke and the unilateral
+//! tire's contact. Each combination of modes is a linear system of its own, so a drive advances
+//! exactly within one; where a switching function changes sign inside an advance, the time of
+//! the change is located on the exact trajectory (each trial re-advances the drive from the
+//! start, `e^{M τ}` in closed form) to a few units in the last place of the advance, the drive
+//! continues from it in the other mode, and so on. Both switches are continuous in the state:
+//! the damper force `c v` is 0 at a change of stroke in both strokes, the tire's force is 0
+//! at lift-off and landing. No state jumps.
+
+use super::super::comfort::WkFilter;
+use super::super::parameters::{SuspensionParameters, TireContact};
+use super::super::suspension::{BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY};
+use super::drive::RoadDrive;
+
+/// The most mode changes one advance locates per second of it (a vehicle's deflection rate
+/// changes sign tens of times a second), beyond [`MOST_CHANGES`]: a guard against a search
+/// without end where a switching function grazes 0. Past it the rest of the advance keeps
+/// its modes.
+const MOST_CHANGES_PER_S: f64 = 1e5;
+
+/// The mode changes any advance may locate, however short.
+const MOST_CHANGES: f64 = 1e4;
+
+/// The finest time a change is located to, s: below it the rounding of each trial's matrix
+/// exponential (about 1e-15 m/s of deflection rate, at rates of change near 1 m/s²) decides
+/// the side, not the trajectory.
+const TIME_RESOLUTION_S: f64 = 1e-14;
+
+/// The most trials that locate one change (Newton's steps need a handful; bisection alone
+/// would reach the tolerance within about 60).
+const MOST_TRIALS: usize = 100;
+
+/// A switch between two of the corner's modes, with its switching function.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Switch {
+    /// The damper's stroke: the deflection rate `z2' - z1'`, m/s.
+    Stroke,
+    /// The tire's contact: the linear tire's force `tire.staticLoad - kw (z1 - zg)`, N.
+    Contact,
+}
+
+/// Every switch, in the order a mode change is entered (the contact first: it changes the
+/// wheel's acceleration, which the stroke's rate sees).
+const SWITCHES: [Switch; 2] = [Switch::Contact, Switch::Stroke];
+
+/// A switching function at one instant, signed by its mode: >= 0 while the mode holds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Level {
+    /// The function times the mode's sign.
+    value: f64,
+    /// Its time derivative, per second.
+    rate: f64,
+    /// The rounding of the value, in its unit: below it no trial can tell the sides apart.
+    rounding: f64,
+}
+
+impl Switch {
+    /// Whether the switch can change its mode in this corner.
+    fn active(self, suspension: &SuspensionParameters) -> bool {
+        match self {
+            Switch::Stroke => suspension.is_asymmetric(),
+            Switch::Contact => suspension.unilateral_tire,
+        }
+    }
+
+    /// The parameters in the other mode of this switch.
+    fn flipped(self, suspension: &SuspensionParameters) -> SuspensionParameters {
+        match self {
+            Switch::Stroke => suspension.in_stroke(suspension.modes.stroke.other()),
+            Switch::Contact => suspension.in_contact(suspension.modes.contact.other()),
+        }
+    }
+
+    /// The switching function of the drive's state in its current modes, at `speed_m_per_s`.
+    fn level<D: RoadDrive>(self, d: &D, speed_m_per_s: f64) -> Level {
+        let y = d.state();
+        let suspension = d.suspension();
+        match self {
+            Switch::Stroke => {
+                let (rate, acceleration) = deflection_rates(d);
+                let sign = suspension.modes.stroke.sign();
+                Level {
+                    value: sign * rate,
+                    rate: sign * acceleration,
+                    // Units in the last place of the velocities it is the difference of,
+                    // times what a propagation adds.
+                    rounding: 1024.0
+                        * f64::EPSILON
+                        * (y[BODY_VELOCITY].abs() + y[WHEEL_VELOCITY].abs()),
+                }
+            }
+            Switch::Contact => {
+                let road = d.road_of(y);
+                let road_rate = d.road_rate_of(y, speed_m_per_s);
+                let sign = suspension.modes.contact.sign();
+                let kw = suspension.tire_stiffness_n_per_m;
+                Level {
+                    value: sign * suspension.linear_tire_force_n(y, road),
+                    rate: -sign * kw * (y[WHEEL_VELOCITY] - road_rate),
+                    rounding: 1024.0
+                        * f64::EPSILON
+                        * (kw * (y[WHEEL_DISPLACEMENT].abs() + road.abs())
+                            + suspension.static_tire_load_n()),
+                }
+            }
+        }
+    }
+}
+
+/// The deflection rate `z2' - z1'`, m/s, and its own rate `z2'' - z1''`, m/s², of the drive's
+/// state in its current modes.
+fn deflection_rates<D: RoadDrive>(d: &D) -> (f64, f64) {
+    let y = d.state();
+    let suspension = d.suspension();
+    let ports = d.ports();
+    let rate = y[BODY_VELOCITY] - y[WHEEL_VELOCITY];
+    let actuator_n = ports.map_or(0.0, |p| y[p.actuator]);
+    // The strut's force on the body; the wheel feels it reversed, and the tire's.
+    let strut_n = suspension.strut_force(y, actuator_n);
+    let tire_n = suspension.contact_dynamic_load(y, d.road_of(y));
+    let wheel_acceleration = (-strut_n - tire_n) / suspension.unsprung_mass_kg;
+    let body_acceleration = match ports {
+        Some(p) if p.external_body => y[p.top_acceleration],
+        _ => strut_n / suspension.sprung_mass_kg,
+    };
+    (rate, body_acceleration - wheel_acceleration)
+}
+
+/// Each switch's level, in the order of [`SWITCHES`] (`None`: the switch is not active).
+type Levels = [Option<Level>; SWITCHES.len()];
+
+/// The levels of the drive's state now.
+fn levels<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Levels {
+    SWITCHES.map(|s| s.active(d.suspension()).then(|| s.level(d, speed_m_per_s)))
+}
+
+/// The lowest of levels taken with the same active switches as a start's (so at least one).
+fn lowest_of(levels: &Levels) -> Level {
+    levels
+        .iter()
+        .flatten()
+        .copied()
+        .min_by(|a, b| a.value.total_cmp(&b.value))
+        .unwrap_or(Level {
+            value: f64::INFINITY,
+            rate: 0.0,
+            rounding: 0.0,
+        })
+}
+
+/// What the modes did in one advance: for the statistics and the drive's layout.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(super) struct Switched {
+    /// Lift-offs (the tire leaving the road), with the first one's time into the advance, s.
+    pub lift_offs: u32,
+    /// The first lift-off's time into the advance, s.
+    pub first_lift_off_s: Option<f64>,
+    /// Time the wheel spent in flight, s.
+    pub flight_s: f64,
+    /// What is left of the advance where the tire left the road in a layout without the unit
+    /// state its flight needs, s (0 when the advance is complete): the caller ports the
+    /// drive and advances the rest.
+    pub left_s: f64,
+}
+
+/// Puts the drive in the modes its state is about to move in: each active switch whose
+/// function is below 0 (or at 0 and falling) takes its other mode. Counts a lift-off `at_s`
+/// into the advance in `switched`.
+fn enter_modes_ahead<D: RoadDrive>(
+    d: &mut D,
+    speed_m_per_s: f64,
+    at_s: f64,
+    switched: &mut Switched,
+) {
+    // A change of contact changes the wheel's acceleration, which the stroke's rate sees: the
+    // switches are entered in order, each on the modes the ones before it left.
+    for switch in SWITCHES {
+        if !switch.active(d.suspension()) {
+            continue;
+        }
+        let level = switch.level(d, speed_m_per_s);
+        let leading = if level.value != 0.0 {
+            level.value
+        } else {
+            level.rate
+        };
+        if leading >= 0.0 {
+            continue;
+        }
+        let flipped = switch.flipped(d.suspension());
+        if switch == Switch::Contact && flipped.modes.contact == TireContact::Flight {
+            switched.lift_offs += 1;
+            switched.first_lift_off_s.get_or_insert(at_s);
+        }
+        d.set_suspension(flipped);
+    }
+}
+
+/// Every drive advances with its switches (a method, so that a boxed drive calls it too).
+pub(super) trait SwitchAdvance {
+    /// [`RoadDrive::advance`] by `duration_s`, changing the corner's modes wherever a
+    /// switching function changes sign on the way.
+    fn advance_with_switches(
+        &mut self,
+        wk: &WkFilter,
+        duration_s: f64,
+        speed_m_per_s: f64,
+    ) -> Switched;
+}
+
+impl<D: RoadDrive> SwitchAdvance for D {
+    fn advance_with_switches(
+        &mut self,
+        wk: &WkFilter,
+        duration_s: f64,
+        speed_m_per_s: f64,
+    ) -> Switched {
+        // (The trials' transitions stay cached: each is a function of its length alone, so a
+        // state restored without them steps in the same bits.)
+        advance_with_switches(self, wk, duration_s, speed_m_per_s)
+    }
+}
+
+/// [`SwitchAdvance::advance_with_switches`] of a drive.
+fn advance_with_switches<D: RoadDrive>(
+    d: &mut D,
+    wk: &WkFilter,
+    duration_s: f64,
+    speed_m_per_s: f64,
+) -> Switched {
+    let speed = speed_m_per_s;
+    let mut switched = Switched::default();
+    let mut left_s = duration_s;
+    let most_changes = MOST_CHANGES + MOST_CHANGES_PER_S * duration_s;
+    let mut changes = 0.0;
+    // The flight time of an advance of `span_s` in the drive's current contact.
+    let flown = |d: &D, span_s: f64| {
+        if d.suspension().in_flight() {
+            span_s
+        } else {
+            0.0
+        }
+    };
+    loop {
+        enter_modes_ahead(d, speed, duration_s - left_s, &mut switched);
+        if d.suspension().in_flight() && d.ports().is_none() {
+            // Flight's constant force needs the unit state: the caller ports the drive.
+            switched.left_s = left_s;
+            return switched;
+        }
+        if changes >= most_changes {
+            switched.flight_s += flown(d, left_s);
+            d.advance(wk, left_s, speed);
+            return switched;
+        }
+        changes += 1.0;
+        // Each active switch's level at the start (each >= 0 in its mode now).
+        let starts = levels(d, speed);
+        let Some(first) = starts
+            .into_iter()
+            .flatten()
+            .min_by(|a, b| a.value.total_cmp(&b.value))
+        else {
+            d.advance(wk, left_s, speed);
+            return switched;
+        };
+        let start = d.mark();
+        d.advance(wk, left_s, speed);
+        let ends = levels(d, speed);
+        let end = lowest_of(&ends);
+        let change_before_s = if end.value < 0.0 {
+            Some((left_s, end))
+        } else {
+            // Every function ends in its mode: a change and a change back inside the
+            // advance would show as a dip of the cubic through a function's values and
+            // rates at both ends. Look at the first such dip.
+            let dip_s = starts
+                .iter()
+                .zip(&ends)
+                .filter_map(|pair| match pair {
+                    (Some(at_start), Some(at_end)) => hermite_dip(
+                        at_start.value,
+                        at_start.rate * left_s,
+                        at_end.value,
+                        at_end.rate * left_s,
+                    ),
+                    _ => None,
+                })
+                .min_by(f64::total_cmp);
+            dip_s.and_then(|s| {
+                let end_mark = d.mark();
+                let probe_s = s * left_s;
+                d.return_to(&start);
+                d.advance(wk, probe_s, speed);
+                let probe = lowest_of(&levels(d, speed));
+                if probe.value < 0.0 {
+                    Some((probe_s, probe))
+                } else {
+                    d.return_to(&end_mark);
+                    None
+                }
+            })
+        };
+        let Some((upper_s, upper)) = change_before_s else {
+            switched.flight_s += flown(d, left_s);
+            break;
+        };
+        let hi_s = locate(d, wk, speed, &start, first, (upper_s, upper), duration_s);
+        switched.flight_s += flown(d, hi_s);
+        left_s -= hi_s;
+        if left_s <= 0.0 {
+            break;
+        }
+    }
+    // The modes the state moves in next (a change located at the advance's very end).
+    enter_modes_ahead(d, speed, duration_s, &mut switched);
+    switched
+}
+
+/// Locates the first change in `(0, upper)` of an advance from `start` (where every active
+/// function is >= 0, the lowest at `first`; at `upper` the lowest is below 0), and leaves the
+/// drive at the first trial found past it; returns that trial's time into the advance, s.
+///
+/// The lowest function `F` is >= 0 before the change and < 0 past it. Newton's steps from
+/// the bracket's end nearer the root (each trial gives `F` and its rate), bisection where one
+/// would leave the bracket or did not halve it; to a few units in the last place of the
+/// advance `duration_s`, or the time resolution.
+fn locate<D: RoadDrive>(
+    d: &mut D,
+    wk: &WkFilter,
+    speed: f64,
+    start: &D::Mark,
+    first: Level,
+    (upper_s, upper): (f64, Level),
+    duration_s: f64,
+) -> f64 {
+    let tolerance_s = (4.0 * f64::EPSILON * duration_s).max(TIME_RESOLUTION_S);
+    let mut lo = (0.0, first);
+    let mut hi = (upper_s, upper);
+    let mut past_change = d.mark();
+    let mut last_width_s = f64::INFINITY;
+    let mut stalls = 0;
+    let newton = |(t, level): (f64, Level)| t - level.value / level.rate;
+    for _ in 0..MOST_TRIALS {
+        if hi.0 - lo.0 <= tolerance_s {
+            break;
+        }
+        // Newton's correction at the end past the change: below the tolerance, that end is
+        // the change to within it. Where the function there is down to its rounding, no
+        // trial can tell the sides apart any better.
+        let rounding = hi.1.rounding;
+        if (newton(hi) - hi.0).abs() <= tolerance_s
+            || -hi.1.value <= rounding
+            || hi.0 - lo.0 <= 2.0 * rounding / hi.1.rate.abs()
+        {
+            break;
+        }
+        let nearer = if hi.1.value.abs() < lo.1.value.abs() {
+            hi
+        } else {
+            lo
+        };
+        let inside = |t: f64| t > lo.0 && t < hi.0;
+        let width_s = hi.0 - lo.0;
+        let newton_s = newton(nearer);
+        let before_s = (newton(lo) - lo.0).abs();
+        let trial_s = if lo.1.value <= lo.1.rounding || before_s <= tolerance_s {
+            // Converged from before the change: just past it, for a state in the other mode.
+            (lo.0 + 2.0 * before_s.max(tolerance_s)).min(0.5 * (lo.0 + hi.0))
+        } else if (width_s <= 0.5 * last_width_s || stalls < 2) && inside(newton_s) {
+            newton_s
+        } else {
+            // Newton's step leaves the bracket, or two trials in a row did not halve it
+            // (noise in the last digits): bisection shrinks it.
+            0.5 * (lo.0 + hi.0)
+        };
+        stalls = if width_s <= 0.5 * last_width_s {
+            0
+        } else {
+            stalls + 1
+        };
+        last_width_s = width_s;
+        if !inside(trial_s) {
+            break;
+        }
+        d.return_to(start);
+        d.advance(wk, trial_s, speed);
+        let level = lowest_of(&levels(d, speed));
+        // (A function of exactly 0 is the change itself: the mode ahead follows its rate.)
+        if level.value <= 0.0 {
+            hi = (trial_s, level);
+            past_change = d.mark();
+        } else {
+            lo = (trial_s, level);
+        }
+    }
+    d.return_to(&past_change);
+    hi.0
+}
+
+/// Where on `s` in (0, 1) the cubic Hermite interpolant of the values `p0`, `p1` and the
+/// slopes `m0`, `m1` (per unit `s`) at its ends dips below 0, if it does: its lowest point.
+fn hermite_dip(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
+    // p(s) = p0 + m0 s + a s² + b s³.
+    let a = -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1;
+    let b = 2.0 * p0 + m0 - 2.0 * p1 + m1;
+    let value = |s: f64| p0 + s * (m0 + s * (a + s * b));
+    // p'(s) = m0 + 2 a s + 3 b s².
+    let mut lowest: Option<(f64, f64)> = None;
+    let mut consider = |s: f64| {
+        if s > 0.0 && s < 1.0 {
+            let v = value(s);
+            if v < 0.0 && lowest.is_none_or(|(_, low)| v < low) {
+                lowest = Some((s, v));
+            }
+        }
+    };
+    if b == 0.0 {
+        if a != 0.0 {
+            consider(-m0 / (2.0 * a));
+        }
+    } else {
+        let discriminant = a * a - 3.0 * b * m0;
+        if discriminant >= 0.0 {
+            let root = discriminant.sqrt();
+            consider((-a + root) / (3.0 * b));
+            consider((-a - root) / (3.0 * b));
+        }
+    }
+    lowest.map(|(s, _)| s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_cubic_that_stays_above_zero_has_no_dip_and_one_that_crosses_twice_has() {
+        // Positive at both ends, rising then falling: never below 0.
+        assert_eq!(hermite_dip(1.0, 1.0, 1.0, -1.0), None);
+        // Positive at both ends, falling steeply then rising: below 0 in between.
+        let s = hermite_dip(0.1, -2.0, 0.1, 2.0).expect("a dip");
+        assert!((s - 0.5).abs() < 1e-12, "{s}");
+        // A straight line from 1 to 2.
+        assert_eq!(hermite_dip(1.0, 1.0, 2.0, 1.0), None);
+    }
+}
