@@ -364,8 +364,10 @@ fn locate<D: RoadDrive>(
         let width_s = hi.0 - lo.0;
         let newton_s = newton(nearer);
         let before_s = (newton(lo) - lo.0).abs();
-        let trial_s = if lo.1.value <= lo.1.rounding || before_s <= tolerance_s {
+        let approaching = lo.1.value <= lo.1.rounding || before_s <= tolerance_s;
+        let trial_s = if approaching && lo.1.rate < 0.0 {
             // Converged from before the change: just past it, for a state in the other mode.
+            // (A function resting at 0 is not approaching: bisection finds where it leaves.)
             (lo.0 + 2.0 * before_s.max(tolerance_s)).min(0.5 * (lo.0 + hi.0))
         } else if (width_s <= 0.5 * last_width_s || stalls < 2) && inside(newton_s) {
             newton_s
@@ -386,8 +388,9 @@ fn locate<D: RoadDrive>(
         d.return_to(start);
         d.advance(wk, trial_s, speed);
         let level = lowest_of(&levels(d, speed));
-        // (A function of exactly 0 is the change itself: the mode ahead follows its rate.)
-        if level.value <= 0.0 {
+        // A function of exactly 0 and falling is the change itself (the mode ahead follows its
+        // rate); at 0 and at rest (a corner at rest before the road moves it) it is not yet.
+        if level.value < 0.0 || (level.value == 0.0 && level.rate < 0.0) {
             hi = (trial_s, level);
             past_change = d.mark();
         } else {

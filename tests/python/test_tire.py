@@ -1,0 +1,382 @@
+"""The unilateral tire (tire.contact = 1, the default): the road pushes the tire and never
+pulls it. Against an independent event-locating integrator (scipy's DOP853 at rtol 1e-13, the
+corner's equations written out below, each lift-off, landing and change of stroke an event of
+solve_ivp): a wheel dropped from a step down in the road, a bump that throws the wheel, and the
+generated class E and H roads for 10 s (their noise read from the FMU's own state derivatives,
+the corner integrated here). Bit for bit the linear tire where no lift-off occurs; the same at
+any step sizes; saved and restored in flight; Model Exchange (CVode with the tire's force as its
+fourth event indicator) as Co-Simulation."""
+
+import re
+
+import fmpy
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from conftest import FMU_PATH, PAPER
+
+STATES = ["v2", "z2", "v1", "z1"]
+GRAVITY = 9.80665
+STATIC_LOAD = (PAPER["m1"] + PAPER["m2"]) * GRAVITY
+
+
+class Corner:
+    """The corner's equations, own body, no actuator: m2 z2'' = F, m1 z1'' = -F - kw (z1 - zg)
+    on the road or -tire.staticLoad in flight, F = -c_s (z2' - z1') - ks (z2 - z1) with c_s the
+    stroke's coefficient. Modes: `flying`, and `stroke` (+1 rebound, -1 compression)."""
+
+    def __init__(self, compression=1.0, rebound=1.0, unilateral=True):
+        self.factors = {-1.0: compression, 1.0: rebound}
+        self.unilateral = unilateral
+        self.flying = False
+        self.stroke = 1.0
+
+    def rates(self, x, zg):
+        v2, z2, v1, z1 = x
+        c = PAPER["c"] * self.factors[self.stroke]
+        strut = -c * (v2 - v1) - PAPER["ks"] * (z2 - z1)
+        tire = STATIC_LOAD if self.flying else PAPER["kw"] * (z1 - zg)
+        return np.array([strut / PAPER["m2"], v2, (-strut - tire) / PAPER["m1"], v1])
+
+    @staticmethod
+    def contact_force(x, zg):
+        """The linear tire's force on the wheel: >= 0 on the road, <= 0 in flight."""
+        return STATIC_LOAD - PAPER["kw"] * (x[3] - zg)
+
+    def enter_modes_ahead(self, t, x, zg_of, zg_rate_of):
+        """The modes the state moves in from t: each switching function's sign, or its rate's
+        where it is 0 (the contact first, whose change the stroke's rate sees). Returns
+        whether the tire left the road."""
+        lifted = False
+        if self.unilateral:
+            force = self.contact_force(x, zg_of(t))
+            lead = force if force != 0.0 else -PAPER["kw"] * (x[2] - zg_rate_of(t))
+            flying = lead < 0 if lead != 0.0 else self.flying
+            lifted = flying and not self.flying
+            self.flying = flying
+        if self.factors[-1.0] != self.factors[1.0]:
+            rate = x[0] - x[2]
+            if rate == 0.0:
+                a = self.rates(x, zg_of(t))
+                rate = a[0] - a[2]
+            self.stroke = -1.0 if rate < 0 else 1.0 if rate > 0 else self.stroke
+        return lifted
+
+
+def event_located(corner, times, pieces, x0):
+    """The states at `times`, integrated by DOP853 (rtol 1e-13) piece by piece: `pieces(t0,
+    t1)` gives the road over the communication interval as (start, end, zg(t), zg'(t)) pieces
+    on which it is smooth. Returns the states and the events as (time, what)."""
+    x = np.array(x0, dtype=float)
+    out, events = [x.copy()], []
+    for t0, t1 in zip(times[:-1], times[1:]):
+        for start, end, zg_of, zg_rate_of in pieces(t0, t1):
+            t = start
+            # The road may jump at a piece's start; after an event inside it, the event's
+            # function is within rounding of 0 and the mode is the one it changed to.
+            if corner.enter_modes_ahead(t, x, zg_of, zg_rate_of):
+                events.append((t, "lift-off"))
+            while t < end:
+
+                def contact(t, x, flying=corner.flying):
+                    force = Corner.contact_force(x, zg_of(t))
+                    return -force if flying else force
+
+                def stroke(t, x, s=corner.stroke):
+                    return s * (x[0] - x[2])
+
+                watched = []
+                if corner.unilateral:
+                    watched.append(contact)
+                if corner.factors[-1.0] != corner.factors[1.0]:
+                    watched.append(stroke)
+                for event in watched:
+                    event.terminal, event.direction = True, -1
+                # At rest on a level road for the whole piece: no function changes sign.
+                level = zg_rate_of(t) == zg_rate_of(end) == 0.0 and zg_of(t) == zg_of(end)
+                resting = level and not x[[0, 2]].any() and zg_of(t) == x[3] == x[1]
+                solution = solve_ivp(lambda t, x: corner.rates(x, zg_of(t)), (t, end), x, method="DOP853",
+                                     rtol=1e-13, atol=1e-16, events=None if resting else watched)
+                x, t = solution.y[:, -1].copy(), solution.t[-1]
+                if solution.status == 1 and t < end:
+                    fired = [e for e, times_ in zip(watched, solution.t_events) if len(times_)]
+                    if contact in fired:
+                        events.append((t, "landing" if corner.flying else "lift-off"))
+                        corner.flying = not corner.flying
+                    if stroke in fired:
+                        events.append((t, "stroke"))
+                        corner.stroke = -corner.stroke
+                    continue
+                break
+        out.append(x.copy())
+    return np.array(out), events
+
+
+def held(zg_of):
+    """Pieces of a road held from each communication point to the next."""
+    return lambda t0, t1: [(t0, t1, lambda t, z=zg_of(t0): z, lambda t: 0.0)]
+
+
+def flight_time(events, until):
+    """Time in flight over the events up to `until`."""
+    total, since = 0.0, None
+    for t, what in events:
+        if what == "lift-off":
+            since = t
+        elif what == "landing" and since is not None:
+            total, since = total + t - since, None
+    return total + (until - since if since is not None else 0.0)
+
+
+def co_simulated(make_instance, values, times, zg_of=None, names=STATES):
+    fmu = make_instance({**values}, logging_on=True)
+    rows = [fmu.get_values(names)]
+    for t0, t1 in zip(times[:-1], times[1:]):
+        if zg_of is not None:
+            fmu.set_values({"zg": zg_of(t0)})
+        fmu.step(t1 - t0)
+        rows.append(fmu.get_values(names))
+    assert not fmu.errors(), fmu.errors()
+    return np.array(rows), fmu
+
+
+def test_a_wheel_dropped_from_a_step_down_flies_and_lands_where_an_event_locating_integrator_says(make_instance):
+    """The road drops 5 cm at 0.1 s (kw times it is twice the static load): the wheel flies
+    from 0.1 s exactly, lands inside a step, bounces. States within 1e-9 of scale of scipy's
+    (measured below 1e-12), the flights counted and their time within 1e-9 s."""
+    h, duration = 0.001, 0.6
+    times = np.arange(int(round(duration / h)) + 1) * h
+    zg_of = lambda t: 0.0 if t < 0.1 - 1e-12 else -0.05  # noqa: E731
+    reference, events = event_located(Corner(), times, held(zg_of), np.zeros(4))
+    lift_offs = [t for t, what in events if what == "lift-off"]
+    landings = [t for t, what in events if what == "landing"]
+    assert lift_offs[0] == pytest.approx(0.1, abs=1e-15) and len(landings) >= 1, events
+    assert all(abs(t / h - round(t / h)) > 1e-3 for t in landings), "landings fall inside steps"
+    ours, fmu = co_simulated(make_instance, {"roadSource": 1}, times, zg_of,
+                             STATES + ["tire.liftOffCount", "tire.flightTime", "tireDynamicLoad"])
+    scale = np.max(np.abs(reference), axis=0)
+    errors = np.max(np.abs(ours[:, :4] - reference), axis=0) / scale
+    flown = flight_time(events, duration)
+    print(f"step down: {len(lift_offs)} flights, {flown * 1e3:.3f} ms in flight, errors {dict(zip(STATES, errors))}, "
+          f"flight time error {abs(ours[-1, 5] - flown):.2e} s")
+    assert np.all(errors < 1e-9), errors
+    assert ours[-1, 4] == len(lift_offs)
+    assert abs(ours[-1, 5] - flown) < 1e-9
+    # In flight the tire's load is the static load (the road's force is 0).
+    first_flight_steps = [k for k, t in enumerate(times) if lift_offs[0] < t < landings[0]]
+    assert np.all(ours[first_flight_steps, 6] == STATIC_LOAD)
+    warning = [m for s, c, m in fmu.messages if "left the road" in m]
+    assert len(warning) == 1 and re.search(r"t = 0\.1\d* s", warning[0]), warning
+    # The paper's linear tire pulls the wheel down with the road instead.
+    linear, _ = co_simulated(make_instance, {"roadSource": 1, "tire.contact": 2}, times, zg_of)
+    assert np.max(np.abs(linear - reference) / scale) > 1e-2
+
+
+BUMP = {"road.class": 9, "road.GqCustom": 0.0, "bump.height": 0.08, "bump.start": 4.0, "bump.length": 1.0}
+
+
+def bump_pieces(speed):
+    """The raised-cosine bump alone (no noise) under a wheel at `speed`, in pieces split at its
+    edges."""
+    height, start, length = BUMP["bump.height"], BUMP["bump.start"], BUMP["bump.length"]
+    begin, end = start / speed, (start + length) / speed
+    omega = 2 * np.pi * speed / length
+    on = (lambda t: 0.5 * height * (1 - np.cos(omega * (t - begin))),
+          lambda t: 0.5 * height * omega * np.sin(omega * (t - begin)))
+    off = (lambda t: 0.0, lambda t: 0.0)
+
+    def pieces(t0, t1):
+        edges = [t0] + [e for e in (begin, end) if t0 < e < t1] + [t1]
+        return [(a, b, *(on if begin <= 0.5 * (a + b) < end else off)) for a, b in zip(edges[:-1], edges[1:])]
+
+    return pieces
+
+
+@pytest.mark.parametrize("factors", [(1.0, 1.0), (0.4, 2.5)], ids=["symmetric", "asymmetric"])
+def test_a_bump_throws_the_wheel_as_an_event_locating_integrator_says(make_instance, factors):
+    """An 8 cm raised-cosine bump 1 m long at 20 m/s throws the wheel off its far side; with
+    the asymmetric damper the strokes change in flight too. Uneven steps (0.3 to 7 ms): states
+    within 1e-9 of scale of scipy's, the time in flight within 1e-9 s."""
+    speed = 20.0
+    rng = np.random.default_rng(5)
+    steps = np.concatenate([rng.dirichlet(np.ones(int(rng.integers(1, 8)))) * 0.02 for _ in range(20)])
+    times = np.concatenate([[0.0], np.cumsum(steps)])
+    corner = Corner(*factors)
+    reference, events = event_located(corner, times, bump_pieces(speed), np.zeros(4))
+    lift_offs = [t for t, what in events if what == "lift-off"]
+    assert len(lift_offs) >= 1, events
+    values = {**BUMP, "speed": speed, "c.compressionFactor": factors[0], "c.reboundFactor": factors[1]}
+    ours, _ = co_simulated(make_instance, values, times, None, STATES + ["tire.liftOffCount", "tire.flightTime"])
+    scale = np.max(np.abs(reference), axis=0)
+    errors = np.max(np.abs(ours[:, :4] - reference), axis=0) / scale
+    flown = flight_time(events, times[-1])
+    print(f"bump, factors {factors}: {len(events)} events, {len(lift_offs)} flights of {flown * 1e3:.3f} ms in all, "
+          f"errors {dict(zip(STATES, errors))}, flight time error {abs(ours[-1, 5] - flown):.2e} s")
+    assert np.all(errors < 1e-9), errors
+    assert ours[-1, 4] == len(lift_offs)
+    assert abs(ours[-1, 5] - flown) < 1e-9
+
+
+def noise_cells(make_instance, values, cells, speed):
+    """The generated road's forcing per noise cell, read from a probe instance of the FMU: at
+    each cell's middle, der(zn) = speed (q_k - a zn) with a = 2 pi road.n1 (the road does not
+    depend on the corner). Returns zn at the start, a and the q_k."""
+    probe = make_instance({**values, "tire.contact": 2}, name="road probe")
+    cell_s = 0.1 / speed
+    start_noise = probe.get_values(["state.roadNoise"])[0]
+    decay = 2 * np.pi * 0.01
+    forcing = []
+    for _ in range(cells):
+        probe.step(0.5 * cell_s)
+        noise, rate = probe.get_values(["state.roadNoise", "der(state.roadNoise)"])
+        forcing.append(rate / speed + decay * noise)
+        probe.step(0.5 * cell_s)
+    return start_noise, decay, np.array(forcing)
+
+
+def generated_pieces(start_noise, decay, forcing, speed):
+    """Pieces of the generated road, one per noise cell: within cell k the noise relaxes
+    exponentially to q_k / a (solved here in closed form from its start)."""
+    cell_s = 0.1 / speed
+    starts = [start_noise]
+    for q in forcing:
+        starts.append(q / decay + (starts[-1] - q / decay) * np.exp(-decay * speed * cell_s))
+
+    def road(k):
+        t0, z0, q = k * cell_s, starts[k], forcing[k]
+        zg = lambda t: q / decay + (z0 - q / decay) * np.exp(-decay * speed * (t - t0))  # noqa: E731
+        return zg, lambda t: speed * (q - decay * zg(t))
+
+    def pieces(t0, t1):
+        first, last = int(np.floor(t0 / cell_s + 1e-9)), int(np.ceil(t1 / cell_s - 1e-9))
+        edges = [t0] + [k * cell_s for k in range(first + 1, last)] + [t1]
+        return [(a, b, *road(first + j)) for j, (a, b) in enumerate(zip(edges[:-1], edges[1:]))]
+
+    return pieces
+
+
+@pytest.mark.parametrize("road_class, factors", [(5, (1.0, 1.0)), (8, (0.5, 1.5))], ids=["E", "H asymmetric"])
+def test_class_e_and_h_roads_for_10_s_as_an_event_locating_integrator_says(make_instance, road_class, factors):
+    """The generated class E and H roads at 20 m/s for 10 s, stepped 10 ms (two noise cells a
+    step): the wheel leaves the road again and again; every state within 1e-9 of scale of
+    scipy's, the flights counted and their time within 1e-9 s."""
+    speed, duration, step_s = 20.0, 10.0, 0.01
+    values = {"road.class": road_class, "bump.height": 0.0, "speed": speed,
+              "c.compressionFactor": factors[0], "c.reboundFactor": factors[1]}
+    cells = int(round(duration * speed / 0.1))
+    start_noise, decay, forcing = noise_cells(make_instance, values, cells, speed)
+    times = np.arange(int(round(duration / step_s)) + 1) * step_s
+    x0 = np.array([0.0, start_noise, 0.0, start_noise])
+    corner = Corner(*factors)
+    reference, events = event_located(corner, times, generated_pieces(start_noise, decay, forcing, speed), x0)
+    lift_offs = [t for t, what in events if what == "lift-off"]
+    ours, _ = co_simulated(make_instance, values, times, None, STATES + ["tire.liftOffCount", "tire.flightTime"])
+    scale = np.max(np.abs(reference), axis=0)
+    errors = np.max(np.abs(ours[:, :4] - reference), axis=0) / scale
+    flown = flight_time(events, duration)
+    print(f"class {'ABCDEFGH'[road_class - 1]}, factors {factors}: {len(lift_offs)} flights of {flown * 1e3:.3f} ms "
+          f"in all, {len(events)} events, errors {dict(zip(STATES, errors))}, "
+          f"flight time error {abs(ours[-1, 5] - flown):.2e} s")
+    assert len(lift_offs) >= 3, events
+    assert np.all(errors < 1e-9), errors
+    assert ours[-1, 4] == len(lift_offs)
+    assert abs(ours[-1, 5] - flown) < 1e-9
+
+
+OUTPUTS = ["bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "z1", "z2", "v1", "v2", "strut.force",
+           "stats.bodyAcceleration.rms", "stats.tireDynamicLoad.max", "comfort.weightedRms", "comfort.vdv",
+           "tire.liftOffCount", "tire.flightTime"]
+
+
+def test_where_no_wheel_leaves_the_road_the_unilateral_tire_is_the_paper_s_linear_tire_bit_for_bit(make_instance):
+    """The paper's defaults (class B at 20 m/s, its bump) for 5 s in 5 ms steps: every output
+    after every step, statistics included, the same bits with either tire."""
+    unilateral = make_instance({"tire.contact": 1}, name="unilateral")
+    linear = make_instance({"tire.contact": 2}, name="linear")
+    for _ in range(1000):
+        unilateral.step(0.005)
+        linear.step(0.005)
+        assert np.array(unilateral.get_values(OUTPUTS)).tobytes() == np.array(linear.get_values(OUTPUTS)).tobytes()
+    assert unilateral.get_values(["tire.liftOffCount"]) == [0]
+
+
+def rough_trace(make_instance, steps, values=None):
+    fmu = make_instance({"road.class": 6, "c.compressionFactor": 0.5, "c.reboundFactor": 1.5, **(values or {})})
+    rows = {}
+    for h in steps:
+        fmu.step(h)
+        rows[round(fmu.time, 9)] = fmu.get_values(OUTPUTS[2:])
+    return rows, fmu
+
+
+def test_flights_do_not_depend_on_the_step_sizes(make_instance):
+    """Class F at 20 m/s for 2 s (dozens of flights and stroke changes, noise cells, samples
+    inside steps): 1 ms steps and uneven steps from 0.3 to 7 ms agree at their common times
+    within 1e-12 of scale, the flights' count and time included."""
+    rng = np.random.default_rng(12)
+    uneven = []
+    for _ in range(100):
+        uneven += list(rng.dirichlet(np.ones(int(rng.integers(1, 8)))) * 0.02)
+    even, _ = rough_trace(make_instance, [0.001] * 2000)
+    ragged, fmu = rough_trace(make_instance, uneven)
+    common = [t for t in ragged if t in even and abs(t * 50 - round(t * 50)) < 1e-6]
+    assert len(common) >= 95 and fmu.get_values(["tire.liftOffCount"])[0] >= 10
+    a = np.array([even[t] for t in common])
+    b = np.array([ragged[t] for t in common])
+    scale = np.maximum(np.max(np.abs(a), axis=0), 1e-300)
+    assert np.all(np.max(np.abs(a - b), axis=0) <= 1e-12 * scale), np.max(np.abs(a - b), axis=0) / scale
+    assert a[-1, -2] == b[-1, -2]
+
+
+def test_a_state_saved_in_flight_restores_and_continues_bit_for_bit(make_instance):
+    fmu = make_instance({"road.class": 6})
+    while fmu.get_values(["tireDynamicLoad"])[0] != STATIC_LOAD:
+        fmu.step(0.005)
+        assert fmu.time < 10.0, "no flight in 10 s of class F"
+    saved = fmu.slave.serializeFMUstate(fmu.slave.getFMUstate())
+    after = []
+    for _ in range(200):
+        fmu.step(0.005)
+        after.append(fmu.get_values(OUTPUTS))
+    other = make_instance({"road.class": 6}, name="restored")
+    other.slave.setFMUstate(other.slave.deSerializeFMUstate(saved))
+    assert other.get_values(["tireDynamicLoad"])[0] == STATIC_LOAD
+    other.time = fmu.time - 200 * 0.005
+    again = []
+    for _ in range(200):
+        other.step(0.005)
+        again.append(other.get_values(OUTPUTS))
+    assert np.array(after).tobytes() == np.array(again).tobytes()
+
+
+def test_model_exchange_leaves_and_meets_the_road_at_its_fourth_event_indicator_as_co_simulation_does():
+    """fmpy's CVode (rtol 1e-10) on class E at 20 m/s for 3 s, the linear tire's force as the
+    fourth event indicator: the same flights, the states within 1e-7 of scale of the exact
+    Co-Simulation step."""
+    values = {"road.class": 5, "c.compressionFactor": 0.5, "c.reboundFactor": 1.5}
+    names = ["z1", "z2", "suspensionDeflection", "tire.liftOffCount", "tire.flightTime"]
+    common = dict(start_values=values, output=names, stop_time=3.0, output_interval=0.005)
+    exact = fmpy.simulate_fmu(str(FMU_PATH), fmi_type="CoSimulation", **common)
+    integrated = fmpy.simulate_fmu(str(FMU_PATH), fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
+                                   **common)
+    assert exact["tire.liftOffCount"][-1] >= 5
+    assert integrated["tire.liftOffCount"][-1] == exact["tire.liftOffCount"][-1]
+    assert abs(integrated["tire.flightTime"][-1] - exact["tire.flightTime"][-1]) < 1e-6
+    for name in names[:3]:
+        theirs = np.interp(exact["time"], integrated["time"], integrated[name])
+        error = np.max(np.abs(theirs - exact[name])) / np.max(np.abs(exact[name]))
+        print(f"{name}: ME against CS {error:.2e} of scale")
+        assert error < 1e-7, name
+
+
+@pytest.mark.parametrize("value", [0, 3])
+def test_an_unknown_tire_contact_is_refused_by_name(make_instance, value):
+    fmu = make_instance(initialize=False)
+    fmu.slave.setupExperiment(startTime=0.0)
+    fmu.slave.enterInitializationMode()
+    with pytest.raises(Exception):
+        fmu.set_values({"tire.contact": value})
+        fmu.slave.exitInitializationMode()
+    message = " ".join(fmu.errors())
+    assert f"tire.contact = {value}" in message, message
