@@ -24,6 +24,7 @@ enum Op {
     Step { h: f64, wrong_time: bool },
     SetReal { which: usize, valid: bool },
     SetSource { source: i32 },
+    SetContact { contact: i32 },
     Get,
     SaveRestore,
     NullValue,
@@ -40,6 +41,7 @@ fn op() -> impl Strategy<Value = Op> {
             .prop_map(|(h, wrong_time)| Op::Step { h, wrong_time }),
         4 => (0..REALS.len(), prop::bool::weighted(0.7)).prop_map(|(which, valid)| Op::SetReal { which, valid }),
         1 => (0..4i32).prop_map(|source| Op::SetSource { source }),
+        1 => (0..4i32).prop_map(|contact| Op::SetContact { contact }),
         3 => Just(Op::Get),
         1 => Just(Op::SaveRestore),
         1 => Just(Op::NullValue),
@@ -149,6 +151,15 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
                 let status = fmu.set_integer(vr::ROAD_SOURCE, source);
                 if ok {
                     model.road_source = source;
+                }
+                (status, ok)
+            }
+            Op::SetContact { contact } => {
+                let ok = matches!(model.state, State::Instantiated | State::Initialization)
+                    && (1..=2).contains(&contact);
+                let status = fmu.set_integer(vr::TIRE_CONTACT, contact);
+                if ok {
+                    model.suspension.unilateral_tire = contact == 1;
                 }
                 (status, ok)
             }

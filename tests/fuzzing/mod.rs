@@ -466,6 +466,10 @@ enum Op {
     SetSource {
         source: i8,
     },
+    /// `tire.contact`: 1 unilateral, 2 linear, anything else refused.
+    SetContact {
+        contact: i8,
+    },
     Get,
     SaveStepRestoreStep {
         h: u8,
@@ -746,6 +750,16 @@ pub fn call_sequence(data: &[u8]) {
                 let status = fmu.set_integer(vr::ROAD_SOURCE, source);
                 if ok {
                     model.road_source = source;
+                }
+                (status, Some(ok))
+            }
+            Op::SetContact { contact } => {
+                let contact = i32::from(*contact);
+                let ok = matches!(model.state, State::Instantiated | State::Initialization)
+                    && (1..=2).contains(&contact);
+                let status = fmu.set_integer(vr::TIRE_CONTACT, contact);
+                if ok {
+                    model.suspension.unilateral_tire = contact == 1;
                 }
                 (status, Some(ok))
             }
