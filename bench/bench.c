@@ -96,7 +96,8 @@ static double drive_varying(set_real_t set_real, do_step_t do_step, get_real_t g
     for (long k = first; k < first + steps; k++) {
         double value = input + wobble * (double)(k & 7);
         set_real(c, &input_vr, 1, &value);
-        if (do_step(c, (double)k * h, h, 1) != 0) { fprintf(stderr, "step failed\n"); exit(2); }
+        /* fmi2Warning (a first lift-off, a first stop) is a step done. */
+        if (do_step(c, (double)k * h, h, 1) > 1) { fprintf(stderr, "step failed\n"); exit(2); }
         get_real(c, OUTPUTS, 3, out);
         *sink += out[0] + out[1] + out[2];
     }
@@ -192,6 +193,34 @@ int main(int argc, char **argv) {
             char name[64];
             snprintf(name, sizeof name, "asymmetric damper, class %c, 20 m/s", classes[k] == 2 ? 'B' : 'C');
             printf("%-42s %9.1f ns  vs %.1f ns linear: %.2fx (per 1 ms step; no target)\n", name, 1e9 * m, 1e9 * l, m / l);
+        }
+    }
+    /* The unilateral tire (tire.contact = 1, the default) against the paper's linear tire
+     * (tire.contact = 2) on the generated road at 20 m/s: class B (no lift-off: what watching
+     * the contact costs) and class E (lift-offs located inside steps). */
+    {
+        const unsigned VR_CONTACT = 8, VR_CLASS = 21;
+        const int classes[2] = {2, 5}, contacts[2] = {2, 1};
+        long n = steps < 200000 ? steps : 200000;
+        for (int k = 0; k < 2; k++) {
+            double times[2][64];
+            for (int r = 0; r < runs; r++) {
+                for (int u = 0; u < 2; u++) {
+                    void *c = a.instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
+                    if (!c) { fprintf(stderr, "instantiate failed\n"); exit(2); }
+                    a.setup(c, 0, 0.0, 0.0, 0, 0.0);
+                    a.set_integer(c, &VR_CLASS, 1, &classes[k]);
+                    a.set_integer(c, &VR_CONTACT, 1, &contacts[u]);
+                    a.enter(c);
+                    a.exit_init(c);
+                    times[u][r] = drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 20.0, n, h, &sink) / n;
+                    a.free_instance(c);
+                }
+            }
+            double l = median(times[0], runs), m = median(times[1], runs);
+            char name[64];
+            snprintf(name, sizeof name, "unilateral tire, class %c, 20 m/s", classes[k] == 2 ? 'B' : 'E');
+            printf("%-42s %9.1f ns  vs %.1f ns linear tire: %.2fx (per 1 ms step; no target)\n", name, 1e9 * m, 1e9 * l, m / l);
         }
     }
     /* Steps that do not divide stats.interval (5 ms): samples fall inside steps. */

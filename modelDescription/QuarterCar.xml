@@ -11,7 +11,7 @@
   version="0.1.0"
   generationTool="quartercar build.rs"
   variableNamingConvention="structured"
-  numberOfEventIndicators="4">
+  numberOfEventIndicators="6">
 
   <ModelExchange
     modelIdentifier="QuarterCar"
@@ -112,7 +112,7 @@
       <Real unit="N" start="0" min="-1e12" max="1e12"/></ScalarVariable>
     <ScalarVariable name="speed" valueReference="31" causality="input" variability="continuous" field="speed_m_per_s" description="Vehicle speed, 0 to 1000 m/s, held over each step">
       <Real unit="m/s" start="20" min="0" max="1000"/></ScalarVariable>
-    <ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="actuator.force state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement" dependsOnKind="fixed tunable tunable tunable tunable" initiallyDependsOn="m2 body.source actuator.force" description="Body (sprung mass) vertical acceleration z2'' (0 when body.source = 2)">
+    <ScalarVariable name="bodyAcceleration" valueReference="40" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="actuator.force state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement" dependsOnKind="fixed discrete discrete discrete discrete" initiallyDependsOn="m2 body.source actuator.force" description="Body (sprung mass) vertical acceleration z2'' (0 when body.source = 2)">
       <Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="suspensionDeflection" valueReference="41" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.bodyDisplacement state.wheelDisplacement" dependsOnKind="constant constant" initiallyDependsOn="" description="Suspension deflection z2 - z1">
       <Real unit="m"/></ScalarVariable>
@@ -132,14 +132,20 @@
       <Real unit="m"/></ScalarVariable>
     <ScalarVariable name="strut.topDisplacement" valueReference="87" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="state.bodyDisplacement" dependsOnKind="constant" initiallyDependsOn="roadSource road.class road.GqCustom road.n0 road.n1 road.dx road.seed road.offset bump.height bump.start bump.length zg" description="Displacement of the strut's top mount: z2, or with body.source = 2 the integral of strut.topVelocity">
       <Real unit="m"/></ScalarVariable>
-    <ScalarVariable name="strut.force" valueReference="88" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="strut.topVelocity actuator.force state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement" dependsOnKind="tunable constant tunable tunable tunable tunable" initiallyDependsOn="c body.source strut.topVelocity actuator.force" description="Dynamic force of the strut on the body, upward: -ks (z_top - z1) - c (v_top - v1) + actuator.force (with body.source = 1: m2 bodyAcceleration)">
+    <ScalarVariable name="strut.force" valueReference="88" causality="output" variability="continuous" initial="calculated" quantity="state" dependsOn="strut.topVelocity actuator.force state.bodyVelocity state.bodyDisplacement state.wheelVelocity state.wheelDisplacement" dependsOnKind="discrete constant discrete discrete discrete discrete" initiallyDependsOn="c body.source strut.topVelocity actuator.force" description="Dynamic force of the strut on the body, upward: -ks (z_top - z1) - c (v_top - v1) + actuator.force, plus an engaged stop's force (c in the damper's stroke; with body.source = 1: m2 bodyAcceleration)">
       <Real unit="N"/></ScalarVariable>
     <ScalarVariable name="stats.interval" valueReference="50" causality="parameter" variability="fixed" field="stats_interval_s" description="Sampling interval of the running statistics and comfort measures, on the FMU's own time grid (the paper's 0.005 s)">
       <Real unit="s" start="0.005" min="1e-6"/></ScalarVariable>
     <ScalarVariable name="stats.start" valueReference="51" causality="parameter" variability="fixed" field="stats_start_s" description="Time of the first statistics sample">
       <Real unit="s" start="0"/></ScalarVariable>
-    <ScalarVariable name="suspension.travelLimit" valueReference="52" causality="parameter" variability="fixed" field="travel_limit_m" description="Suspension travel limit for suspension.limitHits (0.08 m: our assumption)">
-      <Real unit="m" start="0.08" min="0"/></ScalarVariable>
+    <ScalarVariable name="suspension.travelLimit" valueReference="52" causality="parameter" variability="fixed" field="suspension.stops.compression_clearance_m" description="Suspension travel in compression from the static deflection: where the bump stop engages, at suspensionDeflection = -suspension.travelLimit (0.08 m: our assumption)">
+      <Real unit="m" start="0.08" min="0" max="10"/></ScalarVariable>
+    <ScalarVariable name="suspension.reboundLimit" valueReference="55" causality="parameter" variability="fixed" field="suspension.stops.rebound_clearance_m" description="Suspension travel in rebound from the static deflection: where the rebound stop engages, at suspensionDeflection = suspension.reboundLimit (0.08 m: our assumption)">
+      <Real unit="m" start="0.08" min="0" max="10"/></ScalarVariable>
+    <ScalarVariable name="bumpStop.stiffness" valueReference="56" causality="parameter" variability="fixed" field="suspension.stops.bump_stiffness_n_per_m" description="Bump stop: beyond suspension.travelLimit in compression a linear spring of this stiffness acts in parallel with ks, its force bumpStop.stiffness (-suspensionDeflection - suspension.travelLimit) pushing body and wheel apart; its engagement and release are events, located exactly inside a step. 0: no bump stop (the paper's corner). 200 kN/m: our assumption">
+      <Real unit="N/m" start="200000" min="0" max="1e9"/></ScalarVariable>
+    <ScalarVariable name="reboundStop.stiffness" valueReference="57" causality="parameter" variability="fixed" field="suspension.stops.rebound_stiffness_n_per_m" description="Rebound stop: beyond suspension.reboundLimit in rebound a linear spring of this stiffness acts in parallel with ks, its force reboundStop.stiffness (suspensionDeflection - suspension.reboundLimit) pulling body and wheel together; 0: no rebound stop. 200 kN/m: our assumption">
+      <Real unit="N/m" start="200000" min="0" max="1e9"/></ScalarVariable>
     <ScalarVariable name="tire.staticLoad" valueReference="53" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="m1 m2" description="Static tire load (m1 + m2) g, g = 9.80665 m/s2">
       <Real unit="N"/></ScalarVariable>
     <ScalarVariable name="strut.staticForce" valueReference="54" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="m2" description="Static load of the strut, m2 g (g = 9.80665 m/s2): what a body FMU that includes gravity adds to strut.force; with body.source = 2, m2 is this corner's share of the body">
@@ -192,7 +198,7 @@
       <Integer/></ScalarVariable>
     <ScalarVariable name="tire.flightTime" valueReference="89" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Time the wheel has spent in flight so far (tire.contact = 1; 0 with the linear tire): exact at each communication point in Co-Simulation; in Model Exchange updated at each event (every landing and every statistics sample)">
       <Real unit="s"/></ScalarVariable>
-    <ScalarVariable name="suspension.limitHits" valueReference="86" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of times |suspensionDeflection| went beyond suspension.travelLimit at a statistics sample">
+    <ScalarVariable name="suspension.limitHits" valueReference="86" causality="output" variability="discrete" initial="calculated" quantity="sampled" dependsOn="" initiallyDependsOn="" description="Number of times the suspension reached the end of its travel: the engagements of the bump and rebound stops, each located exactly; on a side without a stop (its stiffness 0) the episodes of suspensionDeflection beyond -suspension.travelLimit or suspension.reboundLimit begun at a statistics sample">
       <Integer/></ScalarVariable>
 
     <!-- Model Exchange: the continuous states, then their derivatives. A variable der(x) is the

@@ -1,7 +1,9 @@
 """Reproduces section 3 of Li et al. with QuarterCar.fmu through fmpy, and adds what the paper
 missed: the analytic stationary RMS beside every simulated value, the ISO 2631-1 weighted RMS,
-the same study at the vehicle's real top speed (30 km/h), and how often each 5 s trend flips
-with the road realization. Writes report.md and PNG plots like the paper's Figures 6 to 16.
+the same study at the vehicle's real top speed (30 km/h), how often each 5 s trend flips
+with the road realization, and the study on rough roads (ISO 8608 classes C to H), where the
+paper's linear corner (a tire that pulls the wheel down, a suspension without stops) meets the
+physical one. Writes report.md and PNG plots like the paper's Figures 6 to 16.
 
 Every statistic is the FMU's own (stats.*: mean, std with n - 1, max of |x| over the samples
 every 0.005 s from t = 0 to 5 s, as the paper's section 3.1.1 describes)."""
@@ -43,6 +45,13 @@ PAPER = {
     14: {"mean": [0.0099, 0.0105, 0.0096], "std": [0.0096, 0.0100, 0.0092], "max": [0.0383, 0.0404, 0.0360]},
 }
 # Table 11: the paper's direction of each effect as stiffness or damping increases.
+# The paper's linear corner in the FMU's terms (the FMU's defaults are the physical corner: the
+# unilateral tire and the stops).
+LINEAR = {"tire.contact": 2, "bumpStop.stiffness": 0.0, "reboundStop.stiffness": 0.0}
+# Rough roads: (class letter, road.class, speed m/s), each for ROUGH_S seconds without the bump.
+ROUGH = [("C", 3, 20.0), ("D", 4, 20.0), ("E", 5, 30.0 / 3.6), ("E", 5, 20.0), ("H", 8, 20.0)]
+ROUGH_S = 60.0
+COUNTS = ["tire.liftOffCount", "suspension.limitHits", "tire.flightTime", "tire.staticLoad"]
 PAPER_TABLE_11 = {("a", "ks"): "increase", ("a", "c"): "increase", ("d", "ks"): "increase", ("d", "c"): "decrease", ("F", "ks"): "increase", ("F", "c"): "decrease"}
 
 
@@ -73,6 +82,7 @@ class Runner:
         names = [f"stats.{SIGNALS[k][0]}.{q}" for k in SIGNALS for q in ("mean", "std", "max", "rms")]
         names += list(ANALYTIC.values()) + ["comfort.weightedRms", "analytic.weightedRms"]
         result = dict(zip(names, car.get_reals(names)))
+        result.update(zip(COUNTS, car.get_values(COUNTS)))
         result["series"] = series
         self.runs += 1
         if self.progress is not None:
@@ -118,6 +128,65 @@ def table(number, title, signal, header, labels, results, unit_scale=1.0):
     return lines
 
 
+def sweep_on(runner, base):
+    """The stiffness and damping sweeps over ROUGH_S seconds in one step each."""
+    stiff = [runner.run({**base, "ks": ks}, stop=ROUGH_S, record=False) for ks in STIFFNESS]
+    damp = [runner.run({**base, "c": c}, stop=ROUGH_S, record=False) for c in DAMPING]
+    return stiff, damp
+
+
+def rough_roads_section(rough, sweeps):
+    """The report's section on rough roads: what the linear corner computes that no vehicle
+    does, and how the sweeps' trends change on class E."""
+    lines = [
+        "## On rough roads: the paper's linear corner against the physical one",
+        "",
+        f"{ROUGH_S:g} s runs without the bump, road seed 1. The linear corner is the paper's: its tire pulls the "
+        "wheel down onto the road (a contact force below 0) and its suspension travels without end. The physical "
+        "corner (the FMU's defaults) has a unilateral tire, the wheel flying where the road would have to pull it, "
+        "and stops of 200 kN/m beyond 0.08 m of travel each way (our assumption). For the linear corner the "
+        "lift-offs and limit hits are episodes seen at the 0.005 s samples; for the physical one they are located "
+        "events. The load is the road's force change on the tire (its static load in flight).",
+        "",
+        "| class | speed | corner | lift-offs | time in flight | limit hits | tire load RMS / static load | deflection RMS | max deflection | body acceleration RMS | aw |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for letter, speed, models in rough:
+        for model, r in models.items():
+            lines.append(
+                f"| {letter} | {speed:.2f} m/s | {model} | {r['tire.liftOffCount']} | {r['tire.flightTime']:.3f} s | "
+                f"{r['suspension.limitHits']} | {r['stats.tireDynamicLoad.rms'] / r['tire.staticLoad']:.3f} | "
+                f"{1e3 * r['stats.suspensionDeflection.rms']:.1f} mm | {1e3 * r['stats.suspensionDeflection.max']:.0f} mm | "
+                f"{r['stats.bodyAcceleration.rms']:.3f} m/s2 | {r['comfort.weightedRms']:.3f} m/s2 |")
+    lines += ["", "### The sweeps on class E at 20 m/s", "",
+              "| design | corner | body acceleration RMS | aw | deflection RMS | tire load RMS | lift-offs | limit hits |",
+              "|---|---|---|---|---|---|---|---|"]
+    designs = [f"ks {ks:g}" for ks in STIFFNESS] + [f"c {c:g}" for c in DAMPING]
+    for model, (stiff, damp) in sweeps.items():
+        for label, r in zip(designs, stiff + damp):
+            lines.append(
+                f"| {label} | {model} | {r['stats.bodyAcceleration.rms']:.3f} m/s2 | {r['comfort.weightedRms']:.3f} m/s2 | "
+                f"{1e3 * r['stats.suspensionDeflection.rms']:.1f} mm | {r['stats.tireDynamicLoad.rms']:.0f} N | "
+                f"{r['tire.liftOffCount']} | {r['suspension.limitHits']} |")
+    lines += ["", "| output | as ks increases: paper | linear, class E | physical, class E | as c increases: paper | linear, class E | physical, class E |",
+              "|---|---|---|---|---|---|---|"]
+    changed = []
+    for signal, (name, label, *_) in SIGNALS.items():
+        row = [label]
+        for parameter, index in (("ks", 0), ("c", 1)):
+            trends = {model: direction([r[f"stats.{name}.rms"] for r in sweeps[model][index]]) for model in sweeps}
+            row += [PAPER_TABLE_11[(signal, parameter)], trends["linear"], trends["physical"]]
+            if trends["linear"] != trends["physical"]:
+                changed.append(f"{label} vs {parameter} ({trends['linear']} in the linear corner, {trends['physical']} in the physical one)")
+        lines.append("| " + " | ".join(row) + " |")
+    lines += ["", "Trends are of the RMS over the run (not the 5 s mean of |x|). "
+              + ("Where the physical corner reverses or loses a trend of the linear one: " + "; ".join(changed) + "."
+                 if changed else "On class E at 20 m/s every trend of the linear corner holds in the physical one; "
+                 "what changes is the size of the numbers: the linear corner's tire load includes forces the road "
+                 "cannot exert, and its deflection travel the strut does not have."), ""]
+    return lines
+
+
 def plot(path, title, signal, labels, results, h=0.005):
     name, label, unit, _ = SIGNALS[signal]
     fig, ax = plt.subplots(figsize=(8, 3.4))
@@ -146,7 +215,9 @@ def main():
     started = time.time()
     runner = Runner(args.fmu)
     # 4 stiffness/damping sweeps of 6 runs, 2 of control groups of 3, 2 ends of 2 sweeps per seed.
-    runner.progress = tqdm(total=4 * 6 + 2 * 3 + 4 * args.seeds, unit="run", desc="paper study", disable=args.quiet)
+    # The rough roads: each row and each sweep design in both corners.
+    runner.progress = tqdm(total=4 * 6 + 2 * 3 + 4 * args.seeds + 2 * len(ROUGH) + 2 * 6, unit="run",
+                           desc="paper study", disable=args.quiet)
 
     def sweep(speed, seed=1, record=True, **fixed):
         base = {"speed": speed, "road.seed": seed, **bump_for(speed), **fixed}
@@ -174,6 +245,14 @@ def main():
                 stationary = direction([e[ANALYTIC[signal]] for e in ends])
                 agree, total = flips.get((signal, parameter), (0, 0))
                 flips[(signal, parameter)] = (agree + (trend == stationary), total + 1)
+
+    no_bump = {"bump.height": 0.0, "road.seed": 1}
+    rough = [(letter, speed, {model: runner.run({"road.class": road_class, "speed": speed, **no_bump, **corner},
+                                                stop=ROUGH_S, record=False)
+                              for model, corner in (("linear", LINEAR), ("physical", {}))})
+             for letter, road_class, speed in ROUGH]
+    rough_sweeps = {model: sweep_on(runner, {"road.class": 5, "speed": PAPER_SPEED, **no_bump, **corner})
+                    for model, corner in (("linear", LINEAR), ("physical", {}))}
 
     stiff_labels = [f"{ks:g} N/m" for ks in STIFFNESS]
     damp_labels = [f"{c:g} N.s/m" for c in DAMPING]
@@ -242,6 +321,7 @@ def main():
     lines += table(13, "vehicle vertical acceleration (m/s2); the paper prints no numbers", "a", "Group", control_labels, control)
     lines += table(14, "suspension dynamic deflection (m)", "d", "Group", control_labels, control)
     lines += table(15, "tire dynamic load (N); the paper prints no numbers", "F", "Group", control_labels, control)
+    lines += rough_roads_section(rough, rough_sweeps)
     lines += ["## What the paper missed: the vehicle's real top speed, 30 km/h (8.33 m/s)", ""]
     lines += table("3 @30km/h", "vehicle vertical acceleration under different stiffness (m/s2)", "a", "Stiffness", stiff_labels, top_stiff)
     lines += table("5 @30km/h", "suspension dynamic deflection under different stiffness (m)", "d", "Stiffness", stiff_labels, top_stiff)

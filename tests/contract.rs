@@ -69,7 +69,7 @@ fn the_real_contract_is_accepted_and_its_packaged_form_reads_back() {
         derivative.derivative,
         Some(index_of("state.wheelDisplacement"))
     );
-    assert_eq!(reread.event_indicators, 4);
+    assert_eq!(reread.event_indicators, 6);
 }
 
 #[test]
@@ -159,7 +159,7 @@ fn malformed_structure_declarations_are_refused_by_name() {
             "leave derivative out",
         ),
         (
-            "numberOfEventIndicators=\"4\"",
+            "numberOfEventIndicators=\"6\"",
             "numberOfEventIndicators=\"two\"",
             "numberOfEventIndicators = two",
         ),
@@ -247,4 +247,14 @@ fn an_input_without_its_range_is_refused() {
         message.contains("must be non-empty and hold the start"),
         "{message}"
     );
+}
+
+#[test]
+fn the_contract_starts_the_corner_with_the_assumed_stops_and_the_unilateral_tire() {
+    use quartercar::fmi2::quarter_car::settings::Settings;
+    use quartercar::model::StopParameters;
+    let suspension = Settings::default().model_suspension();
+    assert_eq!(suspension.stops, StopParameters::ASSUMED);
+    assert!(suspension.unilateral_tire);
+    assert!(suspension.has_bump_stop() && suspension.has_rebound_stop());
 }

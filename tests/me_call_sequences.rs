@@ -15,7 +15,7 @@ use quartercar::fmi2::quarter_car::settings::Settings;
 use quartercar::model::simulation::continuous::{
     ContinuousInputs, ContinuousQuarterCar, CONTINUOUS_STATES,
 };
-use quartercar::model::SuspensionParameters;
+use quartercar::model::{StopParameters, SuspensionParameters};
 use std::ffi::c_void;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -104,6 +104,7 @@ impl Reference {
             suspension_stiffness_n_per_m: self.stiffness,
             // The contract's start value tire.contact = 1.
             unilateral_tire: true,
+            stops: StopParameters::ASSUMED,
             ..SuspensionParameters::PAPER
         }
     }
@@ -236,8 +237,11 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
             }
             Op::SetTime(dt) => {
                 let to = time + dt;
-                let ok =
-                    matches!(model.state, State::Event | State::Continuous) && to >= event_time;
+                // Time may not go back past the last event, by more than the rounding of the
+                // sums that reach it (the FMU's documented slack of 1e-12 of the time).
+                let slack = 1e-12 * (event_time.abs() + 1.0);
+                let ok = matches!(model.state, State::Event | State::Continuous)
+                    && to >= event_time - slack;
                 let status = (a.fmi2SetTime)(c, to);
                 if ok {
                     time = to;

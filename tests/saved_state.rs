@@ -93,10 +93,10 @@ fn a_time_that_does_not_fit_the_next_sample_is_refused() {
 #[test]
 fn a_road_cell_away_from_the_distance_travelled_is_refused() {
     let mut bytes = encoded(&generated_run());
-    // After the road tag, the layout flag and the two modes (stroke, contact), the generated
+    // After the road tag, the layout flag and the four modes (stroke, contact, stops), the generated
     // road's augmented state in its plain layout: [X, zn, bc, bs, xi, hb] and the Wk filter's 8.
     let states = 9 + 8;
-    let cell_at = TAG + 4 + 8 * states;
+    let cell_at = TAG + 6 + 8 * states;
     let cell = i64::from_le_bytes(bytes[cell_at..cell_at + 8].try_into().unwrap());
     bytes[cell_at..cell_at + 8].copy_from_slice(&(cell + 1000).to_le_bytes());
     let error = decode(&bytes).expect_err("a cell 100 m away");

@@ -21,7 +21,7 @@ pub mod vehicle_body;
 
 pub use outputs::View;
 pub use parameters::{
-    BumpParameters, ParameterError, RoadClass, RoadParameters, SuspensionParameters,
+    BumpParameters, ParameterError, RoadClass, RoadParameters, StopParameters, SuspensionParameters,
 };
 pub use road::{NoiseStream, RoadProfile, RoadWalker};
 pub use simulation::{Coupling, Inputs, Outputs, Ramp, RoadSource, Simulation, Track};

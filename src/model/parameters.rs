@@ -153,10 +153,94 @@ pub struct SuspensionParameters {
     /// where the linear tire's force would turn negative; false (`tire.contact` = 2) is the
     /// paper's linear tire, which holds the wheel to the road.
     pub unilateral_tire: bool,
+    /// The bump and rebound stops: where they engage and how stiff they are.
+    pub stops: StopParameters,
     /// Which stroke and which contact are in effect: states of the run, not parameters. The
     /// linear system in effect (and every table a drive derives from it) is that of these
     /// modes.
     pub modes: Modes,
+}
+
+/// The bump stop (in compression) and the rebound stop: each a linear spring of its own
+/// stiffness, in parallel with `ks`, beyond a clearance from the static deflection.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StopParameters {
+    /// `suspension.travelLimit`: the compression `z1 - z2` at which the bump stop engages, m.
+    pub compression_clearance_m: f64,
+    /// `suspension.reboundLimit`: the extension `z2 - z1` at which the rebound stop engages, m.
+    pub rebound_clearance_m: f64,
+    /// `bumpStop.stiffness`, N/m (0: no bump stop).
+    pub bump_stiffness_n_per_m: f64,
+    /// `reboundStop.stiffness`, N/m (0: no rebound stop).
+    pub rebound_stiffness_n_per_m: f64,
+}
+
+impl StopParameters {
+    /// Our assumption, the contract's start values: 0.08 m of travel each way, then stops of
+    /// 200 kN/m (about 12 times `ks`).
+    pub const ASSUMED: StopParameters = StopParameters {
+        compression_clearance_m: 0.08,
+        rebound_clearance_m: 0.08,
+        bump_stiffness_n_per_m: 200_000.0,
+        rebound_stiffness_n_per_m: 200_000.0,
+    };
+
+    /// No stops (the paper's corner), the clearances our 0.08 m.
+    pub const NONE: StopParameters = StopParameters {
+        compression_clearance_m: 0.08,
+        rebound_clearance_m: 0.08,
+        bump_stiffness_n_per_m: 0.0,
+        rebound_stiffness_n_per_m: 0.0,
+    };
+}
+
+/// Whether one of the stops touches: the stop's switching function is its clearance left,
+/// `d + travelLimit` for the bump stop and `reboundLimit - d` for the rebound stop (`d` the
+/// deflection `z2 - z1`): >= 0 free, <= 0 engaged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StopContact {
+    /// Clear of the stop: no force from it.
+    #[default]
+    Free,
+    /// On the stop: its stiffness times the clearance overrun pushes back.
+    Engaged,
+}
+
+impl StopContact {
+    /// The other contact.
+    pub fn other(self) -> Self {
+        match self {
+            StopContact::Free => StopContact::Engaged,
+            StopContact::Engaged => StopContact::Free,
+        }
+    }
+
+    /// +1 where the switching function is >= 0 in this contact, -1 where it is <= 0.
+    pub fn sign(self) -> f64 {
+        match self {
+            StopContact::Free => 1.0,
+            StopContact::Engaged => -1.0,
+        }
+    }
+
+    /// The byte a saved state holds.
+    pub fn code(self) -> u8 {
+        match self {
+            StopContact::Free => 0,
+            StopContact::Engaged => 1,
+        }
+    }
+
+    /// The contact of a saved byte (`what` names the stop).
+    pub fn from_code(code: u8, what: &str) -> Result<Self, String> {
+        match code {
+            0 => Ok(StopContact::Free),
+            1 => Ok(StopContact::Engaged),
+            other => Err(format!(
+                "{what} {other} is neither free (0) nor engaged (1) (corrupt)"
+            )),
+        }
+    }
 }
 
 /// The modes of a run's piecewise-linear corner: each is a linear system of its own, and a
@@ -167,19 +251,39 @@ pub struct Modes {
     pub stroke: DamperStroke,
     /// Whether the tire touches the road.
     pub contact: TireContact,
+    /// Whether the bump stop touches.
+    pub bump_stop: StopContact,
+    /// Whether the rebound stop touches.
+    pub rebound_stop: StopContact,
 }
 
 impl Modes {
-    /// The bytes a saved state holds: the stroke's code, then the contact's.
-    pub fn codes(self) -> [u8; 2] {
-        [self.stroke.code(), self.contact.code()]
+    /// What each byte of [`Self::codes`] holds, for messages.
+    pub const LABELS: [&'static str; 4] = [
+        "the damper stroke",
+        "the tire contact",
+        "the bump stop",
+        "the rebound stop",
+    ];
+
+    /// The bytes a saved state holds: the stroke's code, the contact's, the bump stop's, the
+    /// rebound stop's.
+    pub fn codes(self) -> [u8; 4] {
+        [
+            self.stroke.code(),
+            self.contact.code(),
+            self.bump_stop.code(),
+            self.rebound_stop.code(),
+        ]
     }
 
-    /// The modes of two saved bytes.
-    pub fn from_codes(stroke: u8, contact: u8) -> Result<Self, String> {
+    /// The modes of the saved bytes.
+    pub fn from_codes([stroke, contact, bump, rebound]: [u8; 4]) -> Result<Self, String> {
         Ok(Self {
             stroke: DamperStroke::from_code(stroke)?,
             contact: TireContact::from_code(contact)?,
+            bump_stop: StopContact::from_code(bump, "bump stop")?,
+            rebound_stop: StopContact::from_code(rebound, "rebound stop")?,
         })
     }
 }
@@ -309,9 +413,12 @@ impl SuspensionParameters {
         compression_damping_factor: 1.0,
         rebound_damping_factor: 1.0,
         unilateral_tire: false,
+        stops: StopParameters::NONE,
         modes: Modes {
             stroke: DamperStroke::Rebound,
             contact: TireContact::Road,
+            bump_stop: StopContact::Free,
+            rebound_stop: StopContact::Free,
         },
     };
 
@@ -331,17 +438,81 @@ impl SuspensionParameters {
         self.compression_damping_factor != self.rebound_damping_factor
     }
 
-    /// Whether the corner is piecewise linear: an asymmetric damper or a unilateral tire,
-    /// whose switches are events inside a step.
+    /// Whether the corner is piecewise linear: an asymmetric damper, a unilateral tire or a
+    /// stop, whose switches are events inside a step.
     #[inline]
     pub fn switches(&self) -> bool {
-        self.is_asymmetric() || self.unilateral_tire
+        self.is_asymmetric()
+            || self.unilateral_tire
+            || self.has_bump_stop()
+            || self.has_rebound_stop()
     }
 
     /// Whether the wheel is off the road now.
     #[inline]
     pub fn in_flight(&self) -> bool {
         self.modes.contact == TireContact::Flight
+    }
+
+    /// Whether there is a bump stop (`bumpStop.stiffness` > 0).
+    #[inline]
+    pub fn has_bump_stop(&self) -> bool {
+        self.stops.bump_stiffness_n_per_m > 0.0
+    }
+
+    /// Whether there is a rebound stop (`reboundStop.stiffness` > 0).
+    #[inline]
+    pub fn has_rebound_stop(&self) -> bool {
+        self.stops.rebound_stiffness_n_per_m > 0.0
+    }
+
+    /// The stiffness the engaged stops add to `ks`, N/m.
+    #[inline]
+    pub fn stop_stiffness_n_per_m(&self) -> f64 {
+        let mut stiffness = 0.0;
+        if self.modes.bump_stop == StopContact::Engaged {
+            stiffness += self.stops.bump_stiffness_n_per_m;
+        }
+        if self.modes.rebound_stop == StopContact::Engaged {
+            stiffness += self.stops.rebound_stiffness_n_per_m;
+        }
+        stiffness
+    }
+
+    /// The engaged stops' force on the body at zero deflection, N: with the stiffness term
+    /// `-k d` it makes `-k_bump (d + travelLimit)` and `-k_rebound (d - reboundLimit)`, 0 at
+    /// each stop's clearance.
+    #[inline]
+    pub fn stop_preload_n(&self) -> f64 {
+        let mut preload = 0.0;
+        if self.modes.bump_stop == StopContact::Engaged {
+            preload -= self.stops.bump_stiffness_n_per_m * self.stops.compression_clearance_m;
+        }
+        if self.modes.rebound_stop == StopContact::Engaged {
+            preload += self.stops.rebound_stiffness_n_per_m * self.stops.rebound_clearance_m;
+        }
+        preload
+    }
+
+    /// Whether a mode holds a constant force (the wheel's weight in flight, a stop's
+    /// preload): its linear system then needs the unit state of a ported layout.
+    #[inline]
+    pub fn has_constant_force(&self) -> bool {
+        self.in_flight()
+            || self.modes.bump_stop == StopContact::Engaged
+            || self.modes.rebound_stop == StopContact::Engaged
+    }
+
+    /// The bump stop's switching function `d + travelLimit`, m, of the state `x`.
+    #[inline]
+    pub fn bump_stop_clearance_m(&self, x: &[f64]) -> f64 {
+        self.suspension_deflection(x) + self.stops.compression_clearance_m
+    }
+
+    /// The rebound stop's switching function `reboundLimit - d`, m, of the state `x`.
+    #[inline]
+    pub fn rebound_stop_clearance_m(&self, x: &[f64]) -> f64 {
+        self.stops.rebound_clearance_m - self.suspension_deflection(x)
     }
 
     /// The same parameters in `modes`.
@@ -361,6 +532,22 @@ impl SuspensionParameters {
     pub fn in_contact(self, contact: TireContact) -> Self {
         self.in_modes(Modes {
             contact,
+            ..self.modes
+        })
+    }
+
+    /// The same parameters with the bump stop in `contact`.
+    pub fn in_bump_stop(self, contact: StopContact) -> Self {
+        self.in_modes(Modes {
+            bump_stop: contact,
+            ..self.modes
+        })
+    }
+
+    /// The same parameters with the rebound stop in `contact`.
+    pub fn in_rebound_stop(self, contact: StopContact) -> Self {
+        self.in_modes(Modes {
+            rebound_stop: contact,
             ..self.modes
         })
     }
@@ -425,6 +612,27 @@ impl SuspensionParameters {
                     ),
                 ));
             }
+        }
+        self.stops.validate(physical)
+    }
+}
+
+impl StopParameters {
+    /// Clearances >= 0 and at most 10 m, stiffnesses >= 0 (0: no stop) in the range of `ks`.
+    pub fn validate(&self, physical: &str) -> Result<(), ParameterError> {
+        for (name, clearance) in [
+            ("suspension.travelLimit", self.compression_clearance_m),
+            ("suspension.reboundLimit", self.rebound_clearance_m),
+        ] {
+            require_non_negative(name, clearance)?;
+            require_between(name, clearance, (0.0, 10.0), physical)?;
+        }
+        for (name, stiffness) in [
+            ("bumpStop.stiffness", self.bump_stiffness_n_per_m),
+            ("reboundStop.stiffness", self.rebound_stiffness_n_per_m),
+        ] {
+            require_non_negative(name, stiffness)?;
+            require_between(name, stiffness, (0.0, STIFFNESS_RANGE_N_PER_M.1), physical)?;
         }
         Ok(())
     }

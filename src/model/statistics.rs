@@ -138,8 +138,13 @@ pub struct SamplingPlan {
     pub interval_s: f64,
     /// Static tire load, N: lift-off when the dynamic load exceeds it.
     pub static_load_n: f64,
-    /// Suspension travel limit, m.
+    /// Suspension travel limit in compression (`z1 - z2`), m.
     pub travel_limit_m: f64,
+    /// Suspension travel limit in rebound (`z2 - z1`), m.
+    pub rebound_limit_m: f64,
+    /// Whether a bump stop and a rebound stop act at those limits: their engagements are then
+    /// located events, counted where they happen, not at samples.
+    pub stops: [bool; 2],
     /// Whether the sprung mass is this FMU's (false with an external body: the body's
     /// statistics then read 0).
     pub body_outputs: bool,
@@ -149,13 +154,15 @@ pub struct SamplingPlan {
 }
 
 impl SamplingPlan {
-    /// The paper's sampling (every 0.005 s from 0) with our 0.08 m travel limit.
+    /// The paper's sampling (every 0.005 s from 0) with the suspension's travel limits.
     pub fn paper(suspension: &super::parameters::SuspensionParameters) -> Self {
         Self {
             start_s: 0.0,
             interval_s: 0.005,
             static_load_n: suspension.static_tire_load_n(),
-            travel_limit_m: 0.08,
+            travel_limit_m: suspension.stops.compression_clearance_m,
+            rebound_limit_m: suspension.stops.rebound_clearance_m,
+            stops: [suspension.has_bump_stop(), suspension.has_rebound_stop()],
             body_outputs: true,
             unilateral_tire: suspension.unilateral_tire,
         }
@@ -207,7 +214,8 @@ pub struct Statistics {
     pub lift_off_count: i32,
     /// Time the unilateral tire spent in flight, s.
     pub flight_time_s: f64,
-    /// Travel-limit episodes begun at a sample.
+    /// Travel-limit hits: engagements of a stop, and on a side without one episodes beyond
+    /// its limit begun at a sample.
     pub limit_hits: i32,
     lifted: bool,
     beyond_limit: bool,
@@ -287,7 +295,10 @@ impl Statistics {
             self.lift_off_count = self.lift_off_count.saturating_add(1);
         }
         self.lifted = lifted;
-        let beyond = sample.suspension_deflection.abs() > self.plan.travel_limit_m;
+        let deflection = sample.suspension_deflection;
+        let [bump_stop, rebound_stop] = self.plan.stops;
+        let beyond = (!bump_stop && deflection < -self.plan.travel_limit_m)
+            || (!rebound_stop && deflection > self.plan.rebound_limit_m);
         if beyond && !self.beyond_limit {
             if self.limit_hits == 0 {
                 events.first_limit_hit_s = Some(time);
@@ -314,6 +325,18 @@ impl Statistics {
             self.lift_off_count = self.lift_off_count.saturating_add(added);
         }
         self.flight_time_s += flight_s;
+    }
+
+    /// Counts `hits` engagements of a stop (the first at `first_s`, for a warning if it is
+    /// the run's first limit hit).
+    pub fn record_stop_hits(&mut self, hits: u32, first_s: Option<f64>, events: &mut Events) {
+        if hits > 0 {
+            if self.limit_hits == 0 {
+                events.first_limit_hit_s = events.first_limit_hit_s.or(first_s);
+            }
+            let added = i32::try_from(hits).unwrap_or(i32::MAX);
+            self.limit_hits = self.limit_hits.saturating_add(added);
+        }
     }
 
     /// Writes everything but the plan (which follows from the parameters).

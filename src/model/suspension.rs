@@ -8,7 +8,7 @@
 //!
 //! State `X = [z2', z2, z1', z1]` as in the paper, section 2.2.
 
-use super::parameters::SuspensionParameters;
+use super::parameters::{StopContact, SuspensionParameters};
 use nalgebra::{SMatrix, SVector};
 
 /// Index of the body velocity `z2'` in the state.
@@ -46,8 +46,9 @@ pub struct Ports {
 }
 
 /// `X' = A X + B zg + E`, `Y = C X + D zg + F` with `Y = [z2'', z2 - z1, tire dynamic load]`:
-/// on the road (the paper's linear system) `E` and `F` are 0; in flight the tire's force
-/// `kw (zg - z1)` leaves `A` and `B`, and the static load it carried is `E` and `F`.
+/// on the road with the stops free (the paper's linear system) `E` and `F` are 0; in flight the
+/// tire's force `kw (zg - z1)` leaves `A` and `B`, and the static load it carried is `E` and
+/// `F`; an engaged stop adds its stiffness to `ks` and its preload to `E` and `F`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {
     /// System matrix, 1/s and 1/s².
@@ -58,9 +59,9 @@ pub struct StateSpace {
     pub c: SMatrix<f64, 3, 4>,
     /// Feedthrough of `zg` into the outputs.
     pub d: SVector<f64, 3>,
-    /// Constant rates (the wheel's weight in flight), m/s².
+    /// Constant rates (the wheel's weight in flight, the stops' preload), m/s².
     pub e: SVector<f64, 4>,
-    /// Constant outputs (the tire's dynamic load in flight, its static load).
+    /// Constant outputs (the stops' preload on the body, the tire's static load in flight).
     pub f: SVector<f64, 3>,
 }
 
@@ -68,10 +69,11 @@ impl SuspensionParameters {
     /// The continuous-time state space of the quarter car.
     pub fn state_space(&self) -> StateSpace {
         let (m1, m2) = (self.unsprung_mass_kg, self.sprung_mass_kg);
-        // In flight the road does not touch the tire: no stiffness between wheel and road.
+        // In flight the road does not touch the tire: no stiffness between wheel and road. An
+        // engaged stop acts in parallel with the spring.
         let (kw, ks, c) = (
             self.contact_stiffness_n_per_m(),
-            self.suspension_stiffness_n_per_m,
+            self.suspension_stiffness_n_per_m + self.stop_stiffness_n_per_m(),
             self.stroke_damping_n_s_per_m(),
         );
         #[rustfmt::skip]
@@ -97,6 +99,13 @@ impl SuspensionParameters {
             // by the strut's static force, which rides on the wheel).
             e[WHEEL_VELOCITY] = -self.static_tire_load_n() / m1;
             f[TIRE_DYNAMIC_LOAD_ROW] = self.static_tire_load_n();
+        }
+        let preload_n = self.stop_preload_n();
+        if preload_n != 0.0 {
+            // The stops push body and wheel apart (or together) as the actuator does.
+            e[BODY_VELOCITY] += preload_n / m2;
+            e[WHEEL_VELOCITY] -= preload_n / m1;
+            f[BODY_ACCELERATION_ROW] = preload_n / m2;
         }
         StateSpace {
             a,
@@ -157,6 +166,7 @@ impl SuspensionParameters {
             for col in 0..STATES {
                 generator[(BODY_VELOCITY, col)] = 0.0;
             }
+            generator[(BODY_VELOCITY, ports.unit)] = 0.0;
             generator[(BODY_VELOCITY, ports.top_acceleration)] = 1.0;
             generator[(ports.top_acceleration, ports.top_acceleration + 1)] = 1.0;
         } else {
@@ -165,39 +175,55 @@ impl SuspensionParameters {
     }
 
     /// The body-acceleration row of an augmented state laid out with `ports`: `C`'s first row
-    /// over `X`, the actuator's `1 / m2`, or nothing for an external body.
-    pub fn body_acceleration_row(&self, ports: Option<&Ports>) -> [(usize, f64); 5] {
+    /// over `X`, the actuator's `1 / m2`, the stops' preload in the unit column, or nothing for
+    /// an external body.
+    pub fn body_acceleration_row(&self, ports: Option<&Ports>) -> [(usize, f64); 6] {
         let space = self.state_space();
         let row = space.c.row(BODY_ACCELERATION_ROW);
+        let constant = space.f[BODY_ACCELERATION_ROW];
         match ports {
-            Some(ports) if ports.external_body => [(0, 0.0); 5],
-            _ => [
-                (0, row[0]),
-                (1, row[1]),
-                (2, row[2]),
-                (3, row[3]),
-                ports.map_or((0, 0.0), |p| (p.actuator, 1.0 / self.sprung_mass_kg)),
-            ],
+            Some(ports) if ports.external_body => [(0, 0.0); 6],
+            _ => {
+                debug_assert!(
+                    ports.is_some() || constant == 0.0,
+                    "a mode with a constant force needs ports"
+                );
+                [
+                    (0, row[0]),
+                    (1, row[1]),
+                    (2, row[2]),
+                    (3, row[3]),
+                    ports.map_or((0, 0.0), |p| (p.actuator, 1.0 / self.sprung_mass_kg)),
+                    ports.map_or((0, 0.0), |p| (p.unit, constant)),
+                ]
+            }
         }
     }
 
-    /// The strut's force on the body (upward), N: spring and damper on the relative motion of
-    /// top mount and wheel, plus the actuator force `actuator_n`.
+    /// The strut's force on the body (upward), N: spring, damper and engaged stops on the
+    /// relative motion of top mount and wheel, plus the actuator force `actuator_n`.
     pub fn strut_force(&self, x: &[f64], actuator_n: f64) -> f64 {
-        let relative_velocity = x[BODY_VELOCITY] - x[WHEEL_VELOCITY];
-        let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];
-        -(self.stroke_damping_n_s_per_m() * relative_velocity
-            + self.suspension_stiffness_n_per_m * deflection)
-            + actuator_n
+        self.passive_strut_force_n(x) + actuator_n
     }
 
     /// Body acceleration `z2''`, m/s², for state `x` (without an actuator).
     pub fn body_acceleration(&self, x: &[f64]) -> f64 {
+        self.passive_strut_force_n(x) / self.sprung_mass_kg
+    }
+
+    /// The strut's force on the body without the actuator, N (the stops' preload added last,
+    /// so that without stops the sum is the paper's in the same bits).
+    fn passive_strut_force_n(&self, x: &[f64]) -> f64 {
         let relative_velocity = x[BODY_VELOCITY] - x[WHEEL_VELOCITY];
         let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];
-        -(self.stroke_damping_n_s_per_m() * relative_velocity
-            + self.suspension_stiffness_n_per_m * deflection)
-            / self.sprung_mass_kg
+        let linear = -(self.stroke_damping_n_s_per_m() * relative_velocity
+            + self.suspension_stiffness_n_per_m * deflection);
+        if self.modes.bump_stop == StopContact::Free && self.modes.rebound_stop == StopContact::Free
+        {
+            linear
+        } else {
+            linear - self.stop_stiffness_n_per_m() * deflection + self.stop_preload_n()
+        }
     }
 
     /// Suspension deflection `z2 - z1`, m.

@@ -15,7 +15,7 @@ use arbitrary::{Arbitrary, Unstructured};
 use quartercar::contract::quarter_car::{self as contract, vr};
 use quartercar::contract::{vehicle_body, Contract, ValueType, Variable};
 use quartercar::model::{
-    BumpParameters, Coupling, Inputs, RoadParameters, SamplingPlan, Simulation,
+    BumpParameters, Coupling, Inputs, RoadParameters, SamplingPlan, Simulation, StopParameters,
     SuspensionParameters, Track,
 };
 use std::ffi::{c_char, c_int, c_uint, c_void};
@@ -564,6 +564,7 @@ impl Model {
             // The contract's start values: the unilateral tire (tire.contact = 1).
             suspension: SuspensionParameters {
                 unilateral_tire: true,
+                stops: StopParameters::ASSUMED,
                 ..SuspensionParameters::PAPER
             },
             road_source: 2,

@@ -19,7 +19,7 @@ import zipfile
 import numpy as np
 from scipy.linalg import expm
 
-from reference import quarter_car_matrix
+from reference import LINEAR_CORNER, quarter_car_matrix
 
 FIXTURE = pathlib.Path(__file__).resolve().parents[1] / "fixtures" / "osp-quarter-truck"
 NAMES = ("chassis", "wheel", "ground")
@@ -138,7 +138,7 @@ def ground_and_car(fmus, car_fmu, h, steps):
     simulators = {
         "ground": ("ground.fmu", {}),
         # OSP's quarter truck is linear: so is the tire of the QuarterCar it is compared with.
-        "car": ("QuarterCar.fmu", {"roadSource": 3, "tire.contact": 2, **TRUCK}),
+        "car": ("QuarterCar.fmu", {"roadSource": 3, **LINEAR_CORNER, **TRUCK}),
     }
     connections = [(("ground", "p.f"), ("car", "road.velocity")), (("car", "tireDynamicLoad"), ("ground", "p.e"))]
     system(folder, h, simulators, connections)

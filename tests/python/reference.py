@@ -6,6 +6,10 @@ polynomials over the step."""
 import numpy as np
 from scipy.linalg import expm
 
+# The paper's linear corner in the FMU's terms: the linear tire and no stops (the model the
+# closed-form references here are of).
+LINEAR_CORNER = {"tire.contact": 2, "bumpStop.stiffness": 0.0, "reboundStop.stiffness": 0.0}
+
 
 def quarter_car_matrix(p):
     """`A` of `x' = A x + B zg`, `x = [z2', z2, z1', z1]`, for the parameters `p` (m1, m2, kw,

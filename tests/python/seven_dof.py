@@ -6,6 +6,8 @@ QuarterCar.fmu corners through their strut ports, as a co-simulation engine woul
 import numpy as np
 from scipy.linalg import expm
 
+from reference import LINEAR_CORNER
+
 CORNERS = ["frontLeft", "frontRight", "rearLeft", "rearRight"]
 
 # The body's defaults (VehicleBody's contract) and the corners of scripts/systems/full-vehicle.
@@ -119,7 +121,7 @@ class Vehicle:
         self.body = make_body(body_values or {})
         # The monolithic reference is linear: the corners' tires too (the test roads' held
         # centimetre jumps would make a unilateral tire fly).
-        self.corners = [make_corner({**p, "body.source": 2, "roadSource": 1, "tire.contact": 2}, name) for p, name in zip(CORNER_PARAMETERS, CORNERS)]
+        self.corners = [make_corner({**p, "body.source": 2, "roadSource": 1, **LINEAR_CORNER}, name) for p, name in zip(CORNER_PARAMETERS, CORNERS)]
         self.derivatives = derivatives
         self.velocity_refs = [self.body.vr(f"{c}.velocity") for c in CORNERS]
         self.force_refs = [self.body.vr(f"{c}.force") for c in CORNERS]

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
-from reference import quarter_car_matrix
+from reference import LINEAR_CORNER, quarter_car_matrix
 from conftest import NONDEFAULT, PAPER, exact_solution
 
 FMI2_FUNCTIONS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate
@@ -109,7 +109,7 @@ def test_random_held_input_over_random_steps_is_exact(make_instance, params):
     expected, _ = exact_solution(params, zg, steps)
     # Centimetres of held road, jumping at every step: beyond the linear tire's reach on the
     # unilateral tire (the wheel would fly), so the reference's linear tire is chosen.
-    fmu = make_instance({"roadSource": 1, "zg": zg[0], "tire.contact": 2, **params})
+    fmu = make_instance({"roadSource": 1, "zg": zg[0], **LINEAR_CORNER, **params})
     scale_a, scale_d, scale_f = 1.0, 0.01, 1000.0
     worst = 0.0
     for k, h in enumerate(steps):

@@ -10,7 +10,7 @@ import pytest
 from scipy.linalg import expm
 
 from conftest import NONDEFAULT
-from reference import exact_step, quarter_car_matrix, right_sided_derivatives
+from reference import LINEAR_CORNER, exact_step, quarter_car_matrix, right_sided_derivatives
 
 G = 9.80665
 
@@ -43,7 +43,7 @@ def check(fmu_value, exact, scale, name):
 def test_actuator_force_on_the_external_road_is_exact(make_instance, ramped):
     p = NONDEFAULT
     # The reference is the linear corner: its tire holds the wheel to the road.
-    fmu = make_instance({**p, "roadSource": 1, "tire.contact": 2})
+    fmu = make_instance({**p, "roadSource": 1, **LINEAR_CORNER})
     A, b_zg, b_u = corner_matrices(p, external_body=False)
     rng = np.random.default_rng(11)
     x = np.zeros(4)
@@ -104,7 +104,7 @@ def test_the_road_velocity_is_integrated_exactly(make_instance, ramped):
 def test_an_external_body_moves_the_top_mount_exactly(make_instance, ramped):
     p = NONDEFAULT
     fmu = make_instance(
-        {**p, "roadSource": 1, "body.source": 2, "tire.contact": 2}, logging_on=True
+        {**p, "roadSource": 1, "body.source": 2, **LINEAR_CORNER}, logging_on=True
     )
     notes = [m for s, c, m in fmu.messages if "body.source = 2" in m]
     assert len(notes) == 1 and "read 0" in notes[0]

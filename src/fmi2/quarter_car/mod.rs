@@ -55,7 +55,7 @@ impl Model for QuarterCar {
     const INSTANCE_MAGIC: u64 = 0x5143_4152_464d_5532;
     const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"QCARSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 8;
+    const SERIAL_FORMAT_VERSION: u32 = 9;
     /// In the order of the ramps of [`step_inputs`].
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::ZG,
@@ -127,10 +127,19 @@ impl Model for QuarterCar {
             });
         }
         if let Some(at) = events.first_limit_hit_s {
-            warnings.push(format!(
-                "at t = {at} s |suspensionDeflection| exceeded suspension.travelLimit = {} m for the first time; suspension.limitHits counts such episodes",
-                settings.travel_limit_m
-            ));
+            let suspension = settings.model_suspension();
+            let stops = &suspension.stops;
+            let (compression_m, rebound_m) =
+                (stops.compression_clearance_m, stops.rebound_clearance_m);
+            warnings.push(if suspension.has_bump_stop() && suspension.has_rebound_stop() {
+                format!(
+                    "at t = {at} s the suspension reached a stop for the first time (suspension.travelLimit = {compression_m} m in compression, suspension.reboundLimit = {rebound_m} m in rebound): the stop's stiffness adds to the spring; suspension.limitHits counts the engagements"
+                )
+            } else {
+                format!(
+                    "at t = {at} s the suspension went beyond its travel for the first time (suspension.travelLimit = {compression_m} m in compression, suspension.reboundLimit = {rebound_m} m in rebound), where a side without a stop (bumpStop.stiffness or reboundStop.stiffness = 0) travels on unchecked; suspension.limitHits counts such episodes and the stops' engagements"
+                )
+            });
         }
         warnings
     }

@@ -14,7 +14,7 @@ use crate::model::{
 /// Every settable value of one instance, as last accepted.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
-    /// `m1`, `m2`, `kw`, `ks`, `c` and the damper's factors (the tire's contact is
+    /// `m1`, `m2`, `kw`, `ks`, `c`, the damper's factors and the stops (the tire's contact is
     /// `tire_contact`'s: see [`Self::model_suspension`]).
     pub suspension: SuspensionParameters,
     /// `tire.contact`: 1 unilateral (the road only pushes), 2 the paper's linear tire.
@@ -35,8 +35,6 @@ pub struct Settings {
     pub stats_interval_s: f64,
     /// `stats.start`, s.
     pub stats_start_s: f64,
-    /// `suspension.travelLimit`, m.
-    pub travel_limit_m: f64,
     /// Input `zg`, m.
     pub zg_m: f64,
     /// Input `speed`, m/s.
@@ -63,7 +61,6 @@ impl Default for Settings {
             bump: BumpParameters::PAPER,
             stats_interval_s: 0.0,
             stats_start_s: 0.0,
-            travel_limit_m: 0.0,
             zg_m: 0.0,
             speed_m_per_s: 0.0,
             road_velocity_m_per_s: 0.0,
@@ -119,7 +116,6 @@ impl ModelSettings for Settings {
         self.road().validate()?;
         self.bump.validate()?;
         require_sampling(self.stats_start_s, self.stats_interval_s)?;
-        require_non_negative("suspension.travelLimit", self.travel_limit_m)?;
         self.check_inputs(&CONTRACT)
     }
 
@@ -190,7 +186,12 @@ impl Settings {
             start_s: self.stats_start_s,
             interval_s: self.stats_interval_s,
             static_load_n: self.suspension.static_tire_load_n(),
-            travel_limit_m: self.travel_limit_m,
+            travel_limit_m: self.suspension.stops.compression_clearance_m,
+            rebound_limit_m: self.suspension.stops.rebound_clearance_m,
+            stops: [
+                self.suspension.has_bump_stop(),
+                self.suspension.has_rebound_stop(),
+            ],
             body_outputs: self.body_source != 2,
             unilateral_tire: self.model_suspension().unilateral_tire,
         }

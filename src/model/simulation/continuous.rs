@@ -28,7 +28,8 @@ use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::outputs::{self, View};
 use super::super::parameters::{
-    BumpParameters, DamperStroke, Modes, RoadParameters, SuspensionParameters, TireContact,
+    BumpParameters, DamperStroke, Modes, RoadParameters, StopContact, SuspensionParameters,
+    TireContact,
 };
 use super::super::road::{NoiseStream, RoadProfile};
 use super::super::statistics::{Events, Sample, SamplingPlan, Statistics};
@@ -49,9 +50,10 @@ pub const WK_FIRST: usize = STATES + 3;
 /// The number of continuous states.
 pub const CONTINUOUS_STATES: usize = WK_FIRST + WK_STATES;
 /// The number of event indicators: the next cell boundary, the next bump edge, the
-/// deflection rate (the asymmetric damper's change of stroke), and the linear tire's force
-/// (the unilateral tire's lift-off and landing).
-pub const EVENT_INDICATORS: usize = 4;
+/// deflection rate (the asymmetric damper's change of stroke), the linear tire's force (the
+/// unilateral tire's lift-off and landing), and the bump and rebound stops' clearances left
+/// (their engagement and release).
+pub const EVENT_INDICATORS: usize = 6;
 
 /// The states' nominal magnitudes, in their order: the size of each in a vehicle's run
 /// (millimetres for displacements, centimetres per second for velocities), for a solver's
@@ -586,7 +588,17 @@ impl ContinuousQuarterCar {
         } else {
             1.0
         };
-        *out = [cell, edge, stroke, contact];
+        let bump_stop = if self.suspension.has_bump_stop() {
+            self.suspension.bump_stop_clearance_m(&view.x)
+        } else {
+            1.0
+        };
+        let rebound_stop = if self.suspension.has_rebound_stop() {
+            self.suspension.rebound_stop_clearance_m(&view.x)
+        } else {
+            1.0
+        };
+        *out = [cell, edge, stroke, contact, bump_stop, rebound_stop];
     }
 
     /// The linear tire's force `tire.staticLoad - kw (z1 - zg)`, N, and its rate, N/s, under
@@ -610,8 +622,9 @@ impl ContinuousQuarterCar {
     }
 
     /// Puts the corner in the modes its state is about to move in (as the Co-Simulation step
-    /// does at each change it locates): the contact first, then the stroke, whose rate sees
-    /// the wheel's acceleration in the new contact. Counts a lift-off at the current time.
+    /// does at each change it locates): the contact and the stops first, then the stroke,
+    /// whose rate sees the accelerations in the new modes. Counts a lift-off and a stop's
+    /// engagement at the current time.
     fn enter_modes_ahead(&mut self, inputs: &ContinuousInputs, events: &mut Events) {
         if self.suspension.unilateral_tire {
             let (force, rate) = self.contact_rates(inputs);
@@ -630,6 +643,59 @@ impl ContinuousQuarterCar {
                         .record_flights(1, Some(now_s), 0.0, events);
                 }
             }
+        }
+        let stops = [
+            self.suspension.has_bump_stop(),
+            self.suspension.has_rebound_stop(),
+        ];
+        if stops.contains(&true) {
+            let x = self.view(inputs).x;
+            let (deflection_rate, _) = self.deflection_rates(inputs);
+            let ahead = |clearance: f64, rate: f64, current: StopContact| {
+                let leading = if clearance != 0.0 { clearance } else { rate };
+                if leading > 0.0 {
+                    StopContact::Free
+                } else if leading < 0.0 {
+                    StopContact::Engaged
+                } else {
+                    current
+                }
+            };
+            let modes = self.suspension.modes;
+            let bump_stop = match stops[0] {
+                true => ahead(
+                    self.suspension.bump_stop_clearance_m(&x),
+                    deflection_rate,
+                    modes.bump_stop,
+                ),
+                false => modes.bump_stop,
+            };
+            let rebound_stop = match stops[1] {
+                true => ahead(
+                    self.suspension.rebound_stop_clearance_m(&x),
+                    -deflection_rate,
+                    modes.rebound_stop,
+                ),
+                false => modes.rebound_stop,
+            };
+            let engaged = [
+                (modes.bump_stop, bump_stop),
+                (modes.rebound_stop, rebound_stop),
+            ]
+            .iter()
+            .filter(|(before, after)| before != after && *after == StopContact::Engaged)
+            .count();
+            if engaged > 0 {
+                let now_s = self.clock.time_s();
+                self.clock
+                    .statistics
+                    .record_stop_hits(engaged as u32, Some(now_s), events);
+            }
+            self.set_modes(Modes {
+                bump_stop,
+                rebound_stop,
+                ..modes
+            });
         }
         if self.suspension.is_asymmetric() {
             let (rate, acceleration) = self.deflection_rates(inputs);
@@ -726,13 +792,8 @@ impl ContinuousQuarterCar {
     pub fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
         let clock = SampledClock::decode(self.clock.statistics.plan, r, &CLOCK_LABELS)?;
         let last_event_s = r.finite("the last event's time")?;
-        let modes = Modes::from_codes(r.u8("the damper stroke")?, r.u8("the tire contact")?)?;
-        if modes.contact == TireContact::Flight && !self.suspension.unilateral_tire {
-            return Err(
-                "the state has the tire in flight, but this instance's tire is linear (tire.contact = 2) (corrupt)"
-                    .into(),
-            );
-        }
+        // (The continuous states carry the constant forces' terms themselves.)
+        let modes = super::layout::read_modes(r, &self.suspension, true)?;
         let mut x = [0.0; CONTINUOUS_STATES];
         r.finite_into(&mut x, "a continuous state")?;
         let mut road = self.road.clone();

@@ -2,9 +2,10 @@
 //! suspension's four states first, the road's after them, the ports' chains (actuator force,
 //! an external body's top mount) where the layout has them, the Wk filter's states last.
 
+use super::super::codec::Reader;
 use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::outputs::View;
-use super::super::parameters::SuspensionParameters;
+use super::super::parameters::{Modes, StopContact, SuspensionParameters, TireContact};
 use super::super::suspension::{Ports, BODY_VELOCITY, STATES};
 use super::values::Inputs;
 
@@ -95,6 +96,36 @@ pub(super) fn with_ports<'a>(mut view: View<'a>, y: &[f64], ports: Option<&Ports
         view.body_outputs = !ports.external_body;
     }
     view
+}
+
+/// Reads the modes a saved state holds and checks them against the instance's corner: a
+/// switch it does not have cannot be in its other mode, and a mode with a constant force needs
+/// a layout with the unit state (`has_unit`).
+pub(super) fn read_modes(
+    r: &mut Reader,
+    suspension: &SuspensionParameters,
+    has_unit: bool,
+) -> Result<Modes, String> {
+    let mut codes = [0u8; 4];
+    for (code, label) in codes.iter_mut().zip(Modes::LABELS) {
+        *code = r.u8(label)?;
+    }
+    let modes = Modes::from_codes(codes)?;
+    let refusal = if modes.contact == TireContact::Flight && !suspension.unilateral_tire {
+        Some("the tire in flight, but this instance's tire is linear (tire.contact = 2)")
+    } else if modes.bump_stop == StopContact::Engaged && !suspension.has_bump_stop() {
+        Some("the bump stop engaged, but this instance has none (bumpStop.stiffness = 0)")
+    } else if modes.rebound_stop == StopContact::Engaged && !suspension.has_rebound_stop() {
+        Some("the rebound stop engaged, but this instance has none (reboundStop.stiffness = 0)")
+    } else if suspension.in_modes(modes).has_constant_force() && !has_unit {
+        Some("a mode with a constant force (flight or a stop), but no unit state")
+    } else {
+        None
+    };
+    match refusal {
+        Some(what) => Err(format!("the state has {what} (corrupt)")),
+        None => Ok(modes),
+    }
 }
 
 /// A saved state's unit state (see [`Ports::unit`]) must read back as 1: any other value would

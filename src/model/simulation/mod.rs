@@ -22,9 +22,7 @@ use super::clock::{ClockLabels, ClockStep, SampledClock};
 use super::codec::{Reader, Writer};
 use super::comfort::WkFilter;
 use super::outputs::View;
-use super::parameters::{
-    BumpParameters, Modes, RoadParameters, Shown, SuspensionParameters, TireContact,
-};
+use super::parameters::{BumpParameters, RoadParameters, Shown, SuspensionParameters};
 use super::statistics::{Events, SamplingPlan, Statistics};
 use super::suspension::BODY_VELOCITY;
 use continuous::{ContinuousInputs, Equations, CONTINUOUS_STATES};
@@ -435,9 +433,14 @@ impl Simulation {
                 switched.flight_s,
                 events,
             );
+            self.clock.statistics.record_stop_hits(
+                switched.stop_hits,
+                switched.first_stop_hit_s.map(|t| at_s + t),
+                events,
+            );
             if switched.left_s > 0.0 {
-                // The tire left the road: its flight's constant force needs the ported
-                // layout's unit state.
+                // The tire left the road or a stop engaged: the mode's constant force needs
+                // the ported layout's unit state.
                 self.drive = self.drive.ported();
             }
             left_s = switched.left_s;
@@ -605,15 +608,7 @@ impl Simulation {
                 )
             }
         };
-        let modes = Modes::from_codes(r.u8("the damper stroke")?, r.u8("the tire contact")?)?;
-        if modes.contact == TireContact::Flight
-            && !(self.suspension().unilateral_tire && drive.is_ported())
-        {
-            return Err(
-                "the state has the tire in flight, but this instance's tire is linear (tire.contact = 2) or the state has no ports (corrupt)"
-                    .into(),
-            );
-        }
+        let modes = layout::read_modes(r, self.suspension(), drive.is_ported())?;
         let suspension = self.suspension().in_modes(modes);
         with_drive!(&mut drive, d => d.set_suspension(suspension));
         let position_m = self.offset_m + distance;

@@ -1,15 +1,17 @@
-//! The corner's switches in an exact step: the asymmetric damper's stroke and the unilateral
-//! tire's contact. Each combination of modes is a linear system of its own, so a drive advances
+//! The corner's switches in an exact step: the asymmetric damper's stroke, the unilateral
+//! tire's contact and the bump and rebound stops. Each combination of modes is a linear system of its own, so a drive advances
 //! exactly within one; where a switching function changes sign inside an advance, the time of
 //! the change is located on the exact trajectory (each trial re-advances the drive from the
 //! start, `e^{M τ}` in closed form) to a few units in the last place of the advance, the drive
-//! continues from it in the other mode, and so on. Both switches are continuous in the state:
+//! continues from it in the other mode, and so on. Every switch is continuous in the state:
 //! the damper force `c v` is 0 at a change of stroke in both strokes, the tire's force is 0
-//! at lift-off and landing. No state jumps.
+//! at lift-off and landing, a stop's force is 0 at its clearance. No state jumps.
 
 use super::super::comfort::WkFilter;
-use super::super::parameters::{SuspensionParameters, TireContact};
-use super::super::suspension::{BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY};
+use super::super::parameters::{StopContact, SuspensionParameters, TireContact};
+use super::super::suspension::{
+    BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY,
+};
 use super::drive::RoadDrive;
 
 /// The most mode changes one advance locates per second of it (a vehicle's deflection rate
@@ -37,11 +39,20 @@ enum Switch {
     Stroke,
     /// The tire's contact: the linear tire's force `tire.staticLoad - kw (z1 - zg)`, N.
     Contact,
+    /// The bump stop: its clearance left, `z2 - z1 + travelLimit`, m.
+    BumpStop,
+    /// The rebound stop: its clearance left, `reboundLimit - (z2 - z1)`, m.
+    ReboundStop,
 }
 
-/// Every switch, in the order a mode change is entered (the contact first: it changes the
-/// wheel's acceleration, which the stroke's rate sees).
-const SWITCHES: [Switch; 2] = [Switch::Contact, Switch::Stroke];
+/// Every switch, in the order a mode change is entered (the contact and the stops first: they
+/// change the accelerations, which the stroke's rate sees).
+const SWITCHES: [Switch; 4] = [
+    Switch::Contact,
+    Switch::BumpStop,
+    Switch::ReboundStop,
+    Switch::Stroke,
+];
 
 /// A switching function at one instant, signed by its mode: >= 0 while the mode holds.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,6 +71,8 @@ impl Switch {
         match self {
             Switch::Stroke => suspension.is_asymmetric(),
             Switch::Contact => suspension.unilateral_tire,
+            Switch::BumpStop => suspension.has_bump_stop(),
+            Switch::ReboundStop => suspension.has_rebound_stop(),
         }
     }
 
@@ -68,10 +81,15 @@ impl Switch {
         match self {
             Switch::Stroke => suspension.in_stroke(suspension.modes.stroke.other()),
             Switch::Contact => suspension.in_contact(suspension.modes.contact.other()),
+            Switch::BumpStop => suspension.in_bump_stop(suspension.modes.bump_stop.other()),
+            Switch::ReboundStop => {
+                suspension.in_rebound_stop(suspension.modes.rebound_stop.other())
+            }
         }
     }
 
     /// The switching function of the drive's state in its current modes, at `speed_m_per_s`.
+    #[inline(always)]
     fn level<D: RoadDrive>(self, d: &D, speed_m_per_s: f64) -> Level {
         let y = d.state();
         let suspension = d.suspension();
@@ -103,6 +121,32 @@ impl Switch {
                             + suspension.static_tire_load_n()),
                 }
             }
+            Switch::BumpStop | Switch::ReboundStop => {
+                // `d + travelLimit` rises with the deflection, `reboundLimit - d` falls with it.
+                let deflection_rate = y[BODY_VELOCITY] - y[WHEEL_VELOCITY];
+                let (function, function_rate, sign, clearance) = if self == Switch::BumpStop {
+                    (
+                        suspension.bump_stop_clearance_m(y),
+                        deflection_rate,
+                        suspension.modes.bump_stop.sign(),
+                        suspension.stops.compression_clearance_m,
+                    )
+                } else {
+                    (
+                        suspension.rebound_stop_clearance_m(y),
+                        -deflection_rate,
+                        suspension.modes.rebound_stop.sign(),
+                        suspension.stops.rebound_clearance_m,
+                    )
+                };
+                Level {
+                    value: sign * function,
+                    rate: sign * function_rate,
+                    rounding: 1024.0
+                        * f64::EPSILON
+                        * (y[BODY_DISPLACEMENT].abs() + y[WHEEL_DISPLACEMENT].abs() + clearance),
+                }
+            }
         }
     }
 }
@@ -130,6 +174,7 @@ fn deflection_rates<D: RoadDrive>(d: &D) -> (f64, f64) {
 type Levels = [Option<Level>; SWITCHES.len()];
 
 /// The levels of the drive's state now.
+#[inline]
 fn levels<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Levels {
     SWITCHES.map(|s| s.active(d.suspension()).then(|| s.level(d, speed_m_per_s)))
 }
@@ -157,15 +202,19 @@ pub(super) struct Switched {
     pub first_lift_off_s: Option<f64>,
     /// Time the wheel spent in flight, s.
     pub flight_s: f64,
-    /// What is left of the advance where the tire left the road in a layout without the unit
-    /// state its flight needs, s (0 when the advance is complete): the caller ports the
-    /// drive and advances the rest.
+    /// Engagements of a stop (bump or rebound).
+    pub stop_hits: u32,
+    /// The first engagement's time into the advance, s.
+    pub first_stop_hit_s: Option<f64>,
+    /// What is left of the advance where the corner entered a mode with a constant force
+    /// (flight, a stop) in a layout without the unit state it needs, s (0 when the advance
+    /// is complete): the caller ports the drive and advances the rest.
     pub left_s: f64,
 }
 
 /// Puts the drive in the modes its state is about to move in: each active switch whose
-/// function is below 0 (or at 0 and falling) takes its other mode. Counts a lift-off `at_s`
-/// into the advance in `switched`.
+/// function is below 0 (or at 0 and falling) takes its other mode. Counts a lift-off or a
+/// stop's engagement `at_s` into the advance in `switched`.
 fn enter_modes_ahead<D: RoadDrive>(
     d: &mut D,
     speed_m_per_s: f64,
@@ -191,6 +240,15 @@ fn enter_modes_ahead<D: RoadDrive>(
         if switch == Switch::Contact && flipped.modes.contact == TireContact::Flight {
             switched.lift_offs += 1;
             switched.first_lift_off_s.get_or_insert(at_s);
+        }
+        let engaged = match switch {
+            Switch::BumpStop => flipped.modes.bump_stop == StopContact::Engaged,
+            Switch::ReboundStop => flipped.modes.rebound_stop == StopContact::Engaged,
+            _ => false,
+        };
+        if engaged {
+            switched.stop_hits += 1;
+            switched.first_stop_hit_s.get_or_insert(at_s);
         }
         d.set_suspension(flipped);
     }
@@ -241,10 +299,19 @@ fn advance_with_switches<D: RoadDrive>(
             0.0
         }
     };
+    // The levels where the last advance ended: its modes are those ahead unless one is <= 0.
+    let mut ahead: Option<Levels> = None;
     loop {
-        enter_modes_ahead(d, speed, duration_s - left_s, &mut switched);
-        if d.suspension().in_flight() && d.ports().is_none() {
-            // Flight's constant force needs the unit state: the caller ports the drive.
+        // Each active switch's level at the start (each >= 0 in its mode once the modes ahead
+        // are entered; where every one is > 0 they are already, and the levels stand).
+        let mut starts = levels(d, speed);
+        if !all_positive(&starts) {
+            enter_modes_ahead(d, speed, duration_s - left_s, &mut switched);
+            starts = levels(d, speed);
+        }
+        if d.suspension().has_constant_force() && d.ports().is_none() {
+            // A constant force (flight, a stop) needs the unit state: the caller ports the
+            // drive.
             switched.left_s = left_s;
             return switched;
         }
@@ -254,8 +321,6 @@ fn advance_with_switches<D: RoadDrive>(
             return switched;
         }
         changes += 1.0;
-        // Each active switch's level at the start (each >= 0 in its mode now).
-        let starts = levels(d, speed);
         let Some(first) = starts
             .into_iter()
             .flatten()
@@ -303,6 +368,7 @@ fn advance_with_switches<D: RoadDrive>(
         };
         let Some((upper_s, upper)) = change_before_s else {
             switched.flight_s += flown(d, left_s);
+            ahead = Some(ends);
             break;
         };
         let hi_s = locate(d, wk, speed, &start, first, (upper_s, upper), duration_s);
@@ -313,8 +379,15 @@ fn advance_with_switches<D: RoadDrive>(
         }
     }
     // The modes the state moves in next (a change located at the advance's very end).
-    enter_modes_ahead(d, speed, duration_s, &mut switched);
+    if !ahead.is_some_and(|levels| all_positive(&levels)) {
+        enter_modes_ahead(d, speed, duration_s, &mut switched);
+    }
     switched
+}
+
+/// Whether every active switch's function is above 0: no mode changes here.
+fn all_positive(levels: &Levels) -> bool {
+    levels.iter().flatten().all(|level| level.value > 0.0)
 }
 
 /// Locates the first change in `(0, upper)` of an advance from `start` (where every active
@@ -404,6 +477,12 @@ fn locate<D: RoadDrive>(
 /// Where on `s` in (0, 1) the cubic Hermite interpolant of the values `p0`, `p1` and the
 /// slopes `m0`, `m1` (per unit `s`) at its ends dips below 0, if it does: its lowest point.
 fn hermite_dip(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
+    // p(s) = h00 p0 + h01 p1 + h10 m0 + h11 m1 with h00 + h01 = 1 (both in [0, 1]),
+    // 0 <= h10 <= 4/27 and -4/27 <= h11 <= 0: a cubic that cannot reach 0 needs no roots
+    // (the common case, a step far from any switch).
+    if p0.min(p1) > 4.0 / 27.0 * ((-m0).max(0.0) + m1.max(0.0)) {
+        return None;
+    }
     // p(s) = p0 + m0 s + a s² + b s³.
     let a = -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1;
     let b = 2.0 * p0 + m0 - 2.0 * p1 + m1;

@@ -128,6 +128,8 @@ impl BodySimulation {
             interval_s,
             static_load_n: f64::INFINITY,
             travel_limit_m: f64::INFINITY,
+            rebound_limit_m: f64::INFINITY,
+            stops: [false, false],
             body_outputs: true,
             unilateral_tire: false,
         }
