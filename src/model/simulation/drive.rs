@@ -100,6 +100,16 @@ pub(super) trait RoadDrive {
         prepared: Self::Prepared,
     ) -> Self::Sampled;
 
+    /// After [`Self::advance_sampled`]: the augmented state `sigma_s` into the step, handed to
+    /// `f`.
+    fn with_state_within<R>(
+        &self,
+        sampled: &Self::Sampled,
+        wk: &WkFilter,
+        sigma_s: f64,
+        f: impl FnOnce(&[f64]) -> R,
+    ) -> R;
+
     /// After [`Self::advance_sampled`]: the state `sigma_s` into the step.
     fn view_within<'a>(
         &'a self,

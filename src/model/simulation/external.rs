@@ -268,6 +268,16 @@ where
         prepared
     }
 
+    fn with_state_within<R>(
+        &self,
+        sampled: &TableStart<N, WK>,
+        _wk: &WkFilter,
+        sigma_s: f64,
+        f: impl FnOnce(&[f64]) -> R,
+    ) -> R {
+        f(sampled.state_at(sigma_s).as_slice())
+    }
+
     fn view_within<'a>(
         &'a self,
         sampled: &TableStart<N, WK>,

@@ -506,31 +506,23 @@ where
         GeneratedSampled::Tables(tables)
     }
 
+    fn with_state_within<R>(
+        &self,
+        sampled: &Self::Sampled,
+        wk: &WkFilter,
+        sigma_s: f64,
+        f: impl FnOnce(&[f64]) -> R,
+    ) -> R {
+        f(self.state_within(sampled, wk, sigma_s).as_slice())
+    }
+
     fn view_within<'a>(
         &'a self,
         sampled: &Self::Sampled,
         wk: &'a WkFilter,
         sigma_s: f64,
     ) -> View<'a> {
-        match sampled {
-            GeneratedSampled::Live(step, speed) => {
-                let y = self
-                    .live
-                    .state_at(step, sigma_s)
-                    .unwrap_or_else(|| self.exact_state_at(wk, step, *speed, sigma_s));
-                self.view_of(wk, &y)
-            }
-            GeneratedSampled::Tables(tables) => {
-                let mut y = tables.state_at(sigma_s);
-                // The jumps of this step, with the response they were superposed with.
-                if let Some((_, response)) = &self.noise_response {
-                    for &(at_s, jump) in self.jumps.iter().filter(|(at_s, _)| *at_s < sigma_s) {
-                        response.add_column(sigma_s - at_s, jump, &mut y);
-                    }
-                }
-                self.view_of(wk, &y)
-            }
-        }
+        self.view_of(wk, &self.state_within(sampled, wk, sigma_s))
     }
 
     fn derivative_views<'a>(
@@ -597,5 +589,36 @@ where
             .set_last_speed_bits(r.i64("the speed of the last step")? as u64);
         self.forget_tables();
         Ok(())
+    }
+}
+
+impl<const N: usize, const WK: usize> GeneratedDrive<N, WK>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    LiveSpeed<N>: PlantOf,
+{
+    /// After [`RoadDrive::advance_sampled`]: the augmented state `sigma_s` into the step.
+    fn state_within(
+        &self,
+        sampled: &GeneratedSampled<N, WK>,
+        wk: &WkFilter,
+        sigma_s: f64,
+    ) -> SVector<f64, N> {
+        match sampled {
+            GeneratedSampled::Live(step, speed) => self
+                .live
+                .state_at(step, sigma_s)
+                .unwrap_or_else(|| self.exact_state_at(wk, step, *speed, sigma_s)),
+            GeneratedSampled::Tables(tables) => {
+                let mut y = tables.state_at(sigma_s);
+                // The jumps of this step, with the response they were superposed with.
+                if let Some((_, response)) = &self.noise_response {
+                    for &(at_s, jump) in self.jumps.iter().filter(|(at_s, _)| *at_s < sigma_s) {
+                        response.add_column(sigma_s - at_s, jump, &mut y);
+                    }
+                }
+                y
+            }
+        }
     }
 }

@@ -318,11 +318,7 @@ impl Simulation {
                 self.clock.set_time(step.end_s);
                 self.take_sample(&mut events);
             }
-        } else if self.suspension().switches()
-            || !self.step_sampling_within(step_s, speed_m_per_s, &step, &mut events)
-        {
-            // (Samples read inside one propagation need one linear system over the step: a
-            // corner with switches may change its, so its steps go piece by piece.)
+        } else if !self.step_sampling_within(step_s, speed_m_per_s, &step, &mut events) {
             self.step_in_pieces(step_s, speed_m_per_s, &step, &mut events);
         }
         self.clock.finish(&step);
@@ -332,7 +328,11 @@ impl Simulation {
 
     /// A step with samples inside, in one propagation: each sample reads `e^{M σ} y(0)`
     /// (plus the responses to the noise jumps before it) from what the drive prepared. False,
-    /// with nothing done, where the step needs pieces (a bump edge inside it).
+    /// with nothing done, where the step needs pieces: a bump edge inside it, or a corner with
+    /// switches whose modes may change inside it (samples read inside one propagation need
+    /// one linear system over the step) or that flies (its flight time is the pieces' to add).
+    /// A corner's modes hold where its switching functions pass, at every sample and at the
+    /// end, the test an advance with switches makes over each piece.
     #[inline(never)]
     fn step_sampling_within(
         &mut self,
@@ -345,10 +345,48 @@ impl Simulation {
             wk, clock, drive, ..
         } = self;
         let stepped = with_drive!(drive, d => {
+            let switching = d.suspension().switches();
+            let start_levels = switching.then(|| d.switch_levels(d.state(), speed_m_per_s));
+            if switching
+                && (d.suspension().in_flight()
+                    || !start_levels.is_some_and(|levels| switches::modes_ahead_held(&levels)))
+            {
+                return false;
+            }
+            let start = d.mark();
             match d.prepare_samples_within(wk, step_s, speed_m_per_s) {
                 None => false,
                 Some(prepared) => {
                     let sampled = d.advance_sampled(wk, step_s, speed_m_per_s, prepared);
+                    if let Some(mut before) = start_levels {
+                        // Each sample inside, then the end: the modes must hold between each
+                        // and the one before.
+                        let mut before_s = 0.0;
+                        let mut holds = true;
+                        let mut index = clock.statistics.next_index();
+                        loop {
+                            let sample_s = clock.statistics.plan.start_s
+                                + index as f64 * clock.statistics.plan.interval_s;
+                            let inside = step.end_s - sample_s > step.tolerance_s;
+                            let sigma_s = if inside { sample_s - step.start_s } else { step_s };
+                            let after = if inside {
+                                d.with_state_within(&sampled, wk, sigma_s, |y| {
+                                    d.switch_levels(y, speed_m_per_s)
+                                })
+                            } else {
+                                d.switch_levels(d.state(), speed_m_per_s)
+                            };
+                            holds &= switches::holds_between(&before, &after, sigma_s - before_s);
+                            if !inside || !holds {
+                                break;
+                            }
+                            (before, before_s, index) = (after, sigma_s, index + 1);
+                        }
+                        if !holds {
+                            d.return_to(&start);
+                            return false;
+                        }
+                    }
                     let statistics = &mut clock.statistics;
                     take_samples_within(statistics, events, step, |sigma| {
                         observe(&d.view_within(&sampled, wk, sigma))

@@ -56,7 +56,7 @@ const SWITCHES: [Switch; 4] = [
 
 /// A switching function at one instant, signed by its mode: >= 0 while the mode holds.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Level {
+pub(super) struct Level {
     /// The function times the mode's sign.
     value: f64,
     /// Its time derivative, per second.
@@ -91,11 +91,16 @@ impl Switch {
     /// The switching function of the drive's state in its current modes, at `speed_m_per_s`.
     #[inline(always)]
     fn level<D: RoadDrive>(self, d: &D, speed_m_per_s: f64) -> Level {
-        let y = d.state();
+        self.level_of(d, d.state(), speed_m_per_s)
+    }
+
+    /// The switching function of an augmented state `y` of the drive, in its current modes.
+    #[inline(always)]
+    fn level_of<D: RoadDrive>(self, d: &D, y: &[f64], speed_m_per_s: f64) -> Level {
         let suspension = d.suspension();
         match self {
             Switch::Stroke => {
-                let (rate, acceleration) = deflection_rates(d);
+                let (rate, acceleration) = deflection_rates(d, y);
                 let sign = suspension.modes.stroke.sign();
                 Level {
                     value: sign * rate,
@@ -151,10 +156,9 @@ impl Switch {
     }
 }
 
-/// The deflection rate `z2' - z1'`, m/s, and its own rate `z2'' - z1''`, m/s², of the drive's
-/// state in its current modes.
-fn deflection_rates<D: RoadDrive>(d: &D) -> (f64, f64) {
-    let y = d.state();
+/// The deflection rate `z2' - z1'`, m/s, and its own rate `z2'' - z1''`, m/s², of an
+/// augmented state `y` of the drive in its current modes.
+fn deflection_rates<D: RoadDrive>(d: &D, y: &[f64]) -> (f64, f64) {
     let suspension = d.suspension();
     let ports = d.ports();
     let rate = y[BODY_VELOCITY] - y[WHEEL_VELOCITY];
@@ -171,26 +175,67 @@ fn deflection_rates<D: RoadDrive>(d: &D) -> (f64, f64) {
 }
 
 /// Each switch's level, in the order of [`SWITCHES`] (`None`: the switch is not active).
-type Levels = [Option<Level>; SWITCHES.len()];
+/// Each switch's level, in the order of [`SWITCHES`]; [`Level::INACTIVE`] where the switch is
+/// not active (above 0 for ever: it never counts as a change, never as the lowest).
+pub(super) type Levels = [Level; SWITCHES.len()];
 
-/// The levels of the drive's state now.
-#[inline]
-fn levels<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Levels {
-    SWITCHES.map(|s| s.active(d.suspension()).then(|| s.level(d, speed_m_per_s)))
+impl Level {
+    /// The level of a switch the corner does not have.
+    const INACTIVE: Level = Level {
+        value: f64::INFINITY,
+        rate: 0.0,
+        rounding: 0.0,
+    };
 }
 
-/// The lowest of levels taken with the same active switches as a start's (so at least one).
-fn lowest_of(levels: &Levels) -> Level {
+/// The levels of the drive's state now.
+/// (Plain loops, not iterator adapters over the options: this runs twice in every step.)
+#[inline]
+fn levels<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Levels {
+    levels_at(d, d.state(), speed_m_per_s)
+}
+
+/// The levels of an augmented state `y` of the drive, in its current modes.
+#[inline]
+fn levels_at<D: RoadDrive>(d: &D, y: &[f64], speed_m_per_s: f64) -> Levels {
+    let mut levels = [Level::INACTIVE; SWITCHES.len()];
+    for (level, switch) in levels.iter_mut().zip(SWITCHES) {
+        if switch.active(d.suspension()) {
+            *level = switch.level_of(d, y, speed_m_per_s);
+        }
+    }
     levels
-        .iter()
-        .flatten()
-        .copied()
-        .min_by(|a, b| a.value.total_cmp(&b.value))
-        .unwrap_or(Level {
-            value: f64::INFINITY,
-            rate: 0.0,
-            rounding: 0.0,
-        })
+}
+
+/// Whether the modes hold between two instants `span_s` apart whose levels are `before` and
+/// `after`: every function above 0 at the later, and no dip of the cubic through both (the
+/// test [`SwitchAdvance::advance_with_switches`] makes over each of its advances). The earlier
+/// instant's levels are the caller's to have checked.
+#[inline]
+pub(super) fn holds_between(before: &Levels, after: &Levels, span_s: f64) -> bool {
+    all_positive(after)
+        && before
+            .iter()
+            .zip(after)
+            .all(|(b, a)| hermite_dip(b.value, b.rate * span_s, a.value, a.rate * span_s).is_none())
+}
+
+/// Whether every active function is above 0: the modes ahead are the modes held.
+#[inline]
+pub(super) fn modes_ahead_held(levels: &Levels) -> bool {
+    all_positive(levels)
+}
+
+/// The lowest of levels (infinite where no switch is active).
+#[inline]
+fn lowest_of(levels: &Levels) -> Level {
+    let mut lowest = Level::INACTIVE;
+    for level in levels {
+        if level.value < lowest.value {
+            lowest = *level;
+        }
+    }
+    lowest
 }
 
 /// What the modes did in one advance: for the statistics and the drive's layout.
@@ -202,6 +247,8 @@ pub(super) struct Switched {
     pub first_lift_off_s: Option<f64>,
     /// Time the wheel spent in flight, s.
     pub flight_s: f64,
+    /// Mode changes entered (at the start, inside, at the end), each switch counted.
+    pub changes: u32,
     /// Engagements of a stop (bump or rebound).
     pub stop_hits: u32,
     /// The first engagement's time into the advance, s.
@@ -237,6 +284,7 @@ fn enter_modes_ahead<D: RoadDrive>(
             continue;
         }
         let flipped = switch.flipped(d.suspension());
+        switched.changes += 1;
         if switch == Switch::Contact && flipped.modes.contact == TireContact::Flight {
             switched.lift_offs += 1;
             switched.first_lift_off_s.get_or_insert(at_s);
@@ -264,9 +312,16 @@ pub(super) trait SwitchAdvance {
         duration_s: f64,
         speed_m_per_s: f64,
     ) -> Switched;
+
+    /// The switching functions' levels at an augmented state `y` of the drive, in its modes.
+    fn switch_levels(&self, y: &[f64], speed_m_per_s: f64) -> Levels;
 }
 
 impl<D: RoadDrive> SwitchAdvance for D {
+    fn switch_levels(&self, y: &[f64], speed_m_per_s: f64) -> Levels {
+        levels_at(self, y, speed_m_per_s)
+    }
+
     fn advance_with_switches(
         &mut self,
         wk: &WkFilter,
@@ -321,14 +376,11 @@ fn advance_with_switches<D: RoadDrive>(
             return switched;
         }
         changes += 1.0;
-        let Some(first) = starts
-            .into_iter()
-            .flatten()
-            .min_by(|a, b| a.value.total_cmp(&b.value))
-        else {
+        let first = lowest_of(&starts);
+        if first.value == f64::INFINITY {
             d.advance(wk, left_s, speed);
             return switched;
-        };
+        }
         let start = d.mark();
         d.advance(wk, left_s, speed);
         let ends = levels(d, speed);
@@ -339,19 +391,19 @@ fn advance_with_switches<D: RoadDrive>(
             // Every function ends in its mode: a change and a change back inside the
             // advance would show as a dip of the cubic through a function's values and
             // rates at both ends. Look at the first such dip.
-            let dip_s = starts
-                .iter()
-                .zip(&ends)
-                .filter_map(|pair| match pair {
-                    (Some(at_start), Some(at_end)) => hermite_dip(
-                        at_start.value,
-                        at_start.rate * left_s,
-                        at_end.value,
-                        at_end.rate * left_s,
-                    ),
-                    _ => None,
-                })
-                .min_by(f64::total_cmp);
+            let mut dip_s: Option<f64> = None;
+            for (at_start, at_end) in starts.iter().zip(&ends) {
+                // (An inactive switch's infinite levels have no dip.)
+                let dip = hermite_dip(
+                    at_start.value,
+                    at_start.rate * left_s,
+                    at_end.value,
+                    at_end.rate * left_s,
+                );
+                if let Some(s) = dip {
+                    dip_s = Some(dip_s.map_or(s, |earliest| earliest.min(s)));
+                }
+            }
             dip_s.and_then(|s| {
                 let end_mark = d.mark();
                 let probe_s = s * left_s;
@@ -386,8 +438,13 @@ fn advance_with_switches<D: RoadDrive>(
 }
 
 /// Whether every active switch's function is above 0: no mode changes here.
+#[inline]
 fn all_positive(levels: &Levels) -> bool {
-    levels.iter().flatten().all(|level| level.value > 0.0)
+    let mut positive = true;
+    for level in levels {
+        positive &= level.value > 0.0;
+    }
+    positive
 }
 
 /// Locates the first change in `(0, upper)` of an advance from `start` (where every active
@@ -476,6 +533,7 @@ fn locate<D: RoadDrive>(
 
 /// Where on `s` in (0, 1) the cubic Hermite interpolant of the values `p0`, `p1` and the
 /// slopes `m0`, `m1` (per unit `s`) at its ends dips below 0, if it does: its lowest point.
+#[inline]
 fn hermite_dip(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
     // p(s) = h00 p0 + h01 p1 + h10 m0 + h11 m1 with h00 + h01 = 1 (both in [0, 1]),
     // 0 <= h10 <= 4/27 and -4/27 <= h11 <= 0: a cubic that cannot reach 0 needs no roots
@@ -483,6 +541,12 @@ fn hermite_dip(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
     if p0.min(p1) > 4.0 / 27.0 * ((-m0).max(0.0) + m1.max(0.0)) {
         return None;
     }
+    hermite_lowest(p0, m0, p1, m1)
+}
+
+/// [`hermite_dip`] where the bound cannot rule a dip out: the cubic's lowest point below 0.
+#[inline(never)]
+fn hermite_lowest(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
     // p(s) = p0 + m0 s + a s² + b s³.
     let a = -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1;
     let b = 2.0 * p0 + m0 - 2.0 * p1 + m1;
