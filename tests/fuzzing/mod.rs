@@ -520,7 +520,7 @@ enum Op {
 }
 
 /// Settable Reals: (value reference, tunable or input, a valid value, an invalid value).
-pub const REALS: [(u32, bool, f64, f64); 7] = [
+pub const REALS: [(u32, bool, f64, f64); 9] = [
     (vr::KS, true, 19_000.0, -1.0),
     (vr::C, true, 1_800.0, f64::NAN),
     (vr::M1, false, 36.0, 0.0),
@@ -529,6 +529,9 @@ pub const REALS: [(u32, bool, f64, f64); 7] = [
     // The asymmetric damper: its strokes change inside steps from the first unequal pair.
     (vr::C_COMPRESSION_FACTOR, true, 0.3, -0.5),
     (vr::C_REBOUND_FACTOR, true, 2.8, 1e9),
+    // The stops: a stiffer bump stop engaging sooner (class B reaches it), a shorter rebound.
+    (vr::BUMP_STOP_STIFFNESS, false, 5e5, -1.0),
+    (vr::SUSPENSION_TRAVEL_LIMIT, false, 0.004, f64::NAN),
 ];
 
 const STEPS: [f64; 6] = [0.001, 0.0025, 0.007, 1e-9, 0.13, 1.7];
@@ -631,6 +634,8 @@ impl Model {
             vr::M1 => &mut self.suspension.unsprung_mass_kg,
             vr::C_COMPRESSION_FACTOR => &mut self.suspension.compression_damping_factor,
             vr::C_REBOUND_FACTOR => &mut self.suspension.rebound_damping_factor,
+            vr::BUMP_STOP_STIFFNESS => &mut self.suspension.stops.bump_stiffness_n_per_m,
+            vr::SUSPENSION_TRAVEL_LIMIT => &mut self.suspension.stops.compression_clearance_m,
             vr::SPEED => &mut self.speed,
             _ => &mut self.zg,
         }
