@@ -52,6 +52,38 @@ def make_instance(model_description, unzipdir):
             pass
 
 
+def refusal_in_initialization(make_instance, name, value):
+    """Sets `name` to `value` in initialization mode of a new instance, which must refuse it
+    (at the set or at fmi2ExitInitializationMode); the importer's logged errors, joined."""
+    fmu = make_instance(initialize=False)
+    fmu.slave.setupExperiment(startTime=0.0)
+    fmu.slave.enterInitializationMode()
+    with pytest.raises(Exception):
+        fmu.set_values({name: value})
+        fmu.slave.exitInitializationMode()
+    return " ".join(fmu.errors())
+
+
+def assert_restored_run_repeats(make_instance, fmu, values, steps, h, names):
+    """Serializes `fmu`'s state, steps it `steps` times by `h`, restores the state into a new
+    instance made with `values` and steps that as far: `names` read after each step must be
+    the same bits. Returns the restored instance (stepped)."""
+    saved = fmu.slave.serializeFMUstate(fmu.slave.getFMUstate())
+    after = []
+    for _ in range(steps):
+        fmu.step(h)
+        after.append(fmu.get_values(names))
+    other = make_instance(values, name="restored")
+    other.slave.setFMUstate(other.slave.deSerializeFMUstate(saved))
+    other.time = fmu.time - steps * h
+    again = []
+    for _ in range(steps):
+        other.step(h)
+        again.append(other.get_values(names))
+    assert np.array(after).tobytes() == np.array(again).tobytes()
+    return other
+
+
 def exact_solution(params, zg_values, steps, initial_zg=None):
     """Independent exact solution of the quarter car with zg held over each step: scipy's
     matrix exponential of the augmented system [[A, B], [0, 0]], from static equilibrium on

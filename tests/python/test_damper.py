@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from conftest import FMU_PATH, PAPER
+from conftest import FMU_PATH, PAPER, assert_restored_run_repeats, refusal_in_initialization
 from reference import quarter_car_matrix
 
 STATES = ["v2", "z2", "v1", "z1"]
@@ -144,25 +144,14 @@ def test_stroke_changes_do_not_depend_on_the_step_sizes(make_instance):
 
 
 def test_a_state_saved_in_compression_restores_and_continues_bit_for_bit(make_instance):
-    fmu = make_instance({"road.class": 5, "c.compressionFactor": COMPRESSION, "c.reboundFactor": REBOUND})
+    values = {"road.class": 5, "c.compressionFactor": COMPRESSION, "c.reboundFactor": REBOUND}
+    fmu = make_instance(values)
     while True:
         fmu.step(0.005)
         v2, _, v1, _ = fmu.get_reals(STATES)
         if v2 - v1 < -1e-3 and fmu.time > 0.2:
             break
-    saved = fmu.slave.serializeFMUstate(fmu.slave.getFMUstate())
-    after = []
-    for _ in range(100):
-        fmu.step(0.005)
-        after.append(fmu.get_reals(STATES))
-    other = make_instance({"road.class": 5, "c.compressionFactor": COMPRESSION, "c.reboundFactor": REBOUND})
-    other.slave.setFMUstate(other.slave.deSerializeFMUstate(saved))
-    other.time = fmu.time - 100 * 0.005
-    again = []
-    for _ in range(100):
-        other.step(0.005)
-        again.append(other.get_reals(STATES))
-    assert np.array(after).tobytes() == np.array(again).tobytes()
+    assert_restored_run_repeats(make_instance, fmu, values, 100, 0.005, STATES)
 
 
 def test_model_exchange_changes_stroke_at_its_event_indicator_as_co_simulation_does():
@@ -186,11 +175,5 @@ def test_model_exchange_changes_stroke_at_its_event_indicator_as_co_simulation_d
     ("c.reboundFactor", 1e4, "c times it must be at most 10000000"),
 ])
 def test_a_factor_out_of_range_is_refused_by_name(make_instance, name, value, words):
-    fmu = make_instance(initialize=False)
-    fmu.slave.setupExperiment(startTime=0.0)
-    fmu.slave.enterInitializationMode()
-    with pytest.raises(Exception):
-        fmu.set_values({name: value})
-        fmu.slave.exitInitializationMode()
-    message = " ".join(fmu.errors())
+    message = refusal_in_initialization(make_instance, name, value)
     assert name in message and words in message, message

@@ -10,7 +10,7 @@ import fmpy
 import numpy as np
 import pytest
 
-from conftest import FMU_PATH, PAPER
+from conftest import FMU_PATH, PAPER, assert_restored_run_repeats, refusal_in_initialization
 from corner import Corner, event_located, held
 from reference import LINEAR_CORNER
 
@@ -117,13 +117,7 @@ def test_model_exchange_engages_the_stops_at_their_event_indicators_as_co_simula
     ("suspension.travelLimit", -0.01, "must be at least 0"),
 ])
 def test_a_bad_stop_value_is_refused_by_name(make_instance, name, value, words):
-    fmu = make_instance(initialize=False)
-    fmu.slave.setupExperiment(startTime=0.0)
-    fmu.slave.enterInitializationMode()
-    with pytest.raises(Exception):
-        fmu.set_values({name: value})
-        fmu.slave.exitInitializationMode()
-    message = " ".join(fmu.errors())
+    message = refusal_in_initialization(make_instance, name, value)
     assert name in message and words in message, message
 
 
@@ -132,16 +126,5 @@ def test_a_state_saved_on_a_stop_restores_and_continues_bit_for_bit(make_instanc
     while fmu.get_values(["suspensionDeflection"])[0] <= 0.085:
         fmu.step(0.002)
         assert fmu.time < 1.0
-    saved = fmu.slave.serializeFMUstate(fmu.slave.getFMUstate())
-    after = []
-    for _ in range(100):
-        fmu.step(0.002)
-        after.append(fmu.get_values(STATES + OUTPUTS))
-    other = make_instance({"roadSource": 1, "actuator.force": 9000.0}, name="restored")
-    other.slave.setFMUstate(other.slave.deSerializeFMUstate(saved))
-    other.time = fmu.time - 100 * 0.002
-    again = []
-    for _ in range(100):
-        other.step(0.002)
-        again.append(other.get_values(STATES + OUTPUTS))
-    assert np.array(after).tobytes() == np.array(again).tobytes()
+    assert_restored_run_repeats(make_instance, fmu, {"roadSource": 1, "actuator.force": 9000.0}, 100, 0.002,
+                                STATES + OUTPUTS)

@@ -13,7 +13,7 @@ import fmpy
 import numpy as np
 import pytest
 
-from conftest import FMU_PATH
+from conftest import FMU_PATH, assert_restored_run_repeats, refusal_in_initialization
 from corner import STATIC_LOAD, Corner, event_located, flight_time, held
 
 STATES = ["v2", "z2", "v1", "z1"]
@@ -224,20 +224,7 @@ def test_a_state_saved_in_flight_restores_and_continues_bit_for_bit(make_instanc
     while fmu.get_values(["tireDynamicLoad"])[0] != STATIC_LOAD:
         fmu.step(0.005)
         assert fmu.time < 10.0, "no flight in 10 s of class F"
-    saved = fmu.slave.serializeFMUstate(fmu.slave.getFMUstate())
-    after = []
-    for _ in range(200):
-        fmu.step(0.005)
-        after.append(fmu.get_values(OUTPUTS))
-    other = make_instance({"road.class": 6}, name="restored")
-    other.slave.setFMUstate(other.slave.deSerializeFMUstate(saved))
-    assert other.get_values(["tireDynamicLoad"])[0] == STATIC_LOAD
-    other.time = fmu.time - 200 * 0.005
-    again = []
-    for _ in range(200):
-        other.step(0.005)
-        again.append(other.get_values(OUTPUTS))
-    assert np.array(after).tobytes() == np.array(again).tobytes()
+    assert_restored_run_repeats(make_instance, fmu, {"road.class": 6}, 200, 0.005, OUTPUTS)
 
 
 def test_model_exchange_leaves_and_meets_the_road_at_its_fourth_event_indicator_as_co_simulation_does():
@@ -262,11 +249,5 @@ def test_model_exchange_leaves_and_meets_the_road_at_its_fourth_event_indicator_
 
 @pytest.mark.parametrize("value", [0, 3])
 def test_an_unknown_tire_contact_is_refused_by_name(make_instance, value):
-    fmu = make_instance(initialize=False)
-    fmu.slave.setupExperiment(startTime=0.0)
-    fmu.slave.enterInitializationMode()
-    with pytest.raises(Exception):
-        fmu.set_values({"tire.contact": value})
-        fmu.slave.exitInitializationMode()
-    message = " ".join(fmu.errors())
+    message = refusal_in_initialization(make_instance, "tire.contact", value)
     assert f"tire.contact = {value}" in message, message
