@@ -32,10 +32,32 @@ cross_build() {
     cargo build --release --quiet --lib --target "$target" --target-dir "$CROSS_DIR"
   else
     ensure_debian rustc-web cargo-web rust-web-src
+    ensure_recent_debian_rust
     say "building the library for $target with Debian's Rust and -Zbuild-std (about 4 minutes on 2 cores the first time)"
     RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 /usr/bin/cargo build --release --quiet \
       --lib --target "$target" --target-dir "$CROSS_DIR" \
       -Zbuild-std=std,panic_unwind -Zbuild-std-features=panic-unwind
+  fi
+}
+
+# The oldest Rust the locked crates build with (nalgebra 0.35, wide 1.7 and zip 9.9 say 1.89).
+DEBIAN_RUST_NEEDED=1.89
+
+# A machine whose package lists predate bookworm-security's current Rust installs an older one
+# from them (1.85 on one image): update the lists and upgrade it.
+ensure_recent_debian_rust() {
+  local have
+  have="$(/usr/bin/rustc --version | cut -d' ' -f2)"
+  if printf '%s\n%s\n' "$DEBIAN_RUST_NEEDED" "$have" | sort -V -C; then
+    return
+  fi
+  say "Debian's Rust $have is older than the $DEBIAN_RUST_NEEDED the locked crates need: updating it (apt-get update)"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends rustc-web cargo-web rust-web-src >/dev/null
+  have="$(/usr/bin/rustc --version | cut -d' ' -f2)"
+  if ! printf '%s\n%s\n' "$DEBIAN_RUST_NEEDED" "$have" | sort -V -C; then
+    say "error: Debian offers Rust $have; the cross builds need $DEBIAN_RUST_NEEDED or later"
+    exit 1
   fi
 }
 
