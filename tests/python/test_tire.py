@@ -15,6 +15,7 @@ import pytest
 
 from conftest import FMU_PATH, assert_restored_run_repeats, refusal_in_initialization
 from corner import STATIC_LOAD, Corner, event_located, flight_time, held
+from reference import LINEAR_CORNER
 
 STATES = ["v2", "z2", "v1", "z1"]
 
@@ -179,16 +180,20 @@ OUTPUTS = ["bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "z1", 
            "tire.liftOffCount", "tire.flightTime"]
 
 
-def test_where_no_wheel_leaves_the_road_the_unilateral_tire_is_the_paper_s_linear_tire_bit_for_bit(make_instance):
+def test_where_nothing_switches_the_corner_is_the_paper_s_linear_corner_bit_for_bit(make_instance):
     """The paper's defaults (class B at 20 m/s, its bump) for 5 s in 5 ms steps: every output
-    after every step, statistics included, the same bits with either tire."""
+    after every step, statistics included, the same bits with either tire, and with the paper's
+    linear corner (the linear tire, no stops: the corner without switches)."""
     unilateral = make_instance({"tire.contact": 1}, name="unilateral")
     linear = make_instance({"tire.contact": 2}, name="linear")
+    paper = make_instance(LINEAR_CORNER, name="paper")
     for _ in range(1000):
-        unilateral.step(0.005)
-        linear.step(0.005)
-        assert np.array(unilateral.get_values(OUTPUTS)).tobytes() == np.array(linear.get_values(OUTPUTS)).tobytes()
-    assert unilateral.get_values(["tire.liftOffCount"]) == [0]
+        expected = np.array(paper.get_values(OUTPUTS)).tobytes()
+        assert np.array(unilateral.get_values(OUTPUTS)).tobytes() == expected
+        assert np.array(linear.get_values(OUTPUTS)).tobytes() == expected
+        for fmu in (unilateral, linear, paper):
+            fmu.step(0.005)
+    assert unilateral.get_values(["tire.liftOffCount", "suspension.limitHits"]) == [0, 0]
 
 
 def rough_trace(make_instance, steps, values=None):
