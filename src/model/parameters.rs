@@ -243,6 +243,21 @@ impl StopContact {
     }
 }
 
+/// The mode a switching function moves in from an instant where it is `value` with the rate
+/// `rate`: `[where it is >= 0, where it is <= 0]` by the sign of `value`, or of `rate` where
+/// `value` is 0; `current` where both are 0 (at rest either holds). The one rule of every
+/// switch, in Co-Simulation and in Model Exchange.
+pub fn mode_ahead<M: Copy>(value: f64, rate: f64, [positive, negative]: [M; 2], current: M) -> M {
+    let leading = if value != 0.0 { value } else { rate };
+    if leading > 0.0 {
+        positive
+    } else if leading < 0.0 {
+        negative
+    } else {
+        current
+    }
+}
+
 /// The modes of a run's piecewise-linear corner: each is a linear system of its own, and a
 /// switch between them is an event located exactly.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -352,18 +367,12 @@ impl DamperStroke {
     /// The stroke for the interval ahead of a deflection rate `rate_m_per_s` whose own rate is
     /// `acceleration_m_per_s2`; `current` where both are 0 (at rest either acts).
     pub fn ahead(rate_m_per_s: f64, acceleration_m_per_s2: f64, current: DamperStroke) -> Self {
-        let leading = if rate_m_per_s != 0.0 {
-            rate_m_per_s
-        } else {
-            acceleration_m_per_s2
-        };
-        if leading < 0.0 {
-            DamperStroke::Compression
-        } else if leading > 0.0 {
-            DamperStroke::Rebound
-        } else {
-            current
-        }
+        mode_ahead(
+            rate_m_per_s,
+            acceleration_m_per_s2,
+            [DamperStroke::Rebound, DamperStroke::Compression],
+            current,
+        )
     }
 
     /// The other stroke.
@@ -494,13 +503,25 @@ impl SuspensionParameters {
         preload
     }
 
+    /// Whether a stop touches now.
+    #[inline]
+    pub fn on_a_stop(&self) -> bool {
+        self.modes.bump_stop == StopContact::Engaged
+            || self.modes.rebound_stop == StopContact::Engaged
+    }
+
     /// Whether a mode holds a constant force (the wheel's weight in flight, a stop's
     /// preload): its linear system then needs the unit state of a ported layout.
     #[inline]
     pub fn has_constant_force(&self) -> bool {
-        self.in_flight()
-            || self.modes.bump_stop == StopContact::Engaged
-            || self.modes.rebound_stop == StopContact::Engaged
+        self.in_flight() || self.on_a_stop()
+    }
+
+    /// In flight, the tire's dynamic load: the static load it no longer carries (the road's
+    /// force is 0). `None` on the road.
+    #[inline]
+    pub fn flight_load_n(&self) -> Option<f64> {
+        self.in_flight().then(|| self.static_tire_load_n())
     }
 
     /// The bump stop's switching function `d + travelLimit`, m, of the state `x`.

@@ -154,6 +154,12 @@ pub struct SamplingPlan {
 }
 
 impl SamplingPlan {
+    /// The time of sample `index`, s.
+    #[inline]
+    pub fn sample_time_s(&self, index: u64) -> f64 {
+        self.start_s + index as f64 * self.interval_s
+    }
+
     /// The paper's sampling (every 0.005 s from 0) with the suspension's travel limits.
     pub fn paper(suspension: &super::parameters::SuspensionParameters) -> Self {
         Self {
@@ -263,7 +269,7 @@ impl Statistics {
 
     fn set_next_index(&mut self, index: u64) {
         self.next_index = index;
-        self.next_time_s = self.plan.start_s + index as f64 * self.plan.interval_s;
+        self.next_time_s = self.plan.sample_time_s(index);
     }
 
     /// Times closer than this count as equal.
@@ -364,7 +370,7 @@ impl Statistics {
         Ok(Self {
             plan,
             next_index,
-            next_time_s: plan.start_s + next_index as f64 * plan.interval_s,
+            next_time_s: plan.sample_time_s(next_index),
             body_acceleration: RunningStatistics::decode(r)?,
             suspension_deflection: RunningStatistics::decode(r)?,
             tire_dynamic_load: RunningStatistics::decode(r)?,

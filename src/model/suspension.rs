@@ -8,7 +8,7 @@
 //!
 //! State `X = [z2', z2, z1', z1]` as in the paper, section 2.2.
 
-use super::parameters::{StopContact, SuspensionParameters};
+use super::parameters::SuspensionParameters;
 use nalgebra::{SMatrix, SVector};
 
 /// Index of the body velocity `z2'` in the state.
@@ -37,7 +37,8 @@ pub const TIRE_DYNAMIC_LOAD_ROW: usize = 2;
 pub struct Ports {
     /// Index of `u`, N.
     pub actuator: usize,
-    /// Index of a state held at 1: the column of the modes' constant forces (flight).
+    /// Index of a state held at 1: the column of the modes' constant forces (flight, the
+    /// stops' preload).
     pub unit: usize,
     /// Index of the top mount's acceleration, m/s².
     pub top_acceleration: usize,
@@ -218,8 +219,7 @@ impl SuspensionParameters {
         let deflection = x[BODY_DISPLACEMENT] - x[WHEEL_DISPLACEMENT];
         let linear = -(self.stroke_damping_n_s_per_m() * relative_velocity
             + self.suspension_stiffness_n_per_m * deflection);
-        if self.modes.bump_stop == StopContact::Free && self.modes.rebound_stop == StopContact::Free
-        {
+        if !self.on_a_stop() {
             linear
         } else {
             linear - self.stop_stiffness_n_per_m() * deflection + self.stop_preload_n()
@@ -239,11 +239,8 @@ impl SuspensionParameters {
     /// The tire's dynamic load in the current contact, N: `kw (z1 - zg)` on the road, the
     /// static load in flight (the road's force on the tire is then 0).
     pub fn contact_dynamic_load(&self, x: &[f64], road_displacement_m: f64) -> f64 {
-        if self.in_flight() {
-            self.static_tire_load_n()
-        } else {
-            self.tire_dynamic_load(x, road_displacement_m)
-        }
+        self.flight_load_n()
+            .unwrap_or_else(|| self.tire_dynamic_load(x, road_displacement_m))
     }
 
     /// The switching function of the tire's contact, N: the linear tire's force on the wheel,

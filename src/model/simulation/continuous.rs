@@ -19,7 +19,7 @@
 //! cell, the bump's term at its edges (an event indicator each, on the travelled distance, and
 //! a time event for each predicted from the speed), and the statistics sampled at
 //! `stats.interval` (time events); so do the corner's modes (the damper's stroke, the tire's
-//! contact), each at the zero of its event indicator. No continuous state jumps: `zn` is
+//! contact, the stops), each at the zero of its event indicator. No continuous state jumps: `zn` is
 //! continuous across cells, the bump's term is 0 at both edges, and the modes' forces agree
 //! where they switch.
 
@@ -28,8 +28,8 @@ use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::outputs::{self, View};
 use super::super::parameters::{
-    BumpParameters, DamperStroke, Modes, RoadParameters, StopContact, SuspensionParameters,
-    TireContact,
+    mode_ahead, BumpParameters, DamperStroke, Modes, RoadParameters, StopContact,
+    SuspensionParameters, TireContact,
 };
 use super::super::road::{NoiseStream, RoadProfile};
 use super::super::statistics::{Events, Sample, SamplingPlan, Statistics};
@@ -410,7 +410,7 @@ impl ContinuousQuarterCar {
     }
 
     /// Takes new (validated) suspension parameters (tunable ones, in event mode).
-    /// The modes (the damper's stroke, the tire's contact) are the run's: they are kept.
+    /// The modes (the damper's stroke, the tire's contact, the stops) are the run's: they are kept.
     pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
         self.clock.statistics.plan.static_load_n = suspension.static_tire_load_n();
         let suspension = suspension.in_modes(self.suspension.modes);
@@ -557,10 +557,7 @@ impl ContinuousQuarterCar {
             road_position_m: x[ROAD_POSITION],
             actuator_n: inputs.actuator_force_n,
             body_outputs: !self.external_body,
-            flight_load_n: self
-                .suspension
-                .in_flight()
-                .then(|| self.suspension.static_tire_load_n()),
+            flight_load_n: self.suspension.flight_load_n(),
         }
     }
 
@@ -626,77 +623,43 @@ impl ContinuousQuarterCar {
     /// whose rate sees the accelerations in the new modes. Counts a lift-off and a stop's
     /// engagement at the current time.
     fn enter_modes_ahead(&mut self, inputs: &ContinuousInputs, events: &mut Events) {
+        let modes = self.suspension.modes;
+        let mut ahead = modes;
         if self.suspension.unilateral_tire {
             let (force, rate) = self.contact_rates(inputs);
-            let leading = if force != 0.0 { force } else { rate };
-            let contact = match self.suspension.modes.contact {
-                _ if leading > 0.0 => TireContact::Road,
-                _ if leading < 0.0 => TireContact::Flight,
-                current => current,
-            };
-            if contact != self.suspension.modes.contact {
-                self.set_modes(self.suspension.in_contact(contact).modes);
-                if contact == TireContact::Flight {
-                    let now_s = self.clock.time_s();
-                    self.clock
-                        .statistics
-                        .record_flights(1, Some(now_s), 0.0, events);
-                }
-            }
+            let contacts = [TireContact::Road, TireContact::Flight];
+            ahead.contact = mode_ahead(force, rate, contacts, modes.contact);
         }
-        let stops = [
-            self.suspension.has_bump_stop(),
-            self.suspension.has_rebound_stop(),
-        ];
-        if stops.contains(&true) {
-            let x = self.view(inputs).x;
-            let (deflection_rate, _) = self.deflection_rates(inputs);
-            let ahead = |clearance: f64, rate: f64, current: StopContact| {
-                let leading = if clearance != 0.0 { clearance } else { rate };
-                if leading > 0.0 {
-                    StopContact::Free
-                } else if leading < 0.0 {
-                    StopContact::Engaged
-                } else {
-                    current
-                }
-            };
-            let modes = self.suspension.modes;
-            let bump_stop = match stops[0] {
-                true => ahead(
-                    self.suspension.bump_stop_clearance_m(&x),
-                    deflection_rate,
-                    modes.bump_stop,
-                ),
-                false => modes.bump_stop,
-            };
-            let rebound_stop = match stops[1] {
-                true => ahead(
-                    self.suspension.rebound_stop_clearance_m(&x),
-                    -deflection_rate,
-                    modes.rebound_stop,
-                ),
-                false => modes.rebound_stop,
-            };
-            let engaged = [
-                (modes.bump_stop, bump_stop),
-                (modes.rebound_stop, rebound_stop),
-            ]
-            .iter()
-            .filter(|(before, after)| before != after && *after == StopContact::Engaged)
-            .count();
-            if engaged > 0 {
-                let now_s = self.clock.time_s();
-                self.clock
-                    .statistics
-                    .record_stop_hits(engaged as u32, Some(now_s), events);
-            }
-            self.set_modes(Modes {
-                bump_stop,
-                rebound_stop,
-                ..modes
-            });
+        // The stops' functions are the deflection plus or minus a clearance: their rates are
+        // the deflection rate's, whatever the modes.
+        let x = self.view(inputs).x;
+        let (deflection_rate, _) = self.deflection_rates(inputs);
+        let stop = [StopContact::Free, StopContact::Engaged];
+        if self.suspension.has_bump_stop() {
+            let clearance_m = self.suspension.bump_stop_clearance_m(&x);
+            ahead.bump_stop = mode_ahead(clearance_m, deflection_rate, stop, modes.bump_stop);
         }
+        if self.suspension.has_rebound_stop() {
+            let clearance_m = self.suspension.rebound_stop_clearance_m(&x);
+            ahead.rebound_stop =
+                mode_ahead(clearance_m, -deflection_rate, stop, modes.rebound_stop);
+        }
+        let now_s = self.clock.time_s();
+        if modes.contact == TireContact::Road && ahead.contact == TireContact::Flight {
+            self.clock
+                .statistics
+                .record_flights(1, Some(now_s), 0.0, events);
+        }
+        let engaged = |before: StopContact, after: StopContact| {
+            u32::from(before == StopContact::Free && after == StopContact::Engaged)
+        };
+        let stop_hits = engaged(modes.bump_stop, ahead.bump_stop)
+            + engaged(modes.rebound_stop, ahead.rebound_stop);
+        self.clock
+            .statistics
+            .record_stop_hits(stop_hits, Some(now_s), events);
+        // The stroke's rate sees the accelerations in the new contact and stops.
+        self.set_modes(ahead);
         if self.suspension.is_asymmetric() {
             let (rate, acceleration) = self.deflection_rates(inputs);
             let stroke = DamperStroke::ahead(rate, acceleration, self.suspension.modes.stroke);

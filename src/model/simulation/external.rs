@@ -5,8 +5,8 @@
 //! Two layouts of one drive: the plain quarter car `[X, zg, zg', zg'', w]`, and the ported one
 //! `[X, zg, zg', zg'', zg''', u, u', u'', a_top, j_top, 1, w]` with the actuator force `u`, the
 //! top mount's acceleration and jerk (external body), the road's third derivative
-//! (`road.velocity` ramped) and the unit state of the modes' constant forces (a tire in
-//! flight). A run starts plain unless its coupling needs the ports, and
+//! (`road.velocity` ramped) and the unit state of the modes' constant forces (flight, the
+//! stops). A run starts plain unless its coupling needs the ports, and
 //! becomes ported the first time an actuator force is given: the common step stays small.
 
 use super::super::codec::{Reader, Writer};

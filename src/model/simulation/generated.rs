@@ -49,7 +49,7 @@ pub(super) struct GeneratedDrive<const N: usize, const WK: usize> {
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     live: LiveSpeed<N>,
     /// What [`RoadDrive::remember`] kept: the state, the wheel's place, the last speed, the
-    /// stroke.
+    /// modes.
     before: (SVector<f64, N>, CursorMark, u64, Modes),
 }
 

@@ -66,9 +66,7 @@ pub(super) fn view_in<'a>(
         road_position_m,
         actuator_n: 0.0,
         body_outputs: true,
-        flight_load_n: suspension
-            .in_flight()
-            .then(|| suspension.static_tire_load_n()),
+        flight_load_n: suspension.flight_load_n(),
     }
 }
 

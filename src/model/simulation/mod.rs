@@ -198,7 +198,7 @@ impl Simulation {
     }
 
     /// Changes the (validated) suspension parameters between steps; the state is kept.
-    /// The modes (the damper's stroke, the tire's contact) are the run's: they are kept.
+    /// The modes (the damper's stroke, the tire's contact, the stops) are the run's: they are kept.
     pub fn set_suspension(&mut self, suspension: SuspensionParameters) {
         self.clock.statistics.plan.static_load_n = suspension.static_tire_load_n();
         let suspension = suspension.in_modes(self.suspension().modes);
@@ -345,45 +345,29 @@ impl Simulation {
             wk, clock, drive, ..
         } = self;
         let stepped = with_drive!(drive, d => {
-            let switching = d.suspension().switches();
-            let start_levels = switching.then(|| d.switch_levels(d.state(), speed_m_per_s));
-            if switching
-                && (d.suspension().in_flight()
-                    || !start_levels.is_some_and(|levels| switches::modes_ahead_held(&levels)))
-            {
-                return false;
-            }
-            let start = d.mark();
+            // A corner with switches: its modes at the start must be those ahead, and on the
+            // ground (a flight's time is the pieces' to add).
+            let start = if d.suspension().switches() {
+                let levels = d.switch_levels(speed_m_per_s);
+                if d.suspension().in_flight() || !switches::all_positive(&levels) {
+                    return false;
+                }
+                Some((levels, d.mark()))
+            } else {
+                None
+            };
             match d.prepare_samples_within(wk, step_s, speed_m_per_s) {
                 None => false,
                 Some(prepared) => {
                     let sampled = d.advance_sampled(wk, step_s, speed_m_per_s, prepared);
-                    if let Some(mut before) = start_levels {
-                        // Each sample inside, then the end: the modes must hold between each
-                        // and the one before.
-                        let mut before_s = 0.0;
-                        let mut holds = true;
-                        let mut index = clock.statistics.next_index();
-                        loop {
-                            let sample_s = clock.statistics.plan.start_s
-                                + index as f64 * clock.statistics.plan.interval_s;
-                            let inside = step.end_s - sample_s > step.tolerance_s;
-                            let sigma_s = if inside { sample_s - step.start_s } else { step_s };
-                            let after = if inside {
-                                d.with_state_within(&sampled, wk, sigma_s, |y| {
-                                    d.switch_levels(y, speed_m_per_s)
-                                })
-                            } else {
-                                d.switch_levels(d.state(), speed_m_per_s)
-                            };
-                            holds &= switches::holds_between(&before, &after, sigma_s - before_s);
-                            if !inside || !holds {
-                                break;
-                            }
-                            (before, before_s, index) = (after, sigma_s, index + 1);
-                        }
-                        if !holds {
-                            d.return_to(&start);
+                    if let Some((levels, mark)) = start {
+                        let plan = clock.statistics.plan;
+                        let offsets_s = (clock.statistics.next_index()..)
+                            .map(|index| plan.sample_time_s(index))
+                            .take_while(|sample_s| step.end_s - sample_s > step.tolerance_s)
+                            .map(|sample_s| sample_s - step.start_s);
+                        if !d.modes_hold_within(&sampled, wk, speed_m_per_s, levels, offsets_s, step_s) {
+                            d.return_to(&mark);
                             return false;
                         }
                     }

@@ -174,7 +174,6 @@ fn deflection_rates<D: RoadDrive>(d: &D, y: &[f64]) -> (f64, f64) {
     (rate, body_acceleration - wheel_acceleration)
 }
 
-/// Each switch's level, in the order of [`SWITCHES`] (`None`: the switch is not active).
 /// Each switch's level, in the order of [`SWITCHES`]; [`Level::INACTIVE`] where the switch is
 /// not active (above 0 for ever: it never counts as a change, never as the lowest).
 pub(super) type Levels = [Level; SWITCHES.len()];
@@ -189,13 +188,13 @@ impl Level {
 }
 
 /// The levels of the drive's state now.
-/// (Plain loops, not iterator adapters over the options: this runs twice in every step.)
 #[inline]
 fn levels<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Levels {
     levels_at(d, d.state(), speed_m_per_s)
 }
 
-/// The levels of an augmented state `y` of the drive, in its current modes.
+/// The levels of an augmented state `y` of the drive, in its current modes. (A plain loop:
+/// this runs twice in every advance.)
 #[inline]
 fn levels_at<D: RoadDrive>(d: &D, y: &[f64], speed_m_per_s: f64) -> Levels {
     let mut levels = [Level::INACTIVE; SWITCHES.len()];
@@ -212,18 +211,23 @@ fn levels_at<D: RoadDrive>(d: &D, y: &[f64], speed_m_per_s: f64) -> Levels {
 /// test [`SwitchAdvance::advance_with_switches`] makes over each of its advances). The earlier
 /// instant's levels are the caller's to have checked.
 #[inline]
-pub(super) fn holds_between(before: &Levels, after: &Levels, span_s: f64) -> bool {
-    all_positive(after)
-        && before
-            .iter()
-            .zip(after)
-            .all(|(b, a)| hermite_dip(b.value, b.rate * span_s, a.value, a.rate * span_s).is_none())
+fn holds_between(before: &Levels, after: &Levels, span_s: f64) -> bool {
+    all_positive(after) && earliest_dip(before, after, span_s).is_none()
 }
 
-/// Whether every active function is above 0: the modes ahead are the modes held.
+/// Where on `s` in (0, 1) of an interval `span_s` long the first of the functions whose levels
+/// at its ends are `before` and `after` dips below 0 on the cubic through its values and
+/// rates, if one does: a change and a change back inside. (An inactive switch's infinite
+/// levels have no dip.)
 #[inline]
-pub(super) fn modes_ahead_held(levels: &Levels) -> bool {
-    all_positive(levels)
+fn earliest_dip(before: &Levels, after: &Levels, span_s: f64) -> Option<f64> {
+    let mut earliest: Option<f64> = None;
+    for (b, a) in before.iter().zip(after) {
+        if let Some(s) = hermite_dip(b.value, b.rate * span_s, a.value, a.rate * span_s) {
+            earliest = Some(earliest.map_or(s, |e| e.min(s)));
+        }
+    }
+    earliest
 }
 
 /// The lowest of levels (infinite where no switch is active).
@@ -302,8 +306,8 @@ fn enter_modes_ahead<D: RoadDrive>(
     }
 }
 
-/// Every drive advances with its switches (a method, so that a boxed drive calls it too).
-pub(super) trait SwitchAdvance {
+/// Every drive advances with its switches (methods, so that a boxed drive calls them too).
+pub(super) trait SwitchAdvance: RoadDrive {
     /// [`RoadDrive::advance`] by `duration_s`, changing the corner's modes wherever a
     /// switching function changes sign on the way.
     fn advance_with_switches(
@@ -313,13 +317,49 @@ pub(super) trait SwitchAdvance {
         speed_m_per_s: f64,
     ) -> Switched;
 
-    /// The switching functions' levels at an augmented state `y` of the drive, in its modes.
-    fn switch_levels(&self, y: &[f64], speed_m_per_s: f64) -> Levels;
+    /// The switching functions' levels at the drive's state now, in its modes.
+    fn switch_levels(&self, speed_m_per_s: f64) -> Levels;
+
+    /// After [`RoadDrive::advance_sampled`] of a step of `step_s` from a state whose levels
+    /// were `start`: whether the modes held over it, checked between each two of the start,
+    /// the states `sample_offsets_s` into the step (increasing) and the end, as an advance
+    /// with switches checks its ends. Only then do the samples read from one propagation
+    /// stand.
+    fn modes_hold_within(
+        &self,
+        sampled: &Self::Sampled,
+        wk: &WkFilter,
+        speed_m_per_s: f64,
+        start: Levels,
+        sample_offsets_s: impl Iterator<Item = f64>,
+        step_s: f64,
+    ) -> bool;
 }
 
 impl<D: RoadDrive> SwitchAdvance for D {
-    fn switch_levels(&self, y: &[f64], speed_m_per_s: f64) -> Levels {
-        levels_at(self, y, speed_m_per_s)
+    fn switch_levels(&self, speed_m_per_s: f64) -> Levels {
+        levels(self, speed_m_per_s)
+    }
+
+    fn modes_hold_within(
+        &self,
+        sampled: &Self::Sampled,
+        wk: &WkFilter,
+        speed_m_per_s: f64,
+        start: Levels,
+        sample_offsets_s: impl Iterator<Item = f64>,
+        step_s: f64,
+    ) -> bool {
+        let (mut before, mut before_s) = (start, 0.0);
+        for sigma_s in sample_offsets_s {
+            let after =
+                self.with_state_within(sampled, wk, sigma_s, |y| levels_at(self, y, speed_m_per_s));
+            if !holds_between(&before, &after, sigma_s - before_s) {
+                return false;
+            }
+            (before, before_s) = (after, sigma_s);
+        }
+        holds_between(&before, &levels(self, speed_m_per_s), step_s - before_s)
     }
 
     fn advance_with_switches(
@@ -344,8 +384,8 @@ fn advance_with_switches<D: RoadDrive>(
     let speed = speed_m_per_s;
     let mut switched = Switched::default();
     let mut left_s = duration_s;
-    let most_changes = MOST_CHANGES + MOST_CHANGES_PER_S * duration_s;
-    let mut changes = 0.0;
+    let most_searches = MOST_CHANGES + MOST_CHANGES_PER_S * duration_s;
+    let mut searches = 0.0;
     // The flight time of an advance of `span_s` in the drive's current contact.
     let flown = |d: &D, span_s: f64| {
         if d.suspension().in_flight() {
@@ -370,12 +410,12 @@ fn advance_with_switches<D: RoadDrive>(
             switched.left_s = left_s;
             return switched;
         }
-        if changes >= most_changes {
+        if searches >= most_searches {
             switched.flight_s += flown(d, left_s);
             d.advance(wk, left_s, speed);
             return switched;
         }
-        changes += 1.0;
+        searches += 1.0;
         let first = lowest_of(&starts);
         if first.value == f64::INFINITY {
             d.advance(wk, left_s, speed);
@@ -391,20 +431,7 @@ fn advance_with_switches<D: RoadDrive>(
             // Every function ends in its mode: a change and a change back inside the
             // advance would show as a dip of the cubic through a function's values and
             // rates at both ends. Look at the first such dip.
-            let mut dip_s: Option<f64> = None;
-            for (at_start, at_end) in starts.iter().zip(&ends) {
-                // (An inactive switch's infinite levels have no dip.)
-                let dip = hermite_dip(
-                    at_start.value,
-                    at_start.rate * left_s,
-                    at_end.value,
-                    at_end.rate * left_s,
-                );
-                if let Some(s) = dip {
-                    dip_s = Some(dip_s.map_or(s, |earliest| earliest.min(s)));
-                }
-            }
-            dip_s.and_then(|s| {
+            earliest_dip(&starts, &ends, left_s).and_then(|s| {
                 let end_mark = d.mark();
                 let probe_s = s * left_s;
                 d.return_to(&start);
@@ -437,9 +464,10 @@ fn advance_with_switches<D: RoadDrive>(
     switched
 }
 
-/// Whether every active switch's function is above 0: no mode changes here.
+/// Whether every active switch's function is above 0: no mode changes here, the modes ahead
+/// are the modes held.
 #[inline]
-fn all_positive(levels: &Levels) -> bool {
+pub(super) fn all_positive(levels: &Levels) -> bool {
     let mut positive = true;
     for level in levels {
         positive &= level.value > 0.0;
