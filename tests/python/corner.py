@@ -29,8 +29,10 @@ class Corner:
     -k_rebound (d - reboundLimit) beyond the rebound travel. Modes: `flying`, `bump` and
     `rebound` (engaged or not), `stroke` (+1 rebound, -1 compression)."""
 
-    def __init__(self, compression=1.0, rebound=1.0, unilateral=True, stops=None):
+    def __init__(self, compression=1.0, rebound=1.0, unilateral=True, stops=None, external_body=False):
         stops = {**STOPS, **(stops or {})}
+        # An external body moves the top mount: z2' is its velocity, held over each interval.
+        self.external_body = external_body
         self.factors = {-1.0: compression, 1.0: rebound}
         self.unilateral = unilateral
         self.travel_m, self.rebound_travel_m = stops["suspension.travelLimit"], stops["suspension.reboundLimit"]
@@ -48,7 +50,8 @@ class Corner:
         if self.rebound:
             strut -= self.rebound_k * (d - self.rebound_travel_m)
         tire = STATIC_LOAD if self.flying else PAPER["kw"] * (z1 - zg)
-        return np.array([strut / PAPER["m2"], v2, (-strut - tire) / PAPER["m1"], v1])
+        body = 0.0 if self.external_body else strut / PAPER["m2"]
+        return np.array([body, v2, (-strut - tire) / PAPER["m1"], v1])
 
     @staticmethod
     def contact_force(x, zg):
@@ -109,15 +112,18 @@ class Corner:
         return changes
 
 
-def event_located(corner, times, pieces, x0, actuator=None):
+def event_located(corner, times, pieces, x0, actuator=None, top_velocity=None):
     """The states at `times`, integrated by DOP853 (rtol 1e-13) piece by piece: `pieces(t0,
     t1)` gives the road over the communication interval as (start, end, zg(t), zg'(t)) pieces
-    on which it is smooth; `actuator(t0)` the actuator force held over the interval. Returns
-    the states and the events as (time, what)."""
+    on which it is smooth; `actuator(t0)` the actuator force and `top_velocity(t0)` an external
+    body's top mount velocity held over the interval. Returns the states and the events as
+    (time, what)."""
     x = np.array(x0, dtype=float)
     out, events = [x.copy()], []
     for t0, t1 in zip(times[:-1], times[1:]):
         corner.actuator_n = actuator(t0) if actuator else 0.0
+        if top_velocity:
+            x[0] = top_velocity(t0)
         for start, end, zg_of, zg_rate_of in pieces(t0, t1):
             t = start
             # The road and the force may jump at a piece's start; after an event inside it, the

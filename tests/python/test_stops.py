@@ -67,6 +67,38 @@ def test_a_large_actuator_force_drives_the_suspension_into_its_stops_as_an_event
     assert np.allclose(ours[:, 5], PAPER["m2"] * ours[:, 6], rtol=1e-12, atol=1e-6)
 
 
+def test_an_external_body_lifting_the_top_mount_engages_the_rebound_stop_and_lifts_the_wheel(make_instance):
+    """body.source = 2: the top mount rises at 0.5 m/s for 0.4 s (a body thrown up), then stops,
+    then comes down: the rebound stop engages, pulls the wheel off the road, lets it land; the
+    states within 1e-9 of scale of scipy's, the strut's force the spring's, the damper's and
+    the stop's on the states the FMU reports."""
+    top_velocity = lambda t: 0.5 if t < 0.4 else 0.0 if t < 0.7 else -0.5 if t < 1.0 else 0.0  # noqa: E731
+    times = np.arange(601) * 0.002
+    corner = Corner(external_body=True)
+    reference, events = event_located(corner, times, held(lambda t: 0.0), np.zeros(4), top_velocity=top_velocity)
+    kinds = {what for _, what in events}
+    assert {"rebound stop", "lift-off", "landing"} <= kinds, events
+    fmu = make_instance({"roadSource": 1, "body.source": 2}, logging_on=True)
+    rows = [fmu.get_values(STATES + ["strut.force", "suspension.limitHits", "tire.liftOffCount"])]
+    for t0, t1 in zip(times[:-1], times[1:]):
+        fmu.set_values({"strut.topVelocity": top_velocity(t0)})
+        fmu.step(t1 - t0)
+        rows.append(fmu.get_values(STATES + ["strut.force", "suspension.limitHits", "tire.liftOffCount"]))
+    ours = np.array(rows)
+    # v2 after a step is the input set for the next: compare displacements and the wheel.
+    scale = np.max(np.abs(reference), axis=0)
+    errors = np.max(np.abs(ours[:, 1:4] - reference[:, 1:4]), axis=0) / scale[1:4]
+    print(f"external body: {len(events)} events, errors {dict(zip(STATES[1:], errors))}")
+    assert np.all(errors < 1e-9), errors
+    assert ours[-1, 5] == sum(what in ("bump stop", "rebound stop") for _, what in events)
+    assert ours[-1, 6] == sum(what == "lift-off" for _, what in events)
+    # strut.force from the reported states (the top mount's velocity as set for the step).
+    d = ours[:, 1] - ours[:, 3]
+    beyond = np.maximum(d - 0.08, 0.0) - np.maximum(-d - 0.08, 0.0)
+    expected = -PAPER["c"] * (ours[:, 0] - ours[:, 2]) - PAPER["ks"] * d - 2e5 * beyond
+    assert np.allclose(ours[:, 4], expected, rtol=1e-12, atol=1e-6)
+
+
 def test_without_stops_the_suspension_travels_on_and_limit_hits_are_counted_at_samples(make_instance):
     """bumpStop.stiffness = reboundStop.stiffness = 0 is the paper's linear corner (with the
     linear tire, exactly the linear system): the deflection runs far past the limits, which
