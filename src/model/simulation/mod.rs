@@ -441,12 +441,17 @@ impl Simulation {
             let wk = &self.wk;
             // One dispatch: the linear corner's step pays one comparison for its modes.
             let switched = with_drive!(&mut self.drive, d => {
-                if d.suspension().switches() {
-                    d.advance_with_switches(wk, left_s, speed_m_per_s)
-                } else {
+                if !d.suspension().switches() {
                     d.advance(wk, left_s, speed_m_per_s);
                     return;
                 }
+                if d.advance_holding_modes(wk, left_s, speed_m_per_s) {
+                    if d.suspension().in_flight() {
+                        self.clock.statistics.record_flights(0, None, left_s, events);
+                    }
+                    return;
+                }
+                d.advance_with_switches(wk, left_s, speed_m_per_s)
             });
             let at_s = start_s + (duration_s - left_s);
             self.clock.statistics.record_flights(

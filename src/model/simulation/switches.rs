@@ -61,7 +61,13 @@ pub(super) struct Level {
     value: f64,
     /// Its time derivative, per second.
     rate: f64,
-    /// The rounding of the value, in its unit: below it no trial can tell the sides apart.
+}
+
+/// The lowest switching function at one instant of a change's search, with the rounding of
+/// its value (in its unit): below the rounding no trial can tell the sides apart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Probe {
+    level: Level,
     rounding: f64,
 }
 
@@ -105,11 +111,6 @@ impl Switch {
                 Level {
                     value: sign * rate,
                     rate: sign * acceleration,
-                    // Units in the last place of the velocities it is the difference of,
-                    // times what a propagation adds.
-                    rounding: 1024.0
-                        * f64::EPSILON
-                        * (y[BODY_VELOCITY].abs() + y[WHEEL_VELOCITY].abs()),
                 }
             }
             Switch::Contact => {
@@ -120,39 +121,54 @@ impl Switch {
                 Level {
                     value: sign * suspension.linear_tire_force_n(y, road),
                     rate: -sign * kw * (y[WHEEL_VELOCITY] - road_rate),
-                    rounding: 1024.0
-                        * f64::EPSILON
-                        * (kw * (y[WHEEL_DISPLACEMENT].abs() + road.abs())
-                            + suspension.static_tire_load_n()),
                 }
             }
             Switch::BumpStop | Switch::ReboundStop => {
                 // `d + travelLimit` rises with the deflection, `reboundLimit - d` falls with it.
                 let deflection_rate = y[BODY_VELOCITY] - y[WHEEL_VELOCITY];
-                let (function, function_rate, sign, clearance) = if self == Switch::BumpStop {
+                let (function, function_rate, sign) = if self == Switch::BumpStop {
                     (
                         suspension.bump_stop_clearance_m(y),
                         deflection_rate,
                         suspension.modes.bump_stop.sign(),
-                        suspension.stops.compression_clearance_m,
                     )
                 } else {
                     (
                         suspension.rebound_stop_clearance_m(y),
                         -deflection_rate,
                         suspension.modes.rebound_stop.sign(),
-                        suspension.stops.rebound_clearance_m,
                     )
                 };
                 Level {
                     value: sign * function,
                     rate: sign * function_rate,
-                    rounding: 1024.0
-                        * f64::EPSILON
-                        * (y[BODY_DISPLACEMENT].abs() + y[WHEEL_DISPLACEMENT].abs() + clearance),
                 }
             }
         }
+    }
+
+    /// The rounding of the switching function's value at an augmented state `y` of the drive:
+    /// units in the last place of what it is the difference of, times what a propagation adds.
+    /// (Only a change's search needs it, never the check that no change happened.)
+    fn rounding_of<D: RoadDrive>(self, d: &D, y: &[f64]) -> f64 {
+        let suspension = d.suspension();
+        let magnitude = match self {
+            Switch::Stroke => y[BODY_VELOCITY].abs() + y[WHEEL_VELOCITY].abs(),
+            Switch::Contact => {
+                suspension.tire_stiffness_n_per_m
+                    * (y[WHEEL_DISPLACEMENT].abs() + d.road_of(y).abs())
+                    + suspension.static_tire_load_n()
+            }
+            Switch::BumpStop | Switch::ReboundStop => {
+                let clearance = if self == Switch::BumpStop {
+                    suspension.stops.compression_clearance_m
+                } else {
+                    suspension.stops.rebound_clearance_m
+                };
+                y[BODY_DISPLACEMENT].abs() + y[WHEEL_DISPLACEMENT].abs() + clearance
+            }
+        };
+        1024.0 * f64::EPSILON * magnitude
     }
 }
 
@@ -183,7 +199,6 @@ impl Level {
     const INACTIVE: Level = Level {
         value: f64::INFINITY,
         rate: 0.0,
-        rounding: 0.0,
     };
 }
 
@@ -193,16 +208,41 @@ fn levels<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Levels {
     levels_at(d, d.state(), speed_m_per_s)
 }
 
-/// The levels of an augmented state `y` of the drive, in its current modes. (A plain loop:
-/// this runs twice in every advance.)
+/// The levels of an augmented state `y` of the drive, in its current modes. (This runs twice
+/// in every advance: the contact's and the stops' few products are computed whether or not
+/// the switch is active, and the inactive ones masked, cheaper than a branch each; the
+/// stroke's accelerations only where the damper is asymmetric.)
 #[inline]
 fn levels_at<D: RoadDrive>(d: &D, y: &[f64], speed_m_per_s: f64) -> Levels {
-    let mut levels = [Level::INACTIVE; SWITCHES.len()];
-    for (level, switch) in levels.iter_mut().zip(SWITCHES) {
-        if switch.active(d.suspension()) {
-            *level = switch.level_of(d, y, speed_m_per_s);
+    let suspension = d.suspension();
+    let masked = |switch: Switch| {
+        let level = switch.level_of(d, y, speed_m_per_s);
+        if switch.active(suspension) {
+            level
+        } else {
+            Level::INACTIVE
         }
-    }
+    };
+    let stroke = if Switch::Stroke.active(suspension) {
+        Switch::Stroke.level_of(d, y, speed_m_per_s)
+    } else {
+        Level::INACTIVE
+    };
+    let levels = [
+        masked(Switch::Contact),
+        masked(Switch::BumpStop),
+        masked(Switch::ReboundStop),
+        stroke,
+    ];
+    debug_assert_eq!(
+        SWITCHES,
+        [
+            Switch::Contact,
+            Switch::BumpStop,
+            Switch::ReboundStop,
+            Switch::Stroke
+        ]
+    );
     levels
 }
 
@@ -221,6 +261,21 @@ fn holds_between(before: &Levels, after: &Levels, span_s: f64) -> bool {
 /// levels have no dip.)
 #[inline]
 fn earliest_dip(before: &Levels, after: &Levels, span_s: f64) -> Option<f64> {
+    // The common case, every function far from 0 for its rates, in one pass without branches.
+    let mut may_dip = false;
+    for (b, a) in before.iter().zip(after) {
+        may_dip |= !cannot_dip(b.value, b.rate * span_s, a.value, a.rate * span_s);
+    }
+    if may_dip {
+        earliest_dip_among(before, after, span_s)
+    } else {
+        None
+    }
+}
+
+/// [`earliest_dip`] where a function may dip.
+#[inline(never)]
+fn earliest_dip_among(before: &Levels, after: &Levels, span_s: f64) -> Option<f64> {
     let mut earliest: Option<f64> = None;
     for (b, a) in before.iter().zip(after) {
         if let Some(s) = hermite_dip(b.value, b.rate * span_s, a.value, a.rate * span_s) {
@@ -230,16 +285,31 @@ fn earliest_dip(before: &Levels, after: &Levels, span_s: f64) -> Option<f64> {
     earliest
 }
 
-/// The lowest of levels (infinite where no switch is active).
-#[inline]
-fn lowest_of(levels: &Levels) -> Level {
-    let mut lowest = Level::INACTIVE;
-    for level in levels {
-        if level.value < lowest.value {
-            lowest = *level;
+/// The lowest switching function of the drive's state now, with its rounding (the first
+/// where two are equal; one is active wherever a search runs).
+fn probe<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Probe {
+    let y = d.state();
+    let levels = levels_at(d, y, speed_m_per_s);
+    let mut lowest = 0;
+    for (i, level) in levels.iter().enumerate() {
+        if level.value < levels[lowest].value {
+            lowest = i;
         }
     }
-    lowest
+    Probe {
+        level: levels[lowest],
+        rounding: SWITCHES[lowest].rounding_of(d, y),
+    }
+}
+
+/// Whether any function is below 0: a change happened before this instant.
+#[inline]
+fn any_negative(levels: &Levels) -> bool {
+    let mut negative = false;
+    for level in levels {
+        negative |= level.value < 0.0;
+    }
+    negative
 }
 
 /// What the modes did in one advance: for the statistics and the drive's layout.
@@ -317,6 +387,13 @@ pub(super) trait SwitchAdvance: RoadDrive {
         speed_m_per_s: f64,
     ) -> Switched;
 
+    /// [`RoadDrive::advance`] by `duration_s` where the modes ahead hold all the way, as the
+    /// check of [`Self::advance_with_switches`] over one advance finds: true if they do (the
+    /// common step, far from any switch, at the cost of the check alone); else false, with the
+    /// drive as it was, for [`Self::advance_with_switches`].
+    fn advance_holding_modes(&mut self, wk: &WkFilter, duration_s: f64, speed_m_per_s: f64)
+        -> bool;
+
     /// The switching functions' levels at the drive's state now, in its modes.
     fn switch_levels(&self, speed_m_per_s: f64) -> Levels;
 
@@ -337,6 +414,28 @@ pub(super) trait SwitchAdvance: RoadDrive {
 }
 
 impl<D: RoadDrive> SwitchAdvance for D {
+    fn advance_holding_modes(
+        &mut self,
+        wk: &WkFilter,
+        duration_s: f64,
+        speed_m_per_s: f64,
+    ) -> bool {
+        let starts = levels(self, speed_m_per_s);
+        // (A mode with a constant force has the unit state: the drive is ported on entering it.)
+        if !all_positive(&starts)
+            || (self.suspension().has_constant_force() && self.ports().is_none())
+        {
+            return false;
+        }
+        let start = self.mark();
+        self.advance(wk, duration_s, speed_m_per_s);
+        if holds_between(&starts, &levels(self, speed_m_per_s), duration_s) {
+            return true;
+        }
+        self.return_to(&start);
+        false
+    }
+
     fn switch_levels(&self, speed_m_per_s: f64) -> Levels {
         levels(self, speed_m_per_s)
     }
@@ -394,6 +493,10 @@ fn advance_with_switches<D: RoadDrive>(
             0.0
         }
     };
+    if !d.suspension().switches() {
+        d.advance(wk, left_s, speed);
+        return switched;
+    }
     // The levels where the last advance ended: its modes are those ahead unless one is <= 0.
     let mut ahead: Option<Levels> = None;
     loop {
@@ -416,17 +519,11 @@ fn advance_with_switches<D: RoadDrive>(
             return switched;
         }
         searches += 1.0;
-        let first = lowest_of(&starts);
-        if first.value == f64::INFINITY {
-            d.advance(wk, left_s, speed);
-            return switched;
-        }
         let start = d.mark();
         d.advance(wk, left_s, speed);
         let ends = levels(d, speed);
-        let end = lowest_of(&ends);
-        let change_before_s = if end.value < 0.0 {
-            Some((left_s, end))
+        let change_before_s = if any_negative(&ends) {
+            Some(left_s)
         } else {
             // Every function ends in its mode: a change and a change back inside the
             // advance would show as a dip of the cubic through a function's values and
@@ -436,21 +533,20 @@ fn advance_with_switches<D: RoadDrive>(
                 let probe_s = s * left_s;
                 d.return_to(&start);
                 d.advance(wk, probe_s, speed);
-                let probe = lowest_of(&levels(d, speed));
-                if probe.value < 0.0 {
-                    Some((probe_s, probe))
+                if any_negative(&levels(d, speed)) {
+                    Some(probe_s)
                 } else {
                     d.return_to(&end_mark);
                     None
                 }
             })
         };
-        let Some((upper_s, upper)) = change_before_s else {
+        let Some(upper_s) = change_before_s else {
             switched.flight_s += flown(d, left_s);
             ahead = Some(ends);
             break;
         };
-        let hi_s = locate(d, wk, speed, &start, first, (upper_s, upper), duration_s);
+        let hi_s = locate(d, wk, speed, &start, upper_s, duration_s);
         switched.flight_s += flown(d, hi_s);
         left_s -= hi_s;
         if left_s <= 0.0 {
@@ -475,9 +571,9 @@ pub(super) fn all_positive(levels: &Levels) -> bool {
     positive
 }
 
-/// Locates the first change in `(0, upper)` of an advance from `start` (where every active
-/// function is >= 0, the lowest at `first`; at `upper` the lowest is below 0), and leaves the
-/// drive at the first trial found past it; returns that trial's time into the advance, s.
+/// Locates the first change in `(0, upper_s)` of an advance from `start` (where every active
+/// function is >= 0; at `upper_s`, where the drive is, one is below 0), and leaves the drive
+/// at the first trial found past it; returns that trial's time into the advance, s.
 ///
 /// The lowest function `F` is >= 0 before the change and < 0 past it. Newton's steps from
 /// the bracket's end nearer the root (each trial gives `F` and its rate), bisection where one
@@ -488,17 +584,17 @@ fn locate<D: RoadDrive>(
     wk: &WkFilter,
     speed: f64,
     start: &D::Mark,
-    first: Level,
-    (upper_s, upper): (f64, Level),
+    upper_s: f64,
     duration_s: f64,
 ) -> f64 {
     let tolerance_s = (4.0 * f64::EPSILON * duration_s).max(TIME_RESOLUTION_S);
-    let mut lo = (0.0, first);
-    let mut hi = (upper_s, upper);
+    let mut hi = (upper_s, probe(d, speed));
     let mut past_change = d.mark();
+    d.return_to(start);
+    let mut lo = (0.0, probe(d, speed));
     let mut last_width_s = f64::INFINITY;
     let mut stalls = 0;
-    let newton = |(t, level): (f64, Level)| t - level.value / level.rate;
+    let newton = |(t, probe): (f64, Probe)| t - probe.level.value / probe.level.rate;
     for _ in 0..MOST_TRIALS {
         if hi.0 - lo.0 <= tolerance_s {
             break;
@@ -508,12 +604,12 @@ fn locate<D: RoadDrive>(
         // trial can tell the sides apart any better.
         let rounding = hi.1.rounding;
         if (newton(hi) - hi.0).abs() <= tolerance_s
-            || -hi.1.value <= rounding
-            || hi.0 - lo.0 <= 2.0 * rounding / hi.1.rate.abs()
+            || -hi.1.level.value <= rounding
+            || hi.0 - lo.0 <= 2.0 * rounding / hi.1.level.rate.abs()
         {
             break;
         }
-        let nearer = if hi.1.value.abs() < lo.1.value.abs() {
+        let nearer = if hi.1.level.value.abs() < lo.1.level.value.abs() {
             hi
         } else {
             lo
@@ -522,8 +618,8 @@ fn locate<D: RoadDrive>(
         let width_s = hi.0 - lo.0;
         let newton_s = newton(nearer);
         let before_s = (newton(lo) - lo.0).abs();
-        let approaching = lo.1.value <= lo.1.rounding || before_s <= tolerance_s;
-        let trial_s = if approaching && lo.1.rate < 0.0 {
+        let approaching = lo.1.level.value <= lo.1.rounding || before_s <= tolerance_s;
+        let trial_s = if approaching && lo.1.level.rate < 0.0 {
             // Converged from before the change: just past it, for a state in the other mode.
             // (A function resting at 0 is not approaching: bisection finds where it leaves.)
             (lo.0 + 2.0 * before_s.max(tolerance_s)).min(0.5 * (lo.0 + hi.0))
@@ -545,14 +641,15 @@ fn locate<D: RoadDrive>(
         }
         d.return_to(start);
         d.advance(wk, trial_s, speed);
-        let level = lowest_of(&levels(d, speed));
+        let found = probe(d, speed);
+        let level = found.level;
         // A function of exactly 0 and falling is the change itself (the mode ahead follows its
         // rate); at 0 and at rest (a corner at rest before the road moves it) it is not yet.
         if level.value < 0.0 || (level.value == 0.0 && level.rate < 0.0) {
-            hi = (trial_s, level);
+            hi = (trial_s, found);
             past_change = d.mark();
         } else {
-            lo = (trial_s, level);
+            lo = (trial_s, found);
         }
     }
     d.return_to(&past_change);
@@ -563,13 +660,19 @@ fn locate<D: RoadDrive>(
 /// slopes `m0`, `m1` (per unit `s`) at its ends dips below 0, if it does: its lowest point.
 #[inline]
 fn hermite_dip(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
-    // p(s) = h00 p0 + h01 p1 + h10 m0 + h11 m1 with h00 + h01 = 1 (both in [0, 1]),
-    // 0 <= h10 <= 4/27 and -4/27 <= h11 <= 0: a cubic that cannot reach 0 needs no roots
-    // (the common case, a step far from any switch).
-    if p0.min(p1) > 4.0 / 27.0 * ((-m0).max(0.0) + m1.max(0.0)) {
+    if cannot_dip(p0, m0, p1, m1) {
         return None;
     }
     hermite_lowest(p0, m0, p1, m1)
+}
+
+/// Whether the cubic Hermite interpolant of [`hermite_dip`] surely stays above 0.
+#[inline(always)]
+fn cannot_dip(p0: f64, m0: f64, p1: f64, m1: f64) -> bool {
+    // p(s) = h00 p0 + h01 p1 + h10 m0 + h11 m1 with h00 + h01 = 1 (both in [0, 1]),
+    // 0 <= h10 <= 4/27 and -4/27 <= h11 <= 0: a cubic that cannot reach 0 needs no roots
+    // (the common case, a step far from any switch).
+    p0.min(p1) > 4.0 / 27.0 * ((-m0).max(0.0) + m1.max(0.0))
 }
 
 /// [`hermite_dip`] where the bound cannot rule a dip out: the cubic's lowest point below 0.
