@@ -38,9 +38,16 @@ pub fn covering_span(duration_s: f64) -> f64 {
 }
 
 /// A small cache of transition matrices `e^{M τ}`, keyed by the bits of `τ` and of the speed.
+///
+/// An entry that has been used again (the run's step length) outlives the ones used once (a
+/// located mode change's trials, the pieces around it, which would otherwise flush it):
+/// a full cache replaces the oldest entry never used again, and only where every entry has
+/// been, the oldest.
 #[derive(Debug, Clone)]
 pub struct TransitionCache<const N: usize> {
     entries: Vec<(u64, u64, SMatrix<f64, N, N>)>,
+    /// Whether each entry has been used since it was stored.
+    reused: [bool; CAPACITY],
     next_slot: usize,
     /// The slot used by the last propagation.
     last_slot: usize,
@@ -50,6 +57,7 @@ impl<const N: usize> Default for TransitionCache<N> {
     fn default() -> Self {
         Self {
             entries: Vec::with_capacity(CAPACITY),
+            reused: [false; CAPACITY],
             next_slot: 0,
             last_slot: 0,
         }
@@ -63,6 +71,7 @@ where
     /// Forgets every matrix (a parameter changed).
     pub fn clear(&mut self) {
         self.entries.clear();
+        self.reused = [false; CAPACITY];
         self.next_slot = 0;
         self.last_slot = 0;
     }
@@ -88,9 +97,15 @@ where
             Some(&(t, s, _)) if (t, s) == key => self.last_slot,
             _ => match self.entries.iter().position(|(t, s, _)| (*t, *s) == key) {
                 Some(slot) => slot,
-                None => self.insert(key, duration_s, A, L, generator),
+                None => {
+                    let slot = self.insert(key, duration_s, A, L, generator);
+                    self.last_slot = slot;
+                    multiply_block_lower::<N, A, L>(&self.entries[slot].2, y);
+                    return;
+                }
             },
         };
+        self.reused[slot] = true;
         self.last_slot = slot;
         multiply_block_lower::<N, A, L>(&self.entries[slot].2, y);
     }
@@ -148,15 +163,20 @@ where
 
     /// Keeps `transition` under `key`, in a free slot or in place of the oldest; its slot.
     fn store(&mut self, key: (u64, u64), transition: SMatrix<f64, N, N>) -> usize {
-        if self.entries.len() < CAPACITY {
+        let slot = if self.entries.len() < CAPACITY {
             self.entries.push((key.0, key.1, transition));
             self.entries.len() - 1
         } else {
-            let slot = self.next_slot;
+            let slot = (0..CAPACITY)
+                .map(|i| (self.next_slot + i) % CAPACITY)
+                .find(|&slot| !self.reused[slot])
+                .unwrap_or(self.next_slot);
             self.entries[slot] = (key.0, key.1, transition);
             self.next_slot = (slot + 1) % CAPACITY;
             slot
-        }
+        };
+        self.reused[slot] = false;
+        slot
     }
 }
 

@@ -63,12 +63,44 @@ pub(super) struct Level {
     rate: f64,
 }
 
-/// The lowest switching function at one instant of a change's search, with the rounding of
-/// its value (in its unit): below the rounding no trial can tell the sides apart.
+/// Every switching function at one instant of a change's search, with the rounding of each
+/// value (in its unit): below its rounding no trial can tell a function's sides apart.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Probe {
-    level: Level,
-    rounding: f64,
+    levels: Levels,
+    roundings: [f64; SWITCHES.len()],
+}
+
+impl Probe {
+    /// Whether the instant is past a change: a function below 0, or at 0 and falling (the
+    /// mode ahead follows its rate; at 0 and at rest, a corner at rest before the road moves
+    /// it, it is not yet).
+    fn past_change(&self) -> bool {
+        let mut past = false;
+        for level in &self.levels {
+            past |= level.value < 0.0 || (level.value == 0.0 && level.rate < 0.0);
+        }
+        past
+    }
+
+    /// The switch that changes first between this instant, before any change, and `later`,
+    /// past one: of the functions past their change at `later`, the one whose straight line
+    /// through both values reaches 0 first. (Each function in its own unit: newtons for the
+    /// contact, metres for the stops; only its own values and rates locate its change.)
+    fn first_change(&self, later: &Probe) -> usize {
+        let mut first = (0, f64::INFINITY);
+        for (i, (before, after)) in self.levels.iter().zip(&later.levels).enumerate() {
+            let past = after.value < 0.0 || (after.value == 0.0 && after.rate < 0.0);
+            if past {
+                let drop = before.value - after.value;
+                let s = if drop > 0.0 { before.value / drop } else { 0.0 };
+                if s < first.1 {
+                    first = (i, s);
+                }
+            }
+        }
+        first.0
+    }
 }
 
 impl Switch {
@@ -285,21 +317,17 @@ fn earliest_dip_among(before: &Levels, after: &Levels, span_s: f64) -> Option<f6
     earliest
 }
 
-/// The lowest switching function of the drive's state now, with its rounding (the first
-/// where two are equal; one is active wherever a search runs).
+/// The switching functions of the drive's state now, with their roundings.
 fn probe<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Probe {
     let y = d.state();
     let levels = levels_at(d, y, speed_m_per_s);
-    let mut lowest = 0;
-    for (i, level) in levels.iter().enumerate() {
-        if level.value < levels[lowest].value {
-            lowest = i;
+    let mut roundings = [0.0; SWITCHES.len()];
+    for ((rounding, switch), level) in roundings.iter_mut().zip(SWITCHES).zip(&levels) {
+        if level.value.is_finite() {
+            *rounding = switch.rounding_of(d, y);
         }
     }
-    Probe {
-        level: levels[lowest],
-        rounding: SWITCHES[lowest].rounding_of(d, y),
-    }
+    Probe { levels, roundings }
 }
 
 /// Whether any function is below 0: a change happened before this instant.
@@ -572,13 +600,14 @@ pub(super) fn all_positive(levels: &Levels) -> bool {
 }
 
 /// Locates the first change in `(0, upper_s)` of an advance from `start` (where every active
-/// function is >= 0; at `upper_s`, where the drive is, one is below 0), and leaves the drive
-/// at the first trial found past it; returns that trial's time into the advance, s.
+/// function is >= 0; at `upper_s`, where the drive is, one is past its change), and leaves
+/// the drive at the first trial found past it; returns that trial's time into the advance, s.
 ///
-/// The lowest function `F` is >= 0 before the change and < 0 past it. Newton's steps from
-/// the bracket's end nearer the root (each trial gives `F` and its rate), bisection where one
-/// would leave the bracket or did not halve it; to a few units in the last place of the
-/// advance `duration_s`, or the time resolution.
+/// The function that changes first, `F`, is >= 0 before the change and < 0 past it. Newton's
+/// steps on `F` from the bracket's end nearer its root (each trial gives `F` and its rate),
+/// bisection where one would leave the bracket or did not halve it; to a few units in the last
+/// place of the advance `duration_s`, or the time resolution. Each trial sorts the bracket by
+/// every function (one that changes earlier than `F` takes its place).
 fn locate<D: RoadDrive>(
     d: &mut D,
     wk: &WkFilter,
@@ -594,32 +623,35 @@ fn locate<D: RoadDrive>(
     let mut lo = (0.0, probe(d, speed));
     let mut last_width_s = f64::INFINITY;
     let mut stalls = 0;
-    let newton = |(t, probe): (f64, Probe)| t - probe.level.value / probe.level.rate;
+    let newton = |(t, level): (f64, Level)| t - level.value / level.rate;
     for _ in 0..MOST_TRIALS {
         if hi.0 - lo.0 <= tolerance_s {
             break;
         }
+        let changing = lo.1.first_change(&hi.1);
+        let before = (lo.0, lo.1.levels[changing]);
+        let after = (hi.0, hi.1.levels[changing]);
         // Newton's correction at the end past the change: below the tolerance, that end is
         // the change to within it. Where the function there is down to its rounding, no
         // trial can tell the sides apart any better.
-        let rounding = hi.1.rounding;
-        if (newton(hi) - hi.0).abs() <= tolerance_s
-            || -hi.1.level.value <= rounding
-            || hi.0 - lo.0 <= 2.0 * rounding / hi.1.level.rate.abs()
+        let rounding = hi.1.roundings[changing];
+        if (newton(after) - hi.0).abs() <= tolerance_s
+            || -after.1.value <= rounding
+            || hi.0 - lo.0 <= 2.0 * rounding / after.1.rate.abs()
         {
             break;
         }
-        let nearer = if hi.1.level.value.abs() < lo.1.level.value.abs() {
-            hi
+        let nearer = if after.1.value.abs() < before.1.value.abs() {
+            after
         } else {
-            lo
+            before
         };
         let inside = |t: f64| t > lo.0 && t < hi.0;
         let width_s = hi.0 - lo.0;
         let newton_s = newton(nearer);
-        let before_s = (newton(lo) - lo.0).abs();
-        let approaching = lo.1.level.value <= lo.1.rounding || before_s <= tolerance_s;
-        let trial_s = if approaching && lo.1.level.rate < 0.0 {
+        let before_s = (newton(before) - lo.0).abs();
+        let approaching = before.1.value <= lo.1.roundings[changing] || before_s <= tolerance_s;
+        let trial_s = if approaching && before.1.rate < 0.0 {
             // Converged from before the change: just past it, for a state in the other mode.
             // (A function resting at 0 is not approaching: bisection finds where it leaves.)
             (lo.0 + 2.0 * before_s.max(tolerance_s)).min(0.5 * (lo.0 + hi.0))
@@ -642,10 +674,7 @@ fn locate<D: RoadDrive>(
         d.return_to(start);
         d.advance(wk, trial_s, speed);
         let found = probe(d, speed);
-        let level = found.level;
-        // A function of exactly 0 and falling is the change itself (the mode ahead follows its
-        // rate); at 0 and at rest (a corner at rest before the road moves it) it is not yet.
-        if level.value < 0.0 || (level.value == 0.0 && level.rate < 0.0) {
+        if found.past_change() {
             hi = (trial_s, found);
             past_change = d.mark();
         } else {
