@@ -465,3 +465,56 @@ fn add_taylor_series<const N: usize>(
         y[i] += (p0[i] + r * (p1[i] + r * (p2[i] + r * p3[i]))) * weight;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 2-state oscillator's generator, counting how often the cache asks for it (a miss).
+    fn counted(calls: &std::cell::Cell<u32>) -> impl FnOnce() -> SMatrix<f64, 2, 2> + '_ {
+        move || {
+            calls.set(calls.get() + 1);
+            SMatrix::<f64, 2, 2>::new(0.0, 1.0, -100.0, -1.0)
+        }
+    }
+
+    #[test]
+    fn the_step_length_in_use_outlives_many_one_off_lengths() {
+        let calls = std::cell::Cell::new(0);
+        let mut cache = TransitionCache::<2>::default();
+        let mut y = SVector::<f64, 2>::new(1.0, 0.0);
+        let step_s = 1e-3;
+        cache.propagate::<2, 2>(&mut y, step_s, 20.0, counted(&calls));
+        cache.propagate::<2, 2>(&mut y, step_s, 20.0, counted(&calls));
+        assert_eq!(calls.get(), 1, "the second step finds the first's matrix");
+        // A located change's trials: many lengths, each used once.
+        for k in 1..=20 {
+            cache.propagate::<2, 2>(&mut y, step_s * k as f64 / 37.0, 20.0, counted(&calls));
+        }
+        assert_eq!(calls.get(), 21);
+        cache.propagate::<2, 2>(&mut y, step_s, 20.0, counted(&calls));
+        assert_eq!(calls.get(), 21, "the step's matrix is still cached");
+    }
+
+    #[test]
+    fn a_full_cache_of_lengths_used_again_replaces_the_oldest() {
+        let calls = std::cell::Cell::new(0);
+        let mut cache = TransitionCache::<2>::default();
+        let mut y = SVector::<f64, 2>::new(1.0, 0.0);
+        // Lengths with 30 mantissa bits are their own bases: one entry each.
+        let lengths: Vec<f64> = (1..=CAPACITY + 1).map(|k| k as f64 / 1024.0).collect();
+        for &length in &lengths[..CAPACITY] {
+            cache.propagate::<2, 2>(&mut y, length, 0.0, counted(&calls));
+            cache.propagate::<2, 2>(&mut y, length, 0.0, counted(&calls));
+        }
+        assert_eq!(calls.get(), CAPACITY as u32);
+        cache.propagate::<2, 2>(&mut y, lengths[CAPACITY], 0.0, counted(&calls));
+        // The oldest went; the others are kept.
+        for &length in &lengths[1..] {
+            cache.propagate::<2, 2>(&mut y, length, 0.0, counted(&calls));
+        }
+        assert_eq!(calls.get(), CAPACITY as u32 + 1);
+        cache.propagate::<2, 2>(&mut y, lengths[0], 0.0, counted(&calls));
+        assert_eq!(calls.get(), CAPACITY as u32 + 2);
+    }
+}
