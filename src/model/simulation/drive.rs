@@ -6,7 +6,7 @@
 use super::super::codec::{Reader, Writer};
 use super::super::comfort::WkFilter;
 use super::super::outputs::View;
-use super::super::parameters::SuspensionParameters;
+use super::super::parameters::{Modes, SuspensionParameters};
 use super::super::suspension::Ports;
 use super::values::Inputs;
 
@@ -24,17 +24,28 @@ pub(super) trait RoadDrive {
     /// The suspension parameters, to overwrite (only [`Self::set_suspension`] does).
     fn suspension_mut(&mut self) -> &mut SuspensionParameters;
 
-    /// Forgets every table derived from the parameters (only [`Self::set_suspension`] and
-    /// decoding call it).
+    /// Forgets every table derived from the parameters, every mode's (only
+    /// [`Self::set_suspension`] and decoding call it).
     fn forget_tables(&mut self);
 
-    /// Takes new (validated) suspension parameters, and forgets the tables of the old ones.
+    /// Takes new (validated) suspension parameters, and forgets the tables of the old ones;
+    /// where only the modes change, [`Self::change_modes`].
     fn set_suspension(&mut self, suspension: SuspensionParameters) {
-        if suspension != *self.suspension() {
+        let current = *self.suspension();
+        if suspension == current {
+            return;
+        }
+        if suspension == current.in_modes(suspension.modes) {
+            self.change_modes(suspension.modes);
+        } else {
             *self.suspension_mut() = suspension;
             self.forget_tables();
         }
     }
+
+    /// Takes the parameters in `modes`, keeping the tables of the modes left for a return
+    /// and taking back those kept for `modes` (only [`Self::set_suspension`] calls it).
+    fn change_modes(&mut self, modes: Modes);
 
     /// The augmented state.
     fn state(&self) -> &[f64];

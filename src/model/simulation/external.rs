@@ -17,7 +17,7 @@ use super::super::parameters::{Modes, SuspensionParameters};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
 use super::drive::RoadDrive;
 use super::layout::{check_unit, set_ports, view_in, with_ports};
-use super::tables::{keyed, Keyed, TableStart};
+use super::tables::{keyed, Keyed, ModeTables, TableStart};
 use super::values::{Coupling, Inputs, RoadSource};
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use std::sync::Arc;
@@ -36,6 +36,10 @@ pub(super) type PlainExternal = ExternalDrive<{ 7 + WK_STATES }, 7>;
 /// The ported layout, with the actuator's and the top mount's chains.
 pub(super) type PortedExternal = ExternalDrive<{ 14 + WK_STATES }, 14>;
 
+/// An external drive's tables of one mode: the transitions, the sample table.
+type ExternalTables<const N: usize, const WK: usize> =
+    (TransitionCache<N>, Keyed<TransitionTable<N, STATES, WK>>);
+
 /// The quarter car on the external road, in a layout of `N` states whose Wk filter states
 /// begin at `WK`.
 #[derive(Debug, Clone)]
@@ -46,6 +50,8 @@ pub(super) struct ExternalDrive<const N: usize, const WK: usize> {
     cache: TransitionCache<N>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last step length keyed.
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
+    /// The tables of the modes the corner left.
+    left_modes: ModeTables<ExternalTables<N, WK>>,
     /// The state [`RoadDrive::remember`] kept.
     before: (SVector<f64, N>, Modes),
 }
@@ -103,6 +109,7 @@ where
             y,
             cache: TransitionCache::default(),
             sample_table: None,
+            left_modes: ModeTables::default(),
             before: (y, suspension.modes),
         }
     }
@@ -193,6 +200,14 @@ where
     fn forget_tables(&mut self) {
         self.cache.clear();
         self.sample_table = None;
+        self.left_modes.clear();
+    }
+
+    fn change_modes(&mut self, modes: Modes) {
+        let left = self.suspension.modes;
+        self.suspension.modes = modes;
+        let tables = (std::mem::take(&mut self.cache), self.sample_table.take());
+        (self.cache, self.sample_table) = self.left_modes.exchange(left, tables, modes);
     }
 
     fn state(&self) -> &[f64] {

@@ -18,7 +18,8 @@ use super::layout::{
     ROAD_NOISE,
 };
 use super::live_speed::{LivePlan, LiveSpeed, LiveStep, PlantOf};
-use super::tables::{keyed, Keyed, TableStart};
+use super::plant::LivePlant;
+use super::tables::{keyed, Keyed, ModeTables, TableStart};
 use super::values::Inputs;
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use std::f64::consts::TAU;
@@ -30,6 +31,15 @@ use std::sync::Arc;
 pub(super) type PlainGenerated = GeneratedDrive<PLAIN_GENERATED_STATES, PLAIN_GENERATED_WK>;
 /// The ported layout `[X, zn, bc, bs, ξ, hb, u, u', u'', a_top, j_top, 1, w]`.
 pub(super) type PortedGenerated = GeneratedDrive<PORTED_GENERATED_STATES, PORTED_GENERATED_WK>;
+
+/// A generated drive's tables of one mode: the transitions, the noise jump's response, the
+/// sample table, the live speed's plant.
+type GeneratedTables<const N: usize, const WK: usize> = (
+    TransitionCache<N>,
+    Keyed<JumpResponse<N, STATES, WK>>,
+    Keyed<TransitionTable<N, STATES, WK>>,
+    Option<Box<dyn LivePlant>>,
+);
 
 /// The quarter car on the generated road, in a layout of `N` states whose Wk filter states
 /// begin at `WK`.
@@ -48,6 +58,8 @@ pub(super) struct GeneratedDrive<const N: usize, const WK: usize> {
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
     sample_table: Keyed<TransitionTable<N, STATES, WK>>,
     live: LiveSpeed<N>,
+    /// The tables of the modes the corner left.
+    left_modes: ModeTables<GeneratedTables<N, WK>>,
     /// What [`RoadDrive::remember`] kept: the state, the wheel's place, the last speed, the
     /// modes.
     before: (SVector<f64, N>, CursorMark, u64, Modes),
@@ -175,6 +187,7 @@ where
             jumps: Vec::with_capacity(8),
             sample_table: None,
             live: LiveSpeed::default(),
+            left_modes: ModeTables::default(),
         }
     }
 
@@ -396,6 +409,22 @@ where
         self.cache.clear();
         self.noise_response = None;
         self.sample_table = None;
+        self.left_modes.clear();
+    }
+
+    fn change_modes(&mut self, modes: Modes) {
+        let left = self.suspension.modes;
+        self.suspension.modes = modes;
+        let tables = (
+            std::mem::take(&mut self.cache),
+            self.noise_response.take(),
+            self.sample_table.take(),
+            self.live.take_plant(),
+        );
+        let plant;
+        (self.cache, self.noise_response, self.sample_table, plant) =
+            self.left_modes.exchange(left, tables, modes);
+        self.live.put_plant(plant);
     }
 
     fn state(&self) -> &[f64] {

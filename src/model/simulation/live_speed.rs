@@ -102,6 +102,16 @@ where
         self.plant = None;
     }
 
+    /// Hands the plant over (to be kept for the modes the corner leaves).
+    pub(super) fn take_plant(&mut self) -> Option<Box<dyn LivePlant>> {
+        self.plant.take()
+    }
+
+    /// Takes a plant built for the current parameters (or none).
+    pub(super) fn put_plant(&mut self, plant: Option<Box<dyn LivePlant>>) {
+        self.plant = plant;
+    }
+
     /// The plan of a step of `step_s` at `speed` from the state `y` at `cursor`, if the
     /// plant can take it: the speed changed since the last step (the path depends on the
     /// state alone, and the last speed is saved with it, so a restored state continues bit for

@@ -1,7 +1,9 @@
 //! Tables derived from the bits of (step length, speed), one kept per slot for the last key
-//! asked for: the drives' sample tables and jump responses.
+//! asked for: the drives' sample tables and jump responses; and the tables of the modes a
+//! corner has left.
 
 use super::super::exact::{covering_span, TransitionTable};
+use super::super::parameters::Modes;
 use super::super::suspension::STATES;
 use nalgebra::{Const, DimMin, SVector};
 use std::sync::Arc;
@@ -57,5 +59,46 @@ where
     #[inline]
     pub(super) fn state_at(&self, sigma_s: f64) -> SVector<f64, N> {
         self.table.apply(sigma_s, &self.start)
+    }
+}
+
+/// How many modes' tables a drive keeps beyond its current modes' (a corner on a rough road
+/// moves among a handful: on the road or in flight, a stop engaged or not, the stroke).
+const MODES_KEPT: usize = 6;
+
+/// The tables of the modes a corner has left, kept for its return: each mode is a linear
+/// system of its own whose tables follow from the parameters and the modes alone, so coming
+/// back to one costs no exponential, and what a run computes does not depend on what is kept.
+#[derive(Debug, Clone)]
+pub(super) struct ModeTables<T> {
+    /// Each left mode's tables, the longest left first.
+    kept: Vec<(Modes, T)>,
+}
+
+impl<T> Default for ModeTables<T> {
+    fn default() -> Self {
+        Self { kept: Vec::new() }
+    }
+}
+
+impl<T: Default> ModeTables<T> {
+    /// Keeps `tables` for the modes `left`, and hands back those kept for `entered` (empty
+    /// tables where none are).
+    pub(super) fn exchange(&mut self, left: Modes, tables: T, entered: Modes) -> T {
+        let found = self
+            .kept
+            .iter()
+            .position(|(modes, _)| *modes == entered)
+            .map(|i| self.kept.remove(i).1);
+        if self.kept.len() == MODES_KEPT {
+            self.kept.remove(0);
+        }
+        self.kept.push((left, tables));
+        found.unwrap_or_default()
+    }
+
+    /// Forgets every mode's tables (a parameter changed).
+    pub(super) fn clear(&mut self) {
+        self.kept.clear();
     }
 }
