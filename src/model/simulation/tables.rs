@@ -102,3 +102,64 @@ impl<T: Default> ModeTables<T> {
         self.kept.clear();
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::parameters::TireContact;
+
+    fn in_contact(contact: TireContact) -> Modes {
+        Modes {
+            contact,
+            ..Modes::default()
+        }
+    }
+
+    #[test]
+    fn a_mode_left_gets_its_tables_back_and_a_new_one_starts_empty() {
+        let (road, flight) = (
+            in_contact(TireContact::Road),
+            in_contact(TireContact::Flight),
+        );
+        let mut kept = ModeTables::<Vec<u32>>::default();
+        // Into flight for the first time: no tables yet; the road's are kept.
+        assert_eq!(kept.exchange(road, vec![1], flight), Vec::<u32>::new());
+        // Back on the road: its tables again; flight's kept.
+        assert_eq!(kept.exchange(flight, vec![2], road), vec![1]);
+        assert_eq!(kept.exchange(road, vec![3], flight), vec![2]);
+        kept.clear();
+        assert_eq!(kept.exchange(flight, vec![4], road), Vec::<u32>::new());
+    }
+
+    #[test]
+    fn the_mode_left_longest_ago_is_forgotten_first() {
+        use crate::model::parameters::{DamperStroke, StopContact};
+        let mut modes = Vec::new();
+        for stroke in [DamperStroke::Compression, DamperStroke::Rebound] {
+            for contact in [TireContact::Road, TireContact::Flight] {
+                for bump_stop in [StopContact::Free, StopContact::Engaged] {
+                    modes.push(Modes {
+                        stroke,
+                        contact,
+                        bump_stop,
+                        rebound_stop: StopContact::Free,
+                    });
+                }
+            }
+        }
+        let mut kept = ModeTables::<Vec<usize>>::default();
+        // Through MODES_KEPT + 1 modes, each left with its index as its tables.
+        for i in 0..=MODES_KEPT {
+            kept.exchange(modes[i], vec![i], modes[i + 1]);
+        }
+        // The first left is gone; leaving the last makes room by forgetting the second; the
+        // third is kept.
+        let last = modes[MODES_KEPT + 1];
+        assert_eq!(kept.exchange(last, vec![99], modes[0]), Vec::<usize>::new());
+        assert_eq!(
+            kept.exchange(modes[0], vec![0], modes[1]),
+            Vec::<usize>::new()
+        );
+        assert_eq!(kept.exchange(modes[1], vec![1], modes[2]), vec![2]);
+    }
+}
