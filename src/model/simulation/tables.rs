@@ -152,14 +152,14 @@ mod tests {
         for i in 0..=MODES_KEPT {
             kept.exchange(modes[i], vec![i], modes[i + 1]);
         }
-        // The first left is gone; leaving the last makes room by forgetting the second; the
-        // third is kept.
+        // The first left is gone, and leaving the last makes room by forgetting the second;
+        // the third is kept.
         let last = modes[MODES_KEPT + 1];
         assert_eq!(kept.exchange(last, vec![99], modes[0]), Vec::<usize>::new());
+        assert_eq!(kept.exchange(modes[0], vec![0], modes[2]), vec![2]);
         assert_eq!(
-            kept.exchange(modes[0], vec![0], modes[1]),
+            kept.exchange(modes[2], vec![2], modes[1]),
             Vec::<usize>::new()
         );
-        assert_eq!(kept.exchange(modes[1], vec![1], modes[2]), vec![2]);
     }
 }
