@@ -144,6 +144,9 @@ pub(super) trait RoadDrive {
     /// The drive's [`Self::Mark`] now.
     fn mark(&self) -> Self::Mark;
 
+    /// The augmented state a [`Self::mark`] holds.
+    fn state_of(mark: &Self::Mark) -> &[f64];
+
     /// Back to a [`Self::mark`] of this drive (in this layout).
     fn return_to(&mut self, mark: &Self::Mark);
 

@@ -321,6 +321,10 @@ where
 
     type Mark = (SVector<f64, N>, Modes);
 
+    fn state_of(mark: &Self::Mark) -> &[f64] {
+        mark.0.as_slice()
+    }
+
     fn mark(&self) -> Self::Mark {
         (self.y, self.suspension.modes)
     }

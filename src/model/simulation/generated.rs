@@ -575,6 +575,10 @@ where
 
     type Mark = (SVector<f64, N>, CursorMark, u64, Modes);
 
+    fn state_of(mark: &Self::Mark) -> &[f64] {
+        mark.0.as_slice()
+    }
+
     fn mark(&self) -> Self::Mark {
         let speed_bits = self.live.last_speed_bits();
         (

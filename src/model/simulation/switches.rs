@@ -244,7 +244,7 @@ fn levels<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Levels {
 /// in every advance: the contact's and the stops' few products are computed whether or not
 /// the switch is active, and the inactive ones masked, cheaper than a branch each; the
 /// stroke's accelerations only where the damper is asymmetric.)
-#[inline]
+#[inline(always)]
 fn levels_at<D: RoadDrive>(d: &D, y: &[f64], speed_m_per_s: f64) -> Levels {
     let suspension = d.suspension();
     let masked = |switch: Switch| {
@@ -276,6 +276,16 @@ fn levels_at<D: RoadDrive>(d: &D, y: &[f64], speed_m_per_s: f64) -> Levels {
         ]
     );
     levels
+}
+
+/// The levels of an augmented state `y0` of the drive and of its state now, in its modes
+/// (evaluated together: the parameters they read are read once).
+#[inline(always)]
+fn levels_of_both<D: RoadDrive>(d: &D, y0: &[f64], speed_m_per_s: f64) -> (Levels, Levels) {
+    (
+        levels_at(d, y0, speed_m_per_s),
+        levels_at(d, d.state(), speed_m_per_s),
+    )
 }
 
 /// Whether the modes hold between two instants `span_s` apart whose levels are `before` and
@@ -448,16 +458,16 @@ impl<D: RoadDrive> SwitchAdvance for D {
         duration_s: f64,
         speed_m_per_s: f64,
     ) -> bool {
-        let starts = levels(self, speed_m_per_s);
         // (A mode with a constant force has the unit state: the drive is ported on entering it.)
-        if !all_positive(&starts)
-            || (self.suspension().has_constant_force() && self.ports().is_none())
-        {
+        if self.suspension().has_constant_force() && self.ports().is_none() {
             return false;
         }
         let start = self.mark();
         self.advance(wk, duration_s, speed_m_per_s);
-        if holds_between(&starts, &levels(self, speed_m_per_s), duration_s) {
+        // Both ends' levels at once, after the advance (a function of the state and the
+        // modes, which the advance keeps): the modes at the start must be those ahead.
+        let (starts, ends) = levels_of_both(self, Self::state_of(&start), speed_m_per_s);
+        if all_positive(&starts) && holds_between(&starts, &ends, duration_s) {
             return true;
         }
         self.return_to(&start);
