@@ -176,7 +176,7 @@ impl SamplingPlan {
 }
 
 /// What one sample saw.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
     /// Body acceleration, m/s².
     pub body_acceleration: f64,

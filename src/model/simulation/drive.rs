@@ -121,6 +121,10 @@ pub(super) trait RoadDrive {
         f: impl FnOnce(&[f64]) -> R,
     ) -> R;
 
+    /// The view of an augmented state `y` of the drive (as [`Self::with_state_within`] hands
+    /// one over).
+    fn view_of_state<'a>(&'a self, wk: &'a WkFilter, y: &[f64]) -> View<'a>;
+
     /// After [`Self::advance_sampled`]: the state `sigma_s` into the step.
     fn view_within<'a>(
         &'a self,

@@ -154,12 +154,7 @@ where
 
     /// The view of an external-road state (or of its time derivative).
     fn view_of<'a>(&'a self, wk: &'a WkFilter, y: &SVector<f64, N>) -> View<'a> {
-        let view = view_in(&self.suspension, wk, y.as_slice(), WK, y[ROAD], 0.0);
-        with_ports(
-            view,
-            y.as_slice(),
-            Self::port_layout(self.coupling).as_ref(),
-        )
+        self.view_of_state(wk, y.as_slice())
     }
 
     /// Puts the step's inputs into the state: the road (`zg`, or `road.velocity` whose
@@ -291,6 +286,11 @@ where
         f: impl FnOnce(&[f64]) -> R,
     ) -> R {
         f(sampled.state_at(sigma_s).as_slice())
+    }
+
+    fn view_of_state<'a>(&'a self, wk: &'a WkFilter, y: &[f64]) -> View<'a> {
+        let view = view_in(&self.suspension, wk, y, WK, y[ROAD], 0.0);
+        with_ports(view, y, Self::port_layout(self.coupling).as_ref())
     }
 
     fn view_within<'a>(

@@ -198,9 +198,7 @@ where
 
     /// The view of a generated-road state (or of its time derivative).
     fn view_of<'a>(&'a self, wk: &'a WkFilter, y: &SVector<f64, N>) -> View<'a> {
-        let road = generated_road(y.as_slice());
-        let view = view_in(&self.suspension, wk, y.as_slice(), WK, road, 0.0);
-        with_ports(view, y.as_slice(), self.ports.as_ref())
+        self.view_of_state(wk, y.as_slice())
     }
 
     /// The generator matrix of suspension, road filter and bump phase at `speed`.
@@ -543,6 +541,12 @@ where
         f: impl FnOnce(&[f64]) -> R,
     ) -> R {
         f(self.state_within(sampled, wk, sigma_s).as_slice())
+    }
+
+    fn view_of_state<'a>(&'a self, wk: &'a WkFilter, y: &[f64]) -> View<'a> {
+        let road = generated_road(y);
+        let view = view_in(&self.suspension, wk, y, WK, road, 0.0);
+        with_ports(view, y, self.ports.as_ref())
     }
 
     fn view_within<'a>(

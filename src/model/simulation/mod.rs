@@ -31,7 +31,7 @@ use drive::RoadDrive;
 use external::{PlainExternal, PortedExternal};
 use generated::{PlainGenerated, PortedGenerated};
 use layout::{view_in, with_ports};
-use observe::{observe, rebind, sample_of, take_samples_within};
+use observe::{observe, rebind, sample_of, take_samples_within, KeptSamples};
 use switches::SwitchAdvance;
 pub use values::{Coupling, Inputs, Outputs, Ramp, RoadSource};
 
@@ -360,20 +360,28 @@ impl Simulation {
                 None => false,
                 Some(prepared) => {
                     let sampled = d.advance_sampled(wk, step_s, speed_m_per_s, prepared);
+                    // The samples the check of the modes reads, for the statistics: each
+                    // sample's state is computed once.
+                    let mut kept = KeptSamples::default();
                     if let Some((levels, mark)) = start {
                         let plan = clock.statistics.plan;
                         let offsets_s = (clock.statistics.next_index()..)
                             .map(|index| plan.sample_time_s(index))
                             .take_while(|sample_s| step.end_s - sample_s > step.tolerance_s)
                             .map(|sample_s| sample_s - step.start_s);
-                        if !d.modes_hold_within(&sampled, wk, speed_m_per_s, levels, offsets_s, step_s) {
+                        let keep = |sigma_s: f64, y: &[f64]| {
+                            kept.keep(sigma_s, sample_of(&observe(&d.view_of_state(wk, y))));
+                        };
+                        if !d.modes_hold_within(&sampled, wk, speed_m_per_s, levels, offsets_s, step_s, keep) {
                             d.return_to(&mark);
                             return false;
                         }
                     }
                     let statistics = &mut clock.statistics;
                     take_samples_within(statistics, events, step, |sigma| {
-                        observe(&d.view_within(&sampled, wk, sigma))
+                        kept.take(sigma).unwrap_or_else(|| {
+                            sample_of(&observe(&d.view_within(&sampled, wk, sigma)))
+                        })
                     });
                     true
                 }

@@ -56,18 +56,50 @@ pub(super) fn sample_of(o: &Outputs) -> Sample {
 }
 
 /// Takes the samples due strictly inside `step` (one due within its tolerance of the end is
-/// left for the end), with `outputs_at(σ)` the outputs `σ` into it.
+/// left for the end), with `sample_at(σ)` the sample `σ` into it.
 pub(super) fn take_samples_within(
     statistics: &mut Statistics,
     events: &mut Events,
     step: &ClockStep,
-    outputs_at: impl Fn(f64) -> Outputs,
+    mut sample_at: impl FnMut(f64) -> Sample,
 ) {
     loop {
         let sample_s = statistics.next_time_s();
         if step.end_s - sample_s <= step.tolerance_s {
             return;
         }
-        statistics.take(sample_of(&outputs_at(sample_s - step.start_s)), events);
+        statistics.take(sample_at(sample_s - step.start_s), events);
+    }
+}
+
+/// How many samples inside one step [`KeptSamples`] holds (beyond them, a sample's state is
+/// computed again).
+const SAMPLES_KEPT: usize = 8;
+
+/// The samples a step's check of its modes read at its sample times (`σ` into the step, in
+/// order), for the statistics to take once the check passes: each sample's state is computed
+/// once.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct KeptSamples {
+    kept: [(f64, Sample); SAMPLES_KEPT],
+    count: usize,
+    next: usize,
+}
+
+impl KeptSamples {
+    /// Keeps the sample `sigma_s` into the step (the first [`SAMPLES_KEPT`]).
+    pub(super) fn keep(&mut self, sigma_s: f64, sample: Sample) {
+        if self.count < SAMPLES_KEPT {
+            self.kept[self.count] = (sigma_s, sample);
+            self.count += 1;
+        }
+    }
+
+    /// The next kept sample, if it is the one `sigma_s` into the step; else `None` (the caller
+    /// computes it).
+    pub(super) fn take(&mut self, sigma_s: f64) -> Option<Sample> {
+        let (kept_s, sample) = *self.kept[..self.count].get(self.next)?;
+        self.next += 1;
+        (kept_s == sigma_s).then_some(sample)
     }
 }

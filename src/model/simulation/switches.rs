@@ -439,7 +439,8 @@ pub(super) trait SwitchAdvance: RoadDrive {
     /// were `start`: whether the modes held over it, checked between each two of the start,
     /// the states `sample_offsets_s` into the step (increasing) and the end, as an advance
     /// with switches checks its ends. Only then do the samples read from one propagation
-    /// stand.
+    /// stand; each state the check reads is handed to `each_sample` with its offset, for them.
+    #[allow(clippy::too_many_arguments)]
     fn modes_hold_within(
         &self,
         sampled: &Self::Sampled,
@@ -448,6 +449,7 @@ pub(super) trait SwitchAdvance: RoadDrive {
         start: Levels,
         sample_offsets_s: impl Iterator<Item = f64>,
         step_s: f64,
+        each_sample: impl FnMut(f64, &[f64]),
     ) -> bool;
 }
 
@@ -486,11 +488,14 @@ impl<D: RoadDrive> SwitchAdvance for D {
         start: Levels,
         sample_offsets_s: impl Iterator<Item = f64>,
         step_s: f64,
+        mut each_sample: impl FnMut(f64, &[f64]),
     ) -> bool {
         let (mut before, mut before_s) = (start, 0.0);
         for sigma_s in sample_offsets_s {
-            let after =
-                self.with_state_within(sampled, wk, sigma_s, |y| levels_at(self, y, speed_m_per_s));
+            let after = self.with_state_within(sampled, wk, sigma_s, |y| {
+                each_sample(sigma_s, y);
+                levels_at(self, y, speed_m_per_s)
+            });
             if !holds_between(&before, &after, sigma_s - before_s) {
                 return false;
             }
