@@ -51,6 +51,9 @@ pub struct TransitionCache<const N: usize> {
     next_slot: usize,
     /// The slot used by the last propagation.
     last_slot: usize,
+    /// Whether propagations are a search's trials, which need the leading block alone
+    /// ([`Self::set_trials`]).
+    trials: bool,
 }
 
 impl<const N: usize> Default for TransitionCache<N> {
@@ -60,6 +63,7 @@ impl<const N: usize> Default for TransitionCache<N> {
             reused: [false; CAPACITY],
             next_slot: 0,
             last_slot: 0,
+            trials: false,
         }
     }
 }
@@ -89,6 +93,12 @@ where
         generator: impl FnOnce() -> SMatrix<f64, N, N>,
     ) {
         if duration_s <= 0.0 {
+            return;
+        }
+        if self.trials {
+            let transition =
+                self.trial_transition(speed_m_per_s.to_bits(), duration_s, A, L, generator());
+            multiply_block_lower::<N, A, L>(&transition, y);
             return;
         }
         let key = (duration_s.to_bits(), speed_m_per_s.to_bits());
@@ -161,6 +171,42 @@ where
         base * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
     }
 
+    /// While `on`, propagations are a search's trials: only the leading block of each state
+    /// (the suspension, the road, the ports) is propagated, the trailing one (the comfort
+    /// filter, which no switching function reads) is left 0, and nothing is cached. The
+    /// leading block is the bits a full propagation gives it (the full transition's leading
+    /// block is exponentiated on its own, and nothing trailing reaches it), at the cost of one
+    /// exponential of the leading block.
+    pub fn set_trials(&mut self, on: bool) {
+        self.trials = on;
+    }
+
+    /// [`Self::transition`]'s leading block (the rest 0), from the cache's base where it has
+    /// one, storing nothing.
+    #[cold]
+    #[inline(never)]
+    fn trial_transition(
+        &self,
+        speed_bits: u64,
+        duration_s: f64,
+        driven: usize,
+        leading: usize,
+        generator: SMatrix<f64, N, N>,
+    ) -> SMatrix<f64, N, N> {
+        let base_s = rounded_to_base(duration_s);
+        let small = generator * (duration_s - base_s);
+        if base_s == duration_s || infinity_norm(&small) > TAYLOR_NORM {
+            return leading_exp(&(generator * duration_s), driven, leading);
+        }
+        let base_key = (base_s.to_bits(), speed_bits);
+        let base = match self.entries.iter().find(|(t, s, _)| (*t, *s) == base_key) {
+            Some((_, _, cached)) => *cached,
+            None => leading_exp(&(generator * base_s), driven, leading),
+        };
+        let square = small * small;
+        base * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
+    }
+
     /// Keeps `transition` under `key`, in a free slot or in place of the oldest; its slot.
     fn store(&mut self, key: (u64, u64), transition: SMatrix<f64, N, N>) -> usize {
         let slot = if self.entries.len() < CAPACITY {
@@ -202,6 +248,27 @@ where
     for r in 0..leading {
         for c in leading..N {
             transition[(r, c)] = 0.0;
+        }
+    }
+    for r in driven..leading {
+        for c in 0..driven {
+            transition[(r, c)] = 0.0;
+        }
+    }
+    transition
+}
+
+/// The leading block of [`structured_exp`] of `scaled`, the same bits, with every other entry 0.
+fn leading_exp<const N: usize>(
+    scaled: &SMatrix<f64, N, N>,
+    driven: usize,
+    leading: usize,
+) -> SMatrix<f64, N, N> {
+    let mut transition = SMatrix::zeros();
+    let block = DMatrix::from_fn(leading, leading, |r, c| scaled[(r, c)]).exp();
+    for r in 0..leading {
+        for c in 0..leading {
+            transition[(r, c)] = block[(r, c)];
         }
     }
     for r in driven..leading {

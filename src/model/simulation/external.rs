@@ -241,6 +241,10 @@ where
         Self::set_chains(&mut self.y, self.coupling, inputs);
     }
 
+    fn set_trials(&mut self, on: bool) {
+        self.cache.set_trials(on);
+    }
+
     fn advance(&mut self, wk: &WkFilter, duration_s: f64, _speed_m_per_s: f64) {
         let (suspension, coupling) = (&self.suspension, self.coupling);
         self.cache

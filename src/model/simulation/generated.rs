@@ -476,6 +476,10 @@ where
         speed_m_per_s * step_s / self.cursor.cell_length_m()
     }
 
+    fn set_trials(&mut self, on: bool) {
+        self.cache.set_trials(on);
+    }
+
     fn advance(&mut self, wk: &WkFilter, duration_s: f64, speed_m_per_s: f64) {
         let speed = speed_m_per_s;
         self.jumps.clear();

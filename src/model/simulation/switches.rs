@@ -633,9 +633,12 @@ fn locate<D: RoadDrive>(
 ) -> f64 {
     let tolerance_s = (4.0 * f64::EPSILON * duration_s).max(TIME_RESOLUTION_S);
     let mut hi = (upper_s, probe(d, speed));
-    let mut past_change = d.mark();
+    let upper = d.mark();
+    let mut trial_past_change = false;
     d.return_to(start);
     let mut lo = (0.0, probe(d, speed));
+    // The trials propagate what the functions read, in the bits a full advance gives it.
+    d.set_trials(true);
     let mut last_width_s = f64::INFINITY;
     let mut stalls = 0;
     let newton = |(t, level): (f64, Level)| t - level.value / level.rate;
@@ -691,12 +694,21 @@ fn locate<D: RoadDrive>(
         let found = probe(d, speed);
         if found.past_change() {
             hi = (trial_s, found);
-            past_change = d.mark();
+            trial_past_change = true;
         } else {
             lo = (trial_s, found);
         }
     }
-    d.return_to(&past_change);
+    d.set_trials(false);
+    if trial_past_change {
+        // The whole state at the first trial past the change (its functions' states the same
+        // bits as the trial's).
+        d.return_to(start);
+        d.advance(wk, hi.0, speed);
+        debug_assert!(probe(d, speed).levels == hi.1.levels);
+    } else {
+        d.return_to(&upper);
+    }
     hi.0
 }
 
