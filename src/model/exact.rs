@@ -584,4 +584,25 @@ mod tests {
         cache.propagate::<2, 2>(&mut y, lengths[0], 0.0, counted(&calls));
         assert_eq!(calls.get(), CAPACITY as u32 + 2);
     }
+
+    #[test]
+    fn a_trial_gives_the_leading_states_the_bits_of_a_full_propagation() {
+        // A damped oscillator driving a first-order filter (the filter reaches nothing).
+        let generator =
+            SMatrix::<f64, 3, 3>::new(0.0, 1.0, 0.0, -400.0, -3.0, 0.0, 5.0, 1.0, -60.0);
+        let start = SVector::<f64, 3>::new(0.01, -0.2, 0.3);
+        for duration_s in [1e-3, 3.7e-4, 0.25 / 1024.0, 2.9e-2] {
+            let mut full_cache = TransitionCache::<3>::default();
+            let mut full = start;
+            full_cache.propagate::<2, 2>(&mut full, duration_s, 0.0, || generator);
+            let mut trial_cache = TransitionCache::<3>::default();
+            trial_cache.set_trials(true);
+            let mut trial = start;
+            trial_cache.propagate::<2, 2>(&mut trial, duration_s, 0.0, || generator);
+            assert_eq!(trial[0].to_bits(), full[0].to_bits(), "{duration_s}");
+            assert_eq!(trial[1].to_bits(), full[1].to_bits(), "{duration_s}");
+            assert_eq!(trial[2], 0.0);
+            assert!(trial_cache.entries.is_empty(), "a trial caches nothing");
+        }
+    }
 }
