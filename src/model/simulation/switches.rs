@@ -633,8 +633,8 @@ fn locate<D: RoadDrive>(
 ) -> f64 {
     let tolerance_s = (4.0 * f64::EPSILON * duration_s).max(TIME_RESOLUTION_S);
     let mut hi = (upper_s, probe(d, speed));
-    let upper = d.mark();
-    let mut trial_past_change = false;
+    // The drive's state at `hi`, where a full advance took it (`None`: a trial's).
+    let mut past_change = Some(d.mark());
     d.return_to(start);
     let mut lo = (0.0, probe(d, speed));
     // The trials propagate what the functions read, in the bits a full advance gives it.
@@ -669,10 +669,27 @@ fn locate<D: RoadDrive>(
         let newton_s = newton(nearer);
         let before_s = (newton(before) - lo.0).abs();
         let approaching = before.1.value <= lo.1.roundings[changing] || before_s <= tolerance_s;
-        let trial_s = if approaching && before.1.rate < 0.0 {
+        let just_past = approaching && before.1.rate < 0.0;
+        // The first trial: the root of the cubic through both ends' values and rates, which
+        // sees a function that turns inside the bracket, where Newton's line from an end
+        // does not.
+        let cubic_s = (last_width_s == f64::INFINITY)
+            .then(|| {
+                hermite_first_root(
+                    before.1.value,
+                    before.1.rate * width_s,
+                    after.1.value,
+                    after.1.rate * width_s,
+                )
+            })
+            .flatten()
+            .map(|s| lo.0 + s * width_s);
+        let trial_s = if just_past {
             // Converged from before the change: just past it, for a state in the other mode.
             // (A function resting at 0 is not approaching: bisection finds where it leaves.)
             (lo.0 + 2.0 * before_s.max(tolerance_s)).min(0.5 * (lo.0 + hi.0))
+        } else if let Some(cubic_s) = cubic_s.filter(|&t| inside(t)) {
+            cubic_s
         } else if (width_s <= 0.5 * last_width_s || stalls < 2) && inside(newton_s) {
             newton_s
         } else {
@@ -690,26 +707,63 @@ fn locate<D: RoadDrive>(
             break;
         }
         d.return_to(start);
+        // The trial just past the change is most often the last: a full advance, so that the
+        // drive need not be advanced to it again.
+        d.set_trials(!just_past);
         d.advance(wk, trial_s, speed);
         let found = probe(d, speed);
         if found.past_change() {
             hi = (trial_s, found);
-            trial_past_change = true;
+            past_change = just_past.then(|| d.mark());
         } else {
             lo = (trial_s, found);
         }
+        d.set_trials(true);
     }
     d.set_trials(false);
-    if trial_past_change {
-        // The whole state at the first trial past the change (its functions' states the same
-        // bits as the trial's).
-        d.return_to(start);
-        d.advance(wk, hi.0, speed);
-        debug_assert!(probe(d, speed).levels == hi.1.levels);
-    } else {
-        d.return_to(&upper);
+    match &past_change {
+        Some(mark) => d.return_to(mark),
+        None => {
+            // The whole state at the first trial past the change (its functions' states the
+            // same bits as the trial's).
+            d.return_to(start);
+            d.advance(wk, hi.0, speed);
+            debug_assert!(probe(d, speed).levels == hi.1.levels);
+        }
     }
     hi.0
+}
+
+/// Where on `s` in (0, 1) the cubic Hermite interpolant of the values `p0 >= 0`, `p1 < 0` and
+/// the slopes `m0`, `m1` (per unit `s`) at its ends first falls below 0, to about 1e-12
+/// (`None` if it does not inside: a value not finite).
+fn hermite_first_root(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
+    let a = -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1;
+    let b = 2.0 * p0 + m0 - 2.0 * p1 + m1;
+    let value = |s: f64| p0 + s * (m0 + s * (a + s * b));
+    // The first of 16 intervals it falls below 0 in (the cubic turns at most twice), then
+    // bisection inside it.
+    const INTERVALS: u32 = 16;
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for k in 1..=INTERVALS {
+        let s = f64::from(k) / f64::from(INTERVALS);
+        if value(s) < 0.0 {
+            (lo, hi) = (f64::from(k - 1) / f64::from(INTERVALS), s);
+            break;
+        }
+    }
+    if value(hi) >= 0.0 || value(hi).is_nan() {
+        return None;
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if value(mid) < 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some(0.5 * (lo + hi))
 }
 
 /// Where on `s` in (0, 1) the cubic Hermite interpolant of the values `p0`, `p1` and the
