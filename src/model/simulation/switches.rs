@@ -831,4 +831,24 @@ mod tests {
         // A straight line from 1 to 2.
         assert_eq!(hermite_dip(1.0, 1.0, 2.0, 1.0), None);
     }
+
+    #[test]
+    fn the_cubic_through_both_ends_gives_its_first_root() {
+        // Symmetric from 1 to -1 with flat ends: the root is the middle.
+        let s = hermite_first_root(1.0, 0.0, -1.0, 0.0).expect("a root");
+        assert!((s - 0.5).abs() < 1e-11, "{s}");
+        // A straight line from 0.3 to -0.7: the root at 0.3.
+        let s = hermite_first_root(0.3, -1.0, -0.7, -1.0).expect("a root");
+        assert!((s - 0.3).abs() < 1e-11, "{s}");
+        // Below 0 early, back above, below again at the end: the first crossing.
+        let (p0, m0, p1, m1) = (0.05, -2.0, -0.1, -3.0);
+        let s = hermite_first_root(p0, m0, p1, m1).expect("a root");
+        let a = -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1;
+        let b = 2.0 * p0 + m0 - 2.0 * p1 + m1;
+        let p = |s: f64| p0 + s * (m0 + s * (a + s * b));
+        assert!(p(s - 1e-9) > 0.0 && p(s + 1e-9) < 0.0, "{s}");
+        assert!((0..1000).all(|k| p(k as f64 * s / 1000.0) >= 0.0));
+        assert!((1..1000).any(|k| p(s + k as f64 * (1.0 - s) / 1000.0) > 0.0));
+        assert_eq!(hermite_first_root(f64::NAN, 0.0, -1.0, 0.0), None);
+    }
 }
