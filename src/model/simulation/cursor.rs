@@ -58,6 +58,8 @@ pub(super) struct RoadCursor {
     pub(super) profile: RoadProfile,
     pub(super) bump: BumpParameters,
     pub(super) walker: RoadWalker,
+    /// The bump's phase rate per metre travelled, `2π / bump.length`, rad/m (0 with no bump).
+    pub(super) bump_phase_per_m: f64,
     /// How far into the current cell the wheel is, m.
     s_m: f64,
     zone: BumpZone,
@@ -98,6 +100,11 @@ impl RoadCursor {
             profile,
             bump,
             walker,
+            bump_phase_per_m: if bump.is_active() {
+                TAU / bump.length_m
+            } else {
+                0.0
+            },
             s_m: s,
             zone,
         };

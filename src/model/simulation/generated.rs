@@ -447,13 +447,9 @@ where
 
     fn road_rate_of(&self, y: &[f64], speed_m_per_s: f64) -> f64 {
         // zg = zn + hb - bc: the noise filter's rate, and the bump's phase turning.
-        let (profile, bump) = (&self.cursor.profile, &self.cursor.bump);
+        let profile = &self.cursor.profile;
         let noise_rate = -profile.decay_per_m * y[ROAD_NOISE] + profile.noise_gain * y[NOISE_INPUT];
-        let bump_rate = if bump.is_active() {
-            TAU / bump.length_m * y[BUMP_SIN]
-        } else {
-            0.0
-        };
+        let bump_rate = self.cursor.bump_phase_per_m * y[BUMP_SIN];
         speed_m_per_s * (noise_rate + bump_rate)
     }
 
