@@ -153,22 +153,23 @@ where
         leading: usize,
         generator: SMatrix<f64, N, N>,
     ) -> SMatrix<f64, N, N> {
-        let base_s = rounded_to_base(duration_s);
-        let small = generator * (duration_s - base_s);
-        if base_s == duration_s || infinity_norm(&small) > TAYLOR_NORM {
-            return structured_exp(&(generator * duration_s), driven, leading);
-        }
-        let base_key = (base_s.to_bits(), speed_bits);
-        let base = match self.entries.iter().find(|(t, s, _)| (*t, *s) == base_key) {
-            Some((_, _, cached)) => *cached,
-            None => {
-                let base = structured_exp(&(generator * base_s), driven, leading);
+        let exp = |scaled: &SMatrix<f64, N, N>| structured_exp(scaled, driven, leading);
+        based_transition(duration_s, &generator, exp, |base_s| {
+            let base_key = (base_s.to_bits(), speed_bits);
+            self.cached(base_key).unwrap_or_else(|| {
+                let base = exp(&(generator * base_s));
                 self.store(base_key, base);
                 base
-            }
-        };
-        let square = small * small;
-        base * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
+            })
+        })
+    }
+
+    /// The matrix cached under `key`, if one is.
+    fn cached(&self, key: (u64, u64)) -> Option<SMatrix<f64, N, N>> {
+        self.entries
+            .iter()
+            .find(|(t, s, _)| (*t, *s) == key)
+            .map(|(_, _, cached)| *cached)
     }
 
     /// While `on`, propagations are a search's trials: only the leading block of each state
@@ -193,18 +194,11 @@ where
         leading: usize,
         generator: SMatrix<f64, N, N>,
     ) -> SMatrix<f64, N, N> {
-        let base_s = rounded_to_base(duration_s);
-        let small = generator * (duration_s - base_s);
-        if base_s == duration_s || infinity_norm(&small) > TAYLOR_NORM {
-            return leading_exp(&(generator * duration_s), driven, leading);
-        }
-        let base_key = (base_s.to_bits(), speed_bits);
-        let base = match self.entries.iter().find(|(t, s, _)| (*t, *s) == base_key) {
-            Some((_, _, cached)) => *cached,
-            None => leading_exp(&(generator * base_s), driven, leading),
-        };
-        let square = small * small;
-        base * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
+        let exp = |scaled: &SMatrix<f64, N, N>| leading_exp(scaled, driven, leading);
+        based_transition(duration_s, &generator, exp, |base_s| {
+            self.cached((base_s.to_bits(), speed_bits))
+                .unwrap_or_else(|| exp(&(generator * base_s)))
+        })
     }
 
     /// Keeps `transition` under `key`, in a free slot or in place of the oldest; its slot.
@@ -256,6 +250,24 @@ where
         }
     }
     transition
+}
+
+/// `e^{M τ}` for `τ = duration_s` as [`TransitionCache::transition`] takes it: `base_of(τc)`
+/// (`e^{M τc}`) times the Taylor factor of the rest, or one `exp` of `M τ`.
+fn based_transition<const N: usize>(
+    duration_s: f64,
+    generator: &SMatrix<f64, N, N>,
+    exp: impl FnOnce(&SMatrix<f64, N, N>) -> SMatrix<f64, N, N>,
+    base_of: impl FnOnce(f64) -> SMatrix<f64, N, N>,
+) -> SMatrix<f64, N, N> {
+    let base_s = rounded_to_base(duration_s);
+    let small = generator * (duration_s - base_s);
+    if base_s == duration_s || infinity_norm(&small) > TAYLOR_NORM {
+        return exp(&(generator * duration_s));
+    }
+    let base = base_of(base_s);
+    let square = small * small;
+    base * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
 }
 
 /// The leading block of [`structured_exp`] of `scaled`, the same bits, with every other entry 0.
