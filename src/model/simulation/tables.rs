@@ -69,10 +69,11 @@ const MODES_KEPT: usize = 6;
 /// The tables of the modes a corner has left, kept for its return: each mode is a linear
 /// system of its own whose tables follow from the parameters and the modes alone, so coming
 /// back to one costs no exponential, and what a run computes does not depend on what is kept.
+/// Shared, not copied, by saved states (`fmi2GetFMUstate` copies the simulation).
 #[derive(Debug, Clone)]
 pub(super) struct ModeTables<T> {
     /// Each left mode's tables, the longest left first.
-    kept: Vec<(Modes, T)>,
+    kept: Vec<(Modes, Arc<T>)>,
 }
 
 impl<T> Default for ModeTables<T> {
@@ -81,7 +82,7 @@ impl<T> Default for ModeTables<T> {
     }
 }
 
-impl<T: Default> ModeTables<T> {
+impl<T: Default + Clone> ModeTables<T> {
     /// Keeps `tables` for the modes `left`, and hands back those kept for `entered` (empty
     /// tables where none are).
     pub(super) fn exchange(&mut self, left: Modes, tables: T, entered: Modes) -> T {
@@ -89,11 +90,11 @@ impl<T: Default> ModeTables<T> {
             .kept
             .iter()
             .position(|(modes, _)| *modes == entered)
-            .map(|i| self.kept.remove(i).1);
+            .map(|i| Arc::unwrap_or_clone(self.kept.remove(i).1));
         if self.kept.len() == MODES_KEPT {
             self.kept.remove(0);
         }
-        self.kept.push((left, tables));
+        self.kept.push((left, Arc::new(tables)));
         found.unwrap_or_default()
     }
 
