@@ -97,7 +97,7 @@ where
         }
         if self.trials {
             let transition =
-                self.trial_transition(speed_m_per_s.to_bits(), duration_s, A, L, generator());
+                self.transition(speed_m_per_s.to_bits(), duration_s, A, L, generator());
             multiply_block_lower::<N, A, L>(&transition, y);
             return;
         }
@@ -145,6 +145,11 @@ where
     /// neighbours share it) and the Taylor series of the tiny `δ = τ - τc` to the third power,
     /// exact in floating point where `‖M δ‖` is below [`TAYLOR_NORM`]; else, and where `τ` is
     /// its own `τc`, one exponential. The product keeps the structure's zeros exactly.
+    ///
+    /// For a search's trials ([`Self::set_trials`]) the leading block alone (the rest 0), from
+    /// the cache's base where it has one, storing nothing.
+    #[cold]
+    #[inline(never)]
     fn transition(
         &mut self,
         speed_bits: u64,
@@ -153,15 +158,29 @@ where
         leading: usize,
         generator: SMatrix<f64, N, N>,
     ) -> SMatrix<f64, N, N> {
-        let exp = |scaled: &SMatrix<f64, N, N>| structured_exp(scaled, driven, leading);
-        based_transition(duration_s, &generator, exp, |base_s| {
-            let base_key = (base_s.to_bits(), speed_bits);
-            self.cached(base_key).unwrap_or_else(|| {
-                let base = exp(&(generator * base_s));
+        let trials = self.trials;
+        let exp = |scaled: &SMatrix<f64, N, N>| {
+            if trials {
+                leading_exp(scaled, driven, leading)
+            } else {
+                structured_exp(scaled, driven, leading)
+            }
+        };
+        let base_s = rounded_to_base(duration_s);
+        let small = generator * (duration_s - base_s);
+        if base_s == duration_s || infinity_norm(&small) > TAYLOR_NORM {
+            return exp(&(generator * duration_s));
+        }
+        let base_key = (base_s.to_bits(), speed_bits);
+        let base = self.cached(base_key).unwrap_or_else(|| {
+            let base = exp(&(generator * base_s));
+            if !trials {
                 self.store(base_key, base);
-                base
-            })
-        })
+            }
+            base
+        });
+        let square = small * small;
+        base * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
     }
 
     /// The matrix cached under `key`, if one is.
@@ -180,25 +199,6 @@ where
     /// exponential of the leading block.
     pub fn set_trials(&mut self, on: bool) {
         self.trials = on;
-    }
-
-    /// [`Self::transition`]'s leading block (the rest 0), from the cache's base where it has
-    /// one, storing nothing.
-    #[cold]
-    #[inline(never)]
-    fn trial_transition(
-        &self,
-        speed_bits: u64,
-        duration_s: f64,
-        driven: usize,
-        leading: usize,
-        generator: SMatrix<f64, N, N>,
-    ) -> SMatrix<f64, N, N> {
-        let exp = |scaled: &SMatrix<f64, N, N>| leading_exp(scaled, driven, leading);
-        based_transition(duration_s, &generator, exp, |base_s| {
-            self.cached((base_s.to_bits(), speed_bits))
-                .unwrap_or_else(|| exp(&(generator * base_s)))
-        })
     }
 
     /// Keeps `transition` under `key`, in a free slot or in place of the oldest; its slot.
@@ -250,24 +250,6 @@ where
         }
     }
     transition
-}
-
-/// `e^{M τ}` for `τ = duration_s` as [`TransitionCache::transition`] takes it: `base_of(τc)`
-/// (`e^{M τc}`) times the Taylor factor of the rest, or one `exp` of `M τ`.
-fn based_transition<const N: usize>(
-    duration_s: f64,
-    generator: &SMatrix<f64, N, N>,
-    exp: impl FnOnce(&SMatrix<f64, N, N>) -> SMatrix<f64, N, N>,
-    base_of: impl FnOnce(f64) -> SMatrix<f64, N, N>,
-) -> SMatrix<f64, N, N> {
-    let base_s = rounded_to_base(duration_s);
-    let small = generator * (duration_s - base_s);
-    if base_s == duration_s || infinity_norm(&small) > TAYLOR_NORM {
-        return exp(&(generator * duration_s));
-    }
-    let base = base_of(base_s);
-    let square = small * small;
-    base * (SMatrix::identity() + small + square / 2.0 + square * small / 6.0)
 }
 
 /// The leading block of [`structured_exp`] of `scaled`, the same bits, with every other entry 0.

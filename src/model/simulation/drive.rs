@@ -136,7 +136,9 @@ pub(super) trait RoadDrive {
         sampled: &Self::Sampled,
         wk: &'a WkFilter,
         sigma_s: f64,
-    ) -> View<'a>;
+    ) -> View<'a> {
+        self.with_state_within(sampled, wk, sigma_s, |y| self.view_of_state(wk, y))
+    }
 
     /// Views of the exact first and second time derivatives of the state now, for the
     /// interval ahead (`road_position_m` is left 0 for the caller).

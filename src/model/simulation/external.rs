@@ -152,11 +152,6 @@ where
         m
     }
 
-    /// The view of an external-road state (or of its time derivative).
-    fn view_of<'a>(&'a self, wk: &'a WkFilter, y: &SVector<f64, N>) -> View<'a> {
-        self.view_of_state(wk, y.as_slice())
-    }
-
     /// Puts the step's inputs into the state: the road (`zg`, or `road.velocity` whose
     /// integral `zg` is), the actuator force and the top mount's motion (external body).
     fn set_chains(y: &mut SVector<f64, N>, coupling: Coupling, inputs: &Inputs) {
@@ -297,15 +292,6 @@ where
         with_ports(view, y, Self::port_layout(self.coupling).as_ref())
     }
 
-    fn view_within<'a>(
-        &'a self,
-        sampled: &TableStart<N, WK>,
-        wk: &'a WkFilter,
-        sigma_s: f64,
-    ) -> View<'a> {
-        self.view_of(wk, &sampled.state_at(sigma_s))
-    }
-
     fn derivative_views<'a>(
         &'a self,
         wk: &'a WkFilter,
@@ -318,8 +304,8 @@ where
         let first = m * y;
         let second = m * first;
         (
-            self.view_of(wk, &first).of_derivatives(),
-            self.view_of(wk, &second).of_derivatives(),
+            self.view_of_state(wk, first.as_slice()).of_derivatives(),
+            self.view_of_state(wk, second.as_slice()).of_derivatives(),
         )
     }
 

@@ -196,11 +196,6 @@ where
         self.live.enabled = enabled;
     }
 
-    /// The view of a generated-road state (or of its time derivative).
-    fn view_of<'a>(&'a self, wk: &'a WkFilter, y: &SVector<f64, N>) -> View<'a> {
-        self.view_of_state(wk, y.as_slice())
-    }
-
     /// The generator matrix of suspension, road filter and bump phase at `speed`.
     fn generator(
         cursor: &RoadCursor,
@@ -549,15 +544,6 @@ where
         with_ports(view, y, self.ports.as_ref())
     }
 
-    fn view_within<'a>(
-        &'a self,
-        sampled: &Self::Sampled,
-        wk: &'a WkFilter,
-        sigma_s: f64,
-    ) -> View<'a> {
-        self.view_of(wk, &self.state_within(sampled, wk, sigma_s))
-    }
-
     fn derivative_views<'a>(
         &'a self,
         wk: &'a WkFilter,
@@ -572,8 +558,8 @@ where
         let first = m * y;
         let second = m * first;
         (
-            self.view_of(wk, &first).of_derivatives(),
-            self.view_of(wk, &second).of_derivatives(),
+            self.view_of_state(wk, first.as_slice()).of_derivatives(),
+            self.view_of_state(wk, second.as_slice()).of_derivatives(),
         )
     }
 

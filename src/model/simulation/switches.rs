@@ -72,15 +72,9 @@ struct Probe {
 }
 
 impl Probe {
-    /// Whether the instant is past a change: a function below 0, or at 0 and falling (the
-    /// mode ahead follows its rate; at 0 and at rest, a corner at rest before the road moves
-    /// it, it is not yet).
+    /// Whether the instant is past a change: a function is ([`Level::is_past`]).
     fn past_change(&self) -> bool {
-        let mut past = false;
-        for level in &self.levels {
-            past |= level.value < 0.0 || (level.value == 0.0 && level.rate < 0.0);
-        }
-        past
+        self.levels.iter().any(Level::is_past)
     }
 
     /// The switch that changes first between this instant, before any change, and `later`,
@@ -90,8 +84,7 @@ impl Probe {
     fn first_change(&self, later: &Probe) -> usize {
         let mut first = (0, f64::INFINITY);
         for (i, (before, after)) in self.levels.iter().zip(&later.levels).enumerate() {
-            let past = after.value < 0.0 || (after.value == 0.0 && after.rate < 0.0);
-            if past {
+            if after.is_past() {
                 let drop = before.value - after.value;
                 let s = if drop > 0.0 { before.value / drop } else { 0.0 };
                 if s < first.1 {
@@ -227,6 +220,14 @@ fn deflection_rates<D: RoadDrive>(d: &D, y: &[f64]) -> (f64, f64) {
 pub(super) type Levels = [Level; SWITCHES.len()];
 
 impl Level {
+    /// Whether its function is past a change: below 0, or at 0 and falling (the mode ahead
+    /// follows its rate; at 0 and at rest, a corner at rest before the road moves it, it is
+    /// not yet).
+    #[inline]
+    fn is_past(&self) -> bool {
+        self.value < 0.0 || (self.value == 0.0 && self.rate < 0.0)
+    }
+
     /// The level of a switch the corner does not have.
     const INACTIVE: Level = Level {
         value: f64::INFINITY,
@@ -536,10 +537,8 @@ fn advance_with_switches<D: RoadDrive>(
             0.0
         }
     };
-    if !d.suspension().switches() {
-        d.advance(wk, left_s, speed);
-        return switched;
-    }
+    // (Called for a corner with switches: one at least is active.)
+    debug_assert!(d.suspension().switches());
     // The levels where the last advance ended: its modes are those ahead unless one is <= 0.
     let mut ahead: Option<Levels> = None;
     loop {
@@ -734,13 +733,29 @@ fn locate<D: RoadDrive>(
     hi.0
 }
 
+/// The coefficients `(a, b)` of `s²` and `s³` of the cubic Hermite interpolant
+/// `p(s) = p0 + m0 s + a s² + b s³` of the values `p0`, `p1` and the slopes `m0`, `m1` (per
+/// unit `s`) at `s` = 0 and 1.
+#[inline]
+fn hermite_coefficients(p0: f64, m0: f64, p1: f64, m1: f64) -> (f64, f64) {
+    (
+        -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1,
+        2.0 * p0 + m0 - 2.0 * p1 + m1,
+    )
+}
+
+/// That interpolant as a function of `s`.
+#[inline]
+fn hermite_cubic(p0: f64, m0: f64, p1: f64, m1: f64) -> impl Fn(f64) -> f64 {
+    let (a, b) = hermite_coefficients(p0, m0, p1, m1);
+    move |s| p0 + s * (m0 + s * (a + s * b))
+}
+
 /// Where on `s` in (0, 1) the cubic Hermite interpolant of the values `p0 >= 0`, `p1 < 0` and
 /// the slopes `m0`, `m1` (per unit `s`) at its ends first falls below 0, to about 1e-12
 /// (`None` if it does not inside: a value not finite).
 fn hermite_first_root(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
-    let a = -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1;
-    let b = 2.0 * p0 + m0 - 2.0 * p1 + m1;
-    let value = |s: f64| p0 + s * (m0 + s * (a + s * b));
+    let value = hermite_cubic(p0, m0, p1, m1);
     // The first of 16 intervals it falls below 0 in (the cubic turns at most twice), then
     // bisection inside it.
     const INTERVALS: u32 = 16;
@@ -788,10 +803,8 @@ fn cannot_dip(p0: f64, m0: f64, p1: f64, m1: f64) -> bool {
 /// [`hermite_dip`] where the bound cannot rule a dip out: the cubic's lowest point below 0.
 #[inline(never)]
 fn hermite_lowest(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
-    // p(s) = p0 + m0 s + a s² + b s³.
-    let a = -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1;
-    let b = 2.0 * p0 + m0 - 2.0 * p1 + m1;
-    let value = |s: f64| p0 + s * (m0 + s * (a + s * b));
+    let (a, b) = hermite_coefficients(p0, m0, p1, m1);
+    let value = hermite_cubic(p0, m0, p1, m1);
     // p'(s) = m0 + 2 a s + 3 b s².
     let mut lowest: Option<(f64, f64)> = None;
     let mut consider = |s: f64| {
@@ -843,9 +856,7 @@ mod tests {
         // Below 0 early, back above, below again at the end: the first crossing.
         let (p0, m0, p1, m1) = (0.05, -2.0, -0.1, -3.0);
         let s = hermite_first_root(p0, m0, p1, m1).expect("a root");
-        let a = -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1;
-        let b = 2.0 * p0 + m0 - 2.0 * p1 + m1;
-        let p = |s: f64| p0 + s * (m0 + s * (a + s * b));
+        let p = hermite_cubic(p0, m0, p1, m1);
         assert!(p(s - 1e-9) > 0.0 && p(s + 1e-9) < 0.0, "{s}");
         assert!((0..1000).all(|k| p(k as f64 * s / 1000.0) >= 0.0));
         assert!((1..1000).any(|k| p(s + k as f64 * (1.0 - s) / 1000.0) > 0.0));
