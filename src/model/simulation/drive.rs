@@ -8,6 +8,7 @@ use super::super::comfort::WkFilter;
 use super::super::outputs::View;
 use super::super::parameters::{Modes, SuspensionParameters};
 use super::super::suspension::Ports;
+use super::corner::Corner;
 use super::values::Inputs;
 
 /// A road drive: the suspension coupled with one source of the road displacement `zg`, as one
@@ -18,11 +19,18 @@ pub(super) trait RoadDrive {
     /// What [`Self::advance_sampled`] leaves to read those samples from.
     type Sampled;
 
-    /// The suspension parameters in use.
-    fn suspension(&self) -> &SuspensionParameters;
+    /// The suspension parameters in use, with their switches' forms.
+    fn corner(&self) -> &Corner;
 
-    /// The suspension parameters, to overwrite (only [`Self::set_suspension`] does).
-    fn suspension_mut(&mut self) -> &mut SuspensionParameters;
+    /// The corner, to overwrite (only [`Self::set_suspension`] and
+    /// [`Self::change_modes`] do).
+    fn corner_mut(&mut self) -> &mut Corner;
+
+    /// The suspension parameters in use.
+    #[inline]
+    fn suspension(&self) -> &SuspensionParameters {
+        self.corner()
+    }
 
     /// Forgets every table derived from the parameters, every mode's (only
     /// [`Self::set_suspension`] and decoding call it).
@@ -38,7 +46,7 @@ pub(super) trait RoadDrive {
         if suspension == current.in_modes(suspension.modes) {
             self.change_modes(suspension.modes);
         } else {
-            *self.suspension_mut() = suspension;
+            self.corner_mut().set(suspension);
             self.forget_tables();
         }
     }
@@ -154,9 +162,6 @@ pub(super) trait RoadDrive {
 
     /// The drive's [`Self::Mark`] now.
     fn mark(&self) -> Self::Mark;
-
-    /// The augmented state a [`Self::mark`] holds.
-    fn state_of(mark: &Self::Mark) -> &[f64];
 
     /// Back to a [`Self::mark`] of this drive (in this layout).
     fn return_to(&mut self, mark: &Self::Mark);

@@ -15,6 +15,7 @@ use super::super::exact::{TransitionCache, TransitionTable};
 use super::super::outputs::View;
 use super::super::parameters::{Modes, SuspensionParameters};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
+use super::corner::Corner;
 use super::drive::RoadDrive;
 use super::layout::{check_unit, set_ports, view_in, with_ports};
 use super::tables::{keyed, Keyed, ModeTables, TableStart};
@@ -44,7 +45,7 @@ type ExternalTables<const N: usize, const WK: usize> =
 /// begin at `WK`.
 #[derive(Debug, Clone)]
 pub(super) struct ExternalDrive<const N: usize, const WK: usize> {
-    suspension: SuspensionParameters,
+    suspension: Corner,
     coupling: Coupling,
     y: SVector<f64, N>,
     cache: TransitionCache<N>,
@@ -65,7 +66,7 @@ impl PlainExternal {
     /// The same state in the ported layout (the ports' chains 0), with what
     /// [`RoadDrive::remember`] kept.
     pub(super) fn ported(&self) -> PortedExternal {
-        let mut ported = PortedExternal::at_rest(self.suspension, 0.0, self.coupling);
+        let mut ported = PortedExternal::at_rest(*self.suspension, 0.0, self.coupling);
         ported.y = Self::ported_state(&self.y);
         ported.before = (Self::ported_state(&self.before.0), self.before.1);
         ported
@@ -104,7 +105,7 @@ where
             y[UNIT] = 1.0;
         }
         Self {
-            suspension,
+            suspension: Corner::new(suspension),
             coupling,
             y,
             cache: TransitionCache::default(),
@@ -179,11 +180,11 @@ where
     type Prepared = TableStart<N, WK>;
     type Sampled = TableStart<N, WK>;
 
-    fn suspension(&self) -> &SuspensionParameters {
+    fn corner(&self) -> &Corner {
         &self.suspension
     }
 
-    fn suspension_mut(&mut self) -> &mut SuspensionParameters {
+    fn corner_mut(&mut self) -> &mut Corner {
         &mut self.suspension
     }
 
@@ -195,7 +196,7 @@ where
 
     fn change_modes(&mut self, modes: Modes) {
         let left = self.suspension.modes;
-        self.suspension.modes = modes;
+        self.suspension.set_modes(modes);
         let tables = (std::mem::take(&mut self.cache), self.sample_table.take());
         (self.cache, self.sample_table) = self.left_modes.exchange(left, tables, modes);
     }
@@ -310,10 +311,6 @@ where
     }
 
     type Mark = (SVector<f64, N>, Modes);
-
-    fn state_of(mark: &Self::Mark) -> &[f64] {
-        mark.0.as_slice()
-    }
 
     fn mark(&self) -> Self::Mark {
         (self.y, self.suspension.modes)

@@ -9,6 +9,7 @@ use super::super::exact::{JumpResponse, TransitionCache, TransitionTable};
 use super::super::outputs::View;
 use super::super::parameters::{BumpParameters, Modes, RoadParameters, SuspensionParameters};
 use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
+use super::corner::Corner;
 use super::cursor::{CursorMark, RoadCursor, StepShape};
 use super::drive::RoadDrive;
 use super::layout::{
@@ -45,7 +46,7 @@ type GeneratedTables<const N: usize, const WK: usize> = (
 /// begin at `WK`.
 #[derive(Debug, Clone)]
 pub(super) struct GeneratedDrive<const N: usize, const WK: usize> {
-    suspension: SuspensionParameters,
+    suspension: Corner,
     cursor: RoadCursor,
     /// Where the ports sit (`None` in the plain layout).
     ports: Option<Ports>,
@@ -97,7 +98,7 @@ impl PlainGenerated {
     /// [`RoadDrive::remember`] kept.
     pub(super) fn ported(&self) -> PortedGenerated {
         let mut ported = PortedGenerated::assemble(
-            self.suspension,
+            *self.suspension,
             self.cursor.clone(),
             PortedGenerated::layout(false),
         );
@@ -177,7 +178,7 @@ where
         }
         let before = (y, cursor.mark(), 0, suspension.modes);
         Self {
-            suspension,
+            suspension: Corner::new(suspension),
             cursor,
             ports,
             before,
@@ -389,11 +390,11 @@ where
     type Prepared = GeneratedPrepared<N, WK>;
     type Sampled = GeneratedSampled<N, WK>;
 
-    fn suspension(&self) -> &SuspensionParameters {
+    fn corner(&self) -> &Corner {
         &self.suspension
     }
 
-    fn suspension_mut(&mut self) -> &mut SuspensionParameters {
+    fn corner_mut(&mut self) -> &mut Corner {
         &mut self.suspension
     }
 
@@ -407,7 +408,7 @@ where
 
     fn change_modes(&mut self, modes: Modes) {
         let left = self.suspension.modes;
-        self.suspension.modes = modes;
+        self.suspension.set_modes(modes);
         let tables = (
             std::mem::take(&mut self.cache),
             self.noise_response.take(),
@@ -564,10 +565,6 @@ where
     }
 
     type Mark = (SVector<f64, N>, CursorMark, u64, Modes);
-
-    fn state_of(mark: &Self::Mark) -> &[f64] {
-        mark.0.as_slice()
-    }
 
     fn mark(&self) -> Self::Mark {
         let speed_bits = self.live.last_speed_bits();

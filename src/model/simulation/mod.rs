@@ -5,6 +5,7 @@
 //! generated ISO 8608 road with the bump (`generated.rs`, on the road's `cursor.rs`).
 
 pub mod continuous;
+mod corner;
 mod cursor;
 mod dispatch;
 mod drive;
@@ -347,7 +348,7 @@ impl Simulation {
         let stepped = with_drive!(drive, d => {
             // A corner with switches: its modes at the start must be those ahead, and on the
             // ground (a flight's time is the pieces' to add).
-            let start = if d.suspension().switches() {
+            let start = if d.corner().forms().any() {
                 let levels = d.switch_levels(speed_m_per_s);
                 if d.suspension().in_flight() || !switches::all_positive(&levels) {
                     return false;
@@ -449,7 +450,7 @@ impl Simulation {
             let wk = &self.wk;
             // One dispatch: the linear corner's step pays one comparison for its modes.
             let switched = with_drive!(&mut self.drive, d => {
-                if !d.suspension().switches() {
+                if !d.corner().forms().any() {
                     d.advance(wk, left_s, speed_m_per_s);
                     return;
                 }

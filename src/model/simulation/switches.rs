@@ -119,59 +119,6 @@ impl Switch {
         }
     }
 
-    /// The switching function of the drive's state in its current modes, at `speed_m_per_s`.
-    #[inline(always)]
-    fn level<D: RoadDrive>(self, d: &D, speed_m_per_s: f64) -> Level {
-        self.level_of(d, d.state(), speed_m_per_s)
-    }
-
-    /// The switching function of an augmented state `y` of the drive, in its current modes.
-    #[inline(always)]
-    fn level_of<D: RoadDrive>(self, d: &D, y: &[f64], speed_m_per_s: f64) -> Level {
-        let suspension = d.suspension();
-        match self {
-            Switch::Stroke => {
-                let (rate, acceleration) = deflection_rates(d, y);
-                let sign = suspension.modes.stroke.sign();
-                Level {
-                    value: sign * rate,
-                    rate: sign * acceleration,
-                }
-            }
-            Switch::Contact => {
-                let road = d.road_of(y);
-                let road_rate = d.road_rate_of(y, speed_m_per_s);
-                let sign = suspension.modes.contact.sign();
-                let kw = suspension.tire_stiffness_n_per_m;
-                Level {
-                    value: sign * suspension.linear_tire_force_n(y, road),
-                    rate: -sign * kw * (y[WHEEL_VELOCITY] - road_rate),
-                }
-            }
-            Switch::BumpStop | Switch::ReboundStop => {
-                // `d + travelLimit` rises with the deflection, `reboundLimit - d` falls with it.
-                let deflection_rate = y[BODY_VELOCITY] - y[WHEEL_VELOCITY];
-                let (function, function_rate, sign) = if self == Switch::BumpStop {
-                    (
-                        suspension.bump_stop_clearance_m(y),
-                        deflection_rate,
-                        suspension.modes.bump_stop.sign(),
-                    )
-                } else {
-                    (
-                        suspension.rebound_stop_clearance_m(y),
-                        -deflection_rate,
-                        suspension.modes.rebound_stop.sign(),
-                    )
-                };
-                Level {
-                    value: sign * function,
-                    rate: sign * function_rate,
-                }
-            }
-        }
-    }
-
     /// The rounding of the switching function's value at an augmented state `y` of the drive:
     /// units in the last place of what it is the difference of, times what a propagation adds.
     /// (Only a change's search needs it, never the check that no change happened.)
@@ -241,32 +188,41 @@ fn levels<D: RoadDrive>(d: &D, speed_m_per_s: f64) -> Levels {
     levels_at(d, d.state(), speed_m_per_s)
 }
 
-/// The levels of an augmented state `y` of the drive, in its current modes. (This runs twice
-/// in every advance: the contact's and the stops' few products are computed whether or not
-/// the switch is active, and the inactive ones masked, cheaper than a branch each; the
-/// stroke's accelerations only where the damper is asymmetric.)
+/// The levels of an augmented state `y` of the drive, in its current modes: its corner's
+/// [`super::corner::SwitchForms`] applied to the state and the road.
 #[inline(always)]
 fn levels_at<D: RoadDrive>(d: &D, y: &[f64], speed_m_per_s: f64) -> Levels {
-    let suspension = d.suspension();
-    let masked = |switch: Switch| {
-        let level = switch.level_of(d, y, speed_m_per_s);
-        if switch.active(suspension) {
-            level
-        } else {
-            Level::INACTIVE
-        }
+    let forms = d.corner().forms();
+    let road = d.road_of(y);
+    let road_rate = d.road_rate_of(y, speed_m_per_s);
+    let deflection = y[BODY_DISPLACEMENT] - y[WHEEL_DISPLACEMENT];
+    let deflection_rate = y[BODY_VELOCITY] - y[WHEEL_VELOCITY];
+    // `sign · (staticLoad - kw (z1 - zg))` and its rate `-sign · kw (z1' - zg')`.
+    let contact = Level {
+        value: forms.contact_static_n
+            - forms.contact_stiffness_n_per_m * (y[WHEEL_DISPLACEMENT] - road),
+        rate: -forms.contact_stiffness_n_per_m * (y[WHEEL_VELOCITY] - road_rate),
     };
-    let stroke = if Switch::Stroke.active(suspension) {
-        Switch::Stroke.level_of(d, y, speed_m_per_s)
+    // `sign · (d + travelLimit)` and `sign · (reboundLimit - d)`, with their rates.
+    let bump_stop = Level {
+        value: forms.bump_sign * (deflection + forms.bump_clearance_m) + forms.bump_absent,
+        rate: forms.bump_sign * deflection_rate,
+    };
+    let rebound_stop = Level {
+        value: forms.rebound_sign * (forms.rebound_clearance_m - deflection) + forms.rebound_absent,
+        rate: -forms.rebound_sign * deflection_rate,
+    };
+    // `sign · (z2' - z1')` and its rate `sign · (z2'' - z1'')`.
+    let stroke = if forms.stroke {
+        let (rate, acceleration) = deflection_rates(d, y);
+        let sign = d.suspension().modes.stroke.sign();
+        Level {
+            value: sign * rate,
+            rate: sign * acceleration,
+        }
     } else {
         Level::INACTIVE
     };
-    let levels = [
-        masked(Switch::Contact),
-        masked(Switch::BumpStop),
-        masked(Switch::ReboundStop),
-        stroke,
-    ];
     debug_assert_eq!(
         SWITCHES,
         [
@@ -276,17 +232,7 @@ fn levels_at<D: RoadDrive>(d: &D, y: &[f64], speed_m_per_s: f64) -> Levels {
             Switch::Stroke
         ]
     );
-    levels
-}
-
-/// The levels of an augmented state `y0` of the drive and of its state now, in its modes
-/// (evaluated together: the parameters they read are read once).
-#[inline(always)]
-fn levels_of_both<D: RoadDrive>(d: &D, y0: &[f64], speed_m_per_s: f64) -> (Levels, Levels) {
-    (
-        levels_at(d, y0, speed_m_per_s),
-        levels_at(d, d.state(), speed_m_per_s),
-    )
+    [contact, bump_stop, rebound_stop, stroke]
 }
 
 /// Whether the modes hold between two instants `span_s` apart whose levels are `before` and
@@ -383,11 +329,11 @@ fn enter_modes_ahead<D: RoadDrive>(
 ) {
     // A change of contact changes the wheel's acceleration, which the stroke's rate sees: the
     // switches are entered in order, each on the modes the ones before it left.
-    for switch in SWITCHES {
+    for (i, switch) in SWITCHES.into_iter().enumerate() {
         if !switch.active(d.suspension()) {
             continue;
         }
-        let level = switch.level(d, speed_m_per_s);
+        let level = levels(d, speed_m_per_s)[i];
         let leading = if level.value != 0.0 {
             level.value
         } else {
@@ -465,12 +411,14 @@ impl<D: RoadDrive> SwitchAdvance for D {
         if self.suspension().has_constant_force() && self.ports().is_none() {
             return false;
         }
+        // The modes at the start must be those ahead.
+        let starts = levels(self, speed_m_per_s);
+        if !all_positive(&starts) {
+            return false;
+        }
         let start = self.mark();
         self.advance(wk, duration_s, speed_m_per_s);
-        // Both ends' levels at once, after the advance (a function of the state and the
-        // modes, which the advance keeps): the modes at the start must be those ahead.
-        let (starts, ends) = levels_of_both(self, Self::state_of(&start), speed_m_per_s);
-        if all_positive(&starts) && holds_between(&starts, &ends, duration_s) {
+        if holds_between(&starts, &levels(self, speed_m_per_s), duration_s) {
             return true;
         }
         self.return_to(&start);
@@ -833,6 +781,112 @@ fn hermite_lowest(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::parameters::{DamperStroke, Modes, StopParameters};
+
+    /// Each mode of each switch, with the switch present or absent.
+    fn every_corner() -> Vec<SuspensionParameters> {
+        let mut corners = Vec::new();
+        for present in 0..16u32 {
+            for modes in 0..16u32 {
+                let bit = |set: u32, i: u32| set & (1 << i) != 0;
+                let mut stops = StopParameters::ASSUMED;
+                if !bit(present, 2) {
+                    stops.bump_stiffness_n_per_m = 0.0;
+                }
+                if !bit(present, 3) {
+                    stops.rebound_stiffness_n_per_m = 0.0;
+                }
+                let pick = |i: u32| bit(modes, i);
+                corners.push(SuspensionParameters {
+                    unilateral_tire: bit(present, 0),
+                    compression_damping_factor: if bit(present, 1) { 0.5 } else { 1.0 },
+                    stops,
+                    modes: Modes {
+                        stroke: if pick(0) {
+                            DamperStroke::Compression
+                        } else {
+                            DamperStroke::Rebound
+                        },
+                        contact: if pick(1) {
+                            TireContact::Flight
+                        } else {
+                            TireContact::Road
+                        },
+                        bump_stop: if pick(2) {
+                            StopContact::Engaged
+                        } else {
+                            StopContact::Free
+                        },
+                        rebound_stop: if pick(3) {
+                            StopContact::Engaged
+                        } else {
+                            StopContact::Free
+                        },
+                    },
+                    ..SuspensionParameters::PAPER
+                });
+            }
+        }
+        corners
+    }
+
+    #[test]
+    fn the_corners_forms_give_each_switching_function_in_the_bits_written_out() {
+        use crate::model::simulation::external::PortedExternal;
+        use crate::model::simulation::values::Coupling;
+        // A state off equilibrium: the stops' clearances, the tire's force and the rates all
+        // away from 0 and of both signs across the corners.
+        let y = [0.31, -0.012, -0.47, 0.025, 0.004, 0.2];
+        for corner in every_corner() {
+            let mut d = PortedExternal::new(corner, 0.0, Coupling::default());
+            d.state_mut()[..6].copy_from_slice(&y);
+            let levels = levels(&d, 20.0);
+            let state = d.state();
+            let (road, road_rate) = (d.road_of(state), d.road_rate_of(state, 20.0));
+            let modes = corner.modes;
+            let or_absent =
+                |present: bool, level: Level| if present { level } else { Level::INACTIVE };
+            let contact = or_absent(
+                corner.unilateral_tire,
+                Level {
+                    value: modes.contact.sign() * corner.linear_tire_force_n(state, road),
+                    rate: -modes.contact.sign()
+                        * corner.tire_stiffness_n_per_m
+                        * (state[WHEEL_VELOCITY] - road_rate),
+                },
+            );
+            let deflection_rate = state[BODY_VELOCITY] - state[WHEEL_VELOCITY];
+            let bump = or_absent(
+                corner.has_bump_stop(),
+                Level {
+                    value: modes.bump_stop.sign() * corner.bump_stop_clearance_m(state),
+                    rate: modes.bump_stop.sign() * deflection_rate,
+                },
+            );
+            let rebound = or_absent(
+                corner.has_rebound_stop(),
+                Level {
+                    value: modes.rebound_stop.sign() * corner.rebound_stop_clearance_m(state),
+                    rate: -modes.rebound_stop.sign() * deflection_rate,
+                },
+            );
+            let (rate, acceleration) = deflection_rates(&d, state);
+            let stroke = or_absent(
+                corner.is_asymmetric(),
+                Level {
+                    value: modes.stroke.sign() * rate,
+                    rate: modes.stroke.sign() * acceleration,
+                },
+            );
+            let bits = |l: &Level| (l.value.to_bits(), (l.rate + 0.0).to_bits());
+            let expected = [contact, bump, rebound, stroke];
+            assert_eq!(
+                levels.map(|l| bits(&l)),
+                expected.map(|l| bits(&l)),
+                "{corner:?}"
+            );
+        }
+    }
 
     #[test]
     fn a_cubic_that_stays_above_zero_has_no_dip_and_one_that_crosses_twice_has() {
