@@ -39,8 +39,8 @@ pub fn covering_span(duration_s: f64) -> f64 {
 
 /// A small cache of transition matrices `e^{M τ}`, keyed by the bits of `τ` and of the speed.
 ///
-/// An entry that has been used again (the run's step length) outlives the ones used once (a
-/// located mode change's trials, the pieces around it, which would otherwise flush it):
+/// An entry that has been used again (the run's step length) outlives the ones used once (the
+/// pieces of a step split at its samples, which would otherwise flush it):
 /// a full cache replaces the oldest entry never used again, and only where every entry has
 /// been, the oldest.
 #[derive(Debug, Clone)]
@@ -51,9 +51,6 @@ pub struct TransitionCache<const N: usize> {
     next_slot: usize,
     /// The slot used by the last propagation.
     last_slot: usize,
-    /// Whether propagations are a search's trials, which need the leading block alone
-    /// ([`Self::set_trials`]).
-    trials: bool,
 }
 
 impl<const N: usize> Default for TransitionCache<N> {
@@ -63,7 +60,6 @@ impl<const N: usize> Default for TransitionCache<N> {
             reused: [false; CAPACITY],
             next_slot: 0,
             last_slot: 0,
-            trials: false,
         }
     }
 }
@@ -93,12 +89,6 @@ where
         generator: impl FnOnce() -> SMatrix<f64, N, N>,
     ) {
         if duration_s <= 0.0 {
-            return;
-        }
-        if self.trials {
-            let transition =
-                self.transition(speed_m_per_s.to_bits(), duration_s, A, L, generator());
-            multiply_block_lower::<N, A, L>(&transition, y);
             return;
         }
         let key = (duration_s.to_bits(), speed_m_per_s.to_bits());
@@ -145,9 +135,6 @@ where
     /// neighbours share it) and the Taylor series of the tiny `δ = τ - τc` to the third power,
     /// exact in floating point where `‖M δ‖` is below [`TAYLOR_NORM`]; else, and where `τ` is
     /// its own `τc`, one exponential. The product keeps the structure's zeros exactly.
-    ///
-    /// For a search's trials ([`Self::set_trials`]) the leading block alone (the rest 0), from
-    /// the cache's base where it has one, storing nothing.
     #[cold]
     #[inline(never)]
     fn transition(
@@ -158,14 +145,7 @@ where
         leading: usize,
         generator: SMatrix<f64, N, N>,
     ) -> SMatrix<f64, N, N> {
-        let trials = self.trials;
-        let exp = |scaled: &SMatrix<f64, N, N>| {
-            if trials {
-                leading_exp(scaled, driven, leading)
-            } else {
-                structured_exp(scaled, driven, leading)
-            }
-        };
+        let exp = |scaled: &SMatrix<f64, N, N>| structured_exp(scaled, driven, leading);
         let base_s = rounded_to_base(duration_s);
         let small = generator * (duration_s - base_s);
         if base_s == duration_s || infinity_norm(&small) > TAYLOR_NORM {
@@ -174,9 +154,7 @@ where
         let base_key = (base_s.to_bits(), speed_bits);
         let base = self.cached(base_key).unwrap_or_else(|| {
             let base = exp(&(generator * base_s));
-            if !trials {
-                self.store(base_key, base);
-            }
+            self.store(base_key, base);
             base
         });
         let square = small * small;
@@ -189,16 +167,6 @@ where
             .iter()
             .find(|(t, s, _)| (*t, *s) == key)
             .map(|(_, _, cached)| *cached)
-    }
-
-    /// While `on`, propagations are a search's trials: only the leading block of each state
-    /// (the suspension, the road, the ports) is propagated, the trailing one (the comfort
-    /// filter, which no switching function reads) is left 0, and nothing is cached. The
-    /// leading block is the bits a full propagation gives it (the full transition's leading
-    /// block is exponentiated on its own, and nothing trailing reaches it), at the cost of one
-    /// exponential of the leading block.
-    pub fn set_trials(&mut self, on: bool) {
-        self.trials = on;
     }
 
     /// Keeps `transition` under `key`, in a free slot or in place of the oldest; its slot.
@@ -242,27 +210,6 @@ where
     for r in 0..leading {
         for c in leading..N {
             transition[(r, c)] = 0.0;
-        }
-    }
-    for r in driven..leading {
-        for c in 0..driven {
-            transition[(r, c)] = 0.0;
-        }
-    }
-    transition
-}
-
-/// The leading block of [`structured_exp`] of `scaled`, the same bits, with every other entry 0.
-fn leading_exp<const N: usize>(
-    scaled: &SMatrix<f64, N, N>,
-    driven: usize,
-    leading: usize,
-) -> SMatrix<f64, N, N> {
-    let mut transition = SMatrix::zeros();
-    let block = DMatrix::from_fn(leading, leading, |r, c| scaled[(r, c)]).exp();
-    for r in 0..leading {
-        for c in 0..leading {
-            transition[(r, c)] = block[(r, c)];
         }
     }
     for r in driven..leading {
@@ -548,7 +495,7 @@ mod tests {
         cache.propagate::<2, 2>(&mut y, step_s, 20.0, counted(&calls));
         cache.propagate::<2, 2>(&mut y, step_s, 20.0, counted(&calls));
         assert_eq!(calls.get(), 1, "the second step finds the first's matrix");
-        // A located change's trials: many lengths, each used once.
+        // Pieces of one-off lengths, each used once.
         for k in 1..=20 {
             cache.propagate::<2, 2>(&mut y, step_s * k as f64 / 37.0, 20.0, counted(&calls));
         }
@@ -577,26 +524,5 @@ mod tests {
         assert_eq!(calls.get(), CAPACITY as u32 + 1);
         cache.propagate::<2, 2>(&mut y, lengths[0], 0.0, counted(&calls));
         assert_eq!(calls.get(), CAPACITY as u32 + 2);
-    }
-
-    #[test]
-    fn a_trial_gives_the_leading_states_the_bits_of_a_full_propagation() {
-        // A damped oscillator driving a first-order filter (the filter reaches nothing).
-        let generator =
-            SMatrix::<f64, 3, 3>::new(0.0, 1.0, 0.0, -400.0, -3.0, 0.0, 5.0, 1.0, -60.0);
-        let start = SVector::<f64, 3>::new(0.01, -0.2, 0.3);
-        for duration_s in [1e-3, 3.7e-4, 0.25 / 1024.0, 2.9e-2] {
-            let mut full_cache = TransitionCache::<3>::default();
-            let mut full = start;
-            full_cache.propagate::<2, 2>(&mut full, duration_s, 0.0, || generator);
-            let mut trial_cache = TransitionCache::<3>::default();
-            trial_cache.set_trials(true);
-            let mut trial = start;
-            trial_cache.propagate::<2, 2>(&mut trial, duration_s, 0.0, || generator);
-            assert_eq!(trial[0].to_bits(), full[0].to_bits(), "{duration_s}");
-            assert_eq!(trial[1].to_bits(), full[1].to_bits(), "{duration_s}");
-            assert_eq!(trial[2], 0.0);
-            assert!(trial_cache.entries.is_empty(), "a trial caches nothing");
-        }
     }
 }

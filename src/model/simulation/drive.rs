@@ -100,10 +100,12 @@ pub(super) trait RoadDrive {
     /// Advances the state by `duration_s` at `speed_m_per_s`.
     fn advance(&mut self, wk: &WkFilter, duration_s: f64, speed_m_per_s: f64);
 
-    /// While `on`, [`Self::advance`] is a search's trial: the states before the Wk filter's
-    /// (all that the switching functions read) get the bits a full advance gives them, the
-    /// filter's are left 0, and no transition is cached (`TransitionCache::set_trials`).
-    fn set_trials(&mut self, on: bool);
+    /// While `Some(span_s)`, [`Self::advance`] is part of a search for mode changes inside an
+    /// advance of `span_s`: every length it takes (trials, the pieces around a change, each of
+    /// them used once) is read from the mode's table of `e^{M σ}` over the span (binary
+    /// powers and a short Taylor series, the table samples inside steps use) instead of an
+    /// exponential of its own.
+    fn set_search(&mut self, span_s: Option<f64>);
 
     /// Before a step of `step_s` with samples inside it: the start state and what carries it
     /// to times inside the step. `None`, with nothing done, where the step must instead be

@@ -55,6 +55,8 @@ pub(super) struct ExternalDrive<const N: usize, const WK: usize> {
     left_modes: ModeTables<ExternalTables<N, WK>>,
     /// The state [`RoadDrive::remember`] kept.
     before: (SVector<f64, N>, Modes),
+    /// The length of the advance a search for mode changes is in, s ([`RoadDrive::set_search`]).
+    search_span_s: Option<f64>,
 }
 
 impl PlainExternal {
@@ -112,6 +114,7 @@ where
             sample_table: None,
             left_modes: ModeTables::default(),
             before: (y, suspension.modes),
+            search_span_s: None,
         }
     }
 
@@ -237,16 +240,25 @@ where
         Self::set_chains(&mut self.y, self.coupling, inputs);
     }
 
-    fn set_trials(&mut self, on: bool) {
-        self.cache.set_trials(on);
+    fn set_search(&mut self, span_s: Option<f64>) {
+        self.search_span_s = span_s;
     }
 
     fn advance(&mut self, wk: &WkFilter, duration_s: f64, _speed_m_per_s: f64) {
         let (suspension, coupling) = (&self.suspension, self.coupling);
-        self.cache
-            .propagate::<STATES, WK>(&mut self.y, duration_s, 0.0, || {
-                Self::generator(suspension, wk, coupling)
-            })
+        let generator = || Self::generator(suspension, wk, coupling);
+        match self.search_span_s {
+            Some(span_s) if duration_s > 0.0 => {
+                // (The external road's dynamics do not depend on the speed.)
+                let table = keyed(&mut self.sample_table, span_s, 0, |span_s| {
+                    TransitionTable::new(&generator(), span_s)
+                });
+                self.y = table.apply(duration_s, &self.y);
+            }
+            _ => self
+                .cache
+                .propagate::<STATES, WK>(&mut self.y, duration_s, 0.0, generator),
+        }
     }
 
     fn prepare_samples_within(

@@ -64,6 +64,8 @@ pub(super) struct GeneratedDrive<const N: usize, const WK: usize> {
     /// What [`RoadDrive::remember`] kept: the state, the wheel's place, the last speed, the
     /// modes.
     before: (SVector<f64, N>, CursorMark, u64, Modes),
+    /// The length of the advance a search for mode changes is in, s ([`RoadDrive::set_search`]).
+    search_span_s: Option<f64>,
 }
 
 /// How a step with samples inside it will be read.
@@ -189,6 +191,7 @@ where
             sample_table: None,
             live: LiveSpeed::default(),
             left_modes: ModeTables::default(),
+            search_span_s: None,
         }
     }
 
@@ -232,10 +235,18 @@ where
 
     fn propagate(&mut self, wk: &WkFilter, duration_s: f64, speed: f64) {
         let (cursor, ports, suspension) = (&self.cursor, &self.ports, &self.suspension);
-        self.cache
-            .propagate::<STATES, WK>(&mut self.y, duration_s, speed, || {
-                Self::generator(cursor, ports, suspension, wk, speed)
-            });
+        let generator = || Self::generator(cursor, ports, suspension, wk, speed);
+        match self.search_span_s {
+            Some(span_s) if duration_s > 0.0 => {
+                let table = keyed(&mut self.sample_table, span_s, speed.to_bits(), |span_s| {
+                    TransitionTable::new(&generator(), span_s)
+                });
+                self.y = table.apply(duration_s, &self.y);
+            }
+            _ => self
+                .cache
+                .propagate::<STATES, WK>(&mut self.y, duration_s, speed, generator),
+        }
     }
 
     /// The live plant's plan for a step of `step_s` at `speed`, if it can take it.
@@ -341,9 +352,10 @@ where
         let travel = speed * step_s;
         self.propagate(wk, step_s, speed);
         let (cursor, ports, suspension) = (&self.cursor, &self.ports, &self.suspension);
+        // (In a search for mode changes, the response over the whole advance serves its pieces.)
         let response = keyed(
             &mut self.noise_response,
-            step_s,
+            self.search_span_s.unwrap_or(step_s),
             speed.to_bits(),
             |span_s| {
                 let generator = Self::generator(cursor, ports, suspension, wk, speed);
@@ -468,8 +480,8 @@ where
         speed_m_per_s * step_s / self.cursor.cell_length_m()
     }
 
-    fn set_trials(&mut self, on: bool) {
-        self.cache.set_trials(on);
+    fn set_search(&mut self, span_s: Option<f64>) {
+        self.search_span_s = span_s;
     }
 
     fn advance(&mut self, wk: &WkFilter, duration_s: f64, speed_m_per_s: f64) {

@@ -459,9 +459,12 @@ impl<D: RoadDrive> SwitchAdvance for D {
         duration_s: f64,
         speed_m_per_s: f64,
     ) -> Switched {
-        // (The trials' transitions stay cached: each is a function of its length alone, so a
-        // state restored without them steps in the same bits.)
-        advance_with_switches(self, wk, duration_s, speed_m_per_s)
+        // (The tables are functions of the mode, the span and the speed alone, so a state
+        // restored without them steps in the same bits.)
+        self.set_search(Some(duration_s));
+        let switched = advance_with_switches(self, wk, duration_s, speed_m_per_s);
+        self.set_search(None);
+        switched
     }
 }
 
@@ -580,12 +583,10 @@ fn locate<D: RoadDrive>(
 ) -> f64 {
     let tolerance_s = (4.0 * f64::EPSILON * duration_s).max(TIME_RESOLUTION_S);
     let mut hi = (upper_s, probe(d, speed));
-    // The drive's state at `hi`, where a full advance took it (`None`: a trial's).
-    let mut past_change = Some(d.mark());
+    // The drive's state at `hi`.
+    let mut past_change = d.mark();
     d.return_to(start);
     let mut lo = (0.0, probe(d, speed));
-    // The trials propagate what the functions read, in the bits a full advance gives it.
-    d.set_trials(true);
     let mut last_width_s = f64::INFINITY;
     let mut stalls = 0;
     let newton = |(t, level): (f64, Level)| t - level.value / level.rate;
@@ -653,31 +654,18 @@ fn locate<D: RoadDrive>(
         if !inside(trial_s) {
             break;
         }
+        // (Each trial reads the mode's table over the advance: no exponential of its own.)
         d.return_to(start);
-        // The trial just past the change is most often the last: a full advance, so that the
-        // drive need not be advanced to it again.
-        d.set_trials(!just_past);
         d.advance(wk, trial_s, speed);
         let found = probe(d, speed);
         if found.past_change() {
             hi = (trial_s, found);
-            past_change = just_past.then(|| d.mark());
+            past_change = d.mark();
         } else {
             lo = (trial_s, found);
         }
-        d.set_trials(true);
     }
-    d.set_trials(false);
-    match &past_change {
-        Some(mark) => d.return_to(mark),
-        None => {
-            // The whole state at the first trial past the change (its functions' states the
-            // same bits as the trial's).
-            d.return_to(start);
-            d.advance(wk, hi.0, speed);
-            debug_assert!(probe(d, speed).levels == hi.1.levels);
-        }
-    }
+    d.return_to(&past_change);
     hi.0
 }
 
