@@ -223,6 +223,40 @@ int main(int argc, char **argv) {
             printf("%-42s %9.1f ns  vs %.1f ns linear tire: %.2fx (per 1 ms step; no target)\n", name, 1e9 * m, 1e9 * l, m / l);
         }
     }
+    /* What watching the switches costs where none changes: the default corner (the unilateral
+     * tire and both stops) against the paper's linear corner (tire.contact = 2, no stops, whose
+     * step checks nothing), class B, on the external and the generated road. */
+    {
+        const unsigned VR_CONTACT = 8, VR_STOPS[2] = {56, 57};
+        const int linear_contact = 2;
+        const double no_stops[2] = {0.0, 0.0};
+        struct { const char *name; int road_source; unsigned input; double value; } roads[2] = {
+            {"default corner, external road", 1, VR_ZG, 0.01},
+            {"default corner, generated road 20 m/s", 2, VR_SPEED, 20.0},
+        };
+        long n = steps < 500000 ? steps : 500000;
+        for (int k = 0; k < 2; k++) {
+            double times[2][64];
+            for (int r = 0; r < runs; r++) {
+                for (int linear = 0; linear < 2; linear++) {
+                    void *c = a.instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
+                    if (!c) { fprintf(stderr, "instantiate failed\n"); exit(2); }
+                    a.setup(c, 0, 0.0, 0.0, 0, 0.0);
+                    a.set_integer(c, &VR_ROAD_SOURCE, 1, &roads[k].road_source);
+                    if (linear) {
+                        a.set_integer(c, &VR_CONTACT, 1, &linear_contact);
+                        a.set_real(c, VR_STOPS, 2, no_stops);
+                    }
+                    a.enter(c);
+                    a.exit_init(c);
+                    times[linear][r] = drive(a.set_real, a.do_step, a.get_real, c, roads[k].input, roads[k].value, n, h, &sink) / n;
+                    a.free_instance(c);
+                }
+            }
+            double m = median(times[0], runs), l = median(times[1], runs);
+            printf("%-42s %9.1f ns  vs %.1f ns linear corner: %.2fx (per 1 ms step; no switch)\n", roads[k].name, 1e9 * m, 1e9 * l, m / l);
+        }
+    }
     /* Steps that do not divide stats.interval (5 ms): samples fall inside steps. */
     {
         double times[64];
