@@ -1,9 +1,10 @@
 //! The corner's switches in an exact step: the asymmetric damper's stroke, the unilateral
-//! tire's contact and the bump and rebound stops. Each combination of modes is a linear system of its own, so a drive advances
-//! exactly within one; where a switching function changes sign inside an advance, the time of
-//! the change is located on the exact trajectory (each trial re-advances the drive from the
-//! start, `e^{M τ}` in closed form) to a few units in the last place of the advance, the drive
-//! continues from it in the other mode, and so on. Every switch is continuous in the state:
+//! tire's contact and the bump and rebound stops. Each combination of modes is a linear system
+//! of its own, so a drive advances exactly within one; where a switching function changes sign
+//! inside an advance, the time of the change is located on the exact trajectory (each trial
+//! re-advances the drive from the start, `e^{M τ}` in closed form, read from the mode's table
+//! over the advance: [`RoadDrive::set_search`]) to a few units in the last place of the
+//! advance, the drive continues from it in the other mode, and so on. Every switch is continuous in the state:
 //! the damper force `c v` is 0 at a change of stroke in both strokes, the tire's force is 0
 //! at lift-off and landing, a stop's force is 0 at its clearance. No state jumps.
 
