@@ -119,6 +119,15 @@ fn guid_of(text: &str) -> String {
     )
 }
 
+/// A description as the text of a generated doc comment: backticks become quotes and brackets
+/// are escaped, so that `state.wk[1]` is not read as a link.
+fn doc_text(description: &str) -> String {
+    description
+        .replace('`', "'")
+        .replace('[', "\\[")
+        .replace(']', "\\]")
+}
+
 /// `road.class` becomes `ROAD_CLASS`, `bodyAcceleration` becomes `BODY_ACCELERATION`,
 /// `der(state.wk[1])` becomes `DER_STATE_WK_1`.
 fn constant_name(name: &str) -> String {
@@ -225,7 +234,7 @@ fn generate(model: &Model, contract: &Contract, guid: &str, filled: &str) -> Str
             v.value_type,
             v.causality,
             v.variability,
-            v.description.replace('`', "'"),
+            doc_text(&v.description),
             constant_name(&v.name),
             v.value_reference
         );
@@ -475,12 +484,7 @@ fn generate_outputs(model: &Model, contract: &Contract) -> String {
             "/// {doc}\n#[derive(Debug, Clone, Copy, PartialEq, Eq)]\npub enum {name} {{"
         );
         for v in &members {
-            let _ = writeln!(
-                code,
-                "    /// `{}`: {}.",
-                v.name,
-                v.description.replace('`', "'")
-            );
+            let _ = writeln!(code, "    /// `{}`: {}.", v.name, doc_text(&v.description));
             let _ = writeln!(code, "    {},", camel_name(&v.name));
         }
         // An empty enum's value is never computed: its argument goes unused.

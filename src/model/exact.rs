@@ -28,7 +28,7 @@ fn rounded_to_base(duration_s: f64) -> f64 {
     f64::from_bits(((duration_s.to_bits() + half) >> dropped) << dropped)
 }
 
-/// The span a table for steps of `τ` (> 0) covers: `τ` rounded up to [`BASE_BITS`] mantissa
+/// The span a table for steps of `τ` (> 0) covers: `τ` rounded up to `BASE_BITS` mantissa
 /// bits. Steps within 2^-30 of one another share it, and the table is a function of the span
 /// alone, whichever of them built it (a restored state reads the same bits).
 pub fn covering_span(duration_s: f64) -> f64 {
@@ -223,7 +223,7 @@ where
 /// `e^{M σ} y` at any `0 ≤ σ ≤ span`, for the statistics samples that fall inside a step,
 /// without a matrix exponential per sample: `σ = j δ + r`, `e^{M j δ}` from the binary powers
 /// `e^{M 2^i δ}` (each computed once, when the table is built), then
-/// `e^{M r}` as a Taylor series with `‖M‖ r ≤ 1/2` ([`TAYLOR_TERMS`] terms, below rounding).
+/// `e^{M r}` as a Taylor series with `‖M‖ r ≤ 1/2` (`TAYLOR_TERMS` terms, below rounding).
 /// `M` has the block structure of [`TransitionCache::propagate`] with `A` and `L`.
 #[derive(Debug, Clone)]
 pub struct TransitionTable<const N: usize, const A: usize, const L: usize> {

@@ -56,7 +56,7 @@ impl Model for QuarterCar {
     const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"QCARSTAT";
     const SERIAL_FORMAT_VERSION: u32 = 9;
-    /// In the order of the ramps of [`step_inputs`].
+    /// In the order of the ramps of `step_inputs`.
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::ZG,
         vr::ROAD_VELOCITY,

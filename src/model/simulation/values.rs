@@ -5,7 +5,7 @@
 pub use super::super::ramp::Ramp;
 
 /// What the statistics sample, and a snapshot for tests: the "state" outputs at one instant
-/// (each computed by its function in [`super::outputs`]).
+/// (each computed by its function in [`super::super::outputs`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Outputs {
     /// `z2''`, m/s².
