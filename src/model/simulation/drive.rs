@@ -100,12 +100,12 @@ pub(super) trait RoadDrive {
     /// Advances the state by `duration_s` at `speed_m_per_s`.
     fn advance(&mut self, wk: &WkFilter, duration_s: f64, speed_m_per_s: f64);
 
-    /// While `Some(span_s)`, [`Self::advance`] is part of a search for mode changes inside an
-    /// advance of `span_s`: every length it takes (trials, the pieces around a change, each of
-    /// them used once) is read from the mode's table of `e^{M σ}` over the span (binary
-    /// powers and a short Taylor series, the table samples inside steps use) instead of an
-    /// exponential of its own.
-    fn set_search(&mut self, span_s: Option<f64>);
+    /// While `Some(span_s)`, [`Self::advance`] takes each length (at most `span_s`) from the
+    /// mode's table of `e^{M σ}` over `span_s` (binary powers and a short Taylor series, the
+    /// table samples inside steps use) instead of an exponential of its own: for a search for
+    /// mode changes and for the pieces of a step split at its samples, whose one-off lengths
+    /// would otherwise each cost one.
+    fn set_table_span(&mut self, span_s: Option<f64>);
 
     /// Before a step of `step_s` with samples inside it: the start state and what carries it
     /// to times inside the step. `None`, with nothing done, where the step must instead be

@@ -55,8 +55,8 @@ pub(super) struct ExternalDrive<const N: usize, const WK: usize> {
     left_modes: ModeTables<ExternalTables<N, WK>>,
     /// The state [`RoadDrive::remember`] kept.
     before: (SVector<f64, N>, Modes),
-    /// The length of the advance a search for mode changes is in, s ([`RoadDrive::set_search`]).
-    search_span_s: Option<f64>,
+    /// The span of the table every advance reads while set, s ([`RoadDrive::set_table_span`]).
+    table_span_s: Option<f64>,
 }
 
 impl PlainExternal {
@@ -114,7 +114,7 @@ where
             sample_table: None,
             left_modes: ModeTables::default(),
             before: (y, suspension.modes),
-            search_span_s: None,
+            table_span_s: None,
         }
     }
 
@@ -240,14 +240,14 @@ where
         Self::set_chains(&mut self.y, self.coupling, inputs);
     }
 
-    fn set_search(&mut self, span_s: Option<f64>) {
-        self.search_span_s = span_s;
+    fn set_table_span(&mut self, span_s: Option<f64>) {
+        self.table_span_s = span_s;
     }
 
     fn advance(&mut self, wk: &WkFilter, duration_s: f64, _speed_m_per_s: f64) {
         let (suspension, coupling) = (&self.suspension, self.coupling);
         let generator = || Self::generator(suspension, wk, coupling);
-        match self.search_span_s {
+        match self.table_span_s {
             Some(span_s) if duration_s > 0.0 => {
                 // (The external road's dynamics do not depend on the speed.)
                 let table = keyed(&mut self.sample_table, span_s, 0, |span_s| {

@@ -64,8 +64,8 @@ pub(super) struct GeneratedDrive<const N: usize, const WK: usize> {
     /// What [`RoadDrive::remember`] kept: the state, the wheel's place, the last speed, the
     /// modes.
     before: (SVector<f64, N>, CursorMark, u64, Modes),
-    /// The length of the advance a search for mode changes is in, s ([`RoadDrive::set_search`]).
-    search_span_s: Option<f64>,
+    /// The span of the table every advance reads while set, s ([`RoadDrive::set_table_span`]).
+    table_span_s: Option<f64>,
 }
 
 /// How a step with samples inside it will be read.
@@ -191,7 +191,7 @@ where
             sample_table: None,
             live: LiveSpeed::default(),
             left_modes: ModeTables::default(),
-            search_span_s: None,
+            table_span_s: None,
         }
     }
 
@@ -236,7 +236,7 @@ where
     fn propagate(&mut self, wk: &WkFilter, duration_s: f64, speed: f64) {
         let (cursor, ports, suspension) = (&self.cursor, &self.ports, &self.suspension);
         let generator = || Self::generator(cursor, ports, suspension, wk, speed);
-        match self.search_span_s {
+        match self.table_span_s {
             Some(span_s) if duration_s > 0.0 => {
                 let table = keyed(&mut self.sample_table, span_s, speed.to_bits(), |span_s| {
                     TransitionTable::new(&generator(), span_s)
@@ -352,10 +352,10 @@ where
         let travel = speed * step_s;
         self.propagate(wk, step_s, speed);
         let (cursor, ports, suspension) = (&self.cursor, &self.ports, &self.suspension);
-        // (In a search for mode changes, the response over the whole advance serves its pieces.)
+        // (While a table span is set, the response over that span serves every piece of it.)
         let response = keyed(
             &mut self.noise_response,
-            self.search_span_s.unwrap_or(step_s),
+            self.table_span_s.unwrap_or(step_s),
             speed.to_bits(),
             |span_s| {
                 let generator = Self::generator(cursor, ports, suspension, wk, speed);
@@ -480,8 +480,8 @@ where
         speed_m_per_s * step_s / self.cursor.cell_length_m()
     }
 
-    fn set_search(&mut self, span_s: Option<f64>) {
-        self.search_span_s = span_s;
+    fn set_table_span(&mut self, span_s: Option<f64>) {
+        self.table_span_s = span_s;
     }
 
     fn advance(&mut self, wk: &WkFilter, duration_s: f64, speed_m_per_s: f64) {

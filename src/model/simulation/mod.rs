@@ -314,7 +314,7 @@ impl Simulation {
         if step.end_s - sample_s <= step.tolerance_s {
             // No sample inside the step. One due within rounding of its end is taken at the
             // end: the whole step is integrated, no sliver of time is skipped or added.
-            self.advance(step.start_s, step_s, speed_m_per_s, &mut events);
+            self.advance(step.start_s, step_s, step_s, speed_m_per_s, &mut events);
             if sample_s <= step.end_s + step.tolerance_s {
                 self.clock.set_time(step.end_s);
                 self.take_sample(&mut events);
@@ -417,6 +417,7 @@ impl Simulation {
                 self.advance(
                     step.start_s + elapsed_s,
                     step_s - elapsed_s,
+                    step_s,
                     speed_m_per_s,
                     events,
                 );
@@ -428,7 +429,13 @@ impl Simulation {
             } else {
                 (sample_s - step.start_s) - elapsed_s
             };
-            self.advance(step.start_s + elapsed_s, piece_s, speed_m_per_s, events);
+            self.advance(
+                step.start_s + elapsed_s,
+                piece_s,
+                step_s,
+                speed_m_per_s,
+                events,
+            );
             elapsed_s += piece_s;
             self.clock
                 .set_time(if at_end { step.end_s } else { sample_s });
@@ -439,9 +446,16 @@ impl Simulation {
         }
     }
 
-    /// Advances the drive by `duration_s` from `start_s` (the run's time, s), its modes
-    /// switching on the way; the tire's flights go to the statistics.
-    fn advance(&mut self, start_s: f64, duration_s: f64, speed_m_per_s: f64, events: &mut Events) {
+    /// Advances the drive by `duration_s` from `start_s` (the run's time, s), a piece of a step
+    /// of `step_s`, its modes switching on the way; the tire's flights go to the statistics.
+    fn advance(
+        &mut self,
+        start_s: f64,
+        duration_s: f64,
+        step_s: f64,
+        speed_m_per_s: f64,
+        events: &mut Events,
+    ) {
         if duration_s <= 0.0 {
             return;
         }
@@ -454,13 +468,13 @@ impl Simulation {
                     d.advance(wk, left_s, speed_m_per_s);
                     return;
                 }
-                if d.advance_holding_modes(wk, left_s, speed_m_per_s) {
+                if d.advance_holding_modes(wk, left_s, step_s, speed_m_per_s) {
                     if d.suspension().in_flight() {
                         self.clock.statistics.record_flights(0, None, left_s, events);
                     }
                     return;
                 }
-                d.advance_with_switches(wk, left_s, speed_m_per_s)
+                d.advance_with_switches(wk, left_s, step_s, speed_m_per_s)
             });
             let at_s = start_s + (duration_s - left_s);
             self.clock.statistics.record_flights(

@@ -3,7 +3,7 @@
 //! of its own, so a drive advances exactly within one; where a switching function changes sign
 //! inside an advance, the time of the change is located on the exact trajectory (each trial
 //! re-advances the drive from the start, `e^{M τ}` in closed form, read from the mode's table
-//! over the advance: [`RoadDrive::set_search`]) to a few units in the last place of the
+//! over the advance: [`RoadDrive::set_table_span`]) to a few units in the last place of the
 //! advance, the drive continues from it in the other mode, and so on. Every switch is continuous in the state:
 //! the damper force `c v` is 0 at a change of stroke in both strokes, the tire's force is 0
 //! at lift-off and landing, a stop's force is 0 at its clearance. No state jumps.
@@ -364,12 +364,13 @@ fn enter_modes_ahead<D: RoadDrive>(
 
 /// Every drive advances with its switches (methods, so that a boxed drive calls them too).
 pub(super) trait SwitchAdvance: RoadDrive {
-    /// [`RoadDrive::advance`] by `duration_s`, changing the corner's modes wherever a
-    /// switching function changes sign on the way.
+    /// [`RoadDrive::advance`] by `duration_s`, a piece of a step of `step_s`, changing the
+    /// corner's modes wherever a switching function changes sign on the way.
     fn advance_with_switches(
         &mut self,
         wk: &WkFilter,
         duration_s: f64,
+        step_s: f64,
         speed_m_per_s: f64,
     ) -> Switched;
 
@@ -377,8 +378,17 @@ pub(super) trait SwitchAdvance: RoadDrive {
     /// check of [`Self::advance_with_switches`] over one advance finds: true if they do (the
     /// common step, far from any switch, at the cost of the check alone); else false, with the
     /// drive as it was, for [`Self::advance_with_switches`].
-    fn advance_holding_modes(&mut self, wk: &WkFilter, duration_s: f64, speed_m_per_s: f64)
-        -> bool;
+    ///
+    /// A piece shorter than its step of `step_s` reads the step's tables
+    /// ([`RoadDrive::set_table_span`]), as the search does: the pieces of a step split at its
+    /// samples have one-off lengths.
+    fn advance_holding_modes(
+        &mut self,
+        wk: &WkFilter,
+        duration_s: f64,
+        step_s: f64,
+        speed_m_per_s: f64,
+    ) -> bool;
 
     /// The switching functions' levels at the drive's state now, in its modes.
     fn switch_levels(&self, speed_m_per_s: f64) -> Levels;
@@ -406,6 +416,7 @@ impl<D: RoadDrive> SwitchAdvance for D {
         &mut self,
         wk: &WkFilter,
         duration_s: f64,
+        step_s: f64,
         speed_m_per_s: f64,
     ) -> bool {
         // (A mode with a constant force has the unit state: the drive is ported on entering it.)
@@ -418,7 +429,14 @@ impl<D: RoadDrive> SwitchAdvance for D {
             return false;
         }
         let start = self.mark();
+        let piece = duration_s < step_s;
+        if piece {
+            self.set_table_span(Some(step_s));
+        }
         self.advance(wk, duration_s, speed_m_per_s);
+        if piece {
+            self.set_table_span(None);
+        }
         if holds_between(&starts, &levels(self, speed_m_per_s), duration_s) {
             return true;
         }
@@ -458,13 +476,16 @@ impl<D: RoadDrive> SwitchAdvance for D {
         &mut self,
         wk: &WkFilter,
         duration_s: f64,
+        step_s: f64,
         speed_m_per_s: f64,
     ) -> Switched {
-        // (The tables are functions of the mode, the span and the speed alone, so a state
-        // restored without them steps in the same bits.)
-        self.set_search(Some(duration_s));
+        // The search reads the tables over the whole step, which its pieces share with each
+        // other and with the step's samples. (The tables are functions of the mode, the span
+        // and the speed alone, so a state restored without them steps in the same bits.)
+        debug_assert!(duration_s <= step_s);
+        self.set_table_span(Some(step_s));
         let switched = advance_with_switches(self, wk, duration_s, speed_m_per_s);
-        self.set_search(None);
+        self.set_table_span(None);
         switched
     }
 }
