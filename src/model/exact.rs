@@ -221,9 +221,12 @@ where
 }
 
 /// `e^{M σ} y` at any `0 ≤ σ ≤ span`, for the statistics samples that fall inside a step,
-/// without a matrix exponential per sample: `σ = j δ + r`, `e^{M j δ}` from the binary powers
-/// `e^{M 2^i δ}` (each computed once, when the table is built), then
-/// `e^{M r}` as a Taylor series with `‖M‖ r ≤ 1/2` (`TAYLOR_TERMS` terms, below rounding).
+/// without a matrix exponential per sample: `σ = j δ + r` with `j δ` the knot nearest `σ`,
+/// `e^{M j δ}` from the binary powers `e^{M 2^i δ}` (each computed once, when the table is
+/// built), then `e^{M r}` as a Taylor series with `‖M‖ |r| ≤ 1/4` (`TAYLOR_TERMS` terms, below
+/// rounding). The nearest knot, not the one below: a table's span is the step rounded up
+/// ([`covering_span`]), so a sample at a simple fraction of the step falls a hair below its
+/// knot, and the knot below would take more powers (7 for 8) and the widest rest.
 /// `M` has the block structure of [`TransitionCache::propagate`] with `A` and `L`.
 #[derive(Debug, Clone)]
 pub struct TransitionTable<const N: usize, const A: usize, const L: usize> {
@@ -264,7 +267,7 @@ where
 
     /// `e^{M σ} y` for `0 ≤ σ ≤ span`.
     pub fn apply(&self, sigma_s: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
-        let (knot, r) = knot_and_rest(sigma_s, self.knot_spacing_s, self.knots);
+        let (knot, r) = nearest_knot_and_rest(sigma_s, self.knot_spacing_s, self.knots);
         let mut v = *y;
         for (i, power) in self.powers.iter().enumerate() {
             if knot & (1 << i) != 0 {
@@ -330,6 +333,13 @@ where
 /// The knot `j ≤ last` at or below `σ` on a grid of spacing `δ`, and the rest `σ - j δ`.
 fn knot_and_rest(sigma_s: f64, knot_spacing_s: f64, last: usize) -> (usize, f64) {
     let knot = ((sigma_s / knot_spacing_s).floor().max(0.0) as usize).min(last);
+    (knot, sigma_s - knot as f64 * knot_spacing_s)
+}
+
+/// The knot `j ≤ last` nearest `σ` on a grid of spacing `δ`, and the rest `σ - j δ` (of
+/// either sign, at most `δ / 2` but at the grid's ends).
+fn nearest_knot_and_rest(sigma_s: f64, knot_spacing_s: f64, last: usize) -> (usize, f64) {
+    let knot = ((sigma_s / knot_spacing_s).round().max(0.0) as usize).min(last);
     (knot, sigma_s - knot as f64 * knot_spacing_s)
 }
 
