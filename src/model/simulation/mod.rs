@@ -459,16 +459,45 @@ impl Simulation {
         if duration_s <= 0.0 {
             return;
         }
+        let wk = &self.wk;
+        // The common advances in one dispatch and a small frame: the linear corner's (one
+        // comparison for its modes) and a switching corner's far from any switch.
+        let done = with_drive!(&mut self.drive, d => {
+            if !d.corner().forms().any() {
+                d.advance(wk, duration_s, speed_m_per_s);
+                true
+            } else if d.advance_holding_modes(wk, duration_s, step_s, speed_m_per_s) {
+                if d.suspension().in_flight() {
+                    self.clock.statistics.record_flights(0, None, duration_s, events);
+                }
+                true
+            } else {
+                false
+            }
+        });
+        if !done {
+            self.advance_with_switches(start_s, duration_s, step_s, speed_m_per_s, events);
+        }
+    }
+
+    /// [`Self::advance`] where a mode may change inside: the changes located, the drive
+    /// ported where a mode needs the unit state, and the rest advanced as the first part was.
+    #[inline(never)]
+    fn advance_with_switches(
+        &mut self,
+        start_s: f64,
+        duration_s: f64,
+        step_s: f64,
+        speed_m_per_s: f64,
+        events: &mut Events,
+    ) {
         let mut left_s = duration_s;
+        // (The first part's check that its modes hold already failed.)
+        let mut checked = true;
         while left_s > 0.0 {
             let wk = &self.wk;
-            // One dispatch: the linear corner's step pays one comparison for its modes.
             let switched = with_drive!(&mut self.drive, d => {
-                if !d.corner().forms().any() {
-                    d.advance(wk, left_s, speed_m_per_s);
-                    return;
-                }
-                if d.advance_holding_modes(wk, left_s, step_s, speed_m_per_s) {
+                if !checked && d.advance_holding_modes(wk, left_s, step_s, speed_m_per_s) {
                     if d.suspension().in_flight() {
                         self.clock.statistics.record_flights(0, None, left_s, events);
                     }
@@ -476,6 +505,7 @@ impl Simulation {
                 }
                 d.advance_with_switches(wk, left_s, step_s, speed_m_per_s)
             });
+            checked = false;
             let at_s = start_s + (duration_s - left_s);
             self.clock.statistics.record_flights(
                 switched.lift_offs,
