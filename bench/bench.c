@@ -75,10 +75,16 @@ struct api {
 static const unsigned VR_ZG = 30, VR_SPEED = 31, VR_ROAD_SOURCE = 20;
 static const unsigned OUTPUTS[3] = {40, 41, 42};
 
-static void *make(struct api *a, const char *guid, int road_source, double speed) {
+/* An instance set up and not yet initialized, for the caller's parameters. */
+static void *fresh(struct api *a, const char *guid) {
     void *c = a->instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
     if (!c) { fprintf(stderr, "instantiate failed\n"); exit(2); }
     a->setup(c, 0, 0.0, 0.0, 0, 0.0);
+    return c;
+}
+
+static void *make(struct api *a, const char *guid, int road_source, double speed) {
+    void *c = fresh(a, guid);
     a->set_integer(c, &VR_ROAD_SOURCE, 1, &road_source);
     a->set_real(c, &VR_SPEED, 1, &speed);
     a->enter(c);
@@ -177,9 +183,7 @@ int main(int argc, char **argv) {
             double linear[64], asymmetric[64];
             for (int r = 0; r < runs; r++) {
                 for (int asym = 0; asym < 2; asym++) {
-                    void *c = a.instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
-                    if (!c) { fprintf(stderr, "instantiate failed\n"); exit(2); }
-                    a.setup(c, 0, 0.0, 0.0, 0, 0.0);
+                    void *c = fresh(&a, guid);
                     a.set_integer(c, &VR_CLASS, 1, &classes[k]);
                     if (asym) a.set_real(c, VR_FACTORS, 2, factors);
                     a.enter(c);
@@ -206,9 +210,7 @@ int main(int argc, char **argv) {
             double times[2][64];
             for (int r = 0; r < runs; r++) {
                 for (int u = 0; u < 2; u++) {
-                    void *c = a.instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
-                    if (!c) { fprintf(stderr, "instantiate failed\n"); exit(2); }
-                    a.setup(c, 0, 0.0, 0.0, 0, 0.0);
+                    void *c = fresh(&a, guid);
                     a.set_integer(c, &VR_CLASS, 1, &classes[k]);
                     a.set_integer(c, &VR_CONTACT, 1, &contacts[u]);
                     a.enter(c);
@@ -239,9 +241,7 @@ int main(int argc, char **argv) {
             double times[2][64];
             for (int r = 0; r < runs; r++) {
                 for (int linear = 0; linear < 2; linear++) {
-                    void *c = a.instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
-                    if (!c) { fprintf(stderr, "instantiate failed\n"); exit(2); }
-                    a.setup(c, 0, 0.0, 0.0, 0, 0.0);
+                    void *c = fresh(&a, guid);
                     a.set_integer(c, &VR_ROAD_SOURCE, 1, &roads[k].road_source);
                     if (linear) {
                         a.set_integer(c, &VR_CONTACT, 1, &linear_contact);

@@ -476,14 +476,15 @@ impl Simulation {
             }
         });
         if !done {
-            self.advance_with_switches(start_s, duration_s, step_s, speed_m_per_s, events);
+            self.advance_locating_changes(start_s, duration_s, step_s, speed_m_per_s, events);
         }
     }
 
-    /// [`Self::advance`] where a mode may change inside: the changes located, the drive
-    /// ported where a mode needs the unit state, and the rest advanced as the first part was.
+    /// [`Self::advance`] where a mode may change inside (the check that the modes hold failed):
+    /// the changes located, the drive ported where a mode needs the unit state and the rest
+    /// advanced the same way.
     #[inline(never)]
-    fn advance_with_switches(
+    fn advance_locating_changes(
         &mut self,
         start_s: f64,
         duration_s: f64,
@@ -492,20 +493,11 @@ impl Simulation {
         events: &mut Events,
     ) {
         let mut left_s = duration_s;
-        // (The first part's check that its modes hold already failed.)
-        let mut checked = true;
         while left_s > 0.0 {
             let wk = &self.wk;
             let switched = with_drive!(&mut self.drive, d => {
-                if !checked && d.advance_holding_modes(wk, left_s, step_s, speed_m_per_s) {
-                    if d.suspension().in_flight() {
-                        self.clock.statistics.record_flights(0, None, left_s, events);
-                    }
-                    return;
-                }
                 d.advance_with_switches(wk, left_s, step_s, speed_m_per_s)
             });
-            checked = false;
             let at_s = start_s + (duration_s - left_s);
             self.clock.statistics.record_flights(
                 switched.lift_offs,

@@ -793,12 +793,21 @@ mod tests {
     use super::*;
     use crate::model::parameters::{DamperStroke, Modes, StopParameters};
 
+    /// `yes` where `on`, else `no`.
+    fn either<T>(on: bool, yes: T, no: T) -> T {
+        if on {
+            yes
+        } else {
+            no
+        }
+    }
+
     /// Each mode of each switch, with the switch present or absent.
     fn every_corner() -> Vec<SuspensionParameters> {
+        let bit = |set: u32, i: u32| set & (1 << i) != 0;
         let mut corners = Vec::new();
         for present in 0..16u32 {
             for modes in 0..16u32 {
-                let bit = |set: u32, i: u32| set & (1 << i) != 0;
                 let mut stops = StopParameters::ASSUMED;
                 if !bit(present, 2) {
                     stops.bump_stiffness_n_per_m = 0.0;
@@ -809,29 +818,13 @@ mod tests {
                 let pick = |i: u32| bit(modes, i);
                 corners.push(SuspensionParameters {
                     unilateral_tire: bit(present, 0),
-                    compression_damping_factor: if bit(present, 1) { 0.5 } else { 1.0 },
+                    compression_damping_factor: either(bit(present, 1), 0.5, 1.0),
                     stops,
                     modes: Modes {
-                        stroke: if pick(0) {
-                            DamperStroke::Compression
-                        } else {
-                            DamperStroke::Rebound
-                        },
-                        contact: if pick(1) {
-                            TireContact::Flight
-                        } else {
-                            TireContact::Road
-                        },
-                        bump_stop: if pick(2) {
-                            StopContact::Engaged
-                        } else {
-                            StopContact::Free
-                        },
-                        rebound_stop: if pick(3) {
-                            StopContact::Engaged
-                        } else {
-                            StopContact::Free
-                        },
+                        stroke: either(pick(0), DamperStroke::Compression, DamperStroke::Rebound),
+                        contact: either(pick(1), TireContact::Flight, TireContact::Road),
+                        bump_stop: either(pick(2), StopContact::Engaged, StopContact::Free),
+                        rebound_stop: either(pick(3), StopContact::Engaged, StopContact::Free),
                     },
                     ..SuspensionParameters::PAPER
                 });
