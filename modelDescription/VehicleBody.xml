@@ -54,6 +54,7 @@
   <LogCategories>
     <Category name="logStatusError" description="Errors: refused calls and values (always reported)"/>
     <Category name="logStatusWarning" description="Warnings: values accepted but worth attention"/>
+    <Category name="logEvents" description="Information: events the model handles (the rigid body has none of its own: its corners' FMUs log theirs)"/>
     <Category name="logCalls" description="Information: each FMI call and what it did"/>
   </LogCategories>
 

@@ -62,14 +62,17 @@ class Instance:
 
     def set_values(self, values):
         """Sets variables from a {name: value} mapping, in one call per base type."""
-        by_type = {"Integer": ([], []), "Real": ([], [])}
+        by_type = {"Integer": ([], []), "Boolean": ([], []), "Real": ([], [])}
+        convert = {"Integer": int, "Boolean": bool, "Real": float}
         for name, value in values.items():
             variable = self.variables[name]
-            kind = "Integer" if variable.type == "Integer" else "Real"
+            kind = variable.type if variable.type in by_type else "Real"
             by_type[kind][0].append(variable.valueReference)
-            by_type[kind][1].append(int(value) if kind == "Integer" else float(value))
+            by_type[kind][1].append(convert[kind](value))
         if by_type["Integer"][0]:
             self.slave.setInteger(*by_type["Integer"])
+        if by_type["Boolean"][0]:
+            self.slave.setBoolean(*by_type["Boolean"])
         if by_type["Real"][0]:
             self.slave.setReal(*by_type["Real"])
 
@@ -93,6 +96,8 @@ class Instance:
             variable = self.variables[name]
             if variable.type == "Integer":
                 values.append(self.slave.getInteger([variable.valueReference])[0])
+            elif variable.type == "Boolean":
+                values.append(self.slave.getBoolean([variable.valueReference])[0])
             else:
                 values.append(self.slave.getReal([variable.valueReference])[0])
         return values

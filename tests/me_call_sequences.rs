@@ -210,9 +210,10 @@ fn check(ops: &[Op]) -> Result<(), TestCaseError> {
                         outcome.next_time_s.unwrap().to_bits()
                     );
                     prop_assert_eq!(info.values_of_continuous_states_changed, 0);
-                    // A lift-off or a limit hit among the samples is a warning, as in CS.
-                    let warned = outcome.events != Default::default();
-                    prop_assert_eq!(status, if warned { WARNING } else { OK });
+                    // A result beyond what the model promises among the samples is logged
+                    // as a warning, and the call still returns fmi2OK (returnWarnings is
+                    // false), as in CS; the events the model handles are never warnings.
+                    prop_assert_eq!(status, OK);
                     (OK, true)
                 } else {
                     (status, false)

@@ -71,7 +71,11 @@ pub trait Component {
     fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> CallResult;
     /// `fmi2SetInteger`.
     fn set_integer(&mut self, value_references: &[u32], values: &[i32]) -> CallResult;
-    /// `fmi2Get/SetBoolean`, `fmi2Get/SetString`: no variables of these types.
+    /// `fmi2GetBoolean`.
+    fn get_boolean(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult;
+    /// `fmi2SetBoolean`.
+    fn set_boolean(&mut self, value_references: &[u32], values: &[i32]) -> CallResult;
+    /// `fmi2Get/SetString`: no variables of this type.
     fn set_none(&mut self, value_type: ValueType, value_references: &[u32]) -> CallResult;
     /// `fmi2SetRealInputDerivatives`.
     fn set_input_derivatives(
@@ -230,6 +234,12 @@ impl<M: Model> Component for Instance<M> {
     }
     fn set_integer(&mut self, value_references: &[u32], values: &[i32]) -> CallResult {
         Instance::set_integer(self, value_references, values)
+    }
+    fn get_boolean(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult {
+        Instance::get_boolean(self, value_references, values)
+    }
+    fn set_boolean(&mut self, value_references: &[u32], values: &[i32]) -> CallResult {
+        Instance::set_boolean(self, value_references, values)
     }
     fn set_none(&mut self, value_type: ValueType, value_references: &[u32]) -> CallResult {
         Instance::set_none(self, value_type, value_references)

@@ -3,7 +3,7 @@
 
 use super::failure::{CallResult, Failure};
 use super::logging::{Category, Logger};
-use super::model::{InputDerivatives, Model, ModelSettings, Source};
+use super::model::{InputDerivatives, Model, ModelSettings, Notice, Source};
 use super::state::{FmiState, Interface};
 use super::types::fmi2Status;
 use crate::contract::{Causality, ValueType, Variability, Variable};
@@ -305,7 +305,46 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// `fmi2SetBoolean` / `fmi2SetString`: the contract has no such variables.
+    /// `fmi2SetBoolean`: all values are checked before any is taken; each is `fmi2True` (1)
+    /// or `fmi2False` (0).
+    pub fn set_boolean(&mut self, value_references: &[u32], values: &[i32]) -> CallResult {
+        let mut candidate = self.core.settings;
+        for (&value_reference, &value) in value_references.iter().zip(values) {
+            let variable = self.variable(value_reference, ValueType::Boolean)?;
+            self.check_settable(variable)?;
+            let value = match value {
+                0 => false,
+                1 => true,
+                other => {
+                    return Err(Failure::error(format!(
+                        "{} = {other} refused: an fmi2Boolean is fmi2True (1) or fmi2False (0); the previous value is kept",
+                        variable.name
+                    )))
+                }
+            };
+            candidate.set_boolean(value_reference, value);
+        }
+        candidate
+            .validate_values()
+            .map_err(|e| Failure::error(format!("{e}; the previous value is kept")))?;
+        self.commit(candidate, !value_references.is_empty());
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetBoolean`.
+    pub fn get_boolean(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult {
+        for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
+            let variable = self.variable(value_reference, ValueType::Boolean)?;
+            let current =
+                self.core.settings.boolean(value_reference).ok_or_else(|| {
+                    Failure::error(format!("{} has no value here", variable.name))
+                })?;
+            *value = i32::from(current);
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetString` / `fmi2SetString`: the contract has no such variables.
     pub fn set_none(&mut self, value_type: ValueType, value_references: &[u32]) -> CallResult {
         match value_references.first() {
             None => Ok(fmi2Status::fmi2OK),
@@ -434,6 +473,7 @@ impl<M: Model> Instance<M> {
             .simulation
             .as_mut()
             .ok_or_else(|| Failure::error("not initialized"))?;
+        M::listen(simulation, self.logger.hears_the_model());
         let events = M::step(
             simulation,
             &self.core.settings,
@@ -447,15 +487,22 @@ impl<M: Model> Instance<M> {
         Ok(self.report(events))
     }
 
-    /// The status of a step or an event that had `events`: a warning, logged, for each first
-    /// occurrence worth one.
+    /// The status of a step or an event that had `events`, its events and warnings logged:
+    /// fmi2OK, the result being what the FMU promises or a warning logged, unless the model
+    /// asks for fmi2Warning returns (QuarterCar's `returnWarnings`).
     #[inline]
-    pub(super) fn report(&self, events: M::Events) -> fmi2Status {
-        if events == M::Events::default() {
-            return fmi2Status::fmi2OK;
+    pub(super) fn report(&mut self, events: M::Events) -> fmi2Status {
+        if let Some(simulation) = &mut self.core.simulation {
+            let notices = M::notices(simulation, &self.core.settings);
+            if !notices.is_empty() {
+                self.log_notices(notices);
+            }
         }
-        self.warn_about(events);
-        fmi2Status::fmi2Warning
+        if events == M::Events::default() || !M::returns_warnings(&self.core.settings) {
+            fmi2Status::fmi2OK
+        } else {
+            fmi2Status::fmi2Warning
+        }
     }
 
     /// Why `fmi2DoStep(communication_point_s, step_s)` is refused (out of line: the steps
@@ -487,12 +534,18 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// Logs what a step's events call for.
+    /// Logs a call's events (`logEvents`) and warnings (`logStatusWarning`, with status
+    /// fmi2Warning whatever the call returns).
     #[cold]
-    fn warn_about(&self, events: M::Events) {
-        for warning in M::warnings(events, &self.core.settings) {
-            self.logger
-                .log(fmi2Status::fmi2Warning, Category::Warning, &warning);
+    #[inline(never)]
+    fn log_notices(&self, notices: Vec<Notice>) {
+        for notice in notices {
+            let (status, category) = if notice.warning {
+                (fmi2Status::fmi2Warning, Category::Warning)
+            } else {
+                (fmi2Status::fmi2OK, Category::Events)
+            };
+            self.logger.log(status, category, &notice.message);
         }
     }
 }

@@ -12,20 +12,37 @@ use std::ffi::CString;
 pub enum Category {
     /// `logStatusError`: refused calls and values.
     Error,
-    /// `logStatusWarning`: accepted but worth attention.
+    /// `logStatusWarning`: accepted, or a result beyond what the model promises, but worth
+    /// attention.
     Warning,
+    /// `logEvents`: each event the model handles, with its time and values.
+    Events,
     /// `logCalls`: what each call did.
     Calls,
 }
 
 impl Category {
+    /// Every category, in no particular order (the declared order is `LOG_CATEGORIES`').
+    pub const ALL: [Category; 4] = [
+        Category::Error,
+        Category::Warning,
+        Category::Events,
+        Category::Calls,
+    ];
+
     /// The category's declared name.
     pub fn name(self) -> &'static str {
         match self {
             Category::Error => "logStatusError",
             Category::Warning => "logStatusWarning",
+            Category::Events => "logEvents",
             Category::Calls => "logCalls",
         }
+    }
+
+    /// The category declared as `name`, if one is.
+    fn named(name: &str) -> Option<Category> {
+        Self::ALL.into_iter().find(|c| c.name() == name)
     }
 }
 
@@ -36,7 +53,8 @@ pub struct Logger {
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     logging_on: bool,
-    enabled: Vec<bool>,
+    /// Each category's switch, indexed by `Category as usize`.
+    enabled: [bool; Category::ALL.len()],
 }
 
 // SAFETY: the environment pointer is the importer's and never dereferenced here: it is only
@@ -71,17 +89,17 @@ impl Logger {
             environment,
             instance_name: sanitize(instance_name),
             logging_on,
-            enabled: vec![true; LOG_CATEGORIES.len()],
+            enabled: [true; Category::ALL.len()],
         }
     }
 
     /// `fmi2SetDebugLogging`: `categories` empty sets every category; an unknown category is
     /// refused and nothing changes.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
-        let mut indices = Vec::with_capacity(categories.len());
+        let mut named = Vec::with_capacity(categories.len());
         for name in categories {
-            match LOG_CATEGORIES.iter().position(|c| c == name) {
-                Some(i) => indices.push(i),
+            match Category::named(name).filter(|_| LOG_CATEGORIES.contains(&name.as_str())) {
+                Some(category) => named.push(category),
                 None => {
                     return Err(format!(
                         "unknown log category \"{name}\"; the categories are {}",
@@ -91,25 +109,28 @@ impl Logger {
             }
         }
         self.logging_on = on;
-        if indices.is_empty() {
+        if named.is_empty() {
             self.enabled.iter_mut().for_each(|e| *e = on);
         } else {
-            for i in indices {
-                self.enabled[i] = on;
+            for category in named {
+                self.enabled[category as usize] = on;
             }
         }
         Ok(())
     }
 
-    fn is_enabled(&self, category: Category) -> bool {
-        if category == Category::Error {
-            return true;
-        }
+    /// Whether a message of `category` reaches the importer (errors always do).
+    #[inline]
+    pub fn is_enabled(&self, category: Category) -> bool {
+        category == Category::Error || (self.logging_on && self.enabled[category as usize])
+    }
+
+    /// Whether the model's events or its warnings reach the importer: what a run records for
+    /// the log.
+    #[inline]
+    pub fn hears_the_model(&self) -> bool {
         self.logging_on
-            && LOG_CATEGORIES
-                .iter()
-                .position(|c| *c == category.name())
-                .is_some_and(|i| self.enabled[i])
+            && (self.enabled[Category::Events as usize] || self.enabled[Category::Warning as usize])
     }
 
     /// Hands `message` to the importer if its category is enabled (errors always).
@@ -151,5 +172,19 @@ pub(crate) fn log_to(
                 message.as_ptr(),
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_categories_are_those_the_model_descriptions_declare() {
+        let mut names: Vec<&str> = Category::ALL.iter().map(|c| c.name()).collect();
+        let mut declared = LOG_CATEGORIES.to_vec();
+        names.sort_unstable();
+        declared.sort_unstable();
+        assert_eq!(names, declared);
     }
 }

@@ -34,6 +34,8 @@ pub trait SettingSlots {
     fn real_slot(&mut self, value_reference: u32) -> Option<&mut f64>;
     /// The field of the settable Integer `value_reference`.
     fn integer_slot(&mut self, value_reference: u32) -> Option<&mut i32>;
+    /// The field of the settable Boolean `value_reference`.
+    fn boolean_slot(&mut self, value_reference: u32) -> Option<&mut bool>;
 }
 
 /// The values an importer sets, with the rules of each.
@@ -55,6 +57,11 @@ pub trait ModelSettings: SettingSlots + Copy + PartialEq + Debug + Default {
         let mut copy = *self;
         copy.integer_slot(value_reference).map(|v| *v)
     }
+    /// The settable Boolean `value_reference`, if it is one.
+    fn boolean(&self, value_reference: u32) -> Option<bool> {
+        let mut copy = *self;
+        copy.boolean_slot(value_reference).map(|v| *v)
+    }
     /// Stores a Real without checking it; false if it is not a settable Real.
     fn set_real(&mut self, value_reference: u32, value: f64) -> bool {
         self.real_slot(value_reference)
@@ -64,6 +71,12 @@ pub trait ModelSettings: SettingSlots + Copy + PartialEq + Debug + Default {
     /// Stores an Integer without checking it; false if it is not a settable Integer.
     fn set_integer(&mut self, value_reference: u32, value: i32) -> bool {
         self.integer_slot(value_reference)
+            .map(|slot| *slot = value)
+            .is_some()
+    }
+    /// Stores a Boolean; false if it is not a settable Boolean.
+    fn set_boolean(&mut self, value_reference: u32, value: bool) -> bool {
+        self.boolean_slot(value_reference)
             .map(|slot| *slot = value)
             .is_some()
     }
@@ -113,16 +126,29 @@ pub fn with_start_values<S: ModelSettings>(mut settings: S, contract: &Contract)
             Some(Start::Integer(value)) => {
                 settings.set_integer(variable.value_reference, value);
             }
+            Some(Start::Boolean(value)) => {
+                settings.set_boolean(variable.value_reference, value);
+            }
             _ => {}
         }
     }
     settings
 }
 
+/// One message a call's events or warnings leave for the log.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Notice {
+    /// A result beyond what the model promises (`logStatusWarning`, with status fmi2Warning),
+    /// or else an event the model handles (`logEvents`, with status fmi2OK).
+    pub warning: bool,
+    /// The message, with the time and the values.
+    pub message: String,
+}
+
 /// What an event in Model Exchange did (`fmi2NewDiscreteStates`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct EventUpdate<E> {
-    /// First occurrences worth a warning, as a step reports them.
+    /// The results beyond what the model promises, as a step reports them.
     pub events: E,
     /// The next time event, s.
     pub next_time_s: Option<f64>,
@@ -156,7 +182,8 @@ pub trait Model: Clone + Debug + 'static {
     type Simulation: Clone + Debug;
     /// Values computed from the settings alone, kept until they change.
     type Cache: Default + Clone + Debug;
-    /// What a step reports beyond success (first occurrences worth a warning).
+    /// What a call reports beyond success: the results beyond what the model promises (the
+    /// default: none). Events the model handles are not among them: they are notices.
     type Events: Copy + Default + PartialEq + Debug;
 
     /// The simulation `settings` describe (validated with `validate_all`), from `start_s`, for
@@ -182,10 +209,24 @@ pub trait Model: Clone + Debug + 'static {
         step_s: f64,
         derivatives: &InputDerivatives,
     ) -> Result<Self::Events, String>;
-    /// The warnings `events` call for (by default a model's steps report none).
-    fn warnings(events: Self::Events, settings: &Self::Settings) -> Vec<String> {
-        let _ = (events, settings);
+    /// Whether the calls from now on record their events and warnings for
+    /// [`Self::notices`] (by default a model has none to record).
+    #[inline]
+    fn listen(simulation: &mut Self::Simulation, on: bool) {
+        let _ = (simulation, on);
+    }
+    /// The events and warnings recorded since the last call, as messages for the log.
+    #[inline]
+    fn notices(simulation: &mut Self::Simulation, settings: &Self::Settings) -> Vec<Notice> {
+        let _ = (simulation, settings);
         Vec::new()
+    }
+    /// Whether a call that reports events other than the default returns fmi2Warning (by
+    /// default it returns fmi2OK: the warnings are logged).
+    #[inline]
+    fn returns_warnings(settings: &Self::Settings) -> bool {
+        let _ = settings;
+        false
     }
 
     /// Where the value of `value_reference` comes from.

@@ -135,6 +135,7 @@ impl<M: Model> Instance<M> {
             .simulation
             .as_mut()
             .ok_or_else(|| Failure::error("not initialized"))?;
+        M::listen(simulation, self.logger.hears_the_model());
         let update = M::event(simulation, &self.core.settings).map_err(Failure::error)?;
         self.core.event_time_s = self.core.time_s;
         if let Some(note) = &update.note {

@@ -85,6 +85,8 @@ fn encode_settings<M: Model>(w: &mut Writer, s: &M::Settings) {
         // value that decoding refuses, never as a silently wrong number.
         match v.value_type {
             ValueType::Integer => w.i32(s.integer(v.value_reference).unwrap_or(i32::MIN)),
+            // A missing Boolean is written as 2, which decoding refuses.
+            ValueType::Boolean => w.u8(s.boolean(v.value_reference).map_or(2, u8::from)),
             _ => w.f64(s.real(v.value_reference).unwrap_or(f64::NAN)),
         }
     }
@@ -95,6 +97,7 @@ fn decode_settings<M: Model>(r: &mut Reader) -> Result<M::Settings, String> {
     for v in saved_settings::<M>() {
         let stored = match v.value_type {
             ValueType::Integer => s.set_integer(v.value_reference, r.i32(v.name)?),
+            ValueType::Boolean => s.set_boolean(v.value_reference, r.bool(v.name)?),
             _ => s.set_real(v.value_reference, r.finite(v.name)?),
         };
         if !stored {

@@ -10,15 +10,18 @@ pub mod codec;
 pub mod comfort;
 pub mod covariance;
 pub mod exact;
+pub mod journal;
 pub mod outputs;
 pub mod parameters;
 pub mod ramp;
+pub mod rest;
 pub mod road;
 pub mod simulation;
 pub mod statistics;
 pub mod suspension;
 pub mod vehicle_body;
 
+pub use journal::{Happening, Journal, Occurrence};
 pub use outputs::View;
 pub use parameters::{
     BumpParameters, ParameterError, RoadClass, RoadParameters, StopParameters, SuspensionParameters,

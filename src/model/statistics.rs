@@ -188,13 +188,36 @@ pub struct Sample {
     pub weighted_acceleration: f64,
 }
 
-/// First occurrences worth a warning, with their times.
+/// What one call saw beyond what the model promises (the events the model handles are not
+/// here: they are the journal's), the first of each kind with its time.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Events {
-    /// Time of the first tire lift-off, s.
-    pub first_lift_off_s: Option<f64>,
-    /// Time of the first travel-limit hit, s.
-    pub first_limit_hit_s: Option<f64>,
+    /// When the linear tire (`tire.contact` = 2) first pulled the wheel down in the call: its
+    /// dynamic load above the static load at a sample, s.
+    pub first_tire_pull_s: Option<f64>,
+    /// When the suspension first travelled past a limit on a side without a stop in the
+    /// call, at a sample, s.
+    pub first_overtravel_s: Option<f64>,
+}
+
+impl Events {
+    /// Both calls' events, the earlier of each kind.
+    pub fn or(self, later: Events) -> Events {
+        Events {
+            first_tire_pull_s: self.first_tire_pull_s.or(later.first_tire_pull_s),
+            first_overtravel_s: self.first_overtravel_s.or(later.first_overtravel_s),
+        }
+    }
+}
+
+/// The warnings a sample began (each an episode's first sample).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[must_use]
+pub struct SampleWarnings {
+    /// The linear tire's dynamic load passed the static load.
+    pub tire_pulls: bool,
+    /// The deflection passed a limit on a side without a stop.
+    pub beyond_travel: bool,
 }
 
 /// Everything the statistics outputs report.
@@ -277,8 +300,8 @@ impl Statistics {
         1e-9 * self.plan.interval_s
     }
 
-    /// Takes the sample due now.
-    pub fn take(&mut self, sample: Sample, events: &mut Events) {
+    /// Takes the sample due now; returns the warnings it began (also noted in `events`).
+    pub fn take(&mut self, sample: Sample, events: &mut Events) -> SampleWarnings {
         let time = self.next_time_s();
         self.set_next_index(self.next_index + 1);
         // The four statistics always hold the same number of samples.
@@ -294,10 +317,10 @@ impl Statistics {
         self.fourth_power_dose += sample.weighted_acceleration.powi(4) * self.plan.interval_s;
         let lifted =
             !self.plan.unilateral_tire && sample.tire_dynamic_load > self.plan.static_load_n;
+        let mut warnings = SampleWarnings::default();
         if lifted && !self.lifted {
-            if self.lift_off_count == 0 {
-                events.first_lift_off_s = Some(time);
-            }
+            events.first_tire_pull_s.get_or_insert(time);
+            warnings.tire_pulls = true;
             self.lift_off_count = self.lift_off_count.saturating_add(1);
         }
         self.lifted = lifted;
@@ -306,40 +329,27 @@ impl Statistics {
         let beyond = (!bump_stop && deflection < -self.plan.travel_limit_m)
             || (!rebound_stop && deflection > self.plan.rebound_limit_m);
         if beyond && !self.beyond_limit {
-            if self.limit_hits == 0 {
-                events.first_limit_hit_s = Some(time);
-            }
+            events.first_overtravel_s.get_or_insert(time);
+            warnings.beyond_travel = true;
             self.limit_hits = self.limit_hits.saturating_add(1);
         }
         self.beyond_limit = beyond;
+        warnings
     }
 
-    /// Counts `lift_offs` flights of the unilateral tire (the first at `first_s`, for a
-    /// warning if it is the run's first) and `flight_s` seconds in flight.
-    pub fn record_flights(
-        &mut self,
-        lift_offs: u32,
-        first_s: Option<f64>,
-        flight_s: f64,
-        events: &mut Events,
-    ) {
+    /// Counts `lift_offs` flights of the unilateral tire and `flight_s` seconds in flight
+    /// (events the model handles: no warning).
+    pub fn record_flights(&mut self, lift_offs: u32, flight_s: f64) {
         if lift_offs > 0 {
-            if self.lift_off_count == 0 {
-                events.first_lift_off_s = events.first_lift_off_s.or(first_s);
-            }
             let added = i32::try_from(lift_offs).unwrap_or(i32::MAX);
             self.lift_off_count = self.lift_off_count.saturating_add(added);
         }
         self.flight_time_s += flight_s;
     }
 
-    /// Counts `hits` engagements of a stop (the first at `first_s`, for a warning if it is
-    /// the run's first limit hit).
-    pub fn record_stop_hits(&mut self, hits: u32, first_s: Option<f64>, events: &mut Events) {
+    /// Counts `hits` engagements of a stop (events the model handles: no warning).
+    pub fn record_stop_hits(&mut self, hits: u32) {
         if hits > 0 {
-            if self.limit_hits == 0 {
-                events.first_limit_hit_s = events.first_limit_hit_s.or(first_s);
-            }
             let added = i32::try_from(hits).unwrap_or(i32::MAX);
             self.limit_hits = self.limit_hits.saturating_add(added);
         }

@@ -57,8 +57,12 @@ def test_a_large_actuator_force_drives_the_suspension_into_its_stops_as_an_event
     print(f"stops {stops}: {len(events)} events ({engagements} engagements), errors {dict(zip(STATES, errors))}")
     assert np.all(errors < 1e-9), errors
     assert fmu.get_values(["suspension.limitHits"])[0] == engagements
-    warning = [m for s, c, m in fmu.messages if "reached a stop" in m]
-    assert len(warning) == 1, [m for _, _, m in fmu.messages]
+    # Each engagement is an event the model handles: logged under logEvents with status
+    # fmi2OK, none a warning.
+    engaged = [m for s, c, m in fmu.messages if c == "logEvents" and "stop engaged" in m]
+    assert len(engaged) == engagements, [m for _, _, m in fmu.messages]
+    assert all(s == 0 for s, c, _ in fmu.messages if c == "logEvents")
+    assert not [m for s, c, m in fmu.messages if s == 1], fmu.messages
     # Beyond its clearance each stop pushes back: the deflection stays within a few cm of it.
     deflection = ours[:, 4]
     travel = {**{"suspension.travelLimit": 0.08, "suspension.reboundLimit": 0.08}, **stops}
@@ -116,7 +120,10 @@ def test_without_stops_the_suspension_travels_on_and_limit_hits_are_counted_at_s
     beyond = np.where(deflection > 0.08, 1, np.where(deflection < -0.08, -1, 0))
     episodes = sum(1 for a, b in zip(beyond[:-1], beyond[1:]) if b != 0 and a == 0)
     assert fmu.get_values(["suspension.limitHits"])[0] == episodes
-    assert any("went beyond its travel" in m for _, _, m in fmu.messages)
+    # Each episode is a warning (the strut travels past what it allows), logged with status
+    # fmi2Warning under logStatusWarning at its sample.
+    warned = [m for s, c, m in fmu.messages if s == 1 and c == "logStatusWarning" and "travels on unchecked" in m]
+    assert len(warned) == episodes, warned
 
 
 def test_model_exchange_engages_the_stops_at_their_event_indicators_as_co_simulation_does():

@@ -164,17 +164,35 @@ def test_analytic_rms_follows_speed_and_is_zero_standing(make_instance):
 def test_static_load_and_lift_off_and_travel_limit(make_instance):
     fmu = make_instance({"m1": 30.0, "m2": 400.0})
     assert fmu.get("tire.staticLoad") == pytest.approx(430.0 * G, rel=1e-15)
-    # A class H road at 30 m/s lifts the tire and bottoms a 5 mm travel.
-    rough = make_instance({"road.class": 8, "speed": 30.0, "suspension.travelLimit": 0.005}, logging_on=True)
-    statuses = []
-    for _ in range(400):
-        statuses.append(rough.slave.fmi2DoStep(rough.slave.component, rough.time, 0.005, 1))
-        rough.time += 0.005
-    assert rough.get("tire.liftOffCount") > 0 and rough.get("suspension.limitHits") > 0
-    warnings = [m for s, c, m in rough.messages if s == 1]
-    assert any("tire left the road" in m for m in warnings)
-    assert any("suspension.travelLimit" in m for m in warnings)
-    assert 1 in statuses and max(statuses) == 1
+    # A class H road at 30 m/s lifts the tire and bottoms a 5 mm travel: with the default corner
+    # (the unilateral tire, both stops) every flight and engagement is an event the model handles,
+    # logged under logEvents, and every step returns fmi2OK.
+    def rough_run(values):
+        rough = make_instance({"road.class": 8, "speed": 30.0, "suspension.travelLimit": 0.005, **values},
+                              logging_on=True)
+        statuses = []
+        for _ in range(400):
+            statuses.append(rough.slave.fmi2DoStep(rough.slave.component, rough.time, 0.005, 1))
+            rough.time += 0.005
+        assert rough.get("tire.liftOffCount") > 0 and rough.get("suspension.limitHits") > 0
+        return rough, statuses
+
+    rough, statuses = rough_run({})
+    events = [m for s, c, m in rough.messages if c == "logEvents"]
+    assert sum("tire left the road" in m for m in events) == rough.get("tire.liftOffCount")
+    assert sum("stop engaged" in m for m in events) == rough.get("suspension.limitHits")
+    assert set(statuses) == {0} and not [m for s, c, m in rough.messages if s == 1]
+    # The paper's linear tire with no stops leaves what the model promises: warnings, logged with
+    # status fmi2Warning under logStatusWarning, one an episode; the steps return fmi2OK unless
+    # returnWarnings asks for fmi2Warning.
+    linear = {"tire.contact": 2, "bumpStop.stiffness": 0.0, "reboundStop.stiffness": 0.0}
+    for returned in (False, True):
+        rough, statuses = rough_run({**linear, "returnWarnings": returned})
+        warnings = [m for s, c, m in rough.messages if s == 1 and c == "logStatusWarning"]
+        assert sum("would pull the wheel down" in m for m in warnings) == rough.get("tire.liftOffCount")
+        assert sum("past -suspension.travelLimit" in m or "past suspension.reboundLimit" in m
+                   for m in warnings) == rough.get("suspension.limitHits")
+        assert set(statuses) == ({0, 1} if returned else {0}), statuses
     # The smooth class A road at 10 m/s does neither.
     calm = make_instance({"road.class": 1, "speed": 10.0})
     for _ in range(400):

@@ -57,8 +57,14 @@ def test_a_wheel_dropped_from_a_step_down_flies_and_lands_where_an_event_locatin
     # In flight the tire's load is the static load (the road's force is 0).
     first_flight_steps = [k for k, t in enumerate(times) if lift_offs[0] < t < landings[0]]
     assert np.all(ours[first_flight_steps, 6] == STATIC_LOAD)
-    warning = [m for s, c, m in fmu.messages if "left the road" in m]
-    assert len(warning) == 1 and re.search(r"t = 0\.1\d* s", warning[0]), warning
+    # Each lift-off and landing is an event the model handles, logged under logEvents at its
+    # located time (not a warning).
+    left = [m for s, c, m in fmu.messages if c == "logEvents" and "left the road" in m]
+    landed = [m for s, c, m in fmu.messages if c == "logEvents" and "landed" in m]
+    assert len(left) == len(lift_offs) and len(landed) == len(landings), (left, landed)
+    logged = [float(re.match(r"at t = (\S+) s", m).group(1)) for m in left]
+    assert np.allclose(logged, lift_offs, rtol=0, atol=1e-12), (logged, lift_offs)
+    assert not [m for s, c, m in fmu.messages if s == 1], fmu.messages
     # The paper's linear tire pulls the wheel down with the road instead.
     linear, _ = co_simulated(make_instance, {"roadSource": 1, "tire.contact": 2}, times, zg_of)
     assert np.max(np.abs(linear - reference) / scale) > 1e-2

@@ -57,7 +57,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     unsafe { with_instance(c, Function::GetInteger, body) }
 }
 
-/// `fmi2GetBoolean`: the contract has no Boolean variables.
+/// `fmi2GetBoolean`.
 ///
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements.
@@ -70,13 +70,13 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> fmi2Status {
     let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
-        let (vr, _) = unsafe {
+        let (vr, value) = unsafe {
             (
                 input_slice(vr, nvr, "vr")?,
                 output_slice(value, nvr, "value")?,
             )
         };
-        instance.set_none(ValueType::Boolean, vr)
+        instance.get_boolean(vr, value)
     };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::GetBoolean, body) }
@@ -157,7 +157,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     unsafe { with_instance(c, Function::SetInteger, body) }
 }
 
-/// `fmi2SetBoolean`: the contract has no Boolean variables.
+/// `fmi2SetBoolean`.
 ///
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements.
@@ -170,13 +170,13 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 ) -> fmi2Status {
     let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
-        let (vr, _) = unsafe {
+        let (vr, value) = unsafe {
             (
                 input_slice(vr, nvr, "vr")?,
                 input_slice(value, nvr, "value")?,
             )
         };
-        instance.set_none(ValueType::Boolean, vr)
+        instance.set_boolean(vr, value)
     };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::SetBoolean, body) }

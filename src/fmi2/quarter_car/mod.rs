@@ -1,17 +1,19 @@
 //! QuarterCar bound to the FMI layer: its settings (`settings.rs`) and how each call of the
 //! layer reaches the quarter car's physics in `src/model/`.
 
+pub mod notices;
 pub mod run;
 pub mod settings;
 
 use super::failure::Failure;
-use super::model::{EventUpdate, InputDerivatives, Model, Source};
+use super::model::{EventUpdate, InputDerivatives, Model, Notice, Source};
 use super::state::Interface;
 use crate::contract::quarter_car::{self as contract, vr, Quantity};
 use crate::contract::Contract;
 use crate::model::codec::{Reader, Writer};
 use crate::model::comfort::{WkFilter, WK_STATES};
 use crate::model::covariance::{analytic_rms, analytic_rms_speed_derivative, StationaryRms};
+use crate::model::rest::{at_rest, wheel_rest_sensitivity};
 use crate::model::simulation::continuous::{self as continuous, ContinuousInputs};
 use crate::model::{Events, Inputs, RoadParameters, SuspensionParameters, View};
 use run::{continuous_inputs, Run};
@@ -112,36 +114,23 @@ impl Model for QuarterCar {
         simulation.checked_step(step_s, settings.speed_m_per_s, input)
     }
 
-    fn warnings(events: Events, settings: &Settings) -> Vec<String> {
-        let mut warnings = Vec::new();
-        if let Some(at) = events.first_lift_off_s {
-            let load_n = settings.suspension.static_tire_load_n();
-            warnings.push(if settings.model_suspension().unilateral_tire {
-                format!(
-                    "at t = {at} s the tire left the road for the first time: its dynamic load reached tire.staticLoad = {load_n} N and the wheel flies until it meets the road again; tire.liftOffCount counts the flights and tire.flightTime their time"
-                )
-            } else {
-                format!(
-                    "at t = {at} s the tire left the road for the first time: tireDynamicLoad exceeded tire.staticLoad = {load_n} N, so the contact force would be negative and the linear tire (tire.contact = 2, paper assumption 3) no longer holds; tire.liftOffCount counts such episodes (tire.contact = 1 lets the wheel fly)"
-                )
-            });
+    #[inline]
+    fn listen(simulation: &mut Run, on: bool) {
+        simulation.listen(on);
+    }
+
+    #[inline]
+    fn notices(simulation: &mut Run, settings: &Settings) -> Vec<Notice> {
+        let occurrences = simulation.take_occurrences();
+        if occurrences.is_empty() {
+            return Vec::new();
         }
-        if let Some(at) = events.first_limit_hit_s {
-            let suspension = settings.model_suspension();
-            let stops = &suspension.stops;
-            let (compression_m, rebound_m) =
-                (stops.compression_clearance_m, stops.rebound_clearance_m);
-            warnings.push(if suspension.has_bump_stop() && suspension.has_rebound_stop() {
-                format!(
-                    "at t = {at} s the suspension reached a stop for the first time (suspension.travelLimit = {compression_m} m in compression, suspension.reboundLimit = {rebound_m} m in rebound): the stop's stiffness adds to the spring; suspension.limitHits counts the engagements"
-                )
-            } else {
-                format!(
-                    "at t = {at} s the suspension went beyond its travel for the first time (suspension.travelLimit = {compression_m} m in compression, suspension.reboundLimit = {rebound_m} m in rebound), where a side without a stop (bumpStop.stiffness or reboundStop.stiffness = 0) travels on unchecked; suspension.limitHits counts such episodes and the stops' engagements"
-                )
-            });
-        }
-        warnings
+        notices::describe(&occurrences, settings)
+    }
+
+    #[inline]
+    fn returns_warnings(settings: &Settings) -> bool {
+        settings.return_warnings
     }
 
     fn source(value_reference: u32) -> Source {
@@ -278,10 +267,18 @@ impl Model for QuarterCar {
         // the top velocity is the top mount's (external body); `road.velocity` only moves
         // integrated states and feeds through nothing.
         let zg_road = external_road && (initializing || !coupling.road_velocity_input);
+        // (Under an external body the top mount starts at 0 and the wheel balances between
+        // the strut and the tire: `z1 = s zg`, `s` of the modes at rest.)
         let zg_start = if external_road && initializing {
             seeds.zg_m.value
         } else {
             0.0
+        };
+        let (top_start, wheel_start) = if coupling.external_body {
+            let rest = at_rest(settings.model_suspension(), settings.zg_m, true);
+            (0.0, wheel_rest_sensitivity(&rest.suspension) * zg_start)
+        } else {
+            (zg_start, zg_start)
         };
         let wk = WkFilter::iso_2631();
         let seed_view = View {
@@ -293,9 +290,9 @@ impl Model for QuarterCar {
                 } else {
                     0.0
                 },
-                zg_start,
+                top_start,
                 0.0,
-                zg_start,
+                wheel_start,
             ],
             w: [0.0; WK_STATES],
             road_m: if zg_road { seeds.zg_m.value } else { 0.0 },

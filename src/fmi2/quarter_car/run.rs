@@ -5,7 +5,7 @@
 use super::settings::Settings;
 use crate::model::codec::{Reader, Writer};
 use crate::model::simulation::continuous::{ContinuousInputs, ContinuousQuarterCar};
-use crate::model::{Simulation, Statistics, SuspensionParameters, View};
+use crate::model::{Occurrence, Simulation, Statistics, SuspensionParameters, View};
 
 /// The quarter car of one instance. Both variants are kept inline: the instance is allocated
 /// once, and each per-call path reads its variant without a second indirection.
@@ -36,6 +36,24 @@ impl Run {
         match self {
             Run::Exact(simulation) => simulation.view(&settings.inputs()),
             Run::Integrated(model) => model.view(&continuous_inputs(settings)),
+        }
+    }
+
+    /// Records the events and warnings of the calls from now on (`true`), or not.
+    #[inline]
+    pub fn listen(&mut self, on: bool) {
+        match self {
+            Run::Exact(simulation) => simulation.listen(on),
+            Run::Integrated(model) => model.listen(on),
+        }
+    }
+
+    /// The events and warnings recorded since the last call, in time order.
+    #[inline]
+    pub fn take_occurrences(&mut self) -> Vec<Occurrence> {
+        match self {
+            Run::Exact(simulation) => simulation.take_occurrences(),
+            Run::Integrated(model) => model.take_occurrences(),
         }
     }
 

@@ -45,6 +45,9 @@ pub struct Settings {
     pub top_velocity_m_per_s: f64,
     /// Input `actuator.force`, N.
     pub actuator_force_n: f64,
+    /// `returnWarnings`: a call in which a result beyond what the model promises begins
+    /// returns fmi2Warning (false: fmi2OK, the warning logged).
+    pub return_warnings: bool,
 }
 
 impl Default for Settings {
@@ -66,6 +69,7 @@ impl Default for Settings {
             road_velocity_m_per_s: 0.0,
             top_velocity_m_per_s: 0.0,
             actuator_force_n: 0.0,
+            return_warnings: false,
         };
         with_start_values(settings, &CONTRACT)
     }
@@ -270,11 +274,13 @@ mod tests {
         for v in VARIABLES {
             let has_value = match v.value_type {
                 ValueType::Integer => settings.integer(v.value_reference).is_some(),
+                ValueType::Boolean => settings.boolean(v.value_reference).is_some(),
                 _ => settings.real(v.value_reference).is_some(),
             };
             let mut copy = settings;
             let settable = match v.value_type {
                 ValueType::Integer => copy.set_integer(v.value_reference, 1),
+                ValueType::Boolean => copy.set_boolean(v.value_reference, true),
                 _ => copy.set_real(v.value_reference, 1.0),
             };
             match v.causality {

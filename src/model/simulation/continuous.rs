@@ -26,11 +26,13 @@
 use super::super::clock::{ClockLabels, SampledClock};
 use super::super::codec::{Reader, Writer};
 use super::super::comfort::{WkFilter, WK_STATES};
+use super::super::journal::{Happening, Journal, Occurrence};
 use super::super::outputs::{self, View};
 use super::super::parameters::{
     mode_ahead, BumpParameters, DamperStroke, Modes, RoadParameters, StopContact,
     SuspensionParameters, TireContact,
 };
+use super::super::rest;
 use super::super::road::{NoiseStream, RoadProfile};
 use super::super::statistics::{Events, Sample, SamplingPlan, Statistics};
 use super::super::suspension::{
@@ -321,6 +323,8 @@ pub struct ContinuousQuarterCar {
     clock: SampledClock,
     /// The time of the last event, s: the modes hold since (for the time in flight).
     last_event_s: f64,
+    /// The events and warnings of the current event, for the log (not saved).
+    journal: Journal,
 }
 
 /// What the road's discrete state did at an event.
@@ -334,11 +338,12 @@ pub struct RoadEvents {
     pub cell: i64,
 }
 
-/// What an event left: first lift-off or limit hit among its samples, what the road did,
+/// What an event left: the results beyond what the model promises among its samples (the
+/// changes of mode it handles go to the journal), what the road did,
 /// and when the next time event is due.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EventOutcome {
-    /// First occurrences among the samples taken, for warnings.
+    /// Results beyond what the model promises among the samples taken, for warnings.
     pub events: Events,
     /// What the road's discrete state did (all 0 on the external road).
     pub road: RoadEvents,
@@ -380,8 +385,11 @@ impl ContinuousQuarterCar {
         if source == RoadSource::RoadVelocity {
             x[ROAD_DISPLACEMENT] = zg0;
         }
-        x[BODY_DISPLACEMENT] = zg0;
-        x[WHEEL_DISPLACEMENT] = zg0;
+        // At rest as in Co-Simulation: under an external body the top mount at 0 and the
+        // wheel where the strut and the tire balance.
+        let rest = rest::at_rest(suspension, zg0, coupling.external_body);
+        let suspension = rest.suspension;
+        x[..STATES].copy_from_slice(&rest.x);
         let mut model = Self {
             space: suspension.state_space(),
             suspension,
@@ -392,6 +400,7 @@ impl ContinuousQuarterCar {
             x,
             clock: SampledClock::new(sampling, start_s),
             last_event_s: start_s,
+            journal: Journal::default(),
         };
         if model.clock.sample_due_now() {
             // The external road's zg is its start value here, as in Co-Simulation.
@@ -621,8 +630,8 @@ impl ContinuousQuarterCar {
     /// Puts the corner in the modes its state is about to move in (as the Co-Simulation step
     /// does at each change it locates): the contact and the stops first, then the stroke,
     /// whose rate sees the accelerations in the new modes. Counts a lift-off and a stop's
-    /// engagement at the current time.
-    fn enter_modes_ahead(&mut self, inputs: &ContinuousInputs, events: &mut Events) {
+    /// engagement at the current time, and notes each change in the journal.
+    fn enter_modes_ahead(&mut self, inputs: &ContinuousInputs) {
         let modes = self.suspension.modes;
         let mut ahead = modes;
         if self.suspension.unilateral_tire {
@@ -644,20 +653,15 @@ impl ContinuousQuarterCar {
             ahead.rebound_stop =
                 mode_ahead(clearance_m, -deflection_rate, stop, modes.rebound_stop);
         }
-        let now_s = self.clock.time_s();
         if modes.contact == TireContact::Road && ahead.contact == TireContact::Flight {
-            self.clock
-                .statistics
-                .record_flights(1, Some(now_s), 0.0, events);
+            self.clock.statistics.record_flights(1, 0.0);
         }
         let engaged = |before: StopContact, after: StopContact| {
             u32::from(before == StopContact::Free && after == StopContact::Engaged)
         };
         let stop_hits = engaged(modes.bump_stop, ahead.bump_stop)
             + engaged(modes.rebound_stop, ahead.rebound_stop);
-        self.clock
-            .statistics
-            .record_stop_hits(stop_hits, Some(now_s), events);
+        self.clock.statistics.record_stop_hits(stop_hits);
         // The stroke's rate sees the accelerations in the new contact and stops.
         self.set_modes(ahead);
         if self.suspension.is_asymmetric() {
@@ -665,6 +669,65 @@ impl ContinuousQuarterCar {
             let stroke = DamperStroke::ahead(rate, acceleration, self.suspension.modes.stroke);
             self.set_modes(self.suspension.in_stroke(stroke).modes);
         }
+        if self.journal.is_listening() && self.suspension.modes != modes {
+            self.note_changes(inputs, modes);
+        }
+    }
+
+    /// Notes in the journal each switch whose mode differs from `before`, at the current time.
+    #[cold]
+    fn note_changes(&mut self, inputs: &ContinuousInputs, before: Modes) {
+        let after = self.suspension.modes;
+        let view = self.view(inputs);
+        let deflection_m = self.suspension.suspension_deflection(&view.x);
+        let tire_dynamic_load_n = self.suspension.tire_dynamic_load(&view.x, view.road_m);
+        let (rate, _) = self.deflection_rates(inputs);
+        let mut happenings = Vec::with_capacity(4);
+        if after.contact != before.contact {
+            happenings.push(match after.contact {
+                TireContact::Flight => Happening::LiftOff,
+                TireContact::Road => Happening::Landing,
+            });
+        }
+        if after.bump_stop != before.bump_stop {
+            happenings.push(match after.bump_stop {
+                StopContact::Engaged => Happening::BumpStopEngaged,
+                StopContact::Free => Happening::BumpStopReleased,
+            });
+        }
+        if after.rebound_stop != before.rebound_stop {
+            happenings.push(match after.rebound_stop {
+                StopContact::Engaged => Happening::ReboundStopEngaged,
+                StopContact::Free => Happening::ReboundStopReleased,
+            });
+        }
+        if after.stroke != before.stroke {
+            happenings.push(match after.stroke {
+                DamperStroke::Compression => Happening::Compression,
+                DamperStroke::Rebound => Happening::Rebound,
+            });
+        }
+        self.journal.set_origin(self.clock.time_s());
+        for happening in happenings {
+            self.journal.note_at(Occurrence {
+                time_s: 0.0,
+                happening,
+                deflection_m,
+                deflection_rate_m_per_s: Some(rate),
+                tire_dynamic_load_n,
+            });
+        }
+    }
+
+    /// Records the events and warnings from now on for [`Self::take_occurrences`] (`true`),
+    /// or not (the default).
+    pub fn listen(&mut self, on: bool) {
+        self.journal.listen(on);
+    }
+
+    /// The events and warnings recorded since the last call, in time order.
+    pub fn take_occurrences(&mut self) -> Vec<Occurrence> {
+        self.journal.take()
     }
 
     /// Takes `modes` and the linear system they make.
@@ -689,12 +752,10 @@ impl ContinuousQuarterCar {
         let now_s = self.clock.time_s();
         if self.suspension.in_flight() {
             let flown_s = (now_s - self.last_event_s).max(0.0);
-            self.clock
-                .statistics
-                .record_flights(0, None, flown_s, &mut events);
+            self.clock.statistics.record_flights(0, flown_s);
         }
         self.last_event_s = now_s;
-        self.enter_modes_ahead(inputs, &mut events);
+        self.enter_modes_ahead(inputs);
         while self.clock.sample_due_now() {
             self.take_sample(inputs, &mut events);
         }
@@ -732,7 +793,9 @@ impl ContinuousQuarterCar {
             tire_dynamic_load: outputs::tire_dynamic_load(&view),
             weighted_acceleration: outputs::comfort_weighted_acceleration(&view),
         };
-        self.clock.statistics.take(sample, events);
+        let time_s = self.clock.statistics.next_time_s();
+        let warnings = self.clock.statistics.take(sample, events);
+        self.journal.note_sample(time_s, &sample, warnings);
     }
 
     /// Writes the dynamic state: the clock, the last event's time, the continuous states and

@@ -14,7 +14,8 @@ use super::super::comfort::{WkFilter, WK_STATES};
 use super::super::exact::{TransitionCache, TransitionTable};
 use super::super::outputs::View;
 use super::super::parameters::{Modes, SuspensionParameters};
-use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
+use super::super::rest;
+use super::super::suspension::{Ports, STATES};
 use super::corner::Corner;
 use super::drive::RoadDrive;
 use super::layout::{check_unit, set_ports, view_in, with_ports};
@@ -98,10 +99,13 @@ where
     /// Whether this layout has the ports' chains.
     const PORTED: bool = WK > ROAD_JERK;
 
+    /// At rest on `zg0_m` ([`rest::at_rest`]: under an external body the wheel balances
+    /// between the strut and the tire, the top mount at 0).
     fn at_rest(suspension: SuspensionParameters, zg0_m: f64, coupling: Coupling) -> Self {
-        let mut y = SVector::zeros();
-        y[BODY_DISPLACEMENT] = zg0_m;
-        y[WHEEL_DISPLACEMENT] = zg0_m;
+        let rest = rest::at_rest(suspension, zg0_m, coupling.external_body);
+        let suspension = rest.suspension;
+        let mut y = SVector::<f64, N>::zeros();
+        y.as_mut_slice()[..STATES].copy_from_slice(&rest.x);
         y[ROAD] = zg0_m;
         if Self::PORTED {
             y[UNIT] = 1.0;

@@ -8,7 +8,8 @@ use super::super::comfort::WkFilter;
 use super::super::exact::{JumpResponse, TransitionCache, TransitionTable};
 use super::super::outputs::View;
 use super::super::parameters::{BumpParameters, Modes, RoadParameters, SuspensionParameters};
-use super::super::suspension::{Ports, BODY_DISPLACEMENT, STATES, WHEEL_DISPLACEMENT};
+use super::super::rest;
+use super::super::suspension::{Ports, STATES};
 use super::corner::Corner;
 use super::cursor::{CursorMark, RoadCursor, StepShape};
 use super::drive::RoadDrive;
@@ -163,8 +164,11 @@ where
         let mut drive = Self::assemble(suspension, cursor, ports);
         drive.y.as_mut_slice()[STATES..STATES + road_states.len()].copy_from_slice(&road_states);
         let zg0 = generated_road(drive.y.as_slice());
-        drive.y[BODY_DISPLACEMENT] = zg0;
-        drive.y[WHEEL_DISPLACEMENT] = zg0;
+        let external_body = drive.ports.is_some_and(|ports| ports.external_body);
+        let rest = rest::at_rest(suspension, zg0, external_body);
+        drive.y.as_mut_slice()[..STATES].copy_from_slice(&rest.x);
+        drive.suspension = Corner::new(rest.suspension);
+        drive.before.3 = rest.suspension.modes;
         drive
     }
 

@@ -22,6 +22,7 @@ mod values;
 use super::clock::{ClockLabels, ClockStep, SampledClock};
 use super::codec::{Reader, Writer};
 use super::comfort::WkFilter;
+use super::journal::{Journal, Occurrence};
 use super::outputs::View;
 use super::parameters::{BumpParameters, RoadParameters, Shown, SuspensionParameters};
 use super::statistics::{Events, SamplingPlan, Statistics};
@@ -80,6 +81,9 @@ pub struct Simulation {
     distance_m: f64,
     clock: SampledClock,
     drive: Drive,
+    /// The events and warnings of the current step, for the log (not saved: each step's are
+    /// taken after it).
+    journal: Journal,
 }
 
 impl Simulation {
@@ -132,6 +136,7 @@ impl Simulation {
             distance_m: 0.0,
             clock: SampledClock::new(sampling, start_s),
             drive,
+            journal: Journal::default(),
         };
         if simulation.clock.sample_due_now() {
             simulation.take_sample(&mut Events::default());
@@ -207,8 +212,8 @@ impl Simulation {
     }
 
     /// Advances by `step_s` with the speed held; for the external road `zg` follows `input`. Samples
-    /// on the statistics grid inside the step are taken at their times; returns first lift-off
-    /// or limit hits.
+    /// on the statistics grid inside the step are taken at their times; returns the results
+    /// beyond what the model promises (the events it handles go to the journal).
     pub fn step(&mut self, step_s: f64, speed_m_per_s: f64, input: Inputs) -> Events {
         self.port_for(&input);
         self.step_ported(step_s, speed_m_per_s, input)
@@ -232,8 +237,7 @@ impl Simulation {
         let mut events = Events::default();
         for k in 0..pieces {
             let piece = self.step_whole(piece_s, speed_m_per_s, input.at(k as f64 * piece_s));
-            events.first_lift_off_s = events.first_lift_off_s.or(piece.first_lift_off_s);
-            events.first_limit_hit_s = events.first_limit_hit_s.or(piece.first_limit_hit_s);
+            events = events.or(piece);
         }
         events
     }
@@ -314,7 +318,7 @@ impl Simulation {
         if step.end_s - sample_s <= step.tolerance_s {
             // No sample inside the step. One due within rounding of its end is taken at the
             // end: the whole step is integrated, no sliver of time is skipped or added.
-            self.advance(step.start_s, step_s, step_s, speed_m_per_s, &mut events);
+            self.advance(step.start_s, step_s, step_s, speed_m_per_s);
             if sample_s <= step.end_s + step.tolerance_s {
                 self.clock.set_time(step.end_s);
                 self.take_sample(&mut events);
@@ -343,7 +347,11 @@ impl Simulation {
         events: &mut Events,
     ) -> bool {
         let Self {
-            wk, clock, drive, ..
+            wk,
+            clock,
+            drive,
+            journal,
+            ..
         } = self;
         let stepped = with_drive!(drive, d => {
             // A corner with switches: its modes at the start must be those ahead, and on the
@@ -379,7 +387,7 @@ impl Simulation {
                         }
                     }
                     let statistics = &mut clock.statistics;
-                    take_samples_within(statistics, events, step, |sigma| {
+                    take_samples_within(statistics, events, journal, step, |sigma| {
                         kept.take(sigma).unwrap_or_else(|| {
                             sample_of(&observe(&d.view_within(&sampled, wk, sigma)))
                         })
@@ -419,7 +427,6 @@ impl Simulation {
                     step_s - elapsed_s,
                     step_s,
                     speed_m_per_s,
-                    events,
                 );
                 break;
             }
@@ -429,13 +436,7 @@ impl Simulation {
             } else {
                 (sample_s - step.start_s) - elapsed_s
             };
-            self.advance(
-                step.start_s + elapsed_s,
-                piece_s,
-                step_s,
-                speed_m_per_s,
-                events,
-            );
+            self.advance(step.start_s + elapsed_s, piece_s, step_s, speed_m_per_s);
             elapsed_s += piece_s;
             self.clock
                 .set_time(if at_end { step.end_s } else { sample_s });
@@ -448,14 +449,7 @@ impl Simulation {
 
     /// Advances the drive by `duration_s` from `start_s` (the run's time, s), a piece of a step
     /// of `step_s`, its modes switching on the way; the tire's flights go to the statistics.
-    fn advance(
-        &mut self,
-        start_s: f64,
-        duration_s: f64,
-        step_s: f64,
-        speed_m_per_s: f64,
-        events: &mut Events,
-    ) {
+    fn advance(&mut self, start_s: f64, duration_s: f64, step_s: f64, speed_m_per_s: f64) {
         if duration_s <= 0.0 {
             return;
         }
@@ -468,7 +462,7 @@ impl Simulation {
                 true
             } else if d.advance_holding_modes(wk, duration_s, step_s, speed_m_per_s) {
                 if d.suspension().in_flight() {
-                    self.clock.statistics.record_flights(0, None, duration_s, events);
+                    self.clock.statistics.record_flights(0, duration_s);
                 }
                 true
             } else {
@@ -476,7 +470,7 @@ impl Simulation {
             }
         });
         if !done {
-            self.advance_locating_changes(start_s, duration_s, step_s, speed_m_per_s, events);
+            self.advance_locating_changes(start_s, duration_s, step_s, speed_m_per_s);
         }
     }
 
@@ -490,26 +484,19 @@ impl Simulation {
         duration_s: f64,
         step_s: f64,
         speed_m_per_s: f64,
-        events: &mut Events,
     ) {
         let mut left_s = duration_s;
         while left_s > 0.0 {
             let wk = &self.wk;
+            let journal = &mut self.journal;
+            journal.set_origin(start_s + (duration_s - left_s));
             let switched = with_drive!(&mut self.drive, d => {
-                d.advance_with_switches(wk, left_s, step_s, speed_m_per_s)
+                d.advance_with_switches(wk, left_s, step_s, speed_m_per_s, journal)
             });
-            let at_s = start_s + (duration_s - left_s);
-            self.clock.statistics.record_flights(
-                switched.lift_offs,
-                switched.first_lift_off_s.map(|t| at_s + t),
-                switched.flight_s,
-                events,
-            );
-            self.clock.statistics.record_stop_hits(
-                switched.stop_hits,
-                switched.first_stop_hit_s.map(|t| at_s + t),
-                events,
-            );
+            self.clock
+                .statistics
+                .record_flights(switched.lift_offs, switched.flight_s);
+            self.clock.statistics.record_stop_hits(switched.stop_hits);
             if switched.left_s > 0.0 {
                 // The tire left the road or a stop engaged: the mode's constant force needs
                 // the ported layout's unit state.
@@ -520,8 +507,26 @@ impl Simulation {
     }
 
     fn take_sample(&mut self, events: &mut Events) {
-        let o = self.observe_state();
-        self.clock.statistics.take(sample_of(&o), events);
+        let sample = sample_of(&self.observe_state());
+        let time_s = self.clock.statistics.next_time_s();
+        let warnings = self.clock.statistics.take(sample, events);
+        self.journal.note_sample(time_s, &sample, warnings);
+    }
+
+    /// Records the events and warnings of the steps from now on for
+    /// [`Self::take_occurrences`] (`true`), or not (the default).
+    #[inline]
+    pub fn listen(&mut self, on: bool) {
+        self.journal.listen(on);
+    }
+
+    /// The events and warnings recorded since the last call, in time order.
+    #[inline]
+    pub fn take_occurrences(&mut self) -> Vec<Occurrence> {
+        if self.journal.is_empty() {
+            return Vec::new();
+        }
+        self.journal.take()
     }
 
     /// The linear outputs of the current state (the road as in the state).

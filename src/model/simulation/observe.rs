@@ -3,6 +3,7 @@
 
 use super::super::clock::ClockStep;
 use super::super::comfort::WkFilter;
+use super::super::journal::Journal;
 use super::super::outputs::{self, View};
 use super::super::parameters::SuspensionParameters;
 use super::super::statistics::{Events, Sample, Statistics};
@@ -60,6 +61,7 @@ pub(super) fn sample_of(o: &Outputs) -> Sample {
 pub(super) fn take_samples_within(
     statistics: &mut Statistics,
     events: &mut Events,
+    journal: &mut Journal,
     step: &ClockStep,
     mut sample_at: impl FnMut(f64) -> Sample,
 ) {
@@ -68,7 +70,9 @@ pub(super) fn take_samples_within(
         if step.end_s - sample_s <= step.tolerance_s {
             return;
         }
-        statistics.take(sample_at(sample_s - step.start_s), events);
+        let sample = sample_at(sample_s - step.start_s);
+        let warnings = statistics.take(sample, events);
+        journal.note_sample(sample_s, &sample, warnings);
     }
 }
 

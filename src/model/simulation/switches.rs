@@ -9,7 +9,8 @@
 //! at lift-off and landing, a stop's force is 0 at its clearance. No state jumps.
 
 use super::super::comfort::WkFilter;
-use super::super::parameters::{StopContact, SuspensionParameters, TireContact};
+use super::super::journal::{Happening, Journal, Occurrence};
+use super::super::parameters::{DamperStroke, StopContact, SuspensionParameters, TireContact};
 use super::super::suspension::{
     BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY,
 };
@@ -301,18 +302,14 @@ fn any_negative(levels: &Levels) -> bool {
 /// What the modes did in one advance: for the statistics and the drive's layout.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(super) struct Switched {
-    /// Lift-offs (the tire leaving the road), with the first one's time into the advance, s.
+    /// Lift-offs (the tire leaving the road).
     pub lift_offs: u32,
-    /// The first lift-off's time into the advance, s.
-    pub first_lift_off_s: Option<f64>,
     /// Time the wheel spent in flight, s.
     pub flight_s: f64,
     /// Mode changes entered (at the start, inside, at the end), each switch counted.
     pub changes: u32,
     /// Engagements of a stop (bump or rebound).
     pub stop_hits: u32,
-    /// The first engagement's time into the advance, s.
-    pub first_stop_hit_s: Option<f64>,
     /// What is left of the advance where the corner entered a mode with a constant force
     /// (flight, a stop) in a layout without the unit state it needs, s (0 when the advance
     /// is complete): the caller ports the drive and advances the rest.
@@ -321,12 +318,14 @@ pub(super) struct Switched {
 
 /// Puts the drive in the modes its state is about to move in: each active switch whose
 /// function is below 0 (or at 0 and falling) takes its other mode. Counts a lift-off or a
-/// stop's engagement `at_s` into the advance in `switched`.
+/// stop's engagement in `switched`, and notes each change `at_s` into the advance in
+/// `journal`.
 fn enter_modes_ahead<D: RoadDrive>(
     d: &mut D,
     speed_m_per_s: f64,
     at_s: f64,
     switched: &mut Switched,
+    journal: &mut Journal,
 ) {
     // A change of contact changes the wheel's acceleration, which the stroke's rate sees: the
     // switches are entered in order, each on the modes the ones before it left.
@@ -345,33 +344,58 @@ fn enter_modes_ahead<D: RoadDrive>(
         }
         let flipped = switch.flipped(d.suspension());
         switched.changes += 1;
-        if switch == Switch::Contact && flipped.modes.contact == TireContact::Flight {
-            switched.lift_offs += 1;
-            switched.first_lift_off_s.get_or_insert(at_s);
-        }
-        let engaged = match switch {
-            Switch::BumpStop => flipped.modes.bump_stop == StopContact::Engaged,
-            Switch::ReboundStop => flipped.modes.rebound_stop == StopContact::Engaged,
-            _ => false,
+        let modes = flipped.modes;
+        let happening = match switch {
+            Switch::Contact if modes.contact == TireContact::Flight => Happening::LiftOff,
+            Switch::Contact => Happening::Landing,
+            Switch::BumpStop if modes.bump_stop == StopContact::Engaged => {
+                Happening::BumpStopEngaged
+            }
+            Switch::BumpStop => Happening::BumpStopReleased,
+            Switch::ReboundStop if modes.rebound_stop == StopContact::Engaged => {
+                Happening::ReboundStopEngaged
+            }
+            Switch::ReboundStop => Happening::ReboundStopReleased,
+            Switch::Stroke if modes.stroke == DamperStroke::Compression => Happening::Compression,
+            Switch::Stroke => Happening::Rebound,
         };
-        if engaged {
-            switched.stop_hits += 1;
-            switched.first_stop_hit_s.get_or_insert(at_s);
+        match happening {
+            Happening::LiftOff => switched.lift_offs += 1,
+            Happening::BumpStopEngaged | Happening::ReboundStopEngaged => switched.stop_hits += 1,
+            _ => {}
+        }
+        if journal.is_listening() {
+            journal.note_at(occurrence(d, happening, at_s));
         }
         d.set_suspension(flipped);
+    }
+}
+
+/// `happening` at the drive's state now, `at_s` into the advance, with the corner's values.
+#[cold]
+fn occurrence<D: RoadDrive>(d: &D, happening: Happening, at_s: f64) -> Occurrence {
+    let y = d.state();
+    Occurrence {
+        time_s: at_s,
+        happening,
+        deflection_m: y[BODY_DISPLACEMENT] - y[WHEEL_DISPLACEMENT],
+        deflection_rate_m_per_s: Some(y[BODY_VELOCITY] - y[WHEEL_VELOCITY]),
+        tire_dynamic_load_n: d.suspension().tire_dynamic_load(y, d.road_of(y)),
     }
 }
 
 /// Every drive advances with its switches (methods, so that a boxed drive calls them too).
 pub(super) trait SwitchAdvance: RoadDrive {
     /// [`RoadDrive::advance`] by `duration_s`, a piece of a step of `step_s`, changing the
-    /// corner's modes wherever a switching function changes sign on the way.
+    /// corner's modes wherever a switching function changes sign on the way; each change is
+    /// noted in `journal` (its time an offset into the advance).
     fn advance_with_switches(
         &mut self,
         wk: &WkFilter,
         duration_s: f64,
         step_s: f64,
         speed_m_per_s: f64,
+        journal: &mut Journal,
     ) -> Switched;
 
     /// [`RoadDrive::advance`] by `duration_s` where the modes ahead hold all the way, as the
@@ -478,13 +502,14 @@ impl<D: RoadDrive> SwitchAdvance for D {
         duration_s: f64,
         step_s: f64,
         speed_m_per_s: f64,
+        journal: &mut Journal,
     ) -> Switched {
         // The search reads the tables over the whole step, which its pieces share with each
         // other and with the step's samples. (The tables are functions of the mode, the span
         // and the speed alone, so a state restored without them steps in the same bits.)
         debug_assert!(duration_s <= step_s);
         self.set_table_span(Some(step_s));
-        let switched = advance_with_switches(self, wk, duration_s, speed_m_per_s);
+        let switched = advance_with_switches(self, wk, duration_s, speed_m_per_s, journal);
         self.set_table_span(None);
         switched
     }
@@ -496,6 +521,7 @@ fn advance_with_switches<D: RoadDrive>(
     wk: &WkFilter,
     duration_s: f64,
     speed_m_per_s: f64,
+    journal: &mut Journal,
 ) -> Switched {
     let speed = speed_m_per_s;
     let mut switched = Switched::default();
@@ -519,7 +545,7 @@ fn advance_with_switches<D: RoadDrive>(
         // are entered; where every one is > 0 they are already, and the levels stand).
         let mut starts = levels(d, speed);
         if !all_positive(&starts) {
-            enter_modes_ahead(d, speed, duration_s - left_s, &mut switched);
+            enter_modes_ahead(d, speed, duration_s - left_s, &mut switched, journal);
             starts = levels(d, speed);
         }
         if d.suspension().has_constant_force() && d.ports().is_none() {
@@ -570,7 +596,7 @@ fn advance_with_switches<D: RoadDrive>(
     }
     // The modes the state moves in next (a change located at the advance's very end).
     if !ahead.is_some_and(|levels| all_positive(&levels)) {
-        enter_modes_ahead(d, speed, duration_s, &mut switched);
+        enter_modes_ahead(d, speed, duration_s, &mut switched, journal);
     }
     switched
 }

@@ -241,7 +241,9 @@ impl BodySimulation {
             tire_dynamic_load: 0.0,
             weighted_acceleration: self.wk.output(self.motion.w.as_slice()),
         };
-        self.motion
+        // The body's samples have no deflection or tire load: they begin no warning.
+        let _none = self
+            .motion
             .clock
             .statistics
             .take(sample, &mut Events::default());

@@ -1,0 +1,199 @@
+//! What a call returns and logs on rough roads, through the built library as an importer calls
+//! it: the events the model handles (lift-off, landing, a stop engaging or releasing, a change
+//! of stroke) are logged under `logEvents` and leave every call fmi2OK; results beyond what the
+//! model promises (the linear tire pulling the wheel down, travel past a limit without a stop)
+//! are logged under `logStatusWarning` with status fmi2Warning, and the call returns fmi2Warning
+//! only with `returnWarnings` = true. Counted against the FMU's own counters.
+
+mod common;
+
+use common::*;
+use quartercar::contract::quarter_car::vr;
+use std::os::raw::c_int;
+
+/// An initialized Co-Simulation corner with every log category on, after `setup` (run in
+/// initialization mode).
+fn rough_corner(setup: impl Fn(&Fmu)) -> Fmu {
+    let a = api();
+    let fmu = Fmu::new();
+    assert_eq!(
+        (a.fmi2SetDebugLogging)(fmu.component, 1, 0, std::ptr::null()),
+        OK
+    );
+    assert_eq!(
+        (a.fmi2SetupExperiment)(fmu.component, 0, 0.0, 0.0, 0, 0.0),
+        OK
+    );
+    assert_eq!((a.fmi2EnterInitializationMode)(fmu.component), OK);
+    setup(&fmu);
+    assert_eq!(
+        (a.fmi2ExitInitializationMode)(fmu.component),
+        OK,
+        "{}",
+        fmu.last_error()
+    );
+    fmu.take_messages();
+    fmu
+}
+
+fn integer(fmu: &Fmu, reference: u32) -> i32 {
+    let mut value = -1;
+    assert_eq!(
+        (api().fmi2GetInteger)(fmu.component, &reference, 1, &mut value),
+        OK
+    );
+    value
+}
+
+/// Steps of `step_s` to `duration_s`: each step's status.
+fn run(fmu: &Fmu, step_s: f64, duration_s: f64) -> Vec<c_int> {
+    let steps = (duration_s / step_s).round() as usize;
+    (0..steps)
+        .map(|k| (api().fmi2DoStep)(fmu.component, k as f64 * step_s, step_s, 1))
+        .collect()
+}
+
+fn count(messages: &[Message], category: &str, needle: &str) -> usize {
+    messages
+        .iter()
+        .filter(|m| m.category == category && m.text.contains(needle))
+        .count()
+}
+
+#[test]
+fn the_default_corner_on_a_rough_road_logs_its_events_and_every_step_returns_ok() {
+    // Class E at 20 m/s: the tire flies and both stops engage within seconds.
+    let fmu = rough_corner(|fmu| {
+        assert_eq!(fmu.set_integer(vr::ROAD_CLASS, 5), OK);
+        assert_eq!(fmu.set_real(vr::SPEED, 20.0), OK);
+    });
+    let statuses = run(&fmu, 0.001, 20.0);
+    assert!(
+        statuses.iter().all(|&s| s == OK),
+        "a step returned {statuses:?}"
+    );
+    let messages = fmu.take_messages();
+    let lift_offs = integer(&fmu, vr::TIRE_LIFT_OFF_COUNT);
+    let hits = integer(&fmu, vr::SUSPENSION_LIMIT_HITS);
+    assert!(
+        lift_offs > 10 && hits > 10,
+        "{lift_offs} lift-offs, {hits} hits"
+    );
+    assert_eq!(
+        count(&messages, "logEvents", "the tire left the road"),
+        lift_offs as usize
+    );
+    let engaged = count(&messages, "logEvents", "bump stop engaged")
+        + count(&messages, "logEvents", "rebound stop engaged");
+    assert_eq!(engaged, hits as usize);
+    let landings = count(&messages, "logEvents", "the wheel landed");
+    assert!(landings + 1 >= lift_offs as usize && landings <= lift_offs as usize);
+    // Every event is information, with its time and values; nothing is a warning.
+    for m in messages.iter().filter(|m| m.category == "logEvents") {
+        assert_eq!(m.status, OK, "{}", m.text);
+        assert!(m.text.starts_with("at t = ") && m.text.contains("suspensionDeflection = "));
+    }
+    assert!(messages.iter().all(|m| m.status == OK), "{messages:?}");
+}
+
+#[test]
+fn events_are_logged_only_when_their_category_is_on() {
+    let fmu = rough_corner(|fmu| {
+        assert_eq!(fmu.set_integer(vr::ROAD_CLASS, 5), OK);
+        assert_eq!(fmu.set_real(vr::SPEED, 20.0), OK);
+    });
+    let calls = [c"logCalls".as_ptr()];
+    assert_eq!(
+        (api().fmi2SetDebugLogging)(fmu.component, 0, 1, [c"logEvents".as_ptr()].as_ptr()),
+        OK
+    );
+    assert_eq!(
+        (api().fmi2SetDebugLogging)(fmu.component, 0, 1, calls.as_ptr()),
+        OK
+    );
+    assert!(run(&fmu, 0.001, 5.0).iter().all(|&s| s == OK));
+    assert!(integer(&fmu, vr::TIRE_LIFT_OFF_COUNT) > 0);
+    assert_eq!(fmu.take_messages().len(), 0);
+}
+
+#[test]
+fn results_beyond_the_model_are_warnings_returned_only_when_asked() {
+    // The paper's linear tire with no stops on class H at 20 m/s: the tire would pull the wheel
+    // down and the suspension passes its travel.
+    let linear = |fmu: &Fmu| {
+        assert_eq!(fmu.set_integer(vr::ROAD_CLASS, 8), OK);
+        assert_eq!(fmu.set_real(vr::SPEED, 20.0), OK);
+        assert_eq!(fmu.set_integer(vr::TIRE_CONTACT, 2), OK);
+        assert_eq!(fmu.set_real(vr::BUMP_STOP_STIFFNESS, 0.0), OK);
+        assert_eq!(fmu.set_real(vr::REBOUND_STOP_STIFFNESS, 0.0), OK);
+    };
+    let fmu = rough_corner(linear);
+    let statuses = run(&fmu, 0.001, 5.0);
+    assert!(statuses.iter().all(|&s| s == OK));
+    let messages = fmu.take_messages();
+    let pulls = count(&messages, "logStatusWarning", "would pull the wheel down");
+    let beyond = count(&messages, "logStatusWarning", "travels on unchecked");
+    assert_eq!(pulls, integer(&fmu, vr::TIRE_LIFT_OFF_COUNT) as usize);
+    assert_eq!(beyond, integer(&fmu, vr::SUSPENSION_LIMIT_HITS) as usize);
+    assert!(pulls > 0 && beyond > 0, "{pulls} {beyond}");
+    assert!(messages
+        .iter()
+        .filter(|m| m.category == "logStatusWarning")
+        .all(|m| m.status == WARNING));
+    assert_eq!(count(&messages, "logEvents", ""), 0);
+
+    // With returnWarnings the steps in which a warning begins return fmi2Warning, the others
+    // fmi2OK, and the same messages are logged.
+    let asked = rough_corner(|fmu| {
+        linear(fmu);
+        let on: c_int = 1;
+        assert_eq!(
+            (api().fmi2SetBoolean)(fmu.component, &vr::RETURN_WARNINGS, 1, &on),
+            OK
+        );
+    });
+    let warned = run(&asked, 0.001, 5.0);
+    let asked_messages = asked.take_messages();
+    let texts = |ms: &[Message]| ms.iter().map(|m| m.text.clone()).collect::<Vec<_>>();
+    assert_eq!(texts(&asked_messages), texts(&messages));
+    let warning_steps = warned.iter().filter(|&&s| s == WARNING).count();
+    assert!(warning_steps > 0 && warning_steps <= pulls + beyond);
+    assert!(warned.iter().all(|&s| s == OK || s == WARNING));
+}
+
+#[test]
+fn return_warnings_is_a_tunable_boolean_refused_outside_true_and_false() {
+    let fmu = Fmu::new();
+    let a = api();
+    let two: c_int = 2;
+    fmu.assert_refused(
+        (a.fmi2SetBoolean)(fmu.component, &vr::RETURN_WARNINGS, 1, &two),
+        &[
+            "fmi2SetBoolean: ",
+            "returnWarnings = 2",
+            "fmi2True (1) or fmi2False (0)",
+        ],
+    );
+    fmu.assert_refused(
+        (a.fmi2SetBoolean)(fmu.component, &vr::M1, 1, &two),
+        &["fmi2SetBoolean: ", "m1", "Real"],
+    );
+    fmu.initialize(None);
+    let mut value: c_int = -1;
+    assert_eq!(
+        (a.fmi2GetBoolean)(fmu.component, &vr::RETURN_WARNINGS, 1, &mut value),
+        OK
+    );
+    assert_eq!(value, 0);
+    // Tunable: it changes between steps.
+    let on: c_int = 1;
+    assert_eq!(
+        (a.fmi2SetBoolean)(fmu.component, &vr::RETURN_WARNINGS, 1, &on),
+        OK
+    );
+    assert_eq!(
+        (a.fmi2GetBoolean)(fmu.component, &vr::RETURN_WARNINGS, 1, &mut value),
+        OK
+    );
+    assert_eq!(value, 1);
+}
