@@ -95,8 +95,9 @@ def vehicle_as_one_system(body_path, corner_path, corners, corner_parameters, zg
     body = ModelExchange(body_path, "body")
     body.initialize()
     wheels = [ModelExchange(corner_path, name) for name in corners]
-    for wheel, parameters in zip(wheels, corner_parameters):
-        wheel.initialize({**parameters, "body.source": 2, "roadSource": 1})
+    # Each corner starts on its road's first height, set in initialization mode.
+    for wheel, parameters, zg in zip(wheels, corner_parameters, zg_of(0.0)):
+        wheel.initialize({**parameters, "body.source": 2, "roadSource": 1, "zg": float(zg)})
     fmus = [body, *wheels]
     sizes = np.cumsum([0] + [f.n for f in fmus])
     velocity = [body.vr[f"{c}.velocity"] for c in corners]

@@ -54,14 +54,25 @@ def seven_dof(body=BODY, corners=CORNER_PARAMETERS):
     return A, B
 
 
+def rest_state(zg0, corners=CORNER_PARAMETERS):
+    """The vehicle at rest on roads starting at `zg0` (one per corner), as the FMUs start it:
+    the body in its static equilibrium at 0 (heave, pitch, roll and their rates 0), each wheel
+    where its spring and its tire balance, ks z1 = kw (zg0 - z1), at rest."""
+    x = np.zeros(14)
+    for i, (p, zg) in enumerate(zip(corners, zg0)):
+        x[6 + 2 * i] = p["kw"] * zg / (p["ks"] + p["kw"])
+    return x
+
+
 def monolithic(times, zg_of, body=BODY, corners=CORNER_PARAMETERS):
     """The exact states at `times` (increasing, from 0) with the roads `zg_of(t)` piecewise
-    constant between consecutive times; from rest in static equilibrium on zg = 0."""
+    constant between consecutive times; from rest on the roads at the first time
+    (rest_state)."""
     A, B = seven_dof(body, corners)
     M = np.zeros((18, 18))
     M[:14, :14] = A
     M[:14, 14:] = B
-    x = np.zeros(14)
+    x = rest_state(zg_of(times[0]), corners)
     out = [x.copy()]
     cache = {}
     for t0, t1 in zip(times[:-1], times[1:]):
@@ -78,8 +89,8 @@ def monolithic(times, zg_of, body=BODY, corners=CORNER_PARAMETERS):
 def monolithic_on_table(times, table_times, table_roads, body=BODY, corners=CORNER_PARAMETERS):
     """The exact states at `times` (increasing, from 0) with the roads interpolated linearly
     between the rows of a table (`table_times` increasing, `table_roads` one row of four roads
-    for each), as OMSimulator's table component reads it; from rest in static equilibrium on
-    zg = 0. Between consecutive breakpoints (table rows and requested times) the road is
+    for each), as OMSimulator's table component reads it; from rest on the roads at the first
+    time (rest_state). Between consecutive breakpoints (table rows and requested times) the road is
     `u + s (t - t0)`, so the extended system `[x, u, s]' = [A x + B u, s, 0]` is integrated
     exactly by one matrix exponential."""
     A, B = seven_dof(body, corners)
@@ -97,6 +108,7 @@ def monolithic_on_table(times, table_times, table_roads, body=BODY, corners=CORN
     inside = table_times[(table_times > times[0]) & (table_times < times[-1])]
     breakpoints = np.union1d(times, inside)
     states = np.zeros((len(breakpoints), 14))
+    states[0] = rest_state(road(breakpoints[0]), corners)
     for k, (t0, t1) in enumerate(zip(breakpoints[:-1], breakpoints[1:])):
         u0, u1 = road(t0), road(t1)
         E = expm(M * (t1 - t0))
@@ -117,11 +129,13 @@ class Vehicle:
     body; with `derivatives` the master also passes each coupling signal's first and second
     time derivatives (the sender's exact output derivatives) as input derivatives."""
 
-    def __init__(self, make_body, make_corner, derivatives, body_values=None):
+    def __init__(self, make_body, make_corner, derivatives, body_values=None, start=(0.0, 0.0, 0.0, 0.0)):
         self.body = make_body(body_values or {})
         # The monolithic reference is linear: the corners' tires too (the test roads' held
-        # centimetre jumps would make a unilateral tire fly).
-        self.corners = [make_corner({**p, "body.source": 2, "roadSource": 1, **LINEAR_CORNER}, name) for p, name in zip(CORNER_PARAMETERS, CORNERS)]
+        # centimetre jumps would make a unilateral tire fly). Each corner starts on its road's
+        # first height `start` (the zg set in initialization mode).
+        self.corners = [make_corner({**p, "body.source": 2, "roadSource": 1, "zg": float(zg), **LINEAR_CORNER}, name)
+                        for p, name, zg in zip(CORNER_PARAMETERS, CORNERS, start)]
         self.derivatives = derivatives
         self.velocity_refs = [self.body.vr(f"{c}.velocity") for c in CORNERS]
         self.force_refs = [self.body.vr(f"{c}.force") for c in CORNERS]

@@ -275,26 +275,30 @@ def test_co_simulation_reports_the_same_states_and_derivatives(fmu_path, make_in
     assert x[6] == pytest.approx(3.7 + 20.0 * 0.0123, rel=1e-15)
 
 
-def test_the_seven_dof_vehicle_integrated_as_one_system_is_the_monolithic_model(fmu_path):
+@pytest.mark.parametrize("uneven", [False, True], ids=["flat start", "uneven start"])
+def test_the_seven_dof_vehicle_integrated_as_one_system_is_the_monolithic_model(fmu_path, uneven):
     """VehicleBody and four QuarterCar corners, all Model Exchange, integrated as one ODE by a
-    strongly coupled master (tests/python/model_exchange.py) on held random roads: the top
-    mounts' displacements equal the monolithic 7-DOF model's (tests/python/seven_dof.py, by
-    matrix exponential) to the solver's tolerance, where a co-simulation at 1.25 ms is off by
-    about 1 % of scale (tests/python/test_vehicle.py, test_omsimulator.py)."""
+    strongly coupled master (tests/python/model_exchange.py) on held random roads, flat at the
+    start or starting at +-1 cm, different at each corner: the top mounts' displacements equal
+    the monolithic 7-DOF model's from the same rest state (tests/python/seven_dof.py, by matrix
+    exponential) to the solver's tolerance, where a co-simulation at 1.25 ms is off by about
+    1 % of scale (tests/python/test_vehicle.py, test_omsimulator.py)."""
     from model_exchange import vehicle_as_one_system
     from seven_dof import CORNER_PARAMETERS, CORNERS, corner_displacements, monolithic
-    from test_vehicle import BODY_FMU, zg_schedule
+    from test_vehicle import BODY_FMU, UNEVEN_START, zg_schedule
 
     duration, hold = 0.5, 0.02
-    full_size = zg_schedule(31, duration, hold)
+    full_size = zg_schedule(31, duration, hold, start=UNEVEN_START / 0.2 if uneven else (0.0,) * 4)
     zg_of = lambda t: 0.2 * full_size(t)  # noqa: E731
     times = np.arange(0, int(round(duration / 0.005)) + 1) * 0.005
     ours = vehicle_as_one_system(BODY_FMU, fmu_path, CORNERS, CORNER_PARAMETERS, zg_of, hold, times, rtol=1e-10)
     exact = corner_displacements(monolithic(times, zg_of))
     scale = np.max(np.abs(exact))
     error = np.max(np.abs(ours - exact)) / scale
-    print(f"7-DOF vehicle as one ME system, DOP853 at rtol 1e-10: largest top-mount error {error:.2e} of scale ({scale:.3e} m)")
-    assert error < 1e-6, error
+    print(f"7-DOF vehicle as one ME system ({'uneven' if uneven else 'flat'} start), DOP853 at rtol 1e-10: "
+          f"largest top-mount error {error:.2e} of scale ({scale:.3e} m)")
+    # (1e-13 measured: both exact to rounding, the solver's tolerance far above the error.)
+    assert error < 1e-11, error
 
 
 def test_the_body_in_model_exchange_has_the_rigid_body_jacobian_and_its_nominals(fmu_path):

@@ -254,10 +254,10 @@ def test_the_readme_examples_run_and_agree_with_fmpy(example, tmp_path):
     assert abs(printed - ours["stats.tireDynamicLoad.rms"][-1]) <= 1e-12 * printed, (printed, result.stdout[-500:])
 
 
-def external_road_ssd(table):
+def external_road_ssd(table, start=(0.0, 0.0, 0.0, 0.0)):
     """scripts/systems/full-vehicle with every corner on the external road (roadSource = 1, zg
-    declared as a connector); with `table`, their zg from an OMSimulator table component
-    (resources/roads.csv, columns zg_<corner>)."""
+    declared as a connector, its start value the road's first height `start`); with `table`,
+    their zg from an OMSimulator table component (resources/roads.csv, columns zg_<corner>)."""
     root = etree.parse(str(SYSTEMS / "full-vehicle" / "SystemStructure.ssd")).getroot()
     ns = SSD_NAMESPACES
     ssd, ssv = "{%s}" % ns["ssd"], "{%s}" % ns["ssv"]
@@ -268,6 +268,9 @@ def external_road_ssd(table):
             parameters = component.find(".//ssv:Parameters", ns)
             parameter = etree.SubElement(parameters, ssv + "Parameter", name="roadSource")
             etree.SubElement(parameter, ssv + "Integer", value="1")
+            zg0 = start[CORNERS.index(component.get("name"))]
+            parameter = etree.SubElement(parameters, ssv + "Parameter", name="zg")
+            etree.SubElement(parameter, ssv + "Real", value=repr(float(zg0)))
             connectors = component.find("ssd:Connectors", ns)
             connector = etree.SubElement(connectors, ssd + "Connector", name="zg", kind="input")
             etree.SubElement(connector, ssc + "Real")
@@ -287,8 +290,8 @@ def external_road_ssd(table):
 
 def vehicle_on_tables_ssp(folder, zg_of, duration, hold, step):
     """The vehicle of external_road_ssd with its table of the roads of zg_of, held over `hold`
-    (each jump a ramp of 0.1 ms), at `step`."""
-    text = re.sub(r'stepSize="[^"]*"', f'stepSize="{step!r}"', external_road_ssd(table=True))
+    (each jump a ramp of 0.1 ms), at `step`; each corner's zg starts at zg_of(0)."""
+    text = re.sub(r'stepSize="[^"]*"', f'stepSize="{step!r}"', external_road_ssd(table=True, start=zg_of(0.0)))
     roads = road_table(folder / "roads.csv", [f"zg_{c}" for c in CORNERS], zg_of, duration, hold, 1e-4)
     return pack(text, [FMU_PATH, BODY_FMU, roads], folder / f"vehicle-{step!r}.ssp")
 
@@ -300,7 +303,7 @@ def engine_vehicle_on_roads(engine, zg_of, duration, h):
     import vehicle
 
     folder = vehicle.full_vehicle_folder(FMU_PATH.parent)
-    (folder / "SystemStructure.ssd").write_text(external_road_ssd(table=False))
+    (folder / "SystemStructure.ssd").write_text(external_road_ssd(table=False, start=zg_of(0.0)))
     steps = int(round(duration / h))
     rows = []
     if engine == "ecos":
@@ -338,20 +341,22 @@ def engine_vehicle_on_roads(engine, zg_of, duration, h):
     return np.array(rows)
 
 
-def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(tmp_path):
+@pytest.mark.parametrize("uneven", [False, True], ids=["flat start", "uneven start"])
+def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(tmp_path, uneven):
     """target/ssp/full-vehicle.ssp's vehicle on random external roads in OMSimulator against
-    the monolithic 7-DOF model (tests/python/seven_dof.py) with the same held roads: the error
-    of the top mounts' displacements at 2.5, 1.25 and 0.625 ms converges at order 1 (the held
-    exchange between body and corners), within a factor of 2 of the error of libcosim and Ecos
-    running the same vehicle on the same roads at the same step."""
+    the monolithic 7-DOF model (tests/python/seven_dof.py) with the same held roads, flat at the
+    start or starting at +-1 cm, different at each corner (the monolithic model from the same
+    rest state): the error of the top mounts' displacements at 2.5, 1.25 and 0.625 ms converges
+    at order 1 (the held exchange between body and corners), within a factor of 2 of the error
+    of libcosim and Ecos running the same vehicle on the same roads at the same step."""
     from seven_dof import corner_displacements, monolithic
     from test_engines import ecos_available
-    from test_vehicle import zg_schedule
+    from test_vehicle import UNEVEN_START, zg_schedule
 
     duration, hold = 2.0, 0.02
-    # test_vehicle's roads (jumps up to 2 cm) scaled to a fifth: at full size a tire lifts off,
-    # the FMU's step returns fmi2Warning with its notice, and OMSimulator stops the run.
-    full_size = zg_schedule(31, duration, hold)
+    # test_vehicle's roads (jumps up to 2 cm) scaled to a fifth: at full size the default
+    # corners' tires lift off, which the linear monolithic model does not.
+    full_size = zg_schedule(31, duration, hold, start=UNEVEN_START / 0.2 if uneven else (0.0,) * 4)
     zg_of = lambda t: 0.2 * full_size(t)  # noqa: E731
     engines = ["libcosim"] + (["ecos"] if ecos_available()[0] else [])
     errors = {name: [] for name in ["omsimulator", *engines]}
@@ -366,7 +371,8 @@ def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(
         errors["omsimulator"].append(np.max(np.abs(ours - exact)))
         for engine in engines:
             errors[engine].append(np.max(np.abs(engine_vehicle_on_roads(engine, zg_of, duration, h) - exact[1:])))
-    print(f"7-DOF top-mount displacement error (m) at h = 2.5, 1.25, 0.625 ms: {errors}")
+    print(f"7-DOF top-mount displacement error (m), {'uneven' if uneven else 'flat'} start, "
+          f"at h = 2.5, 1.25, 0.625 ms: {errors}")
     for coarse, fine in zip(errors["omsimulator"], errors["omsimulator"][1:]):
         assert 2 * 0.75 < coarse / fine < 2 * 1.33, errors
     for engine in engines:
@@ -461,7 +467,8 @@ def test_quartercar_on_an_external_road_from_a_table_equals_the_same_steps_in_fm
         assert_close(oms[f"road.road.unit.{name}"], ours[:, i], name, tolerance=1e-10)
 
 
-def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_path):
+@pytest.mark.parametrize("uneven", [False, True], ids=["flat start", "uneven start"])
+def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_path, uneven):
     """The same vehicle with its five FMUs imported for Model Exchange into one strongly coupled
     OMSimulator system (CVODE, the vendored build with patches/strongly-coupled-rhs.patch, which
     passes the connections and the table's time inside the right-hand side) against the
@@ -469,10 +476,10 @@ def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_p
     scale at CVODE's relative tolerance 1e-9, whatever the maximum step, and its error follows
     the tolerance; the co-simulated vehicle at 1.25 ms is printed beside it."""
     from seven_dof import corner_displacements, monolithic, monolithic_on_table
-    from test_vehicle import zg_schedule
+    from test_vehicle import UNEVEN_START, zg_schedule
 
     duration, hold = 2.0, 0.02
-    full_size = zg_schedule(31, duration, hold)
+    full_size = zg_schedule(31, duration, hold, start=UNEVEN_START / 0.2 if uneven else (0.0,) * 4)
     zg_of = lambda t: 0.2 * full_size(t)  # noqa: E731
     roads = road_table(tmp_path / "roads.csv", [f"zg_{c}" for c in CORNERS], zg_of, duration, hold, 1e-4)
     table = np.loadtxt(roads, delimiter=",", skiprows=1)
@@ -480,7 +487,7 @@ def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_p
     for tolerance, maximum_step in ((1e-6, 0.001), (1e-9, 0.001), (1e-9, 0.0001)):
         solver = (f'<oms:VariableStepSolver description="cvode" absoluteTolerance="1e-12" relativeTolerance="{tolerance!r}" '
                   f'minimumStepSize="1e-12" maximumStepSize="{maximum_step!r}" initialStepSize="1e-06"/>')
-        text = re.sub(r"<oms:FixedStepMaster[^>]*/>", solver, external_road_ssd(table=True))
+        text = re.sub(r"<oms:FixedStepMaster[^>]*/>", solver, external_road_ssd(table=True, start=zg_of(0.0)))
         assert "VariableStepSolver" in text
         name = f"sc-{tolerance!r}-{maximum_step!r}"
         ssp = pack(text, [FMU_PATH, BODY_FMU, roads], tmp_path / f"{name}.ssp")
@@ -503,7 +510,8 @@ def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_p
     co_simulated = np.column_stack([result[f"full_vehicle.full_vehicle.body.{c}.displacement"] for c in CORNERS])
     exact = corner_displacements(monolithic(np.arange(int(round(duration / h)) + 1) * h, zg_of))
     co_simulated_error = np.max(np.abs(co_simulated - exact))
-    print(f"7-DOF vehicle, OMSimulator strongly coupled, largest top-mount error (m) by (rtol, maximum step): "
+    print(f"7-DOF vehicle, OMSimulator strongly coupled, {'uneven' if uneven else 'flat'} start, "
+          f"largest top-mount error (m) by (rtol, maximum step): "
           f"{errors}, scale {scale:.4e} m; co-simulated at 1.25 ms: {co_simulated_error:.3e}")
     for (tolerance, _), error in errors.items():
         assert error <= 1e3 * tolerance * scale, errors

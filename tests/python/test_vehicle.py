@@ -17,7 +17,7 @@ from fmpy.validation import validate_fmu
 from conftest import FMU_PATH
 from quartercar import Instance
 from reference import exact_step, right_sided_derivatives, wk_state_space
-from seven_dof import BODY, CORNERS, Vehicle, corner_displacements, corner_rows, inverse_inertia, monolithic, monolithic_on_table, seven_dof
+from seven_dof import BODY, CORNER_PARAMETERS, CORNERS, Vehicle, corner_displacements, corner_rows, inverse_inertia, monolithic, monolithic_on_table, seven_dof
 
 BODY_FMU = FMU_PATH.with_name("VehicleBody.fmu")
 MOTION = ["heave", "pitch", "roll", "heaveVelocity", "pitchRate", "rollRate"]
@@ -273,20 +273,24 @@ def test_a_saved_quarter_car_state_is_refused_by_the_body(make_body, make_instan
     car.slave.freeFMUstate(state)
 
 
-def zg_schedule(seed, duration, hold=0.02):
+# Roads that start away from 0 and differ at each corner, m.
+UNEVEN_START = np.array([0.01, -0.008, 0.006, -0.01])
+
+
+def zg_schedule(seed, duration, hold=0.02, start=(0.0, 0.0, 0.0, 0.0)):
     """Random roads under each corner, held over `hold` (a multiple of every step tested),
-    0 over the first hold (the vehicle starts in equilibrium on a flat road)."""
+    `start` over the first hold (0: the vehicle starts on a flat road)."""
     rng = np.random.default_rng(seed)
     table = rng.uniform(-0.01, 0.01, size=(int(np.ceil(duration / hold)) + 1, 4))
-    table[0] = 0.0
+    table[0] = start
     return lambda t: table[int(np.floor(t / hold + 1e-9))]
 
 
-def coupled_error(make_body, make_corner, h, derivatives, duration=2.0):
+def coupled_error(make_body, make_corner, h, derivatives, duration=2.0, start=(0.0, 0.0, 0.0, 0.0)):
     """Largest difference over `duration` between the co-simulated vehicle's top-mount
-    displacements and the monolithic model's, m."""
-    zg_of = zg_schedule(31, duration)
-    vehicle = Vehicle(make_body, make_corner, derivatives)
+    displacements and the monolithic model's, m, on roads that start at `start`."""
+    zg_of = zg_schedule(31, duration, start=start)
+    vehicle = Vehicle(make_body, make_corner, derivatives, start=zg_of(0.0))
     steps = int(round(duration / h))
     times = np.arange(steps + 1) * h
     exact = corner_displacements(monolithic(times, zg_of))
@@ -311,6 +315,31 @@ def test_the_coupled_vehicle_converges_to_the_monolithic_seven_dof_model(make_bo
     for coarse, fine in zip(ramped, ramped[1:]):
         assert 2**3 * 0.8 < coarse / fine < 2**3 * 1.25, ramped
     # The scale: the top mounts move by centimetres.
+    assert held[-1] < 1e-4 and ramped[-1] < 1e-7, (held, ramped)
+
+
+def test_a_coupled_vehicle_on_roads_away_from_zero_starts_where_its_body_is(make_body, make_corner):
+    """Roads that start at +-1 cm, different at each corner: every corner starts with its top
+    mount where the body is (0) and its wheel where spring and tire balance, so the vehicle
+    converges to the monolithic model from the same rest state (seven_dof.rest_state) at the
+    same orders and errors as on a flat start. A corner that started at its road's height
+    would carry ks zg(0) in its strut force for the whole run (about 170 N here)."""
+    corners = Vehicle(make_body, make_corner, False, start=UNEVEN_START).corners
+    forces = [c.slave.getReal([c.vr("strut.force")])[0] for c in corners]
+    tops = [c.slave.getReal([c.vr("strut.topDisplacement")])[0] for c in corners]
+    wheels = [c.slave.getReal([c.vr("z1")])[0] for c in corners]
+    for p, zg, force, top, wheel in zip(CORNER_PARAMETERS, UNEVEN_START, forces, tops, wheels):
+        balanced = p["kw"] * zg / (p["ks"] + p["kw"])
+        assert top == 0.0 and wheel == pytest.approx(balanced, rel=1e-14, abs=0.0)
+        # The strut holds the wheel against the tire: ks z1 upward on the body.
+        assert force == pytest.approx(p["ks"] * balanced, rel=1e-12)
+    print(f"initial strut forces on roads starting at {UNEVEN_START} m: {forces} N")
+    steps = (0.002, 0.001)
+    held = [coupled_error(make_body, make_corner, h, False, start=UNEVEN_START) for h in steps]
+    ramped = [coupled_error(make_body, make_corner, h, True, start=UNEVEN_START) for h in steps]
+    print(f"uneven start, max top-mount displacement error at h = 2, 1 ms: held {held}, with derivatives {ramped}")
+    assert 2 * 0.8 < held[0] / held[1] < 2 * 1.25, held
+    assert 2**3 * 0.8 < ramped[0] / ramped[1] < 2**3 * 1.25, ramped
     assert held[-1] < 1e-4 and ramped[-1] < 1e-7, (held, ramped)
 
 

@@ -57,7 +57,7 @@ impl Model for QuarterCar {
     const INSTANCE_MAGIC: u64 = 0x5143_4152_464d_5532;
     const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"QCARSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 9;
+    const SERIAL_FORMAT_VERSION: u32 = 10;
     /// In the order of the ramps of `step_inputs`.
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::ZG,
