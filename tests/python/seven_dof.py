@@ -129,13 +129,17 @@ class Vehicle:
     body; with `derivatives` the master also passes each coupling signal's first and second
     time derivatives (the sender's exact output derivatives) as input derivatives."""
 
-    def __init__(self, make_body, make_corner, derivatives, body_values=None, start=(0.0, 0.0, 0.0, 0.0)):
+    def __init__(self, make_body, make_corner, derivatives, body_values=None, start=(0.0, 0.0, 0.0, 0.0),
+                 generated=None):
         self.body = make_body(body_values or {})
         # The monolithic reference is linear: the corners' tires too (the test roads' held
         # centimetre jumps would make a unilateral tire fly). Each corner starts on its road's
-        # first height `start` (the zg set in initialization mode).
-        self.corners = [make_corner({**p, "body.source": 2, "roadSource": 1, "zg": float(zg), **LINEAR_CORNER}, name)
-                        for p, name, zg in zip(CORNER_PARAMETERS, CORNERS, start)]
+        # first height `start` (the zg set in initialization mode), or with `generated` (one
+        # mapping of road parameters a corner) on its generated road.
+        roads = ([{"roadSource": 1, "zg": float(zg)} for zg in start] if generated is None
+                 else [{"roadSource": 2, **road} for road in generated])
+        self.corners = [make_corner({**p, "body.source": 2, **road, **LINEAR_CORNER}, name)
+                        for p, name, road in zip(CORNER_PARAMETERS, CORNERS, roads)]
         self.derivatives = derivatives
         self.velocity_refs = [self.body.vr(f"{c}.velocity") for c in CORNERS]
         self.force_refs = [self.body.vr(f"{c}.force") for c in CORNERS]
@@ -163,12 +167,17 @@ class Vehicle:
                 f2.append(corner.slave.getRealOutputDerivatives([ref], [2])[0])
             self.body.slave.setRealInputDerivatives(self.force_refs * 2, [1] * 4 + [2] * 4, f1 + f2)
 
-    def step(self, h, zg):
-        for corner, value in zip(self.corners, zg):
+    def step(self, h, zg=None):
+        """One step of `h` with the external roads at `zg` (None: the corners' own roads)."""
+        for corner, value in zip(self.corners, zg if zg is not None else []):
             corner.slave.setReal([corner.vr("zg")], [float(value)])
         self.exchange()
         for fmu in [self.body, *self.corners]:
             fmu.step(h)
+
+    def roads(self):
+        """The road under each corner now, m."""
+        return [c.slave.getReal([c.vr("roadDisplacement")])[0] for c in self.corners]
 
     def displacements(self):
         return self.body.get_reals([f"{c}.displacement" for c in CORNERS])

@@ -343,6 +343,44 @@ def test_a_coupled_vehicle_on_roads_away_from_zero_starts_where_its_body_is(make
     assert held[-1] < 1e-4 and ramped[-1] < 1e-7, (held, ramped)
 
 
+# The generated roads of scripts/systems/full-vehicle: left and right tracks seeds 1 and 2, the
+# rear wheels a wheelbase behind. Each starts away from 0 under its wheel.
+FULL_VEHICLE_ROADS = [{"road.seed": 1}, {"road.seed": 2}, {"road.seed": 1, "road.offset": -2.25},
+                      {"road.seed": 2, "road.offset": -2.25}]
+
+
+def generated_coupled_error(make_body, make_corner, h, duration=2.0):
+    """The co-simulated vehicle (held exchange) on the generated roads against the monolithic
+    model on the same roads (read from the corners at each communication point, linear between
+    them: a reference error of second order) from the rest state on their first heights: the
+    largest top-mount difference, m, and the roads at t = 0."""
+    vehicle = Vehicle(make_body, make_corner, False, generated=FULL_VEHICLE_ROADS)
+    steps = int(round(duration / h))
+    roads, ours = [vehicle.roads()], []
+    for _ in range(steps):
+        vehicle.step(h)
+        roads.append(vehicle.roads())
+        ours.append(vehicle.displacements())
+    times = np.arange(steps + 1) * h
+    exact = corner_displacements(monolithic_on_table(times, times, np.array(roads)))
+    return np.max(np.abs(np.array(ours) - exact[1:])), roads[0], np.max(np.abs(exact))
+
+
+def test_the_coupled_vehicle_on_its_generated_roads_converges_to_the_monolithic_model(make_body, make_corner):
+    """The four corners of scripts/systems/full-vehicle (with the linear corner) on their own
+    generated roads, which start 7 to 15 mm away from 0, under VehicleBody: the error against
+    the monolithic model from the rest state converges at order 1 in the step, as on the test
+    roads. A corner that started at its road's height would carry a constant ks zg(0) in its
+    strut force (94 N to 230 N here), an offset no step size removes."""
+    (coarse, start, _), (fine, _, scale) = (generated_coupled_error(make_body, make_corner, h) for h in (0.002, 0.001))
+    print(f"generated roads starting at {np.round(start, 6)} m: max top-mount error at h = 2, 1 ms: {coarse:.3e}, "
+          f"{fine:.3e} m ({fine / scale:.2e} of scale {scale:.3e} m)")
+    assert min(abs(z) for z in start) > 1e-3, start
+    assert 2 * 0.8 < coarse / fine < 2 * 1.25, (coarse, fine)
+    # The held exchange's first-order error, as on the test roads (about 1 % of scale at 1 ms).
+    assert fine < 0.02 * scale, (fine, scale)
+
+
 def one_track_run(h, duration, speed):
     """The full vehicle of scripts/systems/full-vehicle in libcosim with every wheel on road
     seed 1 (one track: no roll) at `speed`, the rear wheels a wheelbase behind: heave, pitch
