@@ -141,15 +141,8 @@ impl<M: Model> Instance<M> {
             Interface::ModelExchange => FmiState::EventMode,
             Interface::CoSimulation => FmiState::StepComplete,
         };
-        let (information, warning) = M::initialized(&self.core.settings, self.core.time_s);
+        let information = M::initialized(&self.core.settings, self.core.time_s);
         self.info(&format!("fmi2ExitInitializationMode: {information}"));
-        if let Some(warning) = warning {
-            self.logger.log(
-                fmi2Status::fmi2Warning,
-                Category::Warning,
-                &format!("fmi2ExitInitializationMode: {warning}"),
-            );
-        }
         Ok(fmi2Status::fmi2OK)
     }
 

@@ -198,8 +198,8 @@ pub trait Model: Clone + Debug + 'static {
     fn retune(simulation: &mut Self::Simulation, old: &Self::Settings, new: &Self::Settings) {
         let _ = (simulation, old, new);
     }
-    /// What fmi2ExitInitializationMode logs: the information, and a warning if any.
-    fn initialized(settings: &Self::Settings, time_s: f64) -> (String, Option<&'static str>);
+    /// What fmi2ExitInitializationMode logs (in `logCalls`).
+    fn initialized(settings: &Self::Settings, time_s: f64) -> String;
 
     /// One exact step of `step_s` with the inputs as set and `derivatives` for them; a step
     /// the model cannot take is refused with the reason, the simulation unchanged.

@@ -138,11 +138,8 @@ impl Model for VehicleBody {
         old.forces_n() != new.forces_n()
     }
 
-    fn initialized(_: &Settings, time_s: f64) -> (String, Option<&'static str>) {
-        (
-            format!("initialized at t = {time_s} s in static equilibrium"),
-            None,
-        )
+    fn initialized(_: &Settings, time_s: f64) -> String {
+        format!("initialized at t = {time_s} s in static equilibrium")
     }
 
     #[inline]

@@ -36,6 +36,7 @@ class ModelExchange:
         )
         self.fmu.instantiate(callbacks=self._callbacks)
         self.n = len(self.md.derivatives)
+        self.nz = self.md.numberOfEventIndicators or 0
         self.states = [d.variable.derivative.valueReference for d in self.md.derivatives]
         self.derivatives = [d.variable.valueReference for d in self.md.derivatives]
 
@@ -71,6 +72,13 @@ class ModelExchange:
         return self.messages[-1] if self.messages else ""
 
 
+    def indicators(self):
+        """The event indicators now."""
+        z = np.zeros(self.nz)
+        if self.nz:
+            self.fmu.getEventIndicators(pointer(z), self.nz)
+        return z
+
     def nominals(self):
         nominals = np.zeros(self.n)
         self.fmu.getNominalsOfContinuousStates(pointer(nominals), self.n)
@@ -86,23 +94,28 @@ class ModelExchange:
         return info[5] if info[4] else np.inf
 
 
-def vehicle_as_one_system(body_path, corner_path, corners, corner_parameters, zg_of, hold, times, rtol):
-    """VehicleBody and four QuarterCar corners (body.source = 2, roadSource = 1) integrated as
-    one ODE: every right-hand side sets each FMU's time and states, passes the body's top-mount
-    velocities to the corners and their strut forces (which feed through the velocities) to
-    the body, and gathers the derivatives. The roads `zg_of` change every `hold` (an event, as
-    are the FMUs' own time events). Returns the body's top-mount displacements at `times`."""
+def vehicle_as_one_system(body_path, corner_path, corners, corner_parameters, zg_of, hold, times, rtol,
+                          outputs=None):
+    """VehicleBody and four QuarterCar corners (body.source = 2) integrated as one ODE: every
+    right-hand side sets each FMU's time and states, passes the body's top-mount velocities to
+    the corners and their strut forces (which feed through the velocities) to the body, and
+    gathers the derivatives. On the external roads `zg_of` (roadSource = 1), which change every
+    `hold` (an event, as are the FMUs' own time events), or with `zg_of` None on the roads the
+    corners' parameters give. Returns the body's `outputs` (by default the top-mount
+    displacements) at `times`; with `outputs` given, also the corners."""
     body = ModelExchange(body_path, "body")
     body.initialize()
     wheels = [ModelExchange(corner_path, name) for name in corners]
     # Each corner starts on its road's first height, set in initialization mode.
-    for wheel, parameters, zg in zip(wheels, corner_parameters, zg_of(0.0)):
-        wheel.initialize({**parameters, "body.source": 2, "roadSource": 1, "zg": float(zg)})
+    starts = zg_of(0.0) if zg_of is not None else [None] * len(corners)
+    for wheel, parameters, zg in zip(wheels, corner_parameters, starts):
+        road = {"roadSource": 1, "zg": float(zg)} if zg is not None else {}
+        wheel.initialize({**parameters, "body.source": 2, **road})
     fmus = [body, *wheels]
     sizes = np.cumsum([0] + [f.n for f in fmus])
     velocity = [body.vr[f"{c}.velocity"] for c in corners]
     force = [body.vr[f"{c}.force"] for c in corners]
-    displacement = [body.vr[f"{c}.displacement"] for c in corners]
+    displacement = [body.vr[name] for name in (outputs or [f"{c}.displacement" for c in corners])]
 
     def load(t, x):
         for k, fmu in enumerate(fmus):
@@ -117,6 +130,26 @@ def vehicle_as_one_system(body_path, corner_path, corners, corner_parameters, zg
         load(t, x)
         return np.concatenate([fmu.dx() for fmu in fmus])
 
+    # The state events: every FMU's event indicators, each a terminal event function of the
+    # solver (one evaluation serves all of them at a point).
+    last = {}
+
+    def indicators(t, x):
+        key = (t, x.tobytes())
+        if last.get("key") != key:
+            load(t, x)
+            last["key"], last["z"] = key, np.concatenate([fmu.indicators() for fmu in fmus])
+        return last["z"]
+
+    def indicator(i):
+        def event(t, x):
+            return indicators(t, x)[i]
+        event.terminal = True
+        return event
+
+    state_events = [indicator(i) for i in range(sum(fmu.nz for fmu in fmus))]
+    state_event_count = 0
+
     x = np.concatenate([fmu.x() for fmu in fmus])
     atol = rtol * np.concatenate([fmu.nominals() for fmu in fmus])
     next_events = [fmu.event() for fmu in fmus]
@@ -126,16 +159,30 @@ def vehicle_as_one_system(body_path, corner_path, corners, corner_parameters, zg
         out.append(body.fmu.getReal(displacement))
         pending.pop(0)
     while t < end:
-        road_event = (np.floor(t / hold + 1e-9) + 1) * hold
+        road_event = (np.floor(t / hold + 1e-9) + 1) * hold if zg_of is not None else np.inf
         t_next = min(road_event, min(next_events), end)
-        solution = solve_ivp(rhs, (t, t_next), x, method="DOP853", rtol=rtol, atol=atol, dense_output=True)
+        solution = solve_ivp(rhs, (t, t_next), x, method="DOP853", rtol=rtol, atol=atol, dense_output=True,
+                             events=state_events)
         assert solution.success, solution.message
+        if solution.status == 1:
+            # A state event: its indicator's root, to the solver's precision; the modes are
+            # entered just past it (an event at the root itself could leave the mode as it is).
+            t_next = min(solution.t[-1] + 1e-12, t_next)
+            state_event_count += 1
         while pending and pending[0] <= t_next + 1e-12:
             load(pending[0], solution.sol(pending[0]))
             out.append(body.fmu.getReal(displacement))
             pending.pop(0)
-        t, x = t_next, solution.y[:, -1]
+        t, x = t_next, solution.sol(t_next)
         load(t, x)
-        zg = zg_of(t)
-        next_events = [body.event()] + [w.event({"zg": z}) for w, z in zip(wheels, zg)]
+        if zg_of is not None:
+            next_events = [body.event()] + [w.event({"zg": z}) for w, z in zip(wheels, zg_of(t))]
+        else:
+            next_events = [fmu.event() for fmu in fmus]
+        # An event may move the states (it does not here: no state jumps); read them back. It
+        # changes the indicators of the same time and states: forget the last ones.
+        x = np.concatenate([fmu.x() for fmu in fmus])
+        last.clear()
+    if outputs is not None:
+        return np.array(out), wheels, state_event_count
     return np.array(out)

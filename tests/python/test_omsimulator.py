@@ -143,9 +143,10 @@ def test_quartercar_alone_in_omsimulator_equals_fmpy(tmp_path):
 
 def test_a_held_top_velocity_in_omsimulator_equals_fmpy(tmp_path):
     """body.source = 2 with strut.topVelocity held at 0.02 m/s (bound in a one-FMU .ssp), on
-    the generated road. (Held longer or faster, the suspension passes its travel limit, the
-    FMU's step returns fmi2Warning with its one notice, and OMSimulator's master stops the run:
-    it takes any status but fmi2OK as a failed step.)"""
+    the generated road. Held at 0.1 m/s for 3 s the top mount rises 30 cm: the rebound stop
+    engages and the wheel leaves the road, events the FMU handles and logs, every step returns
+    fmi2OK, and OMSimulator's master (which takes any other status as a failed step) runs to
+    the end."""
     parameters = {"body.source": 2, "strut.topVelocity": 0.02, "m2": 435.0}
     ssp = pack(one_component_ssd("corner", "QuarterCar.fmu", parameters, 0.001, 2.0), [FMU_PATH],
                tmp_path / "corner.ssp")
@@ -158,10 +159,17 @@ def test_a_held_top_velocity_in_omsimulator_equals_fmpy(tmp_path):
     # road under the tire follows the time: 1e-11 of scale.
     for name in names:
         assert_close(oms[f"corner.corner.unit.{name}"], ours[name], name, tolerance=1e-11)
-    # The top mount moves at the held velocity (from where the static equilibrium on the road's
-    # first height put it).
+    # The top mount moves at the held velocity, from 0 (where the body FMU's static equilibrium
+    # is).
     top = oms["corner.corner.unit.strut.topDisplacement"]
-    assert abs(top[-1] - top[0] - 0.02 * 2.0) < 1e-12
+    assert top[0] == 0.0 and abs(top[-1] - 0.02 * 2.0) < 1e-12
+    lifted = {**parameters, "strut.topVelocity": 0.1}
+    ssp = pack(one_component_ssd("corner", "QuarterCar.fmu", lifted, 0.001, 3.0), [FMU_PATH], tmp_path / "lifted.ssp")
+    run_ok(ssp, tmp_path / "lifted", "--stopTime=3", "--resultFile=lifted.mat")
+    oms = read_mat(tmp_path / "lifted" / "lifted.mat")
+    top = oms["corner.corner.unit.strut.topDisplacement"]
+    assert len(top) == 3001 and abs(top[-1] - 0.3) < 1e-12
+    assert oms["corner.corner.unit.suspension.limitHits"][-1] >= 1 and oms["corner.corner.unit.tire.liftOffCount"][-1] >= 1
 
 
 def test_vehicle_body_alone_under_held_forces_equals_fmpy(tmp_path):

@@ -254,3 +254,49 @@ def test_output_derivatives_follow_the_ramped_ports(make_instance):
     assert np.all(np.abs(second - d2) <= 2e-2 * (np.abs(second) + 1e-3)), (second, d2)
     # v2 is the top mount's velocity: its rate is the ramp's.
     assert first[names.index("v2")] == pytest.approx(2.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("road", [{"roadSource": 1}, {"roadSource": 3}, {"roadSource": 2, "road.seed": 2}],
+                         ids=["zg", "road.velocity", "generated"])
+def test_a_corner_under_an_external_body_starts_at_rest_where_the_body_is(make_instance, road):
+    """With body.source = 2 the top mount starts at 0, where the body FMU's static equilibrium
+    is, and the wheel at rest where the spring and the tire balance on the road's first height,
+    ks z1 = kw (zg(0) - z1), on every road source, in Co-Simulation and Model Exchange, and again
+    after fmi2Reset. The strut force at t = 0 is the one that holds the wheel, ks z1; held on a
+    held road the corner stays there."""
+    from model_exchange import ModelExchange
+
+    from conftest import FMU_PATH
+
+    p = NONDEFAULT
+    values = {**p, **road, "body.source": 2, "zg": 0.012}
+    fmu = make_instance(values)
+
+    def expect_rest(z_top, z1, force, zg0):
+        balanced = p["kw"] * zg0 / (p["ks"] + p["kw"])
+        # (A step's exponential leaves the held top mount within rounding of 0.)
+        assert abs(z_top) <= 1e-15 and z1 == pytest.approx(balanced, rel=1e-14, abs=0.0), (z_top, z1, balanced)
+        assert force == pytest.approx(p["ks"] * balanced, rel=1e-12)
+
+    zg0 = fmu.get("roadDisplacement")
+    assert abs(zg0) > 1e-3, zg0
+    expect_rest(*fmu.get("strut.topDisplacement", "z1", "strut.force"), zg0)
+    if road["roadSource"] != 2:
+        fmu.step(0.1)
+        expect_rest(*fmu.get("strut.topDisplacement", "z1", "strut.force"), zg0)
+    # fmi2Reset starts it anew the same way.
+    fmu.reset().initialize(values)
+    expect_rest(*fmu.get("strut.topDisplacement", "z1", "strut.force"), zg0)
+    # Model Exchange: the same continuous states, and in initialization mode the wheel's
+    # sensitivity to the road's first height is the balance's, kw / (ks + kw).
+    me = ModelExchange(FMU_PATH)
+    me.initialize(values)
+    names = ["state.bodyDisplacement", "state.wheelDisplacement", "strut.force"]
+    expect_rest(*me.fmu.getReal([me.vr[n] for n in names]), zg0)
+    if road["roadSource"] == 1:
+        probe = make_instance(initialize=False)
+        probe.slave.setupExperiment(startTime=0.0)
+        probe.slave.enterInitializationMode()
+        probe.set_values(values)
+        d = probe.slave.getDirectionalDerivative([probe.vr("z1"), probe.vr("strut.topDisplacement")], [probe.vr("zg")], [1.0])
+        assert d == pytest.approx([p["kw"] / (p["ks"] + p["kw"]), 0.0], rel=1e-14, abs=0.0)

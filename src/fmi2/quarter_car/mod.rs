@@ -89,15 +89,14 @@ impl Model for QuarterCar {
         }
     }
 
-    fn initialized(settings: &Settings, time_s: f64) -> (String, Option<&'static str>) {
+    fn initialized(settings: &Settings, time_s: f64) -> String {
         let road = settings.road_source().name();
-        let warning = settings.coupling().external_body.then_some(
-            "body.source = 2: the body is another FMU's, so bodyAcceleration, comfort.*, stats.bodyAcceleration.* and analytic.* read 0 here; the body FMU knows them",
-        );
-        (
-            format!("initialized at t = {time_s} s on the {road} road"),
-            warning,
-        )
+        let body = if settings.coupling().external_body {
+            "; body.source = 2: the top mount starts at 0, where the body FMU's static equilibrium is, and the wheel where the strut and the tire balance on the road's first height; bodyAcceleration, comfort.*, stats.bodyAcceleration.* and analytic.* read 0 here (the body FMU knows them)"
+        } else {
+            ", the corner at rest on the road's first height"
+        };
+        format!("initialized at t = {time_s} s on the {road} road{body}")
     }
 
     #[inline]
