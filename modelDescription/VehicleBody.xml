@@ -83,6 +83,8 @@
       <Real unit="s" start="0.005" min="1e-6"/></ScalarVariable>
     <ScalarVariable name="stats.start" valueReference="11" causality="parameter" variability="fixed" field="stats_start_s" description="Time of the first comfort sample">
       <Real unit="s" start="0"/></ScalarVariable>
+    <ScalarVariable name="returnWarnings" valueReference="14" causality="parameter" variability="tunable" field="return_warnings" description="false (the default): every call that computed what the FMU promises returns fmi2OK, and a result beyond what the model promises (pitch or roll past 0.25 rad, beyond the small angles of the linear rigid body, checked at each communication point and each event) is logged with status fmi2Warning under logStatusWarning, one an episode. true: the fmi2DoStep or fmi2NewDiscreteStates in which such an episode begins also returns fmi2Warning">
+      <Boolean start="false"/></ScalarVariable>
     <ScalarVariable name="sprungMass.front" valueReference="12" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="mass cg.toFrontAxle wheelbase" description="Each front corner's share of the mass, mass (L - a) / (2 L): the m2 of a front QuarterCar corner, whose strut.staticForce is then this share's weight">
       <Real unit="kg"/></ScalarVariable>
     <ScalarVariable name="sprungMass.rear" valueReference="13" causality="calculatedParameter" variability="fixed" initial="calculated" initiallyDependsOn="mass cg.toFrontAxle wheelbase" description="Each rear corner's share of the mass, mass a / (2 L): the m2 of a rear QuarterCar corner">

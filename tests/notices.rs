@@ -197,3 +197,52 @@ fn return_warnings_is_a_tunable_boolean_refused_outside_true_and_false() {
     );
     assert_eq!(value, 1);
 }
+
+#[test]
+fn the_body_past_the_small_angles_is_a_warning_an_episode_returned_only_when_asked() {
+    use quartercar::contract::vehicle_body::{self as body_contract, vr as body_vr};
+    let a = api();
+    for asked in [0, 1] {
+        let body = Fmu::of(body_contract::GUID);
+        assert_eq!(
+            (a.fmi2SetDebugLogging)(body.component, 1, 0, std::ptr::null()),
+            OK
+        );
+        assert_eq!(
+            (a.fmi2SetBoolean)(body.component, &body_vr::RETURN_WARNINGS, 1, &asked),
+            OK
+        );
+        body.initialize(None);
+        body.take_messages();
+        // 20 kN up at the front left for 0.3 s, then down for 0.3 s, then none: the free body
+        // (no spring holds it) pitches and rolls past 0.25 rad once and stays there.
+        let mut statuses = Vec::new();
+        let mut time = 0.0;
+        for (force, steps) in [(2e4, 300), (-2e4, 300), (0.0, 400)] {
+            assert_eq!(body.set_real(body_vr::FRONT_LEFT_FORCE, force), OK);
+            for _ in 0..steps {
+                statuses.push((a.fmi2DoStep)(body.component, time, 0.001, 1));
+                time += 0.001;
+            }
+        }
+        let messages = body.take_messages();
+        let warnings: Vec<&Message> = messages
+            .iter()
+            .filter(|m| m.category == "logStatusWarning")
+            .collect();
+        assert_eq!(warnings.len(), 1, "{messages:?}");
+        assert!(warnings.iter().all(|m| m.status == WARNING
+            && m.text.contains("past 0.25 rad")
+            && m.text.starts_with("at t = ")));
+        let warned = statuses.iter().filter(|&&s| s == WARNING).count();
+        if asked == 1 {
+            assert_eq!(warned, warnings.len());
+        } else {
+            assert_eq!(warned, 0);
+            assert!(statuses.iter().all(|&s| s == OK));
+        }
+        let pitch = body.get(body_vr::PITCH).abs();
+        let roll = body.get(body_vr::ROLL).abs();
+        assert!(pitch > 0.25 || roll > 0.25, "{pitch} {roll}");
+    }
+}

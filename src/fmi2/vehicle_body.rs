@@ -4,14 +4,15 @@
 use super::failure::Failure;
 use super::model::{
     require_declared_range, with_start_values, EventUpdate, InputDerivatives, Model, ModelSettings,
-    Source,
+    Notice, Source,
 };
 use super::state::Interface;
 use crate::contract::vehicle_body::{self as contract, vr, Quantity};
 use crate::contract::{Contract, Variable};
 use crate::model::codec::{Reader, Writer};
 use crate::model::comfort::WkFilter;
-use crate::model::parameters::require_sampling;
+use crate::model::parameters::{require_sampling, Shown};
+use crate::model::vehicle_body::tilt::SMALL_ANGLE_LIMIT_RAD;
 use crate::model::vehicle_body::{
     seed_view, BodyParameters, BodySimulation, CONTINUOUS_STATES, CORNERS, NOMINALS,
 };
@@ -38,6 +39,9 @@ pub struct Settings {
     pub rear_left_force_n: f64,
     /// Input `rearRight.force`, N.
     pub rear_right_force_n: f64,
+    /// `returnWarnings`: a call in which the body passes the small angles returns fmi2Warning
+    /// (false: fmi2OK, the warning logged).
+    pub return_warnings: bool,
 }
 
 impl Default for Settings {
@@ -51,6 +55,7 @@ impl Default for Settings {
             front_right_force_n: 0.0,
             rear_left_force_n: 0.0,
             rear_right_force_n: 0.0,
+            return_warnings: false,
         };
         with_start_values(settings, &contract::CONTRACT)
     }
@@ -114,7 +119,7 @@ impl Model for VehicleBody {
     const INSTANCE_MAGIC: u64 = 0x5642_4f44_464d_5532;
     const STATE_MAGIC: u64 = 0x5642_4f44_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"VBODSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 4;
+    const SERIAL_FORMAT_VERSION: u32 = 5;
     /// In the order of [`Settings::forces_n`].
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::FRONT_LEFT_FORCE,
@@ -126,7 +131,8 @@ impl Model for VehicleBody {
     type Settings = Settings;
     type Simulation = BodySimulation;
     type Cache = ();
-    type Events = ();
+    /// When an episode past the small angles began in the call, s.
+    type Events = Option<f64>;
 
     fn build(settings: &Settings, start_s: f64, _interface: Interface) -> BodySimulation {
         let plan = BodySimulation::plan(settings.stats_start_s, settings.stats_interval_s);
@@ -148,8 +154,35 @@ impl Model for VehicleBody {
         settings: &Settings,
         step_s: f64,
         derivatives: &InputDerivatives,
-    ) -> Result<(), String> {
+    ) -> Result<Option<f64>, String> {
         simulation.step(step_s, &settings.forces(derivatives))
+    }
+
+    #[inline]
+    fn listen(simulation: &mut BodySimulation, on: bool) {
+        simulation.listen(on);
+    }
+
+    fn notices(simulation: &mut BodySimulation, _settings: &Settings) -> Vec<Notice> {
+        simulation
+            .take_tilts()
+            .into_iter()
+            .map(|tilt| Notice {
+                warning: true,
+                message: format!(
+                    "at t = {} s the body's pitch = {} rad and roll = {} rad are past {} rad, beyond the small angles the linear rigid body holds (a vehicle tumbling, not riding): heave, pitch, roll and the loads from here on are the linear model's, not a vehicle's",
+                    Shown(tilt.time_s),
+                    Shown(tilt.pitch_rad),
+                    Shown(tilt.roll_rad),
+                    SMALL_ANGLE_LIMIT_RAD
+                ),
+            })
+            .collect()
+    }
+
+    #[inline]
+    fn returns_warnings(settings: &Settings) -> bool {
+        settings.return_warnings
     }
 
     fn source(value_reference: u32) -> Source {
@@ -287,10 +320,10 @@ impl Model for VehicleBody {
     fn event(
         simulation: &mut BodySimulation,
         settings: &Settings,
-    ) -> Result<EventUpdate<()>, String> {
-        let next_time_s = simulation.event(&settings.forces_n());
+    ) -> Result<EventUpdate<Option<f64>>, String> {
+        let (next_time_s, tilted_s) = simulation.event(&settings.forces_n());
         Ok(EventUpdate {
-            events: (),
+            events: tilted_s,
             next_time_s: Some(next_time_s),
             note: None,
         })

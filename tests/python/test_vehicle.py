@@ -504,8 +504,9 @@ def test_a_corrupt_body_state_with_a_valid_checksum_is_refused(make_body):
     # first.
     guid_length = struct.unpack("<H", serialized[12:14])[0]
     md = fmpy.read_model_description(str(BODY_FMU))
-    settings = sum(v.causality in ("parameter", "input") for v in md.modelVariables)
-    at = 14 + guid_length + 8 + 2 + 24 + 9 + 8 * settings + 8 * 8 + 2
+    width = {"Real": 8, "Integer": 4, "Boolean": 1}
+    settings = sum(width[v.type] for v in md.modelVariables if v.causality in ("parameter", "input"))
+    at = 14 + guid_length + 8 + 2 + 24 + 9 + settings + 8 * 8 + 2
     assert abs(struct.unpack("<d", serialized[at : at + 8])[0] - body.time) < 1e-12
     for corrupt_time in (100.0, -3.0):
         edited = serialized[:at] + struct.pack("<d", corrupt_time) + serialized[at + 8 : -4]

@@ -17,6 +17,7 @@
 
 pub mod body;
 pub mod outputs;
+pub mod tilt;
 
 use super::clock::{ClockLabels, SampledClock};
 use super::codec::{Reader, Writer};
@@ -25,6 +26,7 @@ use super::exact::TransitionCache;
 use super::ramp::Ramp;
 use super::statistics::{Events, Sample, SamplingPlan, Statistics};
 use nalgebra::{SMatrix, SVector};
+use tilt::{past_small_angles, Tilt, TiltLog};
 
 pub use body::{dot, BodyParameters, Generalized, CORNERS, DEGREES_OF_FREEDOM};
 pub use outputs::View;
@@ -70,6 +72,8 @@ struct Motion {
     velocity: Generalized,
     /// The seat's Wk filter states.
     w: SVector<f64, WK_STATES>,
+    /// Whether pitch or roll was past the small angles where last checked (an episode).
+    tilted: bool,
 }
 
 impl Motion {
@@ -93,6 +97,8 @@ pub struct BodySimulation {
     motion: Motion,
     /// `e^{M τ}` of the seat's filter augmented with its input's chain, per step length.
     transitions: TransitionCache<AUGMENTED>,
+    /// The episodes past the small angles begun since last taken (not saved).
+    tilts: TiltLog,
 }
 
 impl BodySimulation {
@@ -112,8 +118,10 @@ impl BodySimulation {
                 position: [0.0; DEGREES_OF_FREEDOM],
                 velocity: [0.0; DEGREES_OF_FREEDOM],
                 w: SVector::zeros(),
+                tilted: false,
             },
             transitions: TransitionCache::default(),
+            tilts: TiltLog::default(),
         };
         if simulation.motion.clock.sample_due_now() {
             simulation.take_sample(forces_n);
@@ -150,12 +158,13 @@ impl BodySimulation {
     /// sampled at every sample time the step reaches. A step whose motion or comfort would
     /// leave the range of floating point (forces or a step beyond any vehicle's) is refused
     /// and the state kept, so that every state stays one a saved state can hold.
-    pub fn step(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) -> Result<(), String> {
+    /// Returns the time an episode past the small angles began at the step's end, if one did.
+    pub fn step(&mut self, step_s: f64, forces: &[Ramp; CORNERS]) -> Result<Option<f64>, String> {
         self.motion.clock.check_step(step_s)?;
         let before = self.motion;
         self.step_unchecked(step_s, forces);
         if self.motion.is_finite() {
-            return Ok(());
+            return Ok(self.check_angles());
         }
         self.motion = before;
         Err(format!(
@@ -322,13 +331,42 @@ impl BodySimulation {
         self.motion.clock.set_time(time_s);
     }
 
-    /// Model Exchange: an event now, under `forces_n`: the comfort samples due are taken.
-    /// Returns the next one's time (the next time event).
-    pub fn event(&mut self, forces_n: &[f64; CORNERS]) -> f64 {
+    /// Model Exchange: an event now, under `forces_n`: the comfort samples due are taken and
+    /// the angles checked. Returns the next sample's time (the next time event), and the time
+    /// an episode past the small angles began, if one did.
+    pub fn event(&mut self, forces_n: &[f64; CORNERS]) -> (f64, Option<f64>) {
         while self.motion.clock.sample_due_now() {
             self.take_sample(forces_n);
         }
-        self.motion.clock.next_sample_s()
+        (self.motion.clock.next_sample_s(), self.check_angles())
+    }
+
+    /// Whether an episode past the small angles begins now (its time, noted for the log).
+    fn check_angles(&mut self) -> Option<f64> {
+        let [_, pitch_rad, roll_rad] = self.motion.position;
+        let past = past_small_angles(pitch_rad, roll_rad);
+        let began = past && !self.motion.tilted;
+        self.motion.tilted = past;
+        if !began {
+            return None;
+        }
+        let time_s = self.motion.clock.time_s();
+        self.tilts.note(Tilt {
+            time_s,
+            pitch_rad,
+            roll_rad,
+        });
+        Some(time_s)
+    }
+
+    /// Records the episodes past the small angles from now on for [`Self::take_tilts`].
+    pub fn listen(&mut self, on: bool) {
+        self.tilts.listen(on);
+    }
+
+    /// The episodes past the small angles recorded since the last call.
+    pub fn take_tilts(&mut self) -> Vec<Tilt> {
+        self.tilts.take()
     }
 
     /// The view of a direction: positions, rates and filter states of `dx`, accelerations of
@@ -354,6 +392,7 @@ impl BodySimulation {
         w.f64s(&self.motion.position);
         w.f64s(&self.motion.velocity);
         w.f64s(self.motion.w.as_slice());
+        w.u8(u8::from(self.motion.tilted));
     }
 
     /// Reads what [`Self::encode`] wrote into a simulation built from the same settings (it
@@ -364,6 +403,7 @@ impl BodySimulation {
         r.finite_into(&mut motion.position, "the body's position")?;
         r.finite_into(&mut motion.velocity, "the body's velocity")?;
         r.finite_into(motion.w.as_mut_slice(), "a comfort filter state")?;
+        motion.tilted = r.bool("the flag of the body past the small angles")?;
         self.motion = motion;
         Ok(())
     }
