@@ -486,8 +486,8 @@ impl<M: Model> Instance<M> {
     #[inline]
     pub(super) fn report(&mut self, events: M::Events) -> fmi2Status {
         if let Some(simulation) = &mut self.core.simulation {
-            let notices = M::notices(simulation, &self.core.settings);
-            if !notices.is_empty() {
+            if M::has_notices(simulation) {
+                let notices = M::notices(simulation, &self.core.settings);
                 self.log_notices(notices);
             }
         }

@@ -215,6 +215,13 @@ pub trait Model: Clone + Debug + 'static {
     fn listen(simulation: &mut Self::Simulation, on: bool) {
         let _ = (simulation, on);
     }
+    /// Whether events or warnings were recorded since the last [`Self::notices`] (the check
+    /// every step makes: by default none ever is).
+    #[inline]
+    fn has_notices(simulation: &Self::Simulation) -> bool {
+        let _ = simulation;
+        false
+    }
     /// The events and warnings recorded since the last call, as messages for the log.
     #[inline]
     fn notices(simulation: &mut Self::Simulation, settings: &Self::Settings) -> Vec<Notice> {

@@ -163,6 +163,11 @@ impl Model for VehicleBody {
         simulation.listen(on);
     }
 
+    #[inline]
+    fn has_notices(simulation: &BodySimulation) -> bool {
+        simulation.has_tilts()
+    }
+
     fn notices(simulation: &mut BodySimulation, _settings: &Settings) -> Vec<Notice> {
         simulation
             .take_tilts()

@@ -119,12 +119,12 @@ impl Model for QuarterCar {
     }
 
     #[inline]
+    fn has_notices(simulation: &Run) -> bool {
+        simulation.has_occurrences()
+    }
+
     fn notices(simulation: &mut Run, settings: &Settings) -> Vec<Notice> {
-        let occurrences = simulation.take_occurrences();
-        if occurrences.is_empty() {
-            return Vec::new();
-        }
-        notices::describe(&occurrences, settings)
+        notices::describe(&simulation.take_occurrences(), settings)
     }
 
     #[inline]

@@ -48,8 +48,16 @@ impl Run {
         }
     }
 
-    /// The events and warnings recorded since the last call, in time order.
+    /// Whether events or warnings were recorded since the last [`Self::take_occurrences`].
     #[inline]
+    pub fn has_occurrences(&self) -> bool {
+        match self {
+            Run::Exact(simulation) => simulation.has_occurrences(),
+            Run::Integrated(model) => model.has_occurrences(),
+        }
+    }
+
+    /// The events and warnings recorded since the last call, in time order.
     pub fn take_occurrences(&mut self) -> Vec<Occurrence> {
         match self {
             Run::Exact(simulation) => simulation.take_occurrences(),

@@ -725,6 +725,11 @@ impl ContinuousQuarterCar {
         self.journal.listen(on);
     }
 
+    /// Whether events or warnings were recorded since the last [`Self::take_occurrences`].
+    pub fn has_occurrences(&self) -> bool {
+        !self.journal.is_empty()
+    }
+
     /// The events and warnings recorded since the last call, in time order.
     pub fn take_occurrences(&mut self) -> Vec<Occurrence> {
         self.journal.take()

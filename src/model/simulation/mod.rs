@@ -520,12 +520,14 @@ impl Simulation {
         self.journal.listen(on);
     }
 
-    /// The events and warnings recorded since the last call, in time order.
+    /// Whether events or warnings were recorded since the last [`Self::take_occurrences`].
     #[inline]
+    pub fn has_occurrences(&self) -> bool {
+        !self.journal.is_empty()
+    }
+
+    /// The events and warnings recorded since the last call, in time order.
     pub fn take_occurrences(&mut self) -> Vec<Occurrence> {
-        if self.journal.is_empty() {
-            return Vec::new();
-        }
         self.journal.take()
     }
 

@@ -364,6 +364,13 @@ impl BodySimulation {
         self.tilts.listen(on);
     }
 
+    /// Whether episodes past the small angles were recorded since the last
+    /// [`Self::take_tilts`].
+    #[inline]
+    pub fn has_tilts(&self) -> bool {
+        self.tilts.has_any()
+    }
+
     /// The episodes past the small angles recorded since the last call.
     pub fn take_tilts(&mut self) -> Vec<Tilt> {
         self.tilts.take()

@@ -42,6 +42,12 @@ impl TiltLog {
         }
     }
 
+    /// Whether an episode was recorded since the last [`Self::take`].
+    #[inline]
+    pub fn has_any(&self) -> bool {
+        !self.begun.is_empty()
+    }
+
     /// The episodes recorded since the last call.
     pub fn take(&mut self) -> Vec<Tilt> {
         std::mem::take(&mut self.begun)
