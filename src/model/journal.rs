@@ -4,6 +4,7 @@
 //! (a warning: the linear tire pulling the wheel down, travel past a limit on a side without a
 //! stop). A run records them only while someone listens, so a run nobody logs pays nothing.
 
+use super::parameters::{DamperStroke, Modes, StopContact, TireContact};
 use super::statistics::{Sample, SampleWarnings};
 
 /// What happened at an instant.
@@ -35,6 +36,38 @@ pub enum Happening {
 }
 
 impl Happening {
+    /// The changes of mode from `before` to `after`, in the order the switches are entered:
+    /// the contact, the stops, then the stroke.
+    pub fn changes(before: Modes, after: Modes) -> impl Iterator<Item = Happening> {
+        let contact = (after.contact != before.contact).then_some(match after.contact {
+            TireContact::Flight => Happening::LiftOff,
+            TireContact::Road => Happening::Landing,
+        });
+        let stop = |before: StopContact, after: StopContact, engaged, released| {
+            (after != before).then_some(match after {
+                StopContact::Engaged => engaged,
+                StopContact::Free => released,
+            })
+        };
+        let bump = stop(
+            before.bump_stop,
+            after.bump_stop,
+            Happening::BumpStopEngaged,
+            Happening::BumpStopReleased,
+        );
+        let rebound = stop(
+            before.rebound_stop,
+            after.rebound_stop,
+            Happening::ReboundStopEngaged,
+            Happening::ReboundStopReleased,
+        );
+        let stroke = (after.stroke != before.stroke).then_some(match after.stroke {
+            DamperStroke::Compression => Happening::Compression,
+            DamperStroke::Rebound => Happening::Rebound,
+        });
+        [contact, bump, rebound, stroke].into_iter().flatten()
+    }
+
     /// Whether it is a result beyond what the model promises, not an event it handles.
     pub fn is_warning(self) -> bool {
         matches!(
@@ -162,6 +195,32 @@ mod tests {
         assert_eq!(taken.len(), 1);
         assert_eq!(taken[0].time_s, 2.25);
         assert!(journal.is_empty());
+    }
+
+    #[test]
+    fn each_change_of_mode_is_its_happening_in_the_order_the_switches_are_entered() {
+        let before = Modes::default();
+        assert_eq!(Happening::changes(before, before).count(), 0);
+        let after = Modes {
+            contact: TireContact::Flight,
+            rebound_stop: StopContact::Engaged,
+            stroke: before.stroke.other(),
+            ..before
+        };
+        let changes: Vec<Happening> = Happening::changes(before, after).collect();
+        let stroke = match after.stroke {
+            DamperStroke::Compression => Happening::Compression,
+            DamperStroke::Rebound => Happening::Rebound,
+        };
+        assert_eq!(
+            changes,
+            [Happening::LiftOff, Happening::ReboundStopEngaged, stroke]
+        );
+        let back: Vec<Happening> = Happening::changes(after, before).collect();
+        assert_eq!(
+            back[..2],
+            [Happening::Landing, Happening::ReboundStopReleased]
+        );
     }
 
     #[test]

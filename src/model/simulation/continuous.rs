@@ -682,33 +682,8 @@ impl ContinuousQuarterCar {
         let deflection_m = self.suspension.suspension_deflection(&view.x);
         let tire_dynamic_load_n = self.suspension.tire_dynamic_load(&view.x, view.road_m);
         let (rate, _) = self.deflection_rates(inputs);
-        let mut happenings = Vec::with_capacity(4);
-        if after.contact != before.contact {
-            happenings.push(match after.contact {
-                TireContact::Flight => Happening::LiftOff,
-                TireContact::Road => Happening::Landing,
-            });
-        }
-        if after.bump_stop != before.bump_stop {
-            happenings.push(match after.bump_stop {
-                StopContact::Engaged => Happening::BumpStopEngaged,
-                StopContact::Free => Happening::BumpStopReleased,
-            });
-        }
-        if after.rebound_stop != before.rebound_stop {
-            happenings.push(match after.rebound_stop {
-                StopContact::Engaged => Happening::ReboundStopEngaged,
-                StopContact::Free => Happening::ReboundStopReleased,
-            });
-        }
-        if after.stroke != before.stroke {
-            happenings.push(match after.stroke {
-                DamperStroke::Compression => Happening::Compression,
-                DamperStroke::Rebound => Happening::Rebound,
-            });
-        }
         self.journal.set_origin(self.clock.time_s());
-        for happening in happenings {
+        for happening in Happening::changes(before, after) {
             self.journal.note_at(Occurrence {
                 time_s: 0.0,
                 happening,

@@ -10,7 +10,7 @@
 
 use super::super::comfort::WkFilter;
 use super::super::journal::{Happening, Journal, Occurrence};
-use super::super::parameters::{DamperStroke, StopContact, SuspensionParameters, TireContact};
+use super::super::parameters::SuspensionParameters;
 use super::super::suspension::{
     BODY_DISPLACEMENT, BODY_VELOCITY, WHEEL_DISPLACEMENT, WHEEL_VELOCITY,
 };
@@ -344,28 +344,17 @@ fn enter_modes_ahead<D: RoadDrive>(
         }
         let flipped = switch.flipped(d.suspension());
         switched.changes += 1;
-        let modes = flipped.modes;
-        let happening = match switch {
-            Switch::Contact if modes.contact == TireContact::Flight => Happening::LiftOff,
-            Switch::Contact => Happening::Landing,
-            Switch::BumpStop if modes.bump_stop == StopContact::Engaged => {
-                Happening::BumpStopEngaged
+        for happening in Happening::changes(d.suspension().modes, flipped.modes) {
+            match happening {
+                Happening::LiftOff => switched.lift_offs += 1,
+                Happening::BumpStopEngaged | Happening::ReboundStopEngaged => {
+                    switched.stop_hits += 1
+                }
+                _ => {}
             }
-            Switch::BumpStop => Happening::BumpStopReleased,
-            Switch::ReboundStop if modes.rebound_stop == StopContact::Engaged => {
-                Happening::ReboundStopEngaged
+            if journal.is_listening() {
+                journal.note_at(occurrence(d, happening, at_s));
             }
-            Switch::ReboundStop => Happening::ReboundStopReleased,
-            Switch::Stroke if modes.stroke == DamperStroke::Compression => Happening::Compression,
-            Switch::Stroke => Happening::Rebound,
-        };
-        match happening {
-            Happening::LiftOff => switched.lift_offs += 1,
-            Happening::BumpStopEngaged | Happening::ReboundStopEngaged => switched.stop_hits += 1,
-            _ => {}
-        }
-        if journal.is_listening() {
-            journal.note_at(occurrence(d, happening, at_s));
         }
         d.set_suspension(flipped);
     }
@@ -817,7 +806,7 @@ fn hermite_lowest(p0: f64, m0: f64, p1: f64, m1: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::parameters::{DamperStroke, Modes, StopParameters};
+    use crate::model::parameters::{DamperStroke, Modes, StopContact, StopParameters, TireContact};
 
     /// `yes` where `on`, else `no`.
     fn either<T>(on: bool, yes: T, no: T) -> T {
