@@ -277,6 +277,8 @@ impl Simulation {
             self.clock.statistics = statistics;
         }
         with_drive!(&mut self.drive, d => d.undo());
+        // The events of a step undone did not happen.
+        self.journal.take();
         Err(format!(
             "a step of {} s from t = {} s would take the quarter car's state or statistics beyond the range of floating point; the step is refused and the state kept",
             Shown(step_s),
