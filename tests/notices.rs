@@ -8,7 +8,8 @@
 mod common;
 
 use common::*;
-use quartercar::contract::quarter_car::vr;
+use quartercar::contract::quarter_car::{vr, VARIABLES};
+use quartercar::contract::{Causality, ValueType};
 use std::os::raw::c_int;
 
 /// An initialized Co-Simulation corner with every log category on, after `setup` (run in
@@ -45,11 +46,38 @@ fn integer(fmu: &Fmu, reference: u32) -> i32 {
     value
 }
 
-/// Steps of `step_s` to `duration_s`: each step's status.
+/// Steps of `step_s` to `duration_s`, every Real and Integer output read after each, as
+/// fmuCheck does: each step's status (every read must return fmi2OK).
 fn run(fmu: &Fmu, step_s: f64, duration_s: f64) -> Vec<c_int> {
+    let outputs = |value_type| -> Vec<u32> {
+        VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Output && v.value_type == value_type)
+            .map(|v| v.value_reference)
+            .collect()
+    };
+    let (reals, integers) = (outputs(ValueType::Real), outputs(ValueType::Integer));
+    let (mut real_values, mut integer_values) = (vec![0.0; reals.len()], vec![0; integers.len()]);
     let steps = (duration_s / step_s).round() as usize;
     (0..steps)
-        .map(|k| (api().fmi2DoStep)(fmu.component, k as f64 * step_s, step_s, 1))
+        .map(|k| {
+            let status = (api().fmi2DoStep)(fmu.component, k as f64 * step_s, step_s, 1);
+            let read = (api().fmi2GetReal)(
+                fmu.component,
+                reals.as_ptr(),
+                reals.len(),
+                real_values.as_mut_ptr(),
+            );
+            assert_eq!(read, OK, "{}", fmu.last_error());
+            let read = (api().fmi2GetInteger)(
+                fmu.component,
+                integers.as_ptr(),
+                integers.len(),
+                integer_values.as_mut_ptr(),
+            );
+            assert_eq!(read, OK, "{}", fmu.last_error());
+            status
+        })
         .collect()
 }
 
@@ -245,4 +273,89 @@ fn the_body_past_the_small_angles_is_a_warning_an_episode_returned_only_when_ask
         let roll = body.get(body_vr::ROLL).abs();
         assert!(pitch > 0.25 || roll > 0.25, "{pitch} {roll}");
     }
+}
+
+#[test]
+fn model_exchange_on_a_rough_road_in_an_fmucheck_loop_returns_ok_throughout() {
+    // As fmuCheck integrates a Model Exchange FMU: forward Euler (0.1 ms), a time event where
+    // fmi2NewDiscreteStates announced one, a state event where an indicator changed sign or
+    // fmi2CompletedIntegratorStep asked for one. Class E at 20 m/s for 5 s with the default
+    // corner: every call returns fmi2OK, and each lift-off is logged under logEvents.
+    use quartercar::contract::quarter_car::{EVENT_INDICATORS, STATES};
+    let a = api();
+    let fmu = Fmu::model_exchange();
+    let c = fmu.component;
+    assert_eq!((a.fmi2SetDebugLogging)(c, 1, 0, std::ptr::null()), OK);
+    assert_eq!((a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0), OK);
+    assert_eq!((a.fmi2EnterInitializationMode)(c), OK);
+    assert_eq!(fmu.set_integer(vr::ROAD_CLASS, 5), OK);
+    assert_eq!(fmu.set_real(vr::SPEED, 20.0), OK);
+    assert_eq!((a.fmi2ExitInitializationMode)(c), OK);
+    let mut info = EventInfo::default();
+    let settle = |info: &mut EventInfo| loop {
+        assert_eq!(
+            (a.fmi2NewDiscreteStates)(c, info),
+            OK,
+            "{}",
+            fmu.last_error()
+        );
+        if info.new_discrete_states_needed == 0 {
+            break;
+        }
+    };
+    settle(&mut info);
+    assert_eq!((a.fmi2EnterContinuousTimeMode)(c), OK);
+    let n = STATES.len();
+    let (mut x, mut dx) = (vec![0.0; n], vec![0.0; n]);
+    let (mut z, mut z_new) = ([0.0; EVENT_INDICATORS], [0.0; EVENT_INDICATORS]);
+    assert_eq!((a.fmi2GetContinuousStates)(c, x.as_mut_ptr(), n), OK);
+    assert_eq!((a.fmi2GetEventIndicators)(c, z.as_mut_ptr(), z.len()), OK);
+    let (mut time, stop, h): (f64, f64, f64) = (0.0, 5.0, 1e-4);
+    let mut events = 0;
+    while time < stop {
+        let mut next = (time + h).min(stop);
+        let timed = info.next_event_time_defined != 0 && next >= info.next_event_time;
+        if timed {
+            next = info.next_event_time;
+        }
+        assert_eq!((a.fmi2GetDerivatives)(c, dx.as_mut_ptr(), n), OK);
+        for (state, rate) in x.iter_mut().zip(&dx) {
+            *state += (next - time) * rate;
+        }
+        time = next;
+        assert_eq!((a.fmi2SetTime)(c, time), OK);
+        assert_eq!((a.fmi2SetContinuousStates)(c, x.as_ptr(), n), OK);
+        assert_eq!(
+            (a.fmi2GetEventIndicators)(c, z_new.as_mut_ptr(), z_new.len()),
+            OK
+        );
+        let (mut enter, mut terminate) = (0, 0);
+        assert_eq!(
+            (a.fmi2CompletedIntegratorStep)(c, 1, &mut enter, &mut terminate),
+            OK
+        );
+        let crossed = z.iter().zip(&z_new).any(|(b, a)| (*b > 0.0) != (*a > 0.0));
+        z = z_new;
+        if timed || crossed || enter != 0 {
+            events += 1;
+            assert_eq!((a.fmi2EnterEventMode)(c), OK);
+            settle(&mut info);
+            assert_eq!((a.fmi2EnterContinuousTimeMode)(c), OK);
+            assert_eq!((a.fmi2GetContinuousStates)(c, x.as_mut_ptr(), n), OK);
+            assert_eq!((a.fmi2GetEventIndicators)(c, z.as_mut_ptr(), z.len()), OK);
+        }
+    }
+    let messages = fmu.take_messages();
+    let lift_offs = integer(&fmu, vr::TIRE_LIFT_OFF_COUNT);
+    assert!(
+        lift_offs > 10 && events > 1000,
+        "{lift_offs} lift-offs, {events} events"
+    );
+    assert_eq!(
+        count(&messages, "logEvents", "the tire left the road"),
+        lift_offs as usize
+    );
+    let engaged = count(&messages, "logEvents", "stop engaged");
+    assert_eq!(engaged, integer(&fmu, vr::SUSPENSION_LIMIT_HITS) as usize);
+    assert!(messages.iter().all(|m| m.status == OK), "{messages:?}");
 }
