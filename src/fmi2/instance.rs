@@ -285,37 +285,51 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2SetInteger`: all values are checked before any is taken.
     pub fn set_integer(&mut self, value_references: &[u32], values: &[i32]) -> CallResult {
-        let mut candidate = self.core.settings;
-        for (&value_reference, &value) in value_references.iter().zip(values) {
-            let variable = self.variable(value_reference, ValueType::Integer)?;
-            self.check_settable(variable)?;
-            candidate.set_integer(value_reference, value);
-        }
-        candidate
-            .validate_values()
-            .map_err(|e| Failure::error(format!("{e}; the previous value is kept")))?;
-        self.commit(candidate, !value_references.is_empty());
-        Ok(fmi2Status::fmi2OK)
+        self.set_parameters(
+            ValueType::Integer,
+            value_references,
+            values,
+            |s, v, value| {
+                s.set_integer(v.value_reference, value);
+                Ok(())
+            },
+        )
     }
 
     /// `fmi2SetBoolean`: all values are checked before any is taken; each is `fmi2True` (1)
     /// or `fmi2False` (0).
     pub fn set_boolean(&mut self, value_references: &[u32], values: &[i32]) -> CallResult {
-        let mut candidate = self.core.settings;
-        for (&value_reference, &value) in value_references.iter().zip(values) {
-            let variable = self.variable(value_reference, ValueType::Boolean)?;
-            self.check_settable(variable)?;
+        self.set_parameters(ValueType::Boolean, value_references, values, |s, v, value| {
             let value = match value {
                 0 => false,
                 1 => true,
                 other => {
                     return Err(Failure::error(format!(
                         "{} = {other} refused: an fmi2Boolean is fmi2True (1) or fmi2False (0); the previous value is kept",
-                        variable.name
+                        v.name
                     )))
                 }
             };
-            candidate.set_boolean(value_reference, value);
+            s.set_boolean(v.value_reference, value);
+            Ok(())
+        })
+    }
+
+    /// `fmi2SetInteger` and `fmi2SetBoolean` (parameters alone in these types): each value
+    /// checked as settable and `store`d into a candidate, then all validated together before
+    /// any is taken.
+    fn set_parameters<T: Copy>(
+        &mut self,
+        value_type: ValueType,
+        value_references: &[u32],
+        values: &[T],
+        store: impl Fn(&mut M::Settings, &Variable, T) -> Result<(), Failure>,
+    ) -> CallResult {
+        let mut candidate = self.core.settings;
+        for (&value_reference, &value) in value_references.iter().zip(values) {
+            let variable = self.variable(value_reference, value_type)?;
+            self.check_settable(variable)?;
+            store(&mut candidate, variable, value)?;
         }
         candidate
             .validate_values()

@@ -131,11 +131,16 @@ impl Journal {
 
     /// Records `occurrence` (its `time_s` an offset from the origin) if listening.
     pub fn note_at(&mut self, occurrence: Occurrence) {
+        self.note(Occurrence {
+            time_s: self.origin_s + occurrence.time_s,
+            ..occurrence
+        });
+    }
+
+    /// Records `occurrence` (its `time_s` the run's time) if listening.
+    pub fn note(&mut self, occurrence: Occurrence) {
         if self.listening {
-            self.entries.push(Occurrence {
-                time_s: self.origin_s + occurrence.time_s,
-                ..occurrence
-            });
+            self.entries.push(occurrence);
         }
     }
 

@@ -682,10 +682,10 @@ impl ContinuousQuarterCar {
         let deflection_m = self.suspension.suspension_deflection(&view.x);
         let tire_dynamic_load_n = self.suspension.tire_dynamic_load(&view.x, view.road_m);
         let (rate, _) = self.deflection_rates(inputs);
-        self.journal.set_origin(self.clock.time_s());
+        let time_s = self.clock.time_s();
         for happening in Happening::changes(before, after) {
-            self.journal.note_at(Occurrence {
-                time_s: 0.0,
+            self.journal.note(Occurrence {
+                time_s,
                 happening,
                 deflection_m,
                 deflection_rate_m_per_s: Some(rate),
