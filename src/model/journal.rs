@@ -177,6 +177,7 @@ impl Journal {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::parameters::TwoModes;
 
     fn lift_off(time_s: f64) -> Occurrence {
         Occurrence {

@@ -2,7 +2,7 @@
 //! them once, where the parameters or the modes change: a step far from any switch then reads
 //! each switching function in a few products.
 
-use super::super::parameters::{Modes, SuspensionParameters};
+use super::super::parameters::{Modes, SuspensionParameters, TwoModes};
 use std::ops::Deref;
 
 /// The suspension parameters a drive uses, with what its switches' checks derive from them

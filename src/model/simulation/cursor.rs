@@ -1,6 +1,7 @@
 //! Where the wheel is on the generated road: the noise cell it is in, how far into it, and
 //! where it stands to the bump. The one walk over the road's events (cell boundaries, bump
-//! edges) that the exact stepper and the live speed both take, with its codec.
+//! edges) that the exact stepper and the live speed both take, with its codec. (Model
+//! Exchange follows the solver's position instead: `continuous/road.rs` says why.)
 
 use super::super::codec::{Reader, Writer};
 use super::super::parameters::{BumpParameters, RoadParameters};
@@ -8,12 +9,39 @@ use super::super::road::{RoadProfile, RoadWalker};
 use super::layout::GENERATED_ROAD_STATES;
 use std::f64::consts::TAU;
 
-/// Where the wheel is relative to the bump.
+/// Where the wheel is relative to the bump (in Co-Simulation's cursor and in Model Exchange's
+/// road alike).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum BumpZone {
+    /// Before its start (in Model Exchange also where there is no bump).
     Before,
+    /// On it.
     Inside,
+    /// Past its end (in Co-Simulation also where there is no bump).
     After,
+}
+
+impl BumpZone {
+    /// The byte a saved state holds.
+    pub(super) fn code(self) -> u8 {
+        match self {
+            BumpZone::Before => 0,
+            BumpZone::Inside => 1,
+            BumpZone::After => 2,
+        }
+    }
+
+    /// The zone of a saved byte.
+    pub(super) fn from_code(code: u8) -> Result<Self, String> {
+        match code {
+            0 => Ok(BumpZone::Before),
+            1 => Ok(BumpZone::Inside),
+            2 => Ok(BumpZone::After),
+            other => Err(format!(
+                "bump zone {other} is none of before (0), on (1), after (2) (corrupt)"
+            )),
+        }
+    }
 }
 
 /// How a step meets the road's events.
@@ -273,11 +301,7 @@ impl RoadCursor {
             self.walker.shadow_m(),
             self.s_m,
         ]);
-        w.u8(match self.zone {
-            BumpZone::Before => 0,
-            BumpZone::Inside => 1,
-            BumpZone::After => 2,
-        });
+        w.u8(self.zone.code());
     }
 
     /// Reads what [`Self::encode`] wrote, for a wheel at `position_m` along the road (the
@@ -301,12 +325,7 @@ impl RoadCursor {
                 "the road cell {cell} and position {s} m in it put the wheel at {placed} m, but the distance travelled puts it at {position_m} m (corrupt)"
             ));
         }
-        let zone = match r.u8("the bump zone")? {
-            0 => BumpZone::Before,
-            1 => BumpZone::Inside,
-            2 => BumpZone::After,
-            other => return Err(format!("bump zone {other} is unknown")),
-        };
+        let zone = BumpZone::from_code(r.u8("the bump zone")?)?;
         self.walker = RoadWalker::restore(&self.profile, cell, z_start, xi, shadow);
         self.s_m = s;
         self.zone = zone;

@@ -1,7 +1,8 @@
 //! The generated road: ISO 8608 noise, held over cells of `road.dx` and filtered, plus the
 //! bump, stepped exactly with events at cell boundaries and bump edges. The wheel's place on
 //! the road is the [`RoadCursor`]'s; a step at a speed just changed may take the
-//! [`LiveSpeed`]'s plant instead of the exponential of its speed.
+//! [`LiveSpeed`]'s plant instead of the exponential of its speed. How a step meets the
+//! road's events (cell boundaries, the bump's edges) is `generated_events.rs`.
 
 use super::super::codec::{Reader, Writer};
 use super::super::comfort::WkFilter;
@@ -47,26 +48,26 @@ type GeneratedTables<const N: usize, const WK: usize> = (
 /// begin at `WK`.
 #[derive(Debug, Clone)]
 pub(super) struct GeneratedDrive<const N: usize, const WK: usize> {
-    suspension: Corner,
-    cursor: RoadCursor,
+    pub(super) suspension: Corner,
+    pub(super) cursor: RoadCursor,
     /// Where the ports sit (`None` in the plain layout).
-    ports: Option<Ports>,
-    y: SVector<f64, N>,
-    cache: TransitionCache<N>,
+    pub(super) ports: Option<Ports>,
+    pub(super) y: SVector<f64, N>,
+    pub(super) cache: TransitionCache<N>,
     /// The response to a noise jump within a step, for the last (step, speed) that split.
-    noise_response: Keyed<JumpResponse<N, STATES, WK>>,
+    pub(super) noise_response: Keyed<JumpResponse<N, STATES, WK>>,
     /// The noise jumps inside the last step: (time into the step, s; Δξ).
-    jumps: Vec<(f64, f64)>,
+    pub(super) jumps: Vec<(f64, f64)>,
     /// `e^{M σ}` within a step, for samples inside steps, for the last (step, speed) keyed.
-    sample_table: Keyed<TransitionTable<N, STATES, WK>>,
-    live: LiveSpeed<N>,
+    pub(super) sample_table: Keyed<TransitionTable<N, STATES, WK>>,
+    pub(super) live: LiveSpeed<N>,
     /// The tables of the modes the corner left.
-    left_modes: ModeTables<GeneratedTables<N, WK>>,
+    pub(super) left_modes: ModeTables<GeneratedTables<N, WK>>,
     /// What [`RoadDrive::remember`] kept: the state, the wheel's place, the last speed, the
     /// modes.
-    before: (SVector<f64, N>, CursorMark, u64, Modes),
+    pub(super) before: (SVector<f64, N>, CursorMark, u64, Modes),
     /// The span of the table every advance reads while set, s ([`RoadDrive::set_table_span`]).
-    table_span_s: Option<f64>,
+    pub(super) table_span_s: Option<f64>,
 }
 
 /// How a step with samples inside it will be read.
@@ -205,7 +206,7 @@ where
     }
 
     /// The generator matrix of suspension, road filter and bump phase at `speed`.
-    fn generator(
+    pub(super) fn generator(
         cursor: &RoadCursor,
         ports: &Option<Ports>,
         suspension: &SuspensionParameters,
@@ -237,7 +238,7 @@ where
         Self::generator(&self.cursor, &self.ports, &self.suspension, wk, speed)
     }
 
-    fn propagate(&mut self, wk: &WkFilter, duration_s: f64, speed: f64) {
+    pub(super) fn propagate(&mut self, wk: &WkFilter, duration_s: f64, speed: f64) {
         let (cursor, ports, suspension) = (&self.cursor, &self.ports, &self.suspension);
         let generator = || Self::generator(cursor, ports, suspension, wk, speed);
         match self.table_span_s {
@@ -296,86 +297,6 @@ where
             start: self.y,
             table,
         }
-    }
-
-    /// Steps `step_s` at `speed` by the exponential of its speed, split at cell boundaries
-    /// and bump edges.
-    fn step_over_events(&mut self, wk: &WkFilter, speed: f64, step_s: f64) {
-        match self.cursor.shape(speed, step_s) {
-            StepShape::InsideCell => {
-                self.propagate(wk, step_s, speed);
-                self.cursor.move_within_cell(speed * step_s);
-                return;
-            }
-            StepShape::CrossesCells => {
-                self.advance_by_superposition(wk, speed, step_s);
-                return;
-            }
-            StepShape::EndsOnBoundary | StepShape::MeetsBumpEdge => {}
-        }
-        let tolerance = self.cursor.tolerance_m();
-        let mut remaining = step_s;
-        loop {
-            let travel = speed * remaining;
-            let to_cell = self.cursor.to_cell_m();
-            let to_bump = self.cursor.to_bump_edge_m();
-            let to_event = to_cell.min(to_bump);
-            if travel < to_event - tolerance {
-                self.propagate(wk, remaining, speed);
-                self.cursor.move_within_cell(travel);
-                return;
-            }
-            let last = travel <= to_event + tolerance;
-            let duration = if last { remaining } else { to_event / speed };
-            self.propagate(wk, duration, speed);
-            if to_cell <= to_event + tolerance {
-                self.y[ROAD_NOISE] = self.cursor.enter_next_cell();
-                self.y[NOISE_INPUT] = self.cursor.walker.xi;
-            } else {
-                self.cursor.move_within_cell(to_event);
-            }
-            if to_bump <= to_event + tolerance {
-                if let Some((half, cos, sin)) = self.cursor.cross_bump_edge() {
-                    self.y[BUMP_HALF_HEIGHT] = half;
-                    self.y[BUMP_COS] = cos;
-                    self.y[BUMP_SIN] = sin;
-                }
-            }
-            if last {
-                return;
-            }
-            remaining -= duration;
-        }
-    }
-
-    /// A step that crosses cell boundaries (but no bump edge) in one go: the system is linear,
-    /// so `y(h) = e^{M h} y(0) + Σ_j e^{M (h - τ_j)} e_ξ Δξ_j` over the noise jumps `Δξ_j` at
-    /// `τ_j`, with the jump response read from a [`JumpResponse`] instead of a matrix
-    /// exponential per split. For steps of [`StepShape::CrossesCells`].
-    fn advance_by_superposition(&mut self, wk: &WkFilter, speed: f64, step_s: f64) {
-        let travel = speed * step_s;
-        self.propagate(wk, step_s, speed);
-        let (cursor, ports, suspension) = (&self.cursor, &self.ports, &self.suspension);
-        // (While a table span is set, the response over that span serves every piece of it.)
-        let response = keyed(
-            &mut self.noise_response,
-            self.table_span_s.unwrap_or(step_s),
-            speed.to_bits(),
-            |span_s| {
-                let generator = Self::generator(cursor, ports, suspension, wk, speed);
-                JumpResponse::new(&generator, NOISE_INPUT, span_s)
-            },
-        );
-        let (y, jumps) = (&mut self.y, &mut self.jumps);
-        let walk = self.cursor.walk_cells(travel, |at_m, jump| {
-            let at_s = at_m / speed;
-            response.add_column((step_s - at_s).max(0.0), jump, y);
-            jumps.push((at_s, jump));
-        });
-        if let Some(z_start) = self.cursor.settle(None, walk, travel) {
-            self.y[ROAD_NOISE] = z_start;
-        }
-        self.y[NOISE_INPUT] = self.cursor.walker.xi;
     }
 
     /// The state `sigma_s` into a step the plant took, by the exponential of its speed: for

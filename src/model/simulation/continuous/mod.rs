@@ -23,46 +23,28 @@
 //! continuous across cells, the bump's term is 0 at both edges, and the modes' forces agree
 //! where they switch.
 
+mod equations;
+mod road;
+mod states;
+
+pub use equations::Equations;
+use road::GeneratedRoad;
+pub use road::RoadEvents;
+pub use states::*;
+
 use super::super::clock::{ClockLabels, SampledClock};
 use super::super::codec::{Reader, Writer};
-use super::super::comfort::{WkFilter, WK_STATES};
+use super::super::comfort::WkFilter;
 use super::super::journal::{Happening, Journal, Occurrence};
 use super::super::outputs::{self, View};
 use super::super::parameters::{
-    mode_ahead, BumpParameters, DamperStroke, Modes, RoadParameters, StopContact,
-    SuspensionParameters, TireContact,
+    BumpParameters, DamperStroke, Modes, RoadParameters, StopContact, SuspensionParameters,
+    TireContact, TwoModes,
 };
 use super::super::rest;
-use super::super::road::{NoiseStream, RoadProfile};
 use super::super::statistics::{Events, Sample, SamplingPlan, Statistics};
-use super::super::suspension::{
-    StateSpace, BODY_DISPLACEMENT, BODY_VELOCITY, STATES, WHEEL_DISPLACEMENT, WHEEL_VELOCITY,
-};
+use super::super::suspension::{StateSpace, BODY_VELOCITY, STATES, WHEEL_VELOCITY};
 use super::values::{Coupling, RoadSource};
-use std::f64::consts::TAU;
-
-/// `state.roadNoise`: the generated road's filtered noise `zn`, m.
-pub const ROAD_NOISE: usize = STATES;
-/// `state.roadDisplacement`: `∫ road.velocity dt` from `zg` (`roadSource` 3), m.
-pub const ROAD_DISPLACEMENT: usize = STATES + 1;
-/// `state.roadPosition`: `road.offset` plus the distance travelled, m.
-pub const ROAD_POSITION: usize = STATES + 2;
-/// Where the Wk filter's states begin.
-pub const WK_FIRST: usize = STATES + 3;
-/// The number of continuous states.
-pub const CONTINUOUS_STATES: usize = WK_FIRST + WK_STATES;
-/// The number of event indicators: the next cell boundary, the next bump edge, the
-/// deflection rate (the asymmetric damper's change of stroke), the linear tire's force (the
-/// unilateral tire's lift-off and landing), and the bump and rebound stops' clearances left
-/// (their engagement and release).
-pub const EVENT_INDICATORS: usize = 6;
-
-/// The states' nominal magnitudes, in their order: the size of each in a vehicle's run
-/// (millimetres for displacements, centimetres per second for velocities), for a solver's
-/// error weights.
-pub const NOMINALS: [f64; CONTINUOUS_STATES] = [
-    0.1, 0.01, 0.1, 0.01, 0.01, 0.01, 100.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1,
-];
 
 /// What the saved continuous model calls its clock's values.
 const CLOCK_LABELS: ClockLabels = ClockLabels {
@@ -70,243 +52,6 @@ const CLOCK_LABELS: ClockLabels = ClockLabels {
     compensation: "the time compensation",
     sample: "sample",
 };
-
-/// The inputs at one instant (no ramps: the solver sets them where it evaluates).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct ContinuousInputs {
-    /// `zg`, m (`roadSource` 1).
-    pub zg_m: f64,
-    /// `road.velocity`, m/s (`roadSource` 3).
-    pub road_velocity_m_per_s: f64,
-    /// `strut.topVelocity`, m/s (`body.source` 2).
-    pub top_velocity_m_per_s: f64,
-    /// `actuator.force`, N.
-    pub actuator_force_n: f64,
-    /// `speed`, m/s.
-    pub speed_m_per_s: f64,
-}
-
-/// Where the wheel is with respect to the bump.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum BumpPhase {
-    /// Before its start (or there is no bump).
-    Before,
-    /// On it.
-    On,
-    /// Past its end.
-    After,
-}
-
-impl BumpPhase {
-    fn code(self) -> u8 {
-        match self {
-            BumpPhase::Before => 0,
-            BumpPhase::On => 1,
-            BumpPhase::After => 2,
-        }
-    }
-
-    fn from_code(code: u8) -> Result<Self, String> {
-        match code {
-            0 => Ok(BumpPhase::Before),
-            1 => Ok(BumpPhase::On),
-            2 => Ok(BumpPhase::After),
-            other => Err(format!("bump phase {other} is none of 0, 1, 2 (corrupt)")),
-        }
-    }
-}
-
-/// The generated road's discrete state: the cell under the wheel with its noise, and where
-/// the wheel is with respect to the bump.
-#[derive(Debug, Clone)]
-struct GeneratedRoad {
-    profile: RoadProfile,
-    bump: BumpParameters,
-    noise: NoiseStream,
-    cell: i64,
-    xi: f64,
-    bump_phase: BumpPhase,
-}
-
-impl GeneratedRoad {
-    /// The road under a wheel at `position_m`.
-    fn at(road: RoadParameters, bump: BumpParameters, position_m: f64) -> Self {
-        let profile = RoadProfile::new(road);
-        let (cell, _) = profile.locate(position_m);
-        let mut noise = NoiseStream::new(road.seed);
-        let xi = noise.normal(cell);
-        let bump_phase = if !bump.is_active() || position_m < bump.start_m {
-            BumpPhase::Before
-        } else if position_m < bump.start_m + bump.length_m {
-            BumpPhase::On
-        } else {
-            BumpPhase::After
-        };
-        Self {
-            profile,
-            bump,
-            noise,
-            cell,
-            xi,
-            bump_phase,
-        }
-    }
-
-    /// Where the current cell ends, m.
-    fn cell_end_m(&self) -> f64 {
-        (self.cell + 1) as f64 * self.profile.parameters.cell_length_m
-    }
-
-    /// The next bump edge ahead of the wheel, m (`None`: no bump, or past it).
-    fn next_edge_m(&self) -> Option<f64> {
-        match self.bump_phase {
-            _ if !self.bump.is_active() => None,
-            BumpPhase::Before => Some(self.bump.start_m),
-            BumpPhase::On => Some(self.bump.start_m + self.bump.length_m),
-            BumpPhase::After => None,
-        }
-    }
-
-    /// Positions closer than this to an edge count as on it, m: the solver integrates the
-    /// distance, so at a predicted time event it lands on the edge within rounding.
-    fn tolerance_m(&self, edge_m: f64) -> f64 {
-        1e-9 * self.profile.parameters.cell_length_m + 8.0 * f64::EPSILON * edge_m.abs()
-    }
-
-    /// The bump's term of `zg` at `position_m` and its slope along the road (0 off the bump).
-    fn bump_m(&self, position_m: f64) -> (f64, f64) {
-        if self.bump_phase != BumpPhase::On {
-            return (0.0, 0.0);
-        }
-        let half_height = 0.5 * self.bump.height_m;
-        let rate = TAU / self.bump.length_m;
-        let phase = rate * (position_m - self.bump.start_m);
-        (
-            half_height * (1.0 - phase.cos()),
-            half_height * rate * phase.sin(),
-        )
-    }
-
-    /// Moves the discrete state to the wheel's place: the cells and the bump edges it has
-    /// reached, counted.
-    fn follow(&mut self, position_m: f64) -> RoadEvents {
-        let mut crossed = RoadEvents::default();
-        while position_m >= self.cell_end_m() - self.tolerance_m(self.cell_end_m()) {
-            self.cell += 1;
-            self.xi = self.noise.normal(self.cell);
-            crossed.cells_entered += 1;
-        }
-        // The start puts the wheel on the bump, the end takes it off (both in one event if
-        // the bump is shorter than the solver's step).
-        while let Some(edge) = self.next_edge_m() {
-            if position_m < edge - self.tolerance_m(edge) {
-                break;
-            }
-            self.bump_phase = match self.bump_phase {
-                BumpPhase::Before => BumpPhase::On,
-                _ => BumpPhase::After,
-            };
-            crossed.bump_edges += 1;
-        }
-        crossed.cell = self.cell;
-        crossed
-    }
-}
-
-/// The equations of the continuous states, for parameters and a coupling: what Model
-/// Exchange integrates, and what a Co-Simulation instance reports of the same states.
-#[derive(Debug, Clone, Copy)]
-pub struct Equations<'a> {
-    /// The suspension parameters.
-    pub suspension: &'a SuspensionParameters,
-    /// Their state space.
-    pub space: &'a StateSpace,
-    /// The Wk filter.
-    pub wk: &'a WkFilter,
-    /// Which road drives the tire.
-    pub source: RoadSource,
-    /// Whether the top mount is an external body's (`body.source` = 2).
-    pub external_body: bool,
-}
-
-impl Equations<'_> {
-    /// The suspension's rates and the Wk filter's for the suspension state `x` (top mount's
-    /// velocity in place), road `zg`, actuator force `u` and filter state `w`: linear, so
-    /// the same function gives the derivatives and their directional derivatives.
-    fn linear_rates(
-        &self,
-        x: [f64; STATES],
-        zg: f64,
-        actuator_n: f64,
-        w: &[f64],
-        out: &mut [f64; CONTINUOUS_STATES],
-    ) {
-        let rates = self.space.a * nalgebra::Vector4::from(x) + self.space.b * zg;
-        out[..STATES].copy_from_slice(rates.as_slice());
-        out[WHEEL_VELOCITY] -= actuator_n / self.suspension.unsprung_mass_kg;
-        let body_acceleration = if self.external_body {
-            // The top mount moves with its input; the body's motion is another FMU's.
-            out[BODY_VELOCITY] = 0.0;
-            0.0
-        } else {
-            out[BODY_VELOCITY] += actuator_n / self.suspension.sprung_mass_kg;
-            out[BODY_VELOCITY]
-        };
-        let w = nalgebra::SVector::<f64, WK_STATES>::from_column_slice(w);
-        let rates = self.wk.a * w + self.wk.b * body_acceleration;
-        out[WK_FIRST..].copy_from_slice(rates.as_slice());
-    }
-
-    /// The suspension state with the top mount's velocity in place: the body's own, or the
-    /// external body's input.
-    fn suspension_state(
-        &self,
-        x: &[f64; CONTINUOUS_STATES],
-        inputs: &ContinuousInputs,
-    ) -> [f64; STATES] {
-        [
-            if self.external_body {
-                inputs.top_velocity_m_per_s
-            } else {
-                x[BODY_VELOCITY]
-            },
-            x[BODY_DISPLACEMENT],
-            x[WHEEL_VELOCITY],
-            x[WHEEL_DISPLACEMENT],
-        ]
-    }
-
-    /// The time derivatives of the states `x` under the road `zg_m`, with `noise_rate` the
-    /// generated road's `zn'` (0 elsewhere).
-    pub fn rates(
-        &self,
-        x: &[f64; CONTINUOUS_STATES],
-        zg_m: f64,
-        noise_rate: f64,
-        inputs: &ContinuousInputs,
-        out: &mut [f64; CONTINUOUS_STATES],
-    ) {
-        let suspension = self.suspension_state(x, inputs);
-        self.linear_rates(
-            suspension,
-            zg_m,
-            inputs.actuator_force_n,
-            &x[WK_FIRST..],
-            out,
-        );
-        // The modes' constant forces (the static load a tire in flight no longer carries).
-        for (rate, constant) in out[..STATES].iter_mut().zip(self.space.e.iter()) {
-            *rate += constant;
-        }
-        out[ROAD_NOISE] = noise_rate;
-        out[ROAD_DISPLACEMENT] = if self.source == RoadSource::RoadVelocity {
-            inputs.road_velocity_m_per_s
-        } else {
-            0.0
-        };
-        out[ROAD_POSITION] = inputs.speed_m_per_s;
-    }
-}
 
 /// The quarter car for an importer's solver: its continuous states as the solver last set
 /// them, the discrete state, and the statistics sampled at time events.
@@ -325,17 +70,6 @@ pub struct ContinuousQuarterCar {
     last_event_s: f64,
     /// The events and warnings of the current event, for the log (not saved).
     journal: Journal,
-}
-
-/// What the road's discrete state did at an event.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct RoadEvents {
-    /// Noise cells entered.
-    pub cells_entered: u32,
-    /// Bump edges reached (its start, its end).
-    pub bump_edges: u32,
-    /// The noise cell under the wheel after the event.
-    pub cell: i64,
 }
 
 /// What an event left: the results beyond what the model promises among its samples (the
@@ -636,22 +370,20 @@ impl ContinuousQuarterCar {
         let mut ahead = modes;
         if self.suspension.unilateral_tire {
             let (force, rate) = self.contact_rates(inputs);
-            let contacts = [TireContact::Road, TireContact::Flight];
-            ahead.contact = mode_ahead(force, rate, contacts, modes.contact);
+            ahead.contact = TireContact::ahead(force, rate, modes.contact);
         }
         // The stops' functions are the deflection plus or minus a clearance: their rates are
         // the deflection rate's, whatever the modes.
         let x = self.view(inputs).x;
         let (deflection_rate, _) = self.deflection_rates(inputs);
-        let stop = [StopContact::Free, StopContact::Engaged];
         if self.suspension.has_bump_stop() {
             let clearance_m = self.suspension.bump_stop_clearance_m(&x);
-            ahead.bump_stop = mode_ahead(clearance_m, deflection_rate, stop, modes.bump_stop);
+            ahead.bump_stop = StopContact::ahead(clearance_m, deflection_rate, modes.bump_stop);
         }
         if self.suspension.has_rebound_stop() {
             let clearance_m = self.suspension.rebound_stop_clearance_m(&x);
             ahead.rebound_stop =
-                mode_ahead(clearance_m, -deflection_rate, stop, modes.rebound_stop);
+                StopContact::ahead(clearance_m, -deflection_rate, modes.rebound_stop);
         }
         if modes.contact == TireContact::Road && ahead.contact == TireContact::Flight {
             self.clock.statistics.record_flights(1, 0.0);
@@ -788,8 +520,7 @@ impl ContinuousQuarterCar {
         }
         w.f64s(&self.x);
         if let Some(road) = &self.road {
-            w.i64(road.cell);
-            w.u8(road.bump_phase.code());
+            road.encode(w);
         }
     }
 
@@ -802,30 +533,10 @@ impl ContinuousQuarterCar {
         let modes = super::layout::read_modes(r, &self.suspension, true)?;
         let mut x = [0.0; CONTINUOUS_STATES];
         r.finite_into(&mut x, "a continuous state")?;
-        let mut road = self.road.clone();
-        if let Some(road) = &mut road {
-            let cell = r.i64("the noise cell")?;
-            let bump_phase = BumpPhase::from_code(r.u8("the bump phase")?)?;
-            let dx = road.profile.parameters.cell_length_m;
-            let position = x[ROAD_POSITION];
-            // The cell the wheel is in, or the one it is about to leave at an event.
-            let start = cell as f64 * dx;
-            if !(start - road.tolerance_m(start)..=start + dx + road.tolerance_m(start + dx))
-                .contains(&position)
-            {
-                return Err(format!(
-                    "the state's noise cell {cell} does not hold its road position {position} m (corrupt)"
-                ));
-            }
-            if bump_phase != BumpPhase::Before && !road.bump.is_active() {
-                return Err(
-                    "the state is on or past a bump this instance does not have (corrupt)".into(),
-                );
-            }
-            road.cell = cell;
-            road.xi = road.noise.normal(cell);
-            road.bump_phase = bump_phase;
-        }
+        let road = match &self.road {
+            Some(road) => Some(road.decoded(r, x[ROAD_POSITION])?),
+            None => None,
+        };
         self.clock = clock;
         self.last_event_s = last_event_s;
         self.suspension.modes = modes;
