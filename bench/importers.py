@@ -76,11 +76,11 @@ def model_exchange(fmu, runs):
         return statistics.median(samples) * 1e9
 
     derivatives = per_call_ns("fmi2GetDerivatives", n)
-    # The same call through ctypes that only copies the two event indicators: its cost is
-    # ctypes' and the boundary's, so the difference is the derivatives' own.
-    indicators = per_call_ns("fmi2GetEventIndicators", 2)
+    # The same call through ctypes that only copies the states out: its cost is ctypes' and
+    # the boundary's, so the difference is the derivatives' own.
+    copy = per_call_ns("fmi2GetContinuousStates", n)
     print(f"{'one fmi2GetDerivatives (15 states), ctypes':<42} {derivatives:9.0f} ns  "
-          f"(fmi2GetEventIndicators, the same call's floor: {indicators:.0f} ns; difference {derivatives - indicators:.0f} ns)")
+          f"(fmi2GetContinuousStates, the same call's floor: {copy:.0f} ns; difference {derivatives - copy:.0f} ns)")
     model.terminate()
     model.freeInstance()
 
