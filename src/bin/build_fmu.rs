@@ -13,6 +13,9 @@
 //! [--systems <folder> --ssp <folder>]`
 
 use quartercar::contract::{quarter_car, vehicle_body, Contract, Start};
+use quartercar::model::{
+    BumpParameters, Inputs, RoadParameters, SamplingPlan, Simulation, SuspensionParameters,
+};
 use std::io::Write;
 use std::path::Path;
 use zip::write::SimpleFileOptions;
@@ -191,6 +194,73 @@ fn documentation(package: &Package, binaries: &[(&Platform, Vec<u8>)]) -> String
         .replace("@PLATFORMS@", &platforms_section(contract, binaries))
         .replace("@VARIABLE_COUNT@", &contract.variables.len().to_string())
         .replace("@VARIABLE_TABLE@", &variable_table(contract))
+        .replace("@RESPONSE_PLOT@", &response_plot())
+}
+
+/// The documentation's plot of the default experiment (class B road, seed 1, 20 m/s, the
+/// bump at 1.0-1.5 s, 5 ms steps over 5 s), computed by the model this FMU carries: the body's
+/// acceleration and the tire's dynamic load, as an inline SVG.
+fn response_plot() -> String {
+    let suspension = SuspensionParameters::PAPER;
+    let mut run = Simulation::generated(
+        suspension,
+        RoadParameters::PAPER,
+        BumpParameters::PAPER,
+        0.0,
+        SamplingPlan::paper(&suspension),
+    );
+    let (step_s, steps) = (0.005, 1000);
+    let mut acceleration = vec![(0.0, run.outputs(0.0).body_acceleration)];
+    let mut load = vec![(0.0, run.outputs(0.0).tire_dynamic_load)];
+    for k in 1..=steps {
+        run.step(step_s, 20.0, Inputs::default());
+        let outputs = run.outputs(0.0);
+        let t = f64::from(k) * step_s;
+        acceleration.push((t, outputs.body_acceleration));
+        load.push((t, outputs.tire_dynamic_load));
+    }
+    let panel = |top: f64, series: &[(f64, f64)], label: &str, colour: &str| {
+        let (width, height, left) = (620.0, 120.0, 80.0);
+        let peak = series.iter().fold(0.0_f64, |m, &(_, v)| m.max(v.abs())) * 1.05;
+        // The axis' end to four significant digits.
+        let decimals = (3 - peak.log10().floor() as i32).max(0) as usize;
+        let shown = format!("{peak:.decimals$}");
+        let x = |t: f64| left + t / 5.0 * width;
+        let y = |v: f64| top + height / 2.0 - v / peak * height / 2.0;
+        let points: Vec<String> = series
+            .iter()
+            .map(|&(t, v)| format!("{:.1},{:.1}", x(t), y(v)))
+            .collect();
+        format!(
+            "<rect x=\"{left}\" y=\"{top}\" width=\"{width}\" height=\"{height}\" fill=\"none\" stroke=\"#999\"/>\n\
+             <line x1=\"{left}\" y1=\"{mid}\" x2=\"{right}\" y2=\"{mid}\" stroke=\"#ccc\"/>\n\
+             <text x=\"{text_x}\" y=\"{label_y}\" font-size=\"13\">{label}</text>\n\
+             <text x=\"{tick_x}\" y=\"{top_tick}\" font-size=\"11\" text-anchor=\"end\">{shown}</text>\n\
+             <text x=\"{tick_x}\" y=\"{bottom_tick}\" font-size=\"11\" text-anchor=\"end\">-{shown}</text>\n\
+             <polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"1\" points=\"{points}\"/>\n",
+            mid = top + height / 2.0,
+            right = left + width,
+            text_x = left + 6.0,
+            label_y = top + 15.0,
+            tick_x = left - 4.0,
+            top_tick = top + 10.0,
+            bottom_tick = top + height,
+            points = points.join(" "),
+        )
+    };
+    let mut svg = String::from(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"720\" height=\"310\" viewBox=\"0 0 720 310\" role=\"img\" aria-label=\"The default experiment's response\">\n",
+    );
+    svg += &panel(10.0, &acceleration, "bodyAcceleration, m/s²", "#1f5fa8");
+    svg += &panel(150.0, &load, "tireDynamicLoad, N", "#b3472d");
+    for second in 0..=5 {
+        let x = 80.0 + f64::from(second) / 5.0 * 620.0;
+        svg += &format!(
+            "<text x=\"{x}\" y=\"290\" font-size=\"11\" text-anchor=\"middle\">{second}</text>\n"
+        );
+    }
+    svg += "<text x=\"390\" y=\"306\" font-size=\"12\" text-anchor=\"middle\">time, s (the bump: 1.0 to 1.5 s)</text>\n</svg>";
+    svg
 }
 
 const USAGE: &str = "usage: build-fmu <libquartercar.so> <output folder> [--win64 <dll>] \
