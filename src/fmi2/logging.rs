@@ -98,7 +98,7 @@ impl Logger {
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
         let mut named = Vec::with_capacity(categories.len());
         for name in categories {
-            match Category::named(name).filter(|_| LOG_CATEGORIES.contains(&name.as_str())) {
+            match Category::named(name) {
                 Some(category) => named.push(category),
                 None => {
                     return Err(format!(

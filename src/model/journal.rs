@@ -4,7 +4,7 @@
 //! (a warning: the linear tire pulling the wheel down, travel past a limit on a side without a
 //! stop). A run records them only while someone listens, so a run nobody logs pays nothing.
 
-use super::parameters::{DamperStroke, Modes, StopContact, TireContact};
+use super::parameters::{Modes, TwoModes};
 use super::statistics::{Sample, SampleWarnings};
 
 /// What happened at an instant.
@@ -39,33 +39,23 @@ impl Happening {
     /// The changes of mode from `before` to `after`, in the order the switches are entered:
     /// the contact, the stops, then the stroke.
     pub fn changes(before: Modes, after: Modes) -> impl Iterator<Item = Happening> {
-        let contact = (after.contact != before.contact).then_some(match after.contact {
-            TireContact::Flight => Happening::LiftOff,
-            TireContact::Road => Happening::Landing,
-        });
-        let stop = |before: StopContact, after: StopContact, engaged, released| {
-            (after != before).then_some(match after {
-                StopContact::Engaged => engaged,
-                StopContact::Free => released,
-            })
-        };
-        let bump = stop(
-            before.bump_stop,
-            after.bump_stop,
-            Happening::BumpStopEngaged,
-            Happening::BumpStopReleased,
-        );
-        let rebound = stop(
-            before.rebound_stop,
-            after.rebound_stop,
-            Happening::ReboundStopEngaged,
-            Happening::ReboundStopReleased,
-        );
-        let stroke = (after.stroke != before.stroke).then_some(match after.stroke {
-            DamperStroke::Compression => Happening::Compression,
-            DamperStroke::Rebound => Happening::Rebound,
-        });
-        [contact, bump, rebound, stroke].into_iter().flatten()
+        use Happening::*;
+        [
+            change(before.contact, after.contact, [Landing, LiftOff]),
+            change(
+                before.bump_stop,
+                after.bump_stop,
+                [BumpStopReleased, BumpStopEngaged],
+            ),
+            change(
+                before.rebound_stop,
+                after.rebound_stop,
+                [ReboundStopReleased, ReboundStopEngaged],
+            ),
+            change(before.stroke, after.stroke, [Compression, Rebound]),
+        ]
+        .into_iter()
+        .flatten()
     }
 
     /// Whether it is a result beyond what the model promises, not an event it handles.
@@ -77,6 +67,12 @@ impl Happening {
                 | Happening::BeyondReboundTravel
         )
     }
+}
+
+/// The happening of one switch's change from `before` to `after`, if it changed: `entering`
+/// names the entry into each mode, in the order of the modes' codes ([`TwoModes::BY_CODE`]).
+fn change<M: TwoModes>(before: M, after: M, entering: [Happening; 2]) -> Option<Happening> {
+    (after != before).then(|| entering[usize::from(after.code())])
 }
 
 /// One happening with the corner's values at its instant.
@@ -96,16 +92,24 @@ pub struct Occurrence {
     pub tire_dynamic_load_n: f64,
 }
 
-/// The occurrences of the current call, recorded while listening.
-#[derive(Debug, Clone, Default)]
-pub struct Journal {
+/// What a call noticed, recorded only while someone listens (the journal's occurrences, the
+/// body's tilts): a run nobody logs pays one test.
+#[derive(Debug, Clone)]
+pub struct Recorder<T> {
     listening: bool,
-    /// The run's time that the switches' offsets count from, s.
-    origin_s: f64,
-    entries: Vec<Occurrence>,
+    entries: Vec<T>,
 }
 
-impl Journal {
+impl<T> Default for Recorder<T> {
+    fn default() -> Self {
+        Self {
+            listening: false,
+            entries: Vec::new(),
+        }
+    }
+}
+
+impl<T> Recorder<T> {
     /// Records from now on (`true`) or not.
     #[inline]
     pub fn listen(&mut self, on: bool) {
@@ -124,6 +128,46 @@ impl Journal {
         self.entries.is_empty()
     }
 
+    /// Records `entry` if listening.
+    pub fn note(&mut self, entry: T) {
+        if self.listening {
+            self.entries.push(entry);
+        }
+    }
+
+    /// What was recorded since the last call, in the order of recording.
+    pub fn take(&mut self) -> Vec<T> {
+        std::mem::take(&mut self.entries)
+    }
+}
+
+/// The occurrences of the current call, recorded while listening.
+#[derive(Debug, Clone, Default)]
+pub struct Journal {
+    recorded: Recorder<Occurrence>,
+    /// The run's time that the switches' offsets count from, s.
+    origin_s: f64,
+}
+
+impl Journal {
+    /// Records from now on (`true`) or not.
+    #[inline]
+    pub fn listen(&mut self, on: bool) {
+        self.recorded.listen(on);
+    }
+
+    /// Whether it records.
+    #[inline]
+    pub fn is_listening(&self) -> bool {
+        self.recorded.is_listening()
+    }
+
+    /// Whether nothing was recorded since the last [`Self::take`].
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.recorded.is_empty()
+    }
+
     /// Sets the time the offsets of [`Self::note_at`] count from, s.
     pub fn set_origin(&mut self, origin_s: f64) {
         self.origin_s = origin_s;
@@ -139,14 +183,12 @@ impl Journal {
 
     /// Records `occurrence` (its `time_s` the run's time) if listening.
     pub fn note(&mut self, occurrence: Occurrence) {
-        if self.listening {
-            self.entries.push(occurrence);
-        }
+        self.recorded.note(occurrence);
     }
 
     /// Records the warnings `warnings` a sample at `time_s` began, if listening.
     pub fn note_sample(&mut self, time_s: f64, sample: &Sample, warnings: SampleWarnings) {
-        if !self.listening || warnings == SampleWarnings::default() {
+        if !self.is_listening() || warnings == SampleWarnings::default() {
             return;
         }
         let at = |happening| Occurrence {
@@ -157,10 +199,10 @@ impl Journal {
             tire_dynamic_load_n: sample.tire_dynamic_load,
         };
         if warnings.tire_pulls {
-            self.entries.push(at(Happening::TirePulls));
+            self.note(at(Happening::TirePulls));
         }
         if warnings.beyond_travel {
-            self.entries.push(at(if sample.suspension_deflection < 0.0 {
+            self.note(at(if sample.suspension_deflection < 0.0 {
                 Happening::BeyondCompressionTravel
             } else {
                 Happening::BeyondReboundTravel
@@ -170,14 +212,14 @@ impl Journal {
 
     /// The occurrences recorded since the last call, in time order of recording.
     pub fn take(&mut self) -> Vec<Occurrence> {
-        std::mem::take(&mut self.entries)
+        self.recorded.take()
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::parameters::TwoModes;
+    use crate::model::parameters::{DamperStroke, StopContact, TireContact};
 
     fn lift_off(time_s: f64) -> Occurrence {
         Occurrence {

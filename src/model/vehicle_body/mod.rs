@@ -368,7 +368,7 @@ impl BodySimulation {
     /// [`Self::take_tilts`].
     #[inline]
     pub fn has_tilts(&self) -> bool {
-        self.tilts.has_any()
+        !self.tilts.is_empty()
     }
 
     /// The episodes past the small angles recorded since the last call.

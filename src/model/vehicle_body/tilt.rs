@@ -3,6 +3,8 @@
 //! forces). Past [`SMALL_ANGLE_LIMIT_RAD`] the linear body no longer describes a vehicle (a
 //! sine differs from its angle by 1 % at 0.25 rad): each episode past it is a warning.
 
+use crate::model::journal::Recorder;
+
 /// The largest pitch or roll the linear rigid body stands for, rad (14.3°).
 pub const SMALL_ANGLE_LIMIT_RAD: f64 = 0.25;
 
@@ -18,40 +20,11 @@ pub struct Tilt {
 }
 
 /// The episodes begun since they were last taken, recorded while someone listens.
-#[derive(Debug, Clone, Default)]
-pub struct TiltLog {
-    listening: bool,
-    begun: Vec<Tilt>,
-}
+pub type TiltLog = Recorder<Tilt>;
 
 /// Whether the angles `pitch_rad` and `roll_rad` are past the small angles.
 pub fn past_small_angles(pitch_rad: f64, roll_rad: f64) -> bool {
     pitch_rad.abs() > SMALL_ANGLE_LIMIT_RAD || roll_rad.abs() > SMALL_ANGLE_LIMIT_RAD
-}
-
-impl TiltLog {
-    /// Records from now on (`true`) or not.
-    pub fn listen(&mut self, on: bool) {
-        self.listening = on;
-    }
-
-    /// Records `tilt` if listening.
-    pub fn note(&mut self, tilt: Tilt) {
-        if self.listening {
-            self.begun.push(tilt);
-        }
-    }
-
-    /// Whether an episode was recorded since the last [`Self::take`].
-    #[inline]
-    pub fn has_any(&self) -> bool {
-        !self.begun.is_empty()
-    }
-
-    /// The episodes recorded since the last call.
-    pub fn take(&mut self) -> Vec<Tilt> {
-        std::mem::take(&mut self.begun)
-    }
 }
 
 #[cfg(test)]

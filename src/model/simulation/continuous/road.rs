@@ -135,14 +135,13 @@ impl GeneratedRoad {
         let cell = r.i64("the noise cell")?;
         let zone = BumpZone::from_code(r.u8("the bump zone")?)?;
         let dx = road.profile.parameters.cell_length_m;
-        let position = position_m;
         // The cell the wheel is in, or the one it is about to leave at an event.
         let start = cell as f64 * dx;
         if !(start - road.tolerance_m(start)..=start + dx + road.tolerance_m(start + dx))
-            .contains(&position)
+            .contains(&position_m)
         {
             return Err(format!(
-                "the state's noise cell {cell} does not hold its road position {position} m (corrupt)"
+                "the state's noise cell {cell} does not hold its road position {position_m} m (corrupt)"
             ));
         }
         if zone != BumpZone::Before && !road.bump.is_active() {
