@@ -171,7 +171,11 @@ fn a_value_that_overflows_is_refused_by_get_real_with_its_name() {
     let a = api();
     assert_eq!((a.fmi2SetFMUstate)(fmu.component, state), OK);
     assert_eq!((a.fmi2FreeFMUstate)(fmu.component, &mut state), OK);
-    let _ = (a.fmi2DoStep)(fmu.component, 0.0, 0.01, 1);
+    let status = (a.fmi2DoStep)(fmu.component, 0.0, 0.01, 1);
+    fmu.assert_refused(
+        status,
+        &["beyond the range of floating point", "the state kept"],
+    );
     let (status, value) = fmu.real(vr::BODY_ACCELERATION);
     fmu.assert_refused(status, &["bodyAcceleration", "is not finite"]);
     assert!(value.is_nan(), "the value array is left as it was given");

@@ -109,3 +109,15 @@ def exact_solution(params, zg_values, steps, initial_zg=None):
 
 PAPER = {"m1": 32.5, "m2": 435.0, "kw": 192000.0, "ks": 17155.7, "c": 2165.5}
 NONDEFAULT = {"m1": 41.0, "m2": 380.0, "kw": 210000.0, "ks": 23500.0, "c": 1750.0}
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """With QUARTERCAR_NO_SKIPS=1 (CI: every engine must run there) a skipped test fails the
+    run: a machine where an engine cannot load must not pass in silence."""
+    if os.environ.get("QUARTERCAR_NO_SKIPS") != "1" or session.exitstatus != 0:
+        return
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    skipped = reporter.stats.get("skipped", []) if reporter is not None else []
+    if skipped:
+        reporter.write_line(f"QUARTERCAR_NO_SKIPS=1: {len(skipped)} test(s) skipped, which fails this run", red=True)
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED

@@ -79,8 +79,8 @@ def co_simulated(make_instance, values, zg_of, times, names=STATES):
 @pytest.mark.parametrize("h, hold, duration, compression, rebound", [(0.001, 0.02, 1.0, COMPRESSION, REBOUND), (0.05, 0.05, 2.0, 0.2, 3.0)])
 def test_an_asymmetric_damper_follows_an_event_locating_integrator(make_instance, h, hold, duration, compression, rebound):
     """A held random road (±1 cm every `hold`) at steps of `h`: every stroke change is located
-    inside its step, and the states agree with scipy's within 1e-11 of scale (measured 3.5e-14
-    at 1 ms, 1.3e-13 at 50 ms). At 50 ms a step holds two changes, a change and a change back
+    inside its step, and the states agree with scipy's within 5e-13 of scale at 1 ms steps and
+    1.5e-12 at 50 ms (measured 5.4e-14 and 1.3e-13). At 50 ms a step holds two changes, a change and a change back
     that both ends of the step are blind to. The same FMU with the linear damper is far from
     that reference."""
     zg_of = held_random_road(7, duration, hold)
@@ -96,7 +96,8 @@ def test_an_asymmetric_damper_follows_an_event_locating_integrator(make_instance
     scale = np.max(np.abs(reference), axis=0)
     errors = np.max(np.abs(ours - reference), axis=0) / scale
     print(f"asymmetric damper against scipy with events, {len(changes)} changes at {h} s steps: {dict(zip(STATES, errors))}")
-    assert np.all(errors < 1e-11), errors
+    # Measured 5.4e-14 at 1 ms steps, 1.3e-13 at 50 ms (two changes inside some steps).
+    assert np.all(errors < (5e-13 if h <= 0.001 else 1.5e-12)), errors
     linear = co_simulated(make_instance, {}, zg_of, times)
     assert np.max(np.abs(linear - reference) / scale) > 1e-2
 

@@ -164,7 +164,7 @@ def test_the_four_corner_vehicle_in_libcosim_and_ecos(tmp_path):
 def test_the_seven_dof_vehicle_in_libcosim_and_ecos(tmp_path):
     """scripts/systems/full-vehicle in libcosim (its OspSystemStructure.xml, the ports joined by
     VariableGroupConnections) and in Ecos (its SSP, the connections one by one): the same
-    vehicle to 1e-9 of each signal's scale, the rear wheels on the front wheels' road a
+    vehicle to 3e-13 of each signal's scale, the rear wheels on the front wheels' road a
     wheelbase later, the CSVs and the plot written."""
     import pytest
 
@@ -186,6 +186,8 @@ def test_the_seven_dof_vehicle_in_libcosim_and_ecos(tmp_path):
         assert (tmp_path / f"full_vehicle_{engine}.csv").stat().st_size > 1000
     assert (tmp_path / "full_vehicle.png").stat().st_size > 1000
     if len(full) == 2:
-        assert vehicle.compare_engines(full["libcosim"], full["ecos"]) < 1e-9
+        difference = vehicle.compare_engines(full["libcosim"], full["ecos"])
+        print(f"7-DOF vehicle, libcosim against Ecos: {difference:.2e} of scale")
+        assert difference < 3e-13  # measured 3.0e-14
     else:
         pytest.skip("Ecos could not load here: " + ecos_available()[1])

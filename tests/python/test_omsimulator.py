@@ -386,14 +386,17 @@ def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(
     for engine in engines:
         for ours, theirs in zip(errors["omsimulator"], errors[engine]):
             assert 0.5 < ours / theirs < 2.0, errors
+    if "ecos" not in engines:
+        pytest.skip("compared with libcosim only: " + ecos_available()[1])
 
 
 @pytest.mark.parametrize("system", ["vehicle", "full-vehicle"])
 def test_the_ssp_packages_open_in_ecos_and_libcosim_too(system, tmp_path):
     """The same .ssp archives, opened by Ecos's and libcosim's SSP loaders: 0.5 s at the
     annotated step, each corner's tire load where OMSimulator has it: the independent corners
-    within 1e-11 of scale (the engines' time points differ in their last bits); the 7-DOF
-    vehicle within 2e-3 (3.6e-4 measured), the engines ordering the exchange differently."""
+    within 2e-12 of scale (2.2e-13 measured: the engines' time points differ in their last
+    bits); the 7-DOF vehicle within 2e-3 (7.5e-4 measured), the engines ordering the exchange
+    differently."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -408,7 +411,7 @@ def test_the_ssp_packages_open_in_ecos_and_libcosim_too(system, tmp_path):
     model = "full_vehicle" if system == "full-vehicle" else "vehicle"
     expected = np.array([oms[f"{model}.{model}.{c}.tireDynamicLoad"][steps] for c in CORNERS])
     scale = np.max(np.abs(np.concatenate([oms[f"{model}.{model}.{c}.tireDynamicLoad"] for c in CORNERS])))
-    tolerance = 1e-11 if system == "vehicle" else 2e-3
+    tolerance = 2e-12 if system == "vehicle" else 2e-3
 
     log_output_level(CosimLogLevel.WARNING)
     execution = CosimExecution.from_ssp_file(ssp_path=str(ssp), step_size=int(round(step * 1e9)))
@@ -433,6 +436,7 @@ def test_the_ssp_packages_open_in_ecos_and_libcosim_too(system, tmp_path):
         simulation.step()
     ecos = np.array([simulation.get_real(f"{c}::tireDynamicLoad") for c in CORNERS])
     simulation.terminate()
+    print(f"{system}: Ecos against OMSimulator {np.max(np.abs(ecos - expected)) / scale:.1e} of scale")
     assert np.max(np.abs(ecos - expected)) <= tolerance * scale, (ecos, expected)
 
 

@@ -40,7 +40,7 @@ def driven(make_instance, values, times):
                          ids=["defaults", "unequal"])
 def test_a_large_actuator_force_drives_the_suspension_into_its_stops_as_an_event_locating_integrator_says(
         make_instance, stops):
-    """Uneven steps (0.3 to 7 ms) over 1.6 s: every state within 1e-9 of scale of scipy's, the
+    """Uneven steps (0.3 to 7 ms) over 1.6 s: every state within 1e-12 of scale of scipy's, the
     engagements counted, the strut's force the spring's, the damper's, the stop's and the
     actuator's."""
     rng = np.random.default_rng(8)
@@ -55,7 +55,7 @@ def test_a_large_actuator_force_drives_the_suspension_into_its_stops_as_an_event
     errors = np.max(np.abs(ours[:, :4] - reference), axis=0) / scale
     engagements = sum(what in ("bump stop", "rebound stop") for _, what in events)
     print(f"stops {stops}: {len(events)} events ({engagements} engagements), errors {dict(zip(STATES, errors))}")
-    assert np.all(errors < 1e-9), errors
+    assert np.all(errors < 1e-12), errors  # measured 2.3e-14 and 1.0e-13
     assert fmu.get_values(["suspension.limitHits"])[0] == engagements
     # Each engagement is an event the model handles: logged under logEvents with status
     # fmi2OK, none a warning.
@@ -74,7 +74,7 @@ def test_a_large_actuator_force_drives_the_suspension_into_its_stops_as_an_event
 def test_an_external_body_lifting_the_top_mount_engages_the_rebound_stop_and_lifts_the_wheel(make_instance):
     """body.source = 2: the top mount rises at 0.5 m/s for 0.4 s (a body thrown up), then stops,
     then comes down: the rebound stop engages, pulls the wheel off the road, lets it land; the
-    states within 1e-9 of scale of scipy's, the strut's force the spring's, the damper's and
+    states within 1e-11 of scale of scipy's, the strut's force the spring's, the damper's and
     the stop's on the states the FMU reports."""
     top_velocity = lambda t: 0.5 if t < 0.4 else 0.0 if t < 0.7 else -0.5 if t < 1.0 else 0.0  # noqa: E731
     times = np.arange(601) * 0.002
@@ -93,7 +93,7 @@ def test_an_external_body_lifting_the_top_mount_engages_the_rebound_stop_and_lif
     scale = np.max(np.abs(reference), axis=0)
     errors = np.max(np.abs(ours[:, 1:4] - reference[:, 1:4]), axis=0) / scale[1:4]
     print(f"external body: {len(events)} events, errors {dict(zip(STATES[1:], errors))}")
-    assert np.all(errors < 1e-9), errors
+    assert np.all(errors < 1e-11), errors  # measured 1.0e-12
     assert ours[-1, 5] == sum(what in ("bump stop", "rebound stop") for _, what in events)
     assert ours[-1, 6] == sum(what == "lift-off" for _, what in events)
     # strut.force from the reported states (the top mount's velocity as set for the step).
@@ -114,7 +114,7 @@ def test_without_stops_the_suspension_travels_on_and_limit_hits_are_counted_at_s
     assert events == []
     ours, fmu = driven(make_instance, none, times)
     scale = np.max(np.abs(reference), axis=0)
-    assert np.all(np.max(np.abs(ours[:, :4] - reference), axis=0) / scale < 1e-9)
+    assert np.all(np.max(np.abs(ours[:, :4] - reference), axis=0) / scale < 5e-13)  # measured 1.4e-14
     deflection = ours[:, 4]
     assert deflection.max() > 0.3 and deflection.min() < -0.3
     beyond = np.where(deflection > 0.08, 1, np.where(deflection < -0.08, -1, 0))

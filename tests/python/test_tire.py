@@ -34,8 +34,8 @@ def co_simulated(make_instance, values, times, zg_of=None, names=STATES):
 
 def test_a_wheel_dropped_from_a_step_down_flies_and_lands_where_an_event_locating_integrator_says(make_instance):
     """The road drops 5 cm at 0.1 s (kw times it is twice the static load): the wheel flies
-    from 0.1 s exactly, lands inside a step, bounces. States within 1e-9 of scale of scipy's
-    (measured below 1e-12), the flights counted and their time within 1e-9 s."""
+    from 0.1 s exactly, lands inside a step, bounces. States within 5e-13 of scale of scipy's
+    (measured 4.4e-14), the flights counted and their time within 1e-15 s (2.8e-17 s)."""
     h, duration = 0.001, 0.6
     times = np.arange(int(round(duration / h)) + 1) * h
     zg_of = lambda t: 0.0 if t < 0.1 - 1e-12 else -0.05  # noqa: E731
@@ -51,9 +51,9 @@ def test_a_wheel_dropped_from_a_step_down_flies_and_lands_where_an_event_locatin
     flown = flight_time(events, duration)
     print(f"step down: {len(lift_offs)} flights, {flown * 1e3:.3f} ms in flight, errors {dict(zip(STATES, errors))}, "
           f"flight time error {abs(ours[-1, 5] - flown):.2e} s")
-    assert np.all(errors < 1e-9), errors
+    assert np.all(errors < 5e-13), errors  # measured 4.4e-14
     assert ours[-1, 4] == len(lift_offs)
-    assert abs(ours[-1, 5] - flown) < 1e-9
+    assert abs(ours[-1, 5] - flown) < 1e-15  # measured 2.8e-17 s
     # In flight the tire's load is the static load (the road's force is 0).
     first_flight_steps = [k for k, t in enumerate(times) if lift_offs[0] < t < landings[0]]
     assert np.all(ours[first_flight_steps, 6] == STATIC_LOAD)
@@ -94,7 +94,7 @@ def bump_pieces(speed):
 def test_a_bump_throws_the_wheel_as_an_event_locating_integrator_says(make_instance, factors):
     """An 8 cm raised-cosine bump 1 m long at 20 m/s throws the wheel off its far side; with
     the asymmetric damper the strokes change in flight too. Uneven steps (0.3 to 7 ms): states
-    within 1e-9 of scale of scipy's, the time in flight within 1e-9 s."""
+    within 5e-13 of scale of scipy's, the time in flight within 1e-13 s."""
     speed = 20.0
     rng = np.random.default_rng(5)
     steps = np.concatenate([rng.dirichlet(np.ones(int(rng.integers(1, 8)))) * 0.02 for _ in range(20)])
@@ -110,9 +110,9 @@ def test_a_bump_throws_the_wheel_as_an_event_locating_integrator_says(make_insta
     flown = flight_time(events, times[-1])
     print(f"bump, factors {factors}: {len(events)} events, {len(lift_offs)} flights of {flown * 1e3:.3f} ms in all, "
           f"errors {dict(zip(STATES, errors))}, flight time error {abs(ours[-1, 5] - flown):.2e} s")
-    assert np.all(errors < 1e-9), errors
+    assert np.all(errors < 5e-13), errors  # measured 6.6e-14 and 2.7e-14
     assert ours[-1, 4] == len(lift_offs)
-    assert abs(ours[-1, 5] - flown) < 1e-9
+    assert abs(ours[-1, 5] - flown) < 1e-13  # measured 6.8e-15 and 1.0e-14 s
 
 
 def noise_cells(make_instance, values, cells, speed):
@@ -156,8 +156,8 @@ def generated_pieces(start_noise, decay, forcing, speed):
 @pytest.mark.parametrize("road_class, factors", [(5, (1.0, 1.0)), (8, (0.5, 1.5))], ids=["E", "H asymmetric"])
 def test_class_e_and_h_roads_for_10_s_as_an_event_locating_integrator_says(make_instance, road_class, factors):
     """The generated class E and H roads at 20 m/s for 10 s, stepped 10 ms (two noise cells a
-    step): the wheel leaves the road again and again; every state within 1e-9 of scale of
-    scipy's, the flights counted and their time within 1e-9 s."""
+    step): the wheel leaves the road again and again; every state within 2e-12 (class E) and
+    2e-11 (class H) of scale of scipy's, the flights counted and their time within 5e-12 s."""
     speed, duration, step_s = 20.0, 10.0, 0.01
     values = {"road.class": road_class, "bump.height": 0.0, "speed": speed,
               "c.compressionFactor": factors[0], "c.reboundFactor": factors[1]}
@@ -176,9 +176,10 @@ def test_class_e_and_h_roads_for_10_s_as_an_event_locating_integrator_says(make_
           f"in all, {len(events)} events, errors {dict(zip(STATES, errors))}, "
           f"flight time error {abs(ours[-1, 5] - flown):.2e} s")
     assert len(lift_offs) >= 3, events
-    assert np.all(errors < 1e-9), errors
+    # Measured 1.7e-13 on class E and 2.0e-12 on class H (flight time 5.0e-13 s and 6.9e-14 s).
+    assert np.all(errors < (2e-12 if road_class == 5 else 2e-11)), errors
     assert ours[-1, 4] == len(lift_offs)
-    assert abs(ours[-1, 5] - flown) < 1e-9
+    assert abs(ours[-1, 5] - flown) < 5e-12
 
 
 OUTPUTS = ["bodyAcceleration", "suspensionDeflection", "tireDynamicLoad", "z1", "z2", "v1", "v2", "strut.force",
