@@ -1,5 +1,6 @@
 """The user-facing scripts run end to end on the packaged FMU."""
 
+import re
 import subprocess
 import sys
 
@@ -17,7 +18,10 @@ def test_baseline_prints_the_paper_tables_and_writes_plots(tmp_path):
         assert (tmp_path / name).stat().st_size > 1000
 
 
-def test_paper_study_writes_the_report_and_plots(tmp_path):
+def test_paper_study_writes_the_report_and_plots(tmp_path, make_instance):
+    """The report's sections and plots; and its rough-road table's lift-offs and limit hits are
+    the events the FMU logs in the same run: for the physical corner each lift-off and stop
+    engagement under logEvents, for the paper's linear corner each episode's warning."""
     subprocess.run(
         [sys.executable, str(ROOT / "scripts" / "paper_study.py"), "--fmu", str(FMU_PATH), "--out", str(tmp_path), "--seeds", "3"],
         capture_output=True, text=True, check=True,
@@ -29,6 +33,27 @@ def test_paper_study_writes_the_report_and_plots(tmp_path):
         assert needle in report
     pngs = list(tmp_path.glob("figure*.png"))
     assert len(pngs) == 10 and all(p.stat().st_size > 1000 for p in pngs)
+    rows = re.findall(r"^\| ([A-H]) \| ([0-9.]+) m/s \| (linear|physical) \| (\d+) \| [0-9.]+ s \| (\d+) \|", report, re.M)
+    assert len(rows) == 10, rows
+    checked = 0
+    for letter, speed, corner, lift_offs, limit_hits in rows:
+        if (letter, speed) not in (("E", "20.00"), ("H", "20.00")):
+            continue
+        linear = {"tire.contact": 2, "bumpStop.stiffness": 0.0, "reboundStop.stiffness": 0.0} if corner == "linear" else {}
+        values = {"road.class": "ABCDEFGH".index(letter) + 1, "speed": 20.0, "bump.height": 0.0, "road.seed": 1, **linear}
+        fmu = make_instance(values, logging_on=True)
+        fmu.step(60.0)
+        logged = [m for _, c, m in fmu.messages if c in ("logEvents", "logStatusWarning")]
+        if corner == "physical":
+            flights = sum("the tire left the road" in m for m in logged)
+            engagements = sum("stop engaged" in m for m in logged)
+        else:
+            flights = sum("would pull the wheel down" in m for m in logged)
+            engagements = sum("with no bump stop" in m or "with no rebound stop" in m for m in logged)
+        assert (int(lift_offs), int(limit_hits)) == (flights, engagements), (letter, corner, lift_offs, limit_hits)
+        assert flights > 0 and engagements > 0, (letter, corner)
+        checked += 1
+    assert checked == 4
 
 
 def test_sweep_on_dask_equals_the_serial_sweep(tmp_path):
