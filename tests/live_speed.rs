@@ -90,7 +90,11 @@ fn live_speed_steps_equal_the_exponential_of_every_speed() {
                 worst = worst.max((a[k] - b[k]).abs() / scale[k]);
             }
         }
-        assert!(worst <= 1e-9, "seed {seed}: {worst:e} of scale");
+        println!(
+            "seed {seed}: the live speed {worst:e} of scale from the exponential of every speed"
+        );
+        // Measured up to 2.8e-13.
+        assert!(worst <= 3e-12, "seed {seed}: {worst:e} of scale");
         // The run went over the bump (20 m to 30 m) and many cells.
         assert!(live.iter().any(|r| r[8] > 0.004));
     }
@@ -113,6 +117,10 @@ fn live_speed_steps_with_the_ports_equal_the_exponential_of_every_speed() {
                 worst = worst.max((a[k] - b[k]).abs() / scale[k]);
             }
         }
-        assert!(worst <= 1e-9, "{worst:e} of scale");
+        println!(
+            "with the ports: the live speed {worst:e} of scale from the exponential of every speed"
+        );
+        // Measured up to 2.9e-13.
+        assert!(worst <= 3e-12, "{worst:e} of scale");
     }
 }

@@ -157,7 +157,8 @@ def test_a_state_saved_in_compression_restores_and_continues_bit_for_bit(make_in
 
 def test_model_exchange_changes_stroke_at_its_event_indicator_as_co_simulation_does():
     """fmpy's CVode (rtol 1e-10) on class E at 20 m/s for 2 s, the deflection rate as the
-    third event indicator: within 1e-7 of scale of the exact Co-Simulation step."""
+    third event indicator: within 1e-8 of scale of the exact Co-Simulation step (1.0e-9
+    measured)."""
     values = {"road.class": 5, "c.compressionFactor": COMPRESSION, "c.reboundFactor": REBOUND}
     names = ["z2", "suspensionDeflection", "tireDynamicLoad"]
     common = dict(start_values=values, output=names, stop_time=2.0, output_interval=0.005)
@@ -167,7 +168,7 @@ def test_model_exchange_changes_stroke_at_its_event_indicator_as_co_simulation_d
         theirs = np.interp(exact["time"], integrated["time"], integrated[name])
         error = np.max(np.abs(theirs - exact[name])) / np.max(np.abs(exact[name]))
         print(f"{name}: ME against CS {error:.2e} of scale")
-        assert error < 1e-7, name
+        assert error < 1e-8, name
 
 
 @pytest.mark.parametrize("name, value, words", [

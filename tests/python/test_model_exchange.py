@@ -79,6 +79,21 @@ def test_cvode_matches_the_exact_step_on_the_generated_road_and_enters_every_cel
     assert cells == math.floor(end / dx + 1e-9) and bumps == 2
 
 
+@pytest.mark.parametrize("rtol, within", [(1e-6, 1e-4), (1e-8, 1e-6)])
+def test_cvode_error_on_the_default_experiment_follows_its_tolerance(fmu_path, rtol, within):
+    """docs/model-exchange.md's table: CVode at rtol 1e-6 and 1e-8 on the default experiment,
+    every signal and statistic within 1e-4 and 1e-6 of its scale of the exact step (measured
+    up to 1.2e-5 and 1.2e-7, comfort.weightedAcceleration the largest); rtol 1e-10 is the test
+    above."""
+    outputs = SIGNALS + STATISTICS
+    exact = fmpy.simulate_fmu(fmu_path, fmi_type="CoSimulation", output=outputs, output_interval=0.005)
+    integrated = fmpy.simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=rtol,
+                                   output=outputs, output_interval=0.005)
+    errors = {name: relative_error(exact[name], on_grid(integrated, exact["time"], name)) for name in outputs}
+    print(f"CVode at rtol {rtol:g}: largest error {max(errors.values()):.2e} of scale ({max(errors, key=errors.get)})")
+    assert max(errors.values()) < within, errors
+
+
 def test_cvode_matches_the_exact_step_on_the_external_road(fmu_path, make_instance):
     # A road that steps every 10 ms, 2.5 ms after the statistics' samples: fmpy makes each
     # step an event (the table repeats the time) and holds the input between; the exact step
@@ -118,7 +133,8 @@ def test_cvode_matches_the_exact_step_on_the_external_road(fmu_path, make_instan
     times = 0.005 * np.arange(1, 2 * segments + 1)
     for name in SIGNALS + STATISTICS:
         error = relative_error(np.array(exact[name]), on_grid(integrated, times, name))
-        assert error < 1e-7, (name, error)
+        print(f"external road, {name}: CVode against the exact step {error:.2e} of scale")
+        assert error < 3e-8, (name, error)  # measured up to 2.6e-9
 
 
 def test_euler_converges_at_order_one(fmu_path):

@@ -44,6 +44,7 @@ def scale_of(values):
 
 def assert_close(ours, theirs, what, tolerance=1e-12):
     error = np.max(np.abs(ours - theirs)) / scale_of(theirs)
+    print(f"{what}: {error:.2e} of scale (asserted {tolerance:.0e})")
     assert error <= tolerance, f"{what}: {error:.2e} of scale"
 
 
@@ -383,6 +384,10 @@ def test_the_seven_dof_vehicle_in_omsimulator_converges_to_the_monolithic_model(
           f"at h = 2.5, 1.25, 0.625 ms: {errors}")
     for coarse, fine in zip(errors["omsimulator"], errors["omsimulator"][1:]):
         assert 2 * 0.75 < coarse / fine < 2 * 1.33, errors
+    # docs/model-exchange.md's figures at 1.25 ms: 12.6 and 14.3 um (flat), 48.1 and 42.7 um
+    # (uneven) for OMSimulator and libcosim/Ecos.
+    for engine_errors in errors.values():
+        assert engine_errors[1] < (5e-4 if uneven else 1.5e-4), errors
     for engine in engines:
         for ours, theirs in zip(errors["omsimulator"], errors[engine]):
             assert 0.5 < ours / theirs < 2.0, errors
@@ -527,6 +532,8 @@ def test_the_seven_dof_vehicle_as_a_strongly_coupled_system_in_omsimulator(tmp_p
           f"{errors}, scale {scale:.4e} m; co-simulated at 1.25 ms: {co_simulated_error:.3e}")
     for (tolerance, _), error in errors.items():
         assert error <= 1e3 * tolerance * scale, errors
+    # At --tolerance=1e-6: 2.0e-5 (flat) and 7.4e-6 (uneven) of scale measured.
+    assert errors[(1e-6, 0.001)] <= 2e-4 * scale, errors
     assert errors[(1e-9, 0.001)] <= 1e-6 * scale and errors[(1e-9, 0.0001)] <= 1e-6 * scale, errors
     assert errors[(1e-9, 0.001)] < errors[(1e-6, 0.001)] / 10, errors
     assert errors[(1e-9, 0.001)] < co_simulated_error / 1000, errors

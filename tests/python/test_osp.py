@@ -42,9 +42,9 @@ def test_osp_ground_drives_quartercar_exactly_and_the_error_to_the_continuous_ro
         # libcosim passes the ground's output after step k to the car for step k + 1.
         received = np.concatenate([[0.0], run[("ground", "p.f")][:-1]])
         body, road = osp.held_velocity_response(osp.TRUCK, received, h)
-        # Exact for the road velocity it receives (scale: the 0.1 m step).
-        assert np.max(np.abs(run[("car", "z2")] - body)) <= 1e-9 * 0.1
-        assert np.max(np.abs(run[("car", "roadDisplacement")] - road)) <= 1e-9 * 0.1
+        # Exact for the road velocity it receives (the road a 0.1 m step): 5.2e-14 m measured.
+        assert np.max(np.abs(run[("car", "z2")] - body)) <= 1e-12
+        assert np.max(np.abs(run[("car", "roadDisplacement")] - road)) <= 1e-12  # measured 5.2e-14 m
         times = h * np.arange(1, steps + 1)
         errors[h] = np.max(np.abs(run[("car", "z2")] - osp.continuous_response(osp.TRUCK, times)))
     # First order: the road is the ground's velocity held over each step. The ground's 10 Hz
@@ -63,4 +63,4 @@ def test_osp_split_quarter_truck_is_not_exact_for_the_same_velocities(osp_fmus):
     body, _ = osp.held_velocity_response(osp.TRUCK, received, h)
     truck = osp.quarter_truck(osp_fmus, h, steps) - osp.quarter_truck(osp_fmus, h, steps, step_height=0.0)
     assert np.max(np.abs(truck - body)) > 1e-3
-    assert np.max(np.abs(run[("car", "z2")] - body)) < 1e-10
+    assert np.max(np.abs(run[("car", "z2")] - body)) < 1e-13  # measured 5.9e-15 m

@@ -36,7 +36,7 @@ def outputs(p, x, zg, u, v_top=None):
 
 
 def check(fmu_value, exact, scale, name):
-    assert abs(fmu_value - exact) <= 1e-9 * scale, (name, fmu_value, exact)
+    assert abs(fmu_value - exact) <= 1e-12 * scale, (name, fmu_value, exact)  # measured 2.4e-14 of scale
 
 
 @pytest.mark.parametrize("ramped", [False, True])

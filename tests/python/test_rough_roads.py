@@ -145,8 +145,11 @@ def test_the_full_vehicle_on_a_rough_road_runs_in_every_engine():
     counts = {engine: list(counts) for engine, (_, counts, _, _) in results.items()}
     assert counts["libcosim"] == counts["ecos"] and min(counts["libcosim"]) > 0, counts
     off = rough_roads.differences(results)
-    assert np.all(off["ecos"] < 1e-12), off
-    for engine in ("omsimulator", "omsimulator-sc", "me-ode"):
+    # Measured: Ecos 1.9e-14, OMSimulator's fixed step 6.2e-3, its strongly coupled system and
+    # the Model Exchange master 2.9e-2 of scale.
+    assert np.all(off["ecos"] < 2e-13), off
+    assert np.all(off["omsimulator"] < 6e-2), off
+    for engine in ("omsimulator-sc", "me-ode"):
         assert np.all(off[engine] < 0.1), (engine, off)
     solvers = rough_roads.differences(results, reference="me-ode")
     assert np.all(solvers["omsimulator-sc"] < 1e-3), solvers

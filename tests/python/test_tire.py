@@ -241,8 +241,8 @@ def test_a_state_saved_in_flight_restores_and_continues_bit_for_bit(make_instanc
 
 def test_model_exchange_leaves_and_meets_the_road_at_its_fourth_event_indicator_as_co_simulation_does():
     """fmpy's CVode (rtol 1e-10) on class E at 20 m/s for 3 s, the linear tire's force as the
-    fourth event indicator: the same flights, the states within 1e-7 of scale of the exact
-    Co-Simulation step."""
+    fourth event indicator: the same flights, the states within 6e-9 of scale of the exact
+    Co-Simulation step (6.1e-10 measured)."""
     values = {"road.class": 5, "c.compressionFactor": 0.5, "c.reboundFactor": 1.5}
     names = ["z1", "z2", "suspensionDeflection", "tire.liftOffCount", "tire.flightTime"]
     common = dict(start_values=values, output=names, stop_time=3.0, output_interval=0.005)
@@ -256,7 +256,7 @@ def test_model_exchange_leaves_and_meets_the_road_at_its_fourth_event_indicator_
         theirs = np.interp(exact["time"], integrated["time"], integrated[name])
         error = np.max(np.abs(theirs - exact[name])) / np.max(np.abs(exact[name]))
         print(f"{name}: ME against CS {error:.2e} of scale")
-        assert error < 1e-7, name
+        assert error < 6e-9, name
 
 
 @pytest.mark.parametrize("value", [0, 3])

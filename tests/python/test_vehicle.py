@@ -107,7 +107,8 @@ def body_reference(body, seat):
 @pytest.mark.parametrize("ramped", [False, True])
 def test_the_body_alone_is_the_exact_rigid_body(make_body, ramped):
     """Random corner forces, held or ramped, over uneven steps: every output against scipy's
-    exponential of the rigid body and the seat's Wk filter, within 1e-9 of its scale; the
+    exponential of the rigid body and the seat's Wk filter, within 1e-13 of its scale (8.9e-16
+    measured); the
     comfort measures against the exact weighted acceleration at each sample time."""
     seat = (0.7, -0.4)
     values = {"seat.x": seat[0], "seat.y": seat[1], "stats.interval": 0.004}
@@ -130,7 +131,7 @@ def test_the_body_alone_is_the_exact_rigid_body(make_body, ramped):
         accelerations = gain @ forces
         got = body.get_reals(ACCELERATIONS + ["seat.acceleration"])
         for value, exact, scale in zip(got, list(accelerations) + [seat_row @ accelerations], [1.0, 1.0, 1.0, 1.0]):
-            assert abs(value - exact) <= 1e-9 * scale
+            assert abs(value - exact) <= 1e-13 * scale  # measured 8.9e-16 of scale
         while next_sample <= t + h + 1e-12:
             y = exact_step(A, x, next_sample - t, list(zip(chains, columns)))
             samples.append(cw @ y[6:])
@@ -141,7 +142,8 @@ def test_the_body_alone_is_the_exact_rigid_body(make_body, ramped):
         # After the step the forces are still as set (held values at the step's start).
         got = dict(zip(MOTION, body.get_reals(MOTION)))
         for i, name in enumerate(MOTION):
-            assert abs(got[name] - x[i]) <= 1e-9 * (0.01 if i < 3 else 0.1), (k, name, got[name], x[i])
+            # Measured 3.9e-14 of each scale.
+            assert abs(got[name] - x[i]) <= 1e-12 * (0.01 if i < 3 else 0.1), (k, name, got[name], x[i])
         corners = body.get_reals([f"{c}.displacement" for c in CORNERS] + [f"{c}.velocity" for c in CORNERS])
         assert np.allclose(corners[:4], rows @ x[0:3], rtol=0, atol=1e-11)
         assert np.allclose(corners[4:], rows @ x[3:6], rtol=0, atol=1e-10)
