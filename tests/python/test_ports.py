@@ -170,12 +170,17 @@ def whole_and_corner(make_instance, h, with_derivatives, duration=2.0):
     return max(errors)
 
 
-@pytest.mark.parametrize("with_derivatives, order", [(False, 1), (True, 2)])
-def test_a_corner_under_a_rigid_mass_converges_to_the_whole_quarter_car(make_instance, with_derivatives, order):
+@pytest.mark.parametrize("with_derivatives, order, within_m", [(False, 1, 7e-3), (True, 2, 2.5e-5)])
+def test_a_corner_under_a_rigid_mass_converges_to_the_whole_quarter_car(make_instance, with_derivatives, order, within_m):
+    """docs/coupling.md's figures: the body's largest displacement error at 4 and 2 ms, held
+    inputs (1.35 and 0.66 mm) and with the mass's acceleration and jerk passed (10.0 and
+    2.4 um), each converging at its order."""
     coarse = whole_and_corner(make_instance, 0.004, with_derivatives)
     fine = whole_and_corner(make_instance, 0.002, with_derivatives)
     ratio = coarse / fine
+    print(f"a corner under a rigid mass, {'with' if with_derivatives else 'without'} derivatives: {coarse:.3e} m at 4 ms, {fine:.3e} m at 2 ms")
     assert 2**order * 0.8 < ratio < 2**order * 1.25, (coarse, fine, ratio)
+    assert fine < within_m, fine
 
 
 def test_an_actuator_on_the_generated_road_superposes_on_the_passive_run(make_instance):
