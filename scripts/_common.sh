@@ -154,3 +154,17 @@ ZIG_TARGET=x86_64-unknown-linux-gnu.2.17
 BUILD_DIR="$ROOT/target/x86_64-unknown-linux-gnu/release"
 LIBRARY="$BUILD_DIR/libquartercar.so"
 export MPLBACKEND=Agg
+
+# Whether target/fmu's FMUs and target/ssp's packages are newer than every file they are built
+# from: the sources, the build script, the manifests, the contracts, the systems.
+packages_are_current() {
+  local built
+  for built in "$FMU" "$(dirname "$FMU")/VehicleBody.fmu" "$SSP_DIR/vehicle.ssp" "$SSP_DIR/full-vehicle.ssp"; do
+    [ -f "$built" ] || return 1
+  done
+  [ -z "$(find "$ROOT/src" "$ROOT/build" "$ROOT/build.rs" "$ROOT/Cargo.toml" "$ROOT/Cargo.lock" \
+    "$ROOT/modelDescription" "$ROOT/scripts/systems" "$ROOT/scripts/build-fmu" "$ROOT/scripts/_common.sh" \
+    -newer "$FMU" -print -quit 2>/dev/null)" ] || return 1
+  # Each package is written after the FMU: none may be older than it.
+  [ -z "$(find "$(dirname "$FMU")/VehicleBody.fmu" "$SSP_DIR/vehicle.ssp" "$SSP_DIR/full-vehicle.ssp" ! -newer "$FMU" ! -samefile "$FMU" -print -quit 2>/dev/null)" ]
+}

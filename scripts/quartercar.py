@@ -8,18 +8,23 @@ gets variables by name (Integer or Real as the contract says), and captures the 
     car.get("bodyAcceleration")
 """
 
+import threading
+
 import fmpy
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 _OPENED = {}
+# Threads that open the same FMU at once (the sweep's worker threads) extract it once.
+_OPENING = threading.Lock()
 
 
 def open_fmu(fmu_path):
     """(model description, extraction folder) of an FMU, read and extracted once per process."""
     fmu_path = str(fmu_path)
-    if fmu_path not in _OPENED:
-        _OPENED[fmu_path] = (fmpy.read_model_description(fmu_path), fmpy.extract(fmu_path))
-    return _OPENED[fmu_path]
+    with _OPENING:
+        if fmu_path not in _OPENED:
+            _OPENED[fmu_path] = (fmpy.read_model_description(fmu_path), fmpy.extract(fmu_path))
+        return _OPENED[fmu_path]
 
 
 def value_references(fmu_path):

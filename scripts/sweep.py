@@ -1,7 +1,9 @@
 """Maps the design plane the paper sampled at three points: suspension stiffness ks against
 damping c, each point a run of QuarterCar.fmu through fmpy on the paper's road (class B,
-20 m/s, one seed), scheduled on dask.distributed (a LocalCluster of two single-threaded
-workers by default, or an existing cluster with --scheduler). Writes a CSV, heat maps of the
+20 m/s, one seed), scheduled on dask.distributed (by default a LocalCluster of one worker with two threads
+in this process: a design is a few calls into the FMU, which release Python's lock, so two
+threads run two designs at once without starting processes; or an existing cluster with
+--scheduler). Writes a CSV, heat maps of the
 weighted RMS acceleration, suspension deflection RMS and tire load RMS, and marks the Pareto
 set of comfort (ISO 2631 weighted RMS) against tire load RMS among the designs whose
 deflection RMS stays under a third of suspension.travelLimit. --serial runs the same grid
@@ -11,6 +13,7 @@ import argparse
 import csv
 import pathlib
 import sys
+import threading
 import time
 
 import numpy as np
@@ -29,18 +32,20 @@ OUTPUTS = [
     "suspension.travelLimit",
 ]
 
+# The FMU instance of each (FMU, thread): a dask worker's threads run designs side by side.
 _RUNNERS = {}
 
 
 def run_point(fmu_path, ks, c, duration, step, seed, speed):
-    """One design point: a fresh run on a per-process FMU instance (reset between runs).
+    """One design point: a fresh run on the thread's FMU instance (reset between runs).
 
     With step None the whole run is one fmi2DoStep: the FMU is exact for any step and samples
     its statistics on its own stats.interval grid inside the step, so this gives the numbers
     of a step-by-step run (to rounding) at a fraction of the cost of the Python calls."""
-    car = _RUNNERS.get(fmu_path)
+    key = (fmu_path, threading.get_ident())
+    car = _RUNNERS.get(key)
     if car is None:
-        car = _RUNNERS[fmu_path] = Instance.open(fmu_path, name="sweep")
+        car = _RUNNERS[key] = Instance.open(fmu_path, name="sweep")
     car.reset().initialize(
         {"ks": ks, "c": c, "speed": speed, "road.seed": seed, "road.class": 2, "bump.height": 0.0}
     )
@@ -95,7 +100,7 @@ def run_grid(args, rows):
         if args.scheduler:
             client = Client(args.scheduler)
         else:
-            cluster = LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None, processes=True)
+            cluster = LocalCluster(n_workers=1, threads_per_worker=2, dashboard_address=None, processes=False)
             client = Client(cluster)
         try:
             futures = [client.submit(run_row, row, pure=False) for row in rows]
@@ -140,7 +145,14 @@ def main(argv=None):
     started = time.time()
     stepping = "one step per design" if args.step is None else f"steps of {args.step:g} s"
     print(f"{count} designs of {args.duration:g} s each ({stepping}), {'serially' if args.serial else 'on dask.distributed'}")
+    # The plotting library loads while the designs run (their time is spent outside Python).
+    import matplotlib
+
+    matplotlib.use("Agg")
+    plotting = threading.Thread(target=__import__, args=("matplotlib.pyplot",))
+    plotting.start()
     results, compute = run_grid(args, rows)
+    plotting.join()
     limit = results[0]["suspension.travelLimit"] / 3.0
     feasible = [i for i, r in enumerate(results) if r["stats.suspensionDeflection.rms"] < limit]
     front = [feasible[i] for i in pareto([(results[j]["comfort.weightedRms"], results[j]["stats.tireDynamicLoad.rms"]) for j in feasible])]
@@ -150,9 +162,6 @@ def main(argv=None):
         for i, r in enumerate(results):
             writer.writerow([repr(r["ks"]), repr(r["c"])] + [repr(r[n]) for n in OUTPUTS[:-1]] + [int(i in feasible), int(i in front)])
 
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     shape = (len(c_values), len(ks_values))
