@@ -159,7 +159,8 @@ export MPLBACKEND=Agg
 # from: the sources, the build script, the manifests, the contracts, the systems.
 packages_are_current() {
   local built
-  for built in "$FMU" "$(dirname "$FMU")/VehicleBody.fmu" "$SSP_DIR/vehicle.ssp" "$SSP_DIR/full-vehicle.ssp"; do
+  # (The library too: the C-ABI tests load it from where cargo writes it.)
+  for built in "$LIBRARY" "$FMU" "$(dirname "$FMU")/VehicleBody.fmu" "$SSP_DIR/vehicle.ssp" "$SSP_DIR/full-vehicle.ssp"; do
     [ -f "$built" ] || return 1
   done
   [ -z "$(find "$ROOT/src" "$ROOT/build" "$ROOT/build.rs" "$ROOT/Cargo.toml" "$ROOT/Cargo.lock" \
