@@ -83,19 +83,6 @@ ensure_packages() {
   done
 }
 
-# cargo-machete, pinned (0.10 needs a newer Rust than this machine's), for the test gate on
-# unused dependencies; built once into target/tools.
-MACHETE_VERSION=0.9.1
-MACHETE="$ROOT/target/tools/bin/cargo-machete"
-ensure_machete() {
-  if [ -x "$MACHETE" ] && [ "$("$MACHETE" --version 2>/dev/null)" = "$MACHETE_VERSION" ]; then
-    return
-  fi
-  say "building cargo-machete $MACHETE_VERSION (crates.io) into target/tools: about a minute, once"
-  # Unoptimized: it reads a few manifests, and compiles in half the time.
-  cargo install --quiet --debug --locked --version "$MACHETE_VERSION" --root "$ROOT/target/tools" cargo-machete
-}
-
 # Ecos (ecospy) needs Debian's libtbb12 at run time.
 ensure_libtbb() {
   if ldconfig -p 2>/dev/null | grep -q libtbb.so.12; then

@@ -99,3 +99,26 @@ def test_skyhook_damps_the_body_and_writes_its_report(tmp_path):
     assert active["stats.suspensionDeflection.rms"] < passive["stats.suspensionDeflection.rms"]
     assert "| 2000 |" in (tmp_path / "skyhook.md").read_text()
     assert (tmp_path / "skyhook.png").stat().st_size > 1000
+
+
+def test_the_unused_dependency_gate_finds_what_no_code_names(tmp_path):
+    """scripts/unused_dependencies.py (./scripts/test's gate): on a project whose manifest names
+    a crate no code that can see it uses, that crate is reported, and only it; the project's
+    own manifest passes."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import unused_dependencies
+
+    (tmp_path / "src").mkdir()
+    (tmp_path / "tests").mkdir()
+    (tmp_path / "Cargo.toml").write_text(
+        '[package]\nname = "p"\n\n[dependencies]\nnalgebra = "0.35"\nrand-chacha = "0.9"\nserde = "1"\n\n'
+        '[build-dependencies]\nsha2 = "0.11"\n\n[dev-dependencies]\nproptest = "1"\nlibc = "0.2"\n'
+    )
+    (tmp_path / "src" / "lib.rs").write_text("use nalgebra::SMatrix;\nfn f() { rand_chacha::ChaCha8Rng::seed_from_u64(1); }\n")
+    # sha2 is named only in the library, where a build dependency is not passed; libc nowhere.
+    (tmp_path / "src" / "hash.rs").write_text("// sha2 is a build dependency\nfn g() { sha2::Sha256::new(); }\n")
+    (tmp_path / "tests" / "t.rs").write_text("use proptest::prelude::*;\n")
+    assert unused_dependencies.unused(tmp_path) == [
+        ("dependencies", "serde"), ("build-dependencies", "sha2"), ("dev-dependencies", "libc")
+    ]
+    assert unused_dependencies.unused(ROOT) == []
