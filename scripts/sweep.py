@@ -32,7 +32,8 @@ OUTPUTS = [
     "suspension.travelLimit",
 ]
 
-# The FMU instance of each (FMU, thread): a dask worker's threads run designs side by side.
+# The FMU instance of each (FMU, thread): a dask worker's threads run designs side by side. (dask
+# sends this script's functions by value, so each batch of designs it runs opens its own.)
 _RUNNERS = {}
 
 
