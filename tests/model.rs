@@ -189,6 +189,36 @@ fn stepping_is_exact_for_any_step_size() {
     }
 }
 
+/// The Lyapunov solve leaves a residual `F P + P Fᵀ + Q` at rounding, for the quarter car's
+/// system (suspension, road filter and Wk filter, 13 states) at several designs and speeds and
+/// a full symmetric `Q`, and gives a symmetric `P`.
+#[test]
+fn continuous_lyapunov_residual_is_at_rounding() {
+    use nalgebra::SMatrix;
+    use quartercar::model::covariance::solve_continuous_lyapunov;
+    for (ks, c, speed) in [
+        (17155.7, 2165.5, 20.0),
+        (10000.0, 4000.0, 5.0),
+        (30000.0, 1000.0, 40.0),
+    ] {
+        let suspension = SuspensionParameters {
+            suspension_stiffness_n_per_m: ks,
+            damping_n_s_per_m: c,
+            ..SuspensionParameters::PAPER
+        };
+        let f = RoadResponse::new(suspension, RoadParameters::PAPER, speed).system;
+        let b = SMatrix::<f64, 13, 13>::from_fn(|i, j| ((3 * i + 7 * j) % 11) as f64 - 5.0);
+        let q = b * b.transpose();
+        let p = solve_continuous_lyapunov(&f, &q);
+        let residual = (f * p + p * f.transpose() + q).norm();
+        assert!(
+            residual <= 1e-12 * (2.0 * f.norm() * p.norm() + q.norm()),
+            "{residual}"
+        );
+        assert_eq!(p, p.transpose());
+    }
+}
+
 #[test]
 fn stationary_rms_matches_design_values() {
     // docs/DESIGN.md: paper defaults, class B, 20 m/s, continuous white noise.

@@ -148,29 +148,38 @@ impl RoadResponse {
     }
 }
 
-/// Solves `A P + P Aᵀ + Q = 0` by vectorization (stable `A`).
+/// Solves `A P + P Aᵀ + Q = 0` for a symmetric `Q` (stable `A`) by vectorization over the
+/// `N (N + 1) / 2` entries of `P` on and above the diagonal: `P` is symmetric, so the equation's
+/// entries above the diagonal are all of it, and the linear system is a sixth of the size
+/// (and cost) of the Kronecker one over every entry.
 pub fn solve_continuous_lyapunov<const N: usize>(
     a: &SMatrix<f64, N, N>,
     q: &SMatrix<f64, N, N>,
 ) -> SMatrix<f64, N, N> {
-    let n2 = N * N;
-    let mut kron = DMatrix::<f64>::zeros(n2, n2);
-    // vec(A P + P Aᵀ) = (I ⊗ A + A ⊗ I) vec(P), column-major vec.
+    // The unknown of entry (i, j) of `P`, either way round.
+    let unknown = |i: usize, j: usize| {
+        let (low, high) = if i <= j { (i, j) } else { (j, i) };
+        low * N - low * (low + 1) / 2 + high
+    };
+    let unknowns = N * (N + 1) / 2;
+    let mut system = DMatrix::<f64>::zeros(unknowns, unknowns);
+    let mut rhs = DVector::<f64>::zeros(unknowns);
     for i in 0..N {
-        for j in 0..N {
+        for j in i..N {
+            // (A P + P Aᵀ)_ij = Σ_k A_ik P_kj + P_ik A_jk.
+            let row = unknown(i, j);
             for k in 0..N {
-                kron[(j * N + i, j * N + k)] += a[(i, k)];
-                kron[(j * N + i, k * N + i)] += a[(j, k)];
+                system[(row, unknown(k, j))] += a[(i, k)];
+                system[(row, unknown(i, k))] += a[(j, k)];
             }
+            rhs[row] = -0.5 * (q[(i, j)] + q[(j, i)]);
         }
     }
-    let rhs = DVector::<f64>::from_iterator(n2, q.iter().map(|x| -x));
-    let solution = kron
+    let solution = system
         .lu()
         .solve(&rhs)
-        .unwrap_or_else(|| DVector::from_element(n2, f64::NAN));
-    let p = SMatrix::<f64, N, N>::from_iterator(solution.iter().copied());
-    (p + p.transpose()) * 0.5
+        .unwrap_or_else(|| DVector::from_element(unknowns, f64::NAN));
+    SMatrix::<f64, N, N>::from_fn(|i, j| solution[unknown(i, j)])
 }
 
 /// Solves `P = Φ P Φᵀ + Q` by doubling (spectral radius of `Φ` below 1).
