@@ -63,8 +63,10 @@ ensure_python() {
 # --no-deps so that a script installs only what it uses). Each set's hash is kept in the .venv,
 # so a changed pin is installed again. Different sets may be installed concurrently.
 ensure_packages() {
-  ensure_python
+  # (A .venv there already needs no system Python checked: that check costs a tenth of a
+  # second of every script's start.)
   if [ ! -x .venv/bin/python ]; then
+    ensure_python
     say "creating the Python environment .venv"
     python3 -m venv .venv
   fi

@@ -16,6 +16,10 @@ from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 _OPENED = {}
 # Threads that open the same FMU at once (the sweep's worker threads) extract it once.
 _OPENING = threading.Lock()
+# fmpy loads an FMU's library with the process's working directory changed to the library's
+# folder and back: two threads loading at once could leave it there (the second keeps the
+# first's folder as the one to go back to), and the process's relative paths with it.
+_LOADING = threading.Lock()
 
 
 def open_fmu(fmu_path):
@@ -47,12 +51,13 @@ class Instance:
         # Kept on the instance: the C side calls it for as long as the instance lives.
         self._callbacks = fmi2CallbackFunctions()
         self._callbacks.logger = fmi2CallbackLoggerTYPE(log)
-        self.slave = FMU2Slave(
-            guid=model_description.guid,
-            unzipDirectory=unzipdir,
-            modelIdentifier=model_description.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
+        with _LOADING:
+            self.slave = FMU2Slave(
+                guid=model_description.guid,
+                unzipDirectory=unzipdir,
+                modelIdentifier=model_description.coSimulation.modelIdentifier,
+                instanceName=name,
+            )
         self.slave.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
         self.time = 0.0
 

@@ -11,6 +11,7 @@ without dask (the numbers are identical)."""
 
 import argparse
 import csv
+import os
 import pathlib
 import sys
 import threading
@@ -136,7 +137,7 @@ def main(argv=None):
     parser.add_argument("--serial", action="store_true", help="run without dask")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
-    out = pathlib.Path(args.out)
+    out = pathlib.Path(args.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
     ks_values = np.linspace(args.ks[0], args.ks[1], int(args.ks[2]))
     c_values = np.linspace(args.c[0], args.c[1], int(args.c[2]))
@@ -146,11 +147,11 @@ def main(argv=None):
     started = time.time()
     stepping = "one step per design" if args.step is None else f"steps of {args.step:g} s"
     print(f"{count} designs of {args.duration:g} s each ({stepping}), {'serially' if args.serial else 'on dask.distributed'}")
-    # The plotting library loads while the designs run (their time is spent outside Python).
-    import matplotlib
-
-    matplotlib.use("Agg")
-    plotting = threading.Thread(target=__import__, args=("matplotlib.pyplot",))
+    # The plotting library loads while dask starts and the designs run (their time is spent
+    # outside Python; loading it once the designs run instead costs them more than it saves).
+    # The figure is drawn by matplotlib's Figure and Agg canvas alone: pyplot's machinery for
+    # windows would only add to the import.
+    plotting = threading.Thread(target=__import__, args=("matplotlib.backends.backend_agg",))
     plotting.start()
     results, compute = run_grid(args, rows)
     plotting.join()
@@ -163,11 +164,12 @@ def main(argv=None):
         for i, r in enumerate(results):
             writer.writerow([repr(r["ks"]), repr(r["c"])] + [repr(r[n]) for n in OUTPUTS[:-1]] + [int(i in feasible), int(i in front)])
 
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
 
     shape = (len(c_values), len(ks_values))
     panels = [("comfort.weightedRms", "ISO 2631 weighted RMS (m/s2)"), ("stats.suspensionDeflection.rms", "suspension deflection RMS (m)"), ("stats.tireDynamicLoad.rms", "tire dynamic load RMS (N)")]
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    fig = Figure(figsize=(15, 4.5))
+    axes = fig.subplots(1, 3)
     for ax, (name, title) in zip(axes, panels):
         grid = np.array([r[name] for r in results]).reshape(shape)
         image = ax.pcolormesh(ks_values, c_values, grid, shading="nearest")
@@ -179,9 +181,9 @@ def main(argv=None):
         ax.set_title(title)
     axes[0].legend(fontsize=8, loc="upper right")
     fig.suptitle(f"{args.duration:g} s runs, class B road, {args.speed:g} m/s, seed {args.seed}; Pareto set among designs with deflection RMS < {limit:.4f} m")
-    fig.tight_layout()
+    # Margins fixed for this layout (tight_layout would draw the figure once more to find them).
+    fig.subplots_adjust(left=0.05, right=0.985, bottom=0.11, top=0.87, wspace=0.22)
     fig.savefig(out / "sweep.png", dpi=110)
-    plt.close(fig)
     print(f"{len(feasible)} designs keep the deflection RMS under {limit:.4f} m; {len(front)} form the Pareto set")
     for i in front:
         r = results[i]
@@ -193,3 +195,8 @@ def main(argv=None):
 
 if __name__ == "__main__":
     main(sys.argv[1:])
+    # Everything is written and closed: leave without tearing down the modules dask and
+    # matplotlib loaded, which takes Python a third of a second.
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
