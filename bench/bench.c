@@ -227,19 +227,23 @@ int main(int argc, char **argv) {
     }
     /* What watching the switches costs where none changes: the default corner (the unilateral
      * tire and both stops) against the paper's linear corner (tire.contact = 2, no stops, whose
-     * step checks nothing), class B, on the external and the generated road. */
+     * step checks nothing), class B, on the external and the generated road; and the linear
+     * corner against the floor with as many states, measured in the same runs. */
     {
         const unsigned VR_CONTACT = 8, VR_STOPS[2] = {56, 57};
         const int linear_contact = 2;
         const double no_stops[2] = {0.0, 0.0};
-        struct { const char *name; int road_source; unsigned input; double value; } roads[2] = {
-            {"default corner, external road", 1, VR_ZG, 0.01},
-            {"default corner, generated road 20 m/s", 2, VR_SPEED, 20.0},
+        struct { const char *name, *linear_name; int road_source; unsigned input; double value; int states; } roads[2] = {
+            {"default corner, external road", "linear corner, external road", 1, VR_ZG, 0.01, 15},
+            {"default corner, generated road 20 m/s", "linear corner, generated road 20 m/s", 2, VR_SPEED, 20.0, 17},
         };
         long n = steps < 500000 ? steps : 500000;
         for (int k = 0; k < 2; k++) {
-            double times[2][64];
+            double times[2][64], floors[64];
             for (int r = 0; r < runs; r++) {
+                void *f = floor_new(roads[k].states, h);
+                floors[r] = drive(floor_set, floor_step, floor_get, f, 0, roads[k].value, n, h, &sink) / n;
+                floor_free(f);
                 for (int linear = 0; linear < 2; linear++) {
                     void *c = fresh(&a, guid);
                     a.set_integer(c, &VR_ROAD_SOURCE, 1, &roads[k].road_source);
@@ -253,8 +257,9 @@ int main(int argc, char **argv) {
                     a.free_instance(c);
                 }
             }
-            double m = median(times[0], runs), l = median(times[1], runs);
-            printf("%-42s %9.1f ns  vs %.1f ns linear corner: %.2fx (per 1 ms step; no switch)\n", roads[k].name, 1e9 * m, 1e9 * l, m / l);
+            double m = median(times[0], runs), l = median(times[1], runs), fm = median(floors, runs);
+            printf("%-42s %9.1f ns  vs %.1f ns floor: %.2fx (target <= 1.10x)\n", roads[k].linear_name, 1e9 * l, 1e9 * fm, l / fm);
+            printf("%-42s %9.1f ns  vs %.1f ns linear corner: %.2fx (per 1 ms step; no switch; target <= 1.15x)\n", roads[k].name, 1e9 * m, 1e9 * l, m / l);
         }
     }
     /* Steps that do not divide stats.interval (5 ms): samples fall inside steps. */

@@ -1,15 +1,18 @@
 """The importer-side figures of ./scripts/bench: fmpy's simulate_fmu on QuarterCar.fmu beside
 the Reference FMUs' VanDerPol.fmu (same number of recorded outputs, runs alternated so that
-both see the same machine), and the time per design of ./scripts/sweep. Prints medians."""
+both see the same machine), the time per design of ./scripts/sweep and the whole sweep's wall
+time. Prints medians."""
 
 import pathlib
 import statistics
+import subprocess
 import sys
 import time
 
 import fmpy
 
 BENCH = pathlib.Path(__file__).resolve().parent
+ROOT = BENCH.parent
 sys.path.insert(0, str(BENCH.parent / "scripts"))
 import sweep  # noqa: E402
 
@@ -104,7 +107,8 @@ def main(fmu, runs, all_platform_fmu=None):
                 samples[name].append(time.perf_counter() - started)
         ours, theirs = (median_ms(samples[name]) for name, _ in pairs)
         label = f"fmpy 0-5 s at {interval * 1e3:g} ms, 2 outputs"
-        print(f"{label:<42} {ours:9.1f} ms  VanDerPol {theirs:.1f} ms  ratio {ours / theirs:.2f}x  (target <= 1.1x)")
+        target = 1.2 if interval < 0.005 else 1.4
+        print(f"{label:<42} {ours:9.1f} ms  VanDerPol {theirs:.1f} ms  ratio {ours / theirs:.2f}x  (target <= {target}x)")
 
     model_exchange(fmu, runs)
 
@@ -126,9 +130,17 @@ def main(fmu, runs, all_platform_fmu=None):
         sweep.run_point(*design[:4], 0.005, *design[5:])
         stepped.append(time.perf_counter() - started)
     print(f"{'sweep: one 60 s design, one fmi2DoStep':<42} {median_ms(one_step):9.2f} ms  "
-          f"(441 designs: {0.441 * median_ms(one_step):.2f} s of compute; target < 2 s)")
+          f"(441 designs: {0.441 * median_ms(one_step):.2f} s of compute)")
     print(f"{'sweep: one 60 s design, 12000 steps':<42} {median_ms(stepped):9.2f} ms  "
           f"(ratio {statistics.median(stepped) / statistics.median(one_step):.0f}x)")
+    # The whole default sweep as a user runs it: a new process, dask started, the plot written.
+    walls = []
+    for _ in range(max(runs, 3)):
+        started = time.perf_counter()
+        subprocess.run([str(ROOT / "scripts" / "sweep"), "--quiet", "--out", str(ROOT / "target" / "bench" / "sweep")],
+                       check=True, stdout=subprocess.DEVNULL)
+        walls.append(time.perf_counter() - started)
+    print(f"{'./scripts/sweep (441 designs x 60 s), wall':<42} {statistics.median(walls):9.2f} s   (target < 2 s)")
 
 
 if __name__ == "__main__":

@@ -15,6 +15,24 @@ use crate::model::statistics::Events;
 /// `Simulation::sub_steps`.
 const MAX_JUMP_SAMPLE_PAIRS: f64 = 1024.0;
 
+/// Whether every value is finite: `v * 0` is 0 for a finite `v` and NaN otherwise, summed in
+/// four lanes without branches (one sum would be a chain of dependent additions as long as the
+/// state, which the step waits for).
+#[inline]
+fn all_finite(values: &[f64]) -> bool {
+    let mut lanes = [0.0f64; 4];
+    let mut chunks = values.chunks_exact(4);
+    for chunk in &mut chunks {
+        for (lane, v) in lanes.iter_mut().zip(chunk) {
+            *lane += v * 0.0;
+        }
+    }
+    for (lane, v) in lanes.iter_mut().zip(chunks.remainder()) {
+        *lane += v * 0.0;
+    }
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) == 0.0
+}
+
 impl Simulation {
     /// Advances by `step_s` with the speed held; for the external road `zg` follows `input`. Samples
     /// on the statistics grid inside the step are taken at their times; returns the results
@@ -68,10 +86,7 @@ impl Simulation {
             .then_some(self.clock.statistics);
         with_drive!(&mut self.drive, d => d.remember());
         let events = self.step_ported(step_s, speed_m_per_s, input);
-        // v * 0 is 0 for a finite v and NaN otherwise: one pass without branches.
-        let state_finite = with_drive!(&self.drive, d => {
-            d.state().iter().fold(0.0, |sum, v| sum + v * 0.0) == 0.0
-        });
+        let state_finite = with_drive!(&self.drive, d => all_finite(d.state()));
         let statistics_finite = statistics.is_none() || self.clock.statistics.is_finite();
         if state_finite && statistics_finite && self.distance_m.is_finite() {
             return Ok(events);
@@ -318,5 +333,26 @@ impl Simulation {
         let time_s = self.clock.statistics.next_time_s();
         let warnings = self.clock.statistics.take(sample, events);
         self.journal.note_sample(time_s, &sample, warnings);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    #[test]
+    fn all_finite_finds_a_nan_or_an_infinity_in_any_lane() {
+        for length in 0..19 {
+            let mut values: Vec<f64> = (0..length).map(|i| 1e300 * (i as f64 - 7.5)).collect();
+            assert!(all_finite(&values), "{length}");
+            for at in 0..length {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let kept = values[at];
+                    values[at] = bad;
+                    assert!(!all_finite(&values), "{length} {at} {bad}");
+                    values[at] = kept;
+                }
+            }
+        }
     }
 }
