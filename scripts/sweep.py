@@ -4,22 +4,24 @@ damping c, each point a run of QuarterCar.fmu through fmpy on the paper's road (
 in this process: a design is a few calls into the FMU, which release Python's lock, so two
 threads run two designs at once without starting processes; or an existing cluster with
 --scheduler). Writes a CSV, heat maps of the
-weighted RMS acceleration, suspension deflection RMS and tire load RMS, and marks the Pareto
+weighted RMS acceleration, suspension deflection RMS and tire load RMS (drawn by
+sweep_plot.py), and marks the Pareto
 set of comfort (ISO 2631 weighted RMS) against tire load RMS among the designs whose
 deflection RMS stays under a third of suspension.travelLimit. --serial runs the same grid
 without dask (the numbers are identical)."""
 
 import argparse
 import csv
+import json
 import os
 import pathlib
+import subprocess
 import sys
 import threading
 import time
 
-import numpy as np
-from quartercar import Instance
-from tqdm import tqdm
+# numpy, fmpy (through quartercar) and tqdm are imported where they are used, after the plotting
+# process has started (see main).
 
 OUTPUTS = [
     "comfort.weightedRms",
@@ -47,6 +49,8 @@ def run_point(fmu_path, ks, c, duration, step, seed, speed):
     key = (fmu_path, threading.get_ident())
     car = _RUNNERS.get(key)
     if car is None:
+        from quartercar import Instance
+
         car = _RUNNERS[key] = Instance.open(fmu_path, name="sweep")
     car.reset().initialize(
         {"ks": ks, "c": c, "speed": speed, "road.seed": seed, "road.class": 2, "bump.height": 0.0}
@@ -84,6 +88,8 @@ def pareto(points):
 def run_grid(args, rows):
     """Runs the rows of design points serially or on dask; returns the results in grid order
     and the seconds of compute summed over the workers."""
+    from tqdm import tqdm
+
     total = sum(len(row) for row in rows)
     progress = tqdm(total=total, unit="design", desc="sweep", disable=args.quiet)
     if args.serial:
@@ -137,8 +143,13 @@ def main(argv=None):
     parser.add_argument("--serial", action="store_true", help="run without dask")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
+    # The heat maps are drawn by a process of its own, started first: matplotlib loads there on
+    # the other core while numpy, fmpy and dask load here (scripts/sweep_plot.py).
+    plotter = subprocess.Popen([sys.executable, str(pathlib.Path(__file__).with_name("sweep_plot.py"))], stdin=subprocess.PIPE, text=True)
     out = pathlib.Path(args.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
+    import numpy as np
+
     ks_values = np.linspace(args.ks[0], args.ks[1], int(args.ks[2]))
     c_values = np.linspace(args.c[0], args.c[1], int(args.c[2]))
     fmu = str(pathlib.Path(args.fmu).resolve())
@@ -147,14 +158,12 @@ def main(argv=None):
     started = time.time()
     stepping = "one step per design" if args.step is None else f"steps of {args.step:g} s"
     print(f"{count} designs of {args.duration:g} s each ({stepping}), {'serially' if args.serial else 'on dask.distributed'}")
-    # The plotting library loads while dask starts and the designs run (their time is spent
-    # outside Python; loading it once the designs run instead costs them more than it saves).
-    # The figure is drawn by matplotlib's Figure and Agg canvas alone: pyplot's machinery for
-    # windows would only add to the import.
-    plotting = threading.Thread(target=__import__, args=("matplotlib.backends.backend_agg",))
-    plotting.start()
-    results, compute = run_grid(args, rows)
-    plotting.join()
+    try:
+        results, compute = run_grid(args, rows)
+    except BaseException:
+        plotter.stdin.close()
+        plotter.wait()
+        raise
     limit = results[0]["suspension.travelLimit"] / 3.0
     feasible = [i for i, r in enumerate(results) if r["stats.suspensionDeflection.rms"] < limit]
     front = [feasible[i] for i in pareto([(results[j]["comfort.weightedRms"], results[j]["stats.tireDynamicLoad.rms"]) for j in feasible])]
@@ -164,26 +173,20 @@ def main(argv=None):
         for i, r in enumerate(results):
             writer.writerow([repr(r["ks"]), repr(r["c"])] + [repr(r[n]) for n in OUTPUTS[:-1]] + [int(i in feasible), int(i in front)])
 
-    from matplotlib.figure import Figure
-
-    shape = (len(c_values), len(ks_values))
-    panels = [("comfort.weightedRms", "ISO 2631 weighted RMS (m/s2)"), ("stats.suspensionDeflection.rms", "suspension deflection RMS (m)"), ("stats.tireDynamicLoad.rms", "tire dynamic load RMS (N)")]
-    fig = Figure(figsize=(15, 4.5))
-    axes = fig.subplots(1, 3)
-    for ax, (name, title) in zip(axes, panels):
-        grid = np.array([r[name] for r in results]).reshape(shape)
-        image = ax.pcolormesh(ks_values, c_values, grid, shading="nearest")
-        fig.colorbar(image, ax=ax)
-        ax.plot([results[i]["ks"] for i in front], [results[i]["c"] for i in front], "w*", ms=9, label="Pareto set")
-        ax.plot([17155.7], [2165.5], "rx", ms=9, label="paper's design")
-        ax.set_xlabel("ks (N/m)")
-        ax.set_ylabel("c (N.s/m)")
-        ax.set_title(title)
-    axes[0].legend(fontsize=8, loc="upper right")
-    fig.suptitle(f"{args.duration:g} s runs, class B road, {args.speed:g} m/s, seed {args.seed}; Pareto set among designs with deflection RMS < {limit:.4f} m")
-    # Margins fixed for this layout (tight_layout would draw the figure once more to find them).
-    fig.subplots_adjust(left=0.05, right=0.985, bottom=0.11, top=0.87, wspace=0.22)
-    fig.savefig(out / "sweep.png", dpi=110)
+    panels = ["comfort.weightedRms", "stats.suspensionDeflection.rms", "stats.tireDynamicLoad.rms"]
+    figure = {
+        "path": str(out / "sweep.png"),
+        "ks": [float(v) for v in ks_values],
+        "c": [float(v) for v in c_values],
+        "grids": {name: [r[name] for r in results] for name in panels},
+        "front_ks": [results[i]["ks"] for i in front],
+        "front_c": [results[i]["c"] for i in front],
+        "title": f"{args.duration:g} s runs, class B road, {args.speed:g} m/s, seed {args.seed}; Pareto set among designs with deflection RMS < {limit:.4f} m",
+    }
+    with plotter.stdin:
+        json.dump(figure, plotter.stdin)
+    if plotter.wait() != 0:
+        raise SystemExit(f"sweep: drawing {out / 'sweep.png'} failed (scripts/sweep_plot.py exited with {plotter.returncode})")
     print(f"{len(feasible)} designs keep the deflection RMS under {limit:.4f} m; {len(front)} form the Pareto set")
     for i in front:
         r = results[i]
@@ -195,8 +198,8 @@ def main(argv=None):
 
 if __name__ == "__main__":
     main(sys.argv[1:])
-    # Everything is written and closed: leave without tearing down the modules dask and
-    # matplotlib loaded, which takes Python a third of a second.
+    # Everything is written and closed: leave without tearing down the modules dask loaded,
+    # which takes Python a fifth of a second.
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(0)
