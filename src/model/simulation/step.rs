@@ -338,7 +338,7 @@ impl Simulation {
 
 #[cfg(test)]
 mod tests {
-    use super::all_finite;
+    use super::*;
 
     #[test]
     fn all_finite_finds_a_nan_or_an_infinity_in_any_lane() {
