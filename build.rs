@@ -42,6 +42,7 @@ const MODELS: [Model; 2] = [
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=build/contract.rs");
+    build_opencrg();
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR is set by cargo"));
     let mut log_categories: Option<Vec<String>> = None;
     for model in &MODELS {
@@ -55,6 +56,38 @@ fn main() {
             _ => log_categories = Some(contract.log_categories),
         }
     }
+}
+
+/// ASAM's OpenCRG C library (`vendor/opencrg`: its `c-api/baselib`, Apache 2.0), which reads
+/// the measured road files (`src/fmi2/road_surface.rs`). Floating-point contraction is off, so
+/// that a compiler may not fuse a multiply and an add on one platform and not on another: the
+/// heights are the same bits on every platform.
+fn build_opencrg() {
+    const SOURCES: [&str; 11] = [
+        "crgContactPoint",
+        "crgEvalpk",
+        "crgEvaluv2xy",
+        "crgEvalxy2uv",
+        "crgEvalz",
+        "crgLoader",
+        "crgMgr",
+        "crgMsg",
+        "crgOptionMgmt",
+        "crgPortability",
+        "crgStatistics",
+    ];
+    println!("cargo:rerun-if-changed=vendor/opencrg/src");
+    println!("cargo:rerun-if-changed=vendor/opencrg/inc");
+    let mut build = cc::Build::new();
+    build
+        .include("vendor/opencrg/inc")
+        .flag_if_supported("-ffp-contract=off")
+        // The vendored sources are ASAM's as published; their one warning is theirs.
+        .warnings(false);
+    for source in SOURCES {
+        build.file(format!("vendor/opencrg/src/{source}.c"));
+    }
+    build.compile("opencrg");
 }
 
 /// Checks one contract and writes its generated files into `dir`.

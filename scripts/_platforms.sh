@@ -68,6 +68,36 @@ build_win64() {
   x86_64-w64-mingw32-strip -o "$WIN64_LIBRARY" "$CROSS_DIR/x86_64-pc-windows-gnu/release/quartercar.dll"
 }
 
+# zig_cc_for_macos ZIG TARGET: the path of a C compiler for cc-rs (build.rs compiles
+# vendor/opencrg) for a macOS target: zig's clang for that target at Rust's minimum macOS version
+# (10.12, 11.0), without the -arch, --target and -mmacosx-version-min flags cc-rs passes a
+# clang for Apple (zig's -target says all three, in its own spelling).
+zig_cc_for_macos() {
+  local zig=$1 target=$2 zig_target wrapper
+  case "$target" in
+    x86_64-apple-darwin) zig_target=x86_64-macos.10.12 ;;
+    aarch64-apple-darwin) zig_target=aarch64-macos.11.0 ;;
+  esac
+  wrapper="$CROSS_DIR/cc-$target"
+  mkdir -p "$CROSS_DIR"
+  cat > "$wrapper" <<WRAPPER
+#!/usr/bin/env bash
+args=()
+skip=0
+for arg in "\$@"; do
+  if [ \$skip = 1 ]; then skip=0; continue; fi
+  case "\$arg" in
+    -arch) skip=1 ;;
+    -mmacosx-version-min=* | --target=*) ;;
+    *) args+=("\$arg") ;;
+  esac
+done
+exec "$zig" cc -target $zig_target "\${args[@]}"
+WRAPPER
+  chmod +x "$wrapper"
+  echo "$wrapper"
+}
+
 build_darwin64() {
   ensure_debian llvm-16 lld-16
   # zig's Mach-O linker ignores the list of symbols to export (the dylib would export some
@@ -77,12 +107,18 @@ build_darwin64() {
   # macOS versions are Rust's own for each target (10.12, 11.0), stated in the documentation and
   # checked by the tests.
   local sdk="$CROSS_DIR/macos-sdk" target
-  "$PYTHON" "$ROOT/scripts/macos_sdk.py" "$("$PYTHON" -c 'import ziglang, pathlib; print(pathlib.Path(ziglang.__file__).parent)')/lib/libc/darwin" "$sdk"
+  local zig_dir
+  zig_dir="$("$PYTHON" -c 'import ziglang, pathlib; print(pathlib.Path(ziglang.__file__).parent)')"
+  "$PYTHON" "$ROOT/scripts/macos_sdk.py" "$zig_dir/lib/libc/darwin" "$sdk"
   for target in x86_64-apple-darwin aarch64-apple-darwin; do
     (
       variable="$(echo "$target" | tr 'a-z-' 'A-Z_')"
       export "CARGO_TARGET_${variable}_LINKER=ld64.lld-16" "CARGO_TARGET_${variable}_RUSTFLAGS=-C linker-flavor=ld64.lld"
       export SDKROOT="$sdk" CARGO_PROFILE_RELEASE_STRIP=none
+      # The C of vendor/opencrg: compiled by zig's clang with zig's macOS headers, archived by
+      # LLVM's ar (GNU ar writes no symbol index for Mach-O objects, which ld64.lld needs).
+      export "CC_$(echo "$target" | tr '-' '_')=$(zig_cc_for_macos "$zig_dir/zig" "$target")"
+      export "AR_$(echo "$target" | tr '-' '_')=$LLVM_BIN/llvm-ar"
       cross_build "$target"
     )
   done

@@ -26,6 +26,7 @@ pub mod model_exchange;
 pub mod models;
 pub mod pointers;
 pub mod quarter_car;
+pub mod road_surface;
 pub mod saved_state;
 pub mod state;
 pub mod types;
