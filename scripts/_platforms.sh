@@ -92,6 +92,8 @@ for arg in "\$@"; do
     *) args+=("\$arg") ;;
   esac
 done
+# (zig cc --version leaves an empty a.o in the working directory.)
+case " \$* " in *" --version "*) cd "\${TMPDIR:-/tmp}" ;; esac
 exec "$zig" cc -target $zig_target "\${args[@]}"
 WRAPPER
   chmod +x "$wrapper"
