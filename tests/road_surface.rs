@@ -344,3 +344,105 @@ fn surfaces_read_from_several_threads_at_once_agree_with_one_read_alone() {
         assert_eq!(thread.join().unwrap(), alone);
     }
 }
+
+#[test]
+fn a_track_is_the_librarys_surface_along_a_line_of_constant_v() {
+    // Every border mode, inside the data and beyond it, on the text files (slope, banking, the
+    // platform's modifiers) and the measured block; each piece gives the heights along it.
+    let modes = [
+        BorderMode::Zero,
+        BorderMode::Keep,
+        BorderMode::Repeat,
+        BorderMode::Reflect,
+    ];
+    for (name, v_m) in [
+        ("handmade_straight.crg", 0.3),
+        ("handmade_sloped.crg", -0.7),
+        ("handmade_banked.crg", 1.1),
+        ("handmade_platform.crg", 0.0),
+        ("handmade_curved.crg", -1.4),
+        ("belgian_block.crg", 0.7),
+    ] {
+        let mut surface = RoadSurface::open(&sample(name)).unwrap();
+        let (first, last) = surface.u_range_m;
+        let length = last - first;
+        for mode in modes {
+            surface.set_border_modes(mode, BorderMode::Keep);
+            let track = surface.track(v_m).unwrap();
+            for k in 0..400 {
+                let u_m = first - 1.3 * length + 3.7 * length * (k as f64 + 0.37) / 400.0;
+                let expected = surface.height_m(u_m, v_m).unwrap();
+                let got = track.height_m(u_m);
+                assert!(
+                    (got - expected).abs() <= 1e-12,
+                    "{name} {mode:?} at u = {u_m}: {got} vs {expected}"
+                );
+                let piece = track.piece_from(u_m);
+                let ahead_m = 0.5 * (piece.end_u_m.min(u_m + length) - u_m);
+                let along = piece.start_height_m + ahead_m * piece.slope;
+                let expected = surface.height_m(u_m + ahead_m, v_m).unwrap();
+                assert!(
+                    (along - expected).abs() <= 1e-12,
+                    "{name} {mode:?} piece from u = {u_m}: {along} vs {expected}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_track_beyond_the_road_s_width_is_refused() {
+    let surface = RoadSurface::open(&sample("belgian_block.crg")).unwrap();
+    let error = surface.track(1.9).unwrap_err();
+    assert!(
+        error.contains("v = 1.9 m is outside the road's width, -1.7 to 1.7 m"),
+        "{error}"
+    );
+}
+
+#[test]
+fn a_track_follows_the_file_s_own_options_and_refuses_smoothing() {
+    let text = std::fs::read_to_string(sample("handmade_sloped.crg")).unwrap();
+    let with_options = |options: &str| {
+        text.replacen(
+            "$KD_Definition",
+            &format!("$ROAD_CRG_OPTS\n{options}$\n$KD_Definition"),
+            1,
+        )
+    };
+    for (file, options) in [
+        (
+            "repeat_offset.crg",
+            "BORDER_MODE_U = 3\nBORDER_OFFSET_U = 0.05\n",
+        ),
+        (
+            "keep_offset.crg",
+            "BORDER_MODE_U = 2\nBORDER_OFFSET_U = -0.02\n",
+        ),
+        ("zero.crg", "BORDER_MODE_U = 1\n"),
+    ] {
+        let surface = RoadSurface::open(&scratch(file, with_options(options).as_bytes())).unwrap();
+        let track = surface.track(0.4).unwrap();
+        for k in 0..200 {
+            let u_m = -30.0 + 0.37 * k as f64;
+            let expected = surface.height_m(u_m, 0.4).unwrap();
+            assert!(
+                (track.height_m(u_m) - expected).abs() <= 1e-12,
+                "{file} at u = {u_m}: {} vs {expected}",
+                track.height_m(u_m)
+            );
+        }
+    }
+    let smoothed = scratch(
+        "smoothed.crg",
+        with_options("BORDER_SMOOTH_UBEG = 2.0\n").as_bytes(),
+    );
+    let error = RoadSurface::open(&smoothed)
+        .unwrap()
+        .track(0.0)
+        .unwrap_err();
+    assert!(
+        error.contains("blend the heights in and out over 2 m"),
+        "{error}"
+    );
+}

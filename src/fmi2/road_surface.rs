@@ -11,6 +11,7 @@
 //! the binary block whole 80-byte records with values for the grid and the last record's rest
 //! padded with NaN, as the format prescribes.
 
+use crate::model::track::{Beyond, TrackProfile};
 use std::cell::RefCell;
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::path::Path;
@@ -29,6 +30,11 @@ const MESSAGE_LEVEL_WARN: c_int = 2;
 /// Option of a contact point: what happens beyond the data in `u` / in `v`.
 const OPTION_BORDER_MODE_U: u32 = 1;
 const OPTION_BORDER_MODE_V: u32 = 2;
+/// Options of a contact point: the height added beyond the data in `u`, and the lengths over
+/// which the data blend in and out at the borders.
+const OPTION_BORDER_OFFSET_U: u32 = 5;
+const OPTION_SMOOTH_U_BEGIN: u32 = 7;
+const OPTION_SMOOTH_U_END: u32 = 8;
 
 extern "C" {
     fn crgMsgSetLevel(level: c_int);
@@ -43,6 +49,8 @@ extern "C" {
     fn crgContactPointCreate(data_set: c_int) -> c_int;
     fn crgContactPointDelete(contact_point: c_int) -> c_int;
     fn crgContactPointOptionSetInt(contact_point: c_int, option: u32, value: c_int) -> c_int;
+    fn crgContactPointOptionGetInt(contact_point: c_int, option: u32, value: *mut c_int) -> c_int;
+    fn crgContactPointOptionGetDouble(contact_point: c_int, option: u32, value: *mut f64) -> c_int;
     fn crgEvaluv2z(contact_point: c_int, u: f64, v: f64, z: *mut f64) -> c_int;
 }
 
@@ -198,6 +206,71 @@ impl RoadSurface {
             ));
         }
         Ok(z)
+    }
+}
+
+impl RoadSurface {
+    /// The track at the lateral position `v_m`: the heights of the grid's rows there (with the
+    /// reference line's slope and banking and the modifiers, as the library evaluates them),
+    /// linear between the rows as the library's bilinear interpolation is along a constant `v`,
+    /// and the border mode and offset in `u` of the file's options (or of
+    /// [`Self::set_border_modes`]). Refused for a `v` outside the road's width and for smoothing
+    /// zones at the borders (heights there are not linear between rows).
+    pub fn track(&self, v_m: f64) -> Result<TrackProfile, String> {
+        let (right, left) = self.v_range_m;
+        if !(right..=left).contains(&v_m) {
+            return Err(format!(
+                "the lateral position v = {v_m} m is outside the road's width, {right} to {left} m"
+            ));
+        }
+        let contact_point = self.contact_point;
+        let ((mode, offset_m, smoothing_m), _) = with_library(|| {
+            let (mut mode, mut offset_m) = (BorderMode::Keep as c_int, 0.0);
+            let (mut begin_m, mut end_m) = (0.0, 0.0);
+            // SAFETY: the contact point is this surface's; the out-values are valid; the lock
+            // is held. An option never set keeps the value given (the library's defaults).
+            unsafe {
+                crgContactPointOptionGetInt(contact_point, OPTION_BORDER_MODE_U, &mut mode);
+                crgContactPointOptionGetDouble(
+                    contact_point,
+                    OPTION_BORDER_OFFSET_U,
+                    &mut offset_m,
+                );
+                crgContactPointOptionGetDouble(contact_point, OPTION_SMOOTH_U_BEGIN, &mut begin_m);
+                crgContactPointOptionGetDouble(contact_point, OPTION_SMOOTH_U_END, &mut end_m);
+            }
+            (mode, offset_m, begin_m.abs() + end_m.abs())
+        });
+        if smoothing_m > 0.0 {
+            return Err(format!(
+                "its options blend the heights in and out over {smoothing_m} m at the borders, which this FMU does not follow"
+            ));
+        }
+        let beyond = match mode {
+            1 => Beyond::Zero,
+            2 => Beyond::Keep,
+            3 => Beyond::Repeat,
+            4 => Beyond::Reflect,
+            other => {
+                return Err(format!(
+                    "its border mode in u is {other} (no height beyond the data), where the road must go on"
+                ))
+            }
+        };
+        let (first_u_m, last_u_m) = self.u_range_m;
+        let spacing_m = self.increments_m.0;
+        let rows = ((last_u_m - first_u_m) / spacing_m).round() as usize + 1;
+        let heights_m = (0..rows)
+            .map(|k| {
+                let u_m = if k + 1 == rows {
+                    last_u_m
+                } else {
+                    first_u_m + k as f64 * spacing_m
+                };
+                self.height_m(u_m, v_m)
+            })
+            .collect::<Result<Vec<f64>, String>>()?;
+        TrackProfile::new(first_u_m, spacing_m, heights_m, beyond, offset_m)
     }
 }
 

@@ -19,6 +19,7 @@ pub mod road;
 pub mod simulation;
 pub mod statistics;
 pub mod suspension;
+pub mod track;
 pub mod vehicle_body;
 
 pub use journal::{Happening, Journal, Occurrence};
