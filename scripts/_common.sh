@@ -59,7 +59,7 @@ ensure_python() {
 }
 
 # ensure_packages SET...: the .venv holds the pinned packages of scripts/requirements/SET.txt
-# (build, run, sweep, engines, test: disjoint parts of one complete pinned set, installed with
+# (build, run, sweep, engines, roads, test: disjoint parts of one complete pinned set, installed with
 # --no-deps so that a script installs only what it uses). Each set's hash is kept in the .venv,
 # so a changed pin is installed again. Different sets may be installed concurrently.
 ensure_packages() {

@@ -7,7 +7,7 @@ import sys
 
 from conftest import ROOT
 
-SETS = ["build", "run", "sweep", "engines", "test"]
+SETS = ["build", "run", "sweep", "engines", "roads", "test"]
 
 
 def pins(name):
