@@ -181,10 +181,9 @@ fn the_belgian_block_reads_as_its_big_endian_floats() {
             .collect()
     };
     let surface = RoadSurface::open(&path).unwrap();
-    // The library's default modifiers move the reference point to z = 0: by default the grid's
-    // first corner (u and v fractions 0: u = 730 m, v = -1.7 m, where the first row's gap is
-    // filled from section 21). Every height is the file's less that one.
-    let reference_m = keep_last(&sections(0))[0];
+    // The default modifiers move the reference point, where the reference line starts (u = 730
+    // m, v = 0: the first row's section 170), to z = 0: every height is the file's less that one.
+    let reference_m = keep_last(&sections(0))[170];
     let mut gaps = 0;
     for row in (0..1001).step_by(37) {
         let raw = sections(row);
@@ -203,8 +202,7 @@ fn the_belgian_block_reads_as_its_big_endian_floats() {
     // (Its measured block has gaps at the edges, filled as the library's default says.)
     assert!(gaps > 0);
     // What ASAM's library gives through pycrg at v = 0.7 m (the fixture's notes): heights from
-    // -71.5 to +32.2 mm, standard deviation 24 mm. (pycrg puts the reference point at v = 0, 10.1
-    // mm above the grid's corner: the spread and the deviation do not depend on it.)
+    // -71.5 to +32.2 mm, standard deviation 24 mm.
     let heights: Vec<f64> = (0..1001)
         .map(|row| surface.height_m(730.0 + 0.01 * row as f64, 0.7).unwrap())
         .collect();
@@ -215,7 +213,7 @@ fn the_belgian_block_reads_as_its_big_endian_floats() {
     let std =
         (heights.iter().map(|z| (z - mean).powi(2)).sum::<f64>() / heights.len() as f64).sqrt();
     assert!(
-        ((high - low) * 1e3 - (32.2 + 71.5)).abs() < 0.1,
+        (low * 1e3 + 71.5).abs() < 0.05 && (high * 1e3 - 32.2).abs() < 0.05,
         "{low} {high}"
     );
     assert!((std * 1e3 - 24.0).abs() < 0.5, "{std}");

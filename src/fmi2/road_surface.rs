@@ -1,7 +1,8 @@
 //! A measured road surface from an ASAM OpenCRG file (`.crg`), read by ASAM's own C library
 //! (`vendor/opencrg`, Apache 2.0, built by `build.rs`): heights `z(u, v)` over the reference
 //! line's length `u` and the lateral position `v`, with the file's modifiers and options applied
-//! as the library applies them (its `crgEvaluv2z`).
+//! as the library applies them (its `crgEvaluv2z`); the default modifiers put z = 0 where the
+//! reference line starts.
 //!
 //! The library keeps its data sets in process-wide tables and reports through one process-wide
 //! message callback, so every call into it holds [`LIBRARY`]; its messages are collected while
@@ -27,6 +28,10 @@ thread_local! {
 
 /// The library's fatal errors and warnings (`dCrgMsgLevelWarn`), not its notices.
 const MESSAGE_LEVEL_WARN: c_int = 2;
+/// Modifiers of a data set: the reference point's lateral position, absolute (m) or as a fraction
+/// of the road's width.
+const MODIFIER_REF_POINT_V: u32 = 29;
+const MODIFIER_REF_POINT_V_FRACTION: u32 = 30;
 /// Option of a contact point: what happens beyond the data in `u` / in `v`.
 const OPTION_BORDER_MODE_U: u32 = 1;
 const OPTION_BORDER_MODE_V: u32 = 2;
@@ -42,6 +47,8 @@ extern "C" {
     fn crgLoaderReadFile(filename: *const c_char) -> c_int;
     fn crgCheck(data_set: c_int) -> c_int;
     fn crgDataSetModifiersApply(data_set: c_int);
+    fn crgDataSetModifierSetDouble(data_set: c_int, modifier: u32, value: f64) -> c_int;
+    fn crgDataSetModifierGetDouble(data_set: c_int, modifier: u32, value: *mut f64) -> c_int;
     fn crgDataSetRelease(data_set: c_int) -> c_int;
     fn crgDataSetGetURange(data_set: c_int, u_min: *mut f64, u_max: *mut f64) -> c_int;
     fn crgDataSetGetVRange(data_set: c_int, v_min: *mut f64, v_max: *mut f64) -> c_int;
@@ -135,8 +142,23 @@ impl RoadSurface {
             if data_set <= 0 {
                 return Err("the OpenCRG library could not read it");
             }
-            // SAFETY: `data_set` is the data set just read; the lock is held.
+            // SAFETY: `data_set` is the data set just read; the out-value is valid; the lock is
+            // held.
             unsafe {
+                // The reference point, which the modifiers move to z = 0, on the reference line
+                // (v = 0) where the file does not place it: the library's check would otherwise
+                // put it at the road's right edge (fraction 0), which its own documentation and
+                // pycrg (whose sequence skips the check) do not.
+                let mut placed = 0.0;
+                if crgDataSetModifierGetDouble(data_set, MODIFIER_REF_POINT_V, &mut placed) == 0
+                    && crgDataSetModifierGetDouble(
+                        data_set,
+                        MODIFIER_REF_POINT_V_FRACTION,
+                        &mut placed,
+                    ) == 0
+                {
+                    crgDataSetModifierSetDouble(data_set, MODIFIER_REF_POINT_V, 0.0);
+                }
                 if crgCheck(data_set) == 0 {
                     crgDataSetRelease(data_set);
                     return Err("the OpenCRG library found its data inconsistent");
