@@ -288,6 +288,15 @@ fn files_that_cannot_be_read_or_are_damaged_are_refused_with_their_name_and_why(
         "{error}"
     );
 
+    // The repository's own damaged copy (crg-bin/belgian_block.crg), which the library reads.
+    let damaged = sample("damaged/belgian_block.crg");
+    let error = RoadSurface::open(&damaged).unwrap_err();
+    assert!(
+        error.contains("damaged/belgian_block.crg")
+            && error.contains("not a whole number of 80-byte records"),
+        "{error}"
+    );
+
     let mut cut = intact.clone();
     cut.truncate(intact.len() - 80);
     let error = RoadSurface::open(&scratch("cut.crg", &cut)).unwrap_err();
