@@ -197,7 +197,8 @@ impl TrackProfile {
         let slope = (to - from) / spacing;
         Piece {
             start_u_m: u_m,
-            end_u_m: start_row_u_m + spacing,
+            // (As the test above computes it: past `u_m` whatever the rounding.)
+            end_u_m: first + (row + 1.0) * spacing,
             start_height_m: from + (u_m - start_row_u_m) * slope,
             slope,
         }

@@ -20,6 +20,7 @@ mod generated;
 mod generated_events;
 mod layout;
 mod live_speed;
+mod measured;
 mod observe;
 mod plant;
 mod step;

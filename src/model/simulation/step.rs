@@ -43,14 +43,14 @@ impl Simulation {
     }
 
     /// The drive in the ported layout if `input` needs the ports' chains.
-    fn port_for(&mut self, input: &Inputs) {
+    pub(super) fn port_for(&mut self, input: &Inputs) {
         if needs_ports(input) && !self.drive.is_ported() {
             self.drive = self.drive.ported();
         }
     }
 
     /// [`Self::step`] after [`Self::port_for`].
-    fn step_ported(&mut self, step_s: f64, speed_m_per_s: f64, input: Inputs) -> Events {
+    pub(super) fn step_ported(&mut self, step_s: f64, speed_m_per_s: f64, input: Inputs) -> Events {
         let pieces = self.sub_steps(step_s, speed_m_per_s);
         if pieces <= 1 {
             return self.step_whole(step_s, speed_m_per_s, input);
@@ -78,6 +78,19 @@ impl Simulation {
     ) -> Result<Events, String> {
         self.clock.check_step(step_s)?;
         self.port_for(&input);
+        self.kept_unless_finite(step_s, |simulation| {
+            simulation.step_ported(step_s, speed_m_per_s, input)
+        })
+    }
+
+    /// Runs `advance`, a step of `step_s` (its drive ported as it needs), and keeps what it did
+    /// only if the state, the statistics and the distance stay finite; else puts everything
+    /// back and refuses the step (see [`Self::checked_step`]).
+    pub(super) fn kept_unless_finite(
+        &mut self,
+        step_s: f64,
+        advance: impl FnOnce(&mut Self) -> Events,
+    ) -> Result<Events, String> {
         // What the step may change, copied (the statistics only if it reaches a sample).
         let (distance_m, time_mark) = (self.distance_m, self.clock.time_mark());
         let statistics = self
@@ -85,7 +98,7 @@ impl Simulation {
             .reaches_a_sample(step_s)
             .then_some(self.clock.statistics);
         with_drive!(&mut self.drive, d => d.remember());
-        let events = self.step_ported(step_s, speed_m_per_s, input);
+        let events = advance(self);
         let state_finite = with_drive!(&self.drive, d => all_finite(d.state()));
         let statistics_finite = statistics.is_none() || self.clock.statistics.is_finite();
         if state_finite && statistics_finite && self.distance_m.is_finite() {

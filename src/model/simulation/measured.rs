@@ -1,0 +1,80 @@
+//! A step on a measured track ([`crate::model::track`]): the external road's `zg` follows the
+//! track's linear pieces, the step split where the wheel passes a row of the grid, each piece
+//! exact (a ramp of `zg`, as the external road steps one), a jump where a repeated track's
+//! period ends. The wheel is at the simulation's position along the road (`road.offset` plus
+//! the distance travelled), the track's `u`.
+
+use super::car::Simulation;
+use super::values::Inputs;
+use crate::model::ramp::Ramp;
+use crate::model::statistics::Events;
+use crate::model::track::{Piece, TrackProfile};
+
+impl Simulation {
+    /// [`Self::checked_step`] with `zg` from `track` (whatever `input.zg_m` says), the speed
+    /// held: refused as a whole, the state kept, if any piece of it would leave floating point.
+    pub fn checked_step_on_track(
+        &mut self,
+        track: &TrackProfile,
+        step_s: f64,
+        speed_m_per_s: f64,
+        input: Inputs,
+    ) -> Result<Events, String> {
+        self.clock.check_step(step_s)?;
+        self.port_for(&input);
+        self.kept_unless_finite(step_s, |simulation| {
+            simulation.step_on_track(track, step_s, speed_m_per_s, input)
+        })
+    }
+
+    /// The pieces of one step on `track`.
+    fn step_on_track(
+        &mut self,
+        track: &TrackProfile,
+        step_s: f64,
+        speed_m_per_s: f64,
+        input: Inputs,
+    ) -> Events {
+        let mut events = Events::default();
+        let mut done_s = 0.0;
+        loop {
+            let left_s = step_s - done_s;
+            let u_m = self.offset_m + self.distance_m;
+
+            let mut piece = track.piece_from(u_m);
+            // To the next row at this speed (a standing wheel, or one beyond the last row of a
+            // kept road, stays on its piece). A wheel within rounding of a row takes the piece
+            // after it; a rest within rounding of the step's end joins the piece.
+            let to_row_s = |piece: &Piece| {
+                if speed_m_per_s > 0.0 {
+                    (piece.end_u_m - u_m) / speed_m_per_s
+                } else {
+                    f64::INFINITY
+                }
+            };
+            let rounding_s = 1e-12 * step_s;
+            if to_row_s(&piece) <= rounding_s {
+                piece = track.piece_from(piece.end_u_m);
+            }
+            let piece_s = if to_row_s(&piece) >= left_s - rounding_s {
+                left_s
+            } else {
+                to_row_s(&piece)
+            };
+
+            let mut on_track = input.at(done_s);
+            on_track.zg_m = Ramp {
+                value: piece.start_height_m,
+                rate: piece.slope * speed_m_per_s,
+                ..Ramp::default()
+            };
+            events = events.or(self.step_ported(piece_s, speed_m_per_s, on_track));
+            // (The last piece ends the step: counting up to it in floating point might not.)
+            if piece_s == left_s {
+                break;
+            }
+            done_s += piece_s;
+        }
+        events
+    }
+}
