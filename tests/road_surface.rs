@@ -319,32 +319,26 @@ fn files_that_cannot_be_read_or_are_damaged_are_refused_with_their_name_and_why(
     );
 }
 
+/// 200 heights of the surface at `path` along a diagonal across the Belgian block.
+fn heights_along_a_diagonal(path: &Path) -> Vec<f64> {
+    let surface = RoadSurface::open(path).unwrap();
+    (0..200)
+        .map(|k| {
+            surface
+                .height_m(730.0 + 0.047 * k as f64, -1.6 + 0.016 * k as f64)
+                .unwrap()
+        })
+        .collect()
+}
+
 #[test]
 fn surfaces_read_from_several_threads_at_once_agree_with_one_read_alone() {
     let path = sample("belgian_block.crg");
-    let alone: Vec<f64> = {
-        let surface = RoadSurface::open(&path).unwrap();
-        (0..200)
-            .map(|k| {
-                surface
-                    .height_m(730.0 + 0.047 * k as f64, -1.6 + 0.016 * k as f64)
-                    .unwrap()
-            })
-            .collect()
-    };
+    let alone = heights_along_a_diagonal(&path);
     let threads: Vec<_> = (0..4)
         .map(|_| {
             let path = path.clone();
-            std::thread::spawn(move || {
-                let surface = RoadSurface::open(&path).unwrap();
-                (0..200)
-                    .map(|k| {
-                        surface
-                            .height_m(730.0 + 0.047 * k as f64, -1.6 + 0.016 * k as f64)
-                            .unwrap()
-                    })
-                    .collect::<Vec<f64>>()
-            })
+            std::thread::spawn(move || heights_along_a_diagonal(&path))
         })
         .collect();
     for thread in threads {

@@ -210,24 +210,38 @@ impl RoadSurface {
     /// reference line's slope and banking and the border modes applied); an error where the
     /// library declines (beyond the data with no border mode).
     pub fn height_m(&self, u_m: f64, v_m: f64) -> Result<f64, String> {
+        self.heights_m(&[(u_m, v_m)]).map(|heights| heights[0])
+    }
+
+    /// [`Self::height_m`] at each of `points` (u, v), in one hold of the library.
+    fn heights_m(&self, points: &[(f64, f64)]) -> Result<Vec<f64>, String> {
         let contact_point = self.contact_point;
-        let ((evaluated, z), messages) = with_library(|| {
-            let mut z = 0.0;
-            // SAFETY: the contact point is this surface's; `z` is a valid f64; lock held.
-            let evaluated = unsafe { crgEvaluv2z(contact_point, u_m, v_m, &mut z) };
-            (evaluated, z)
+        let (evaluated, messages) = with_library(|| {
+            points
+                .iter()
+                .map(|&(u_m, v_m)| {
+                    let mut z = 0.0;
+                    // SAFETY: the contact point is this surface's; `z` is a valid f64; the
+                    // lock is held.
+                    let evaluated = unsafe { crgEvaluv2z(contact_point, u_m, v_m, &mut z) };
+                    if evaluated == 0 {
+                        Err((u_m, v_m))
+                    } else {
+                        Ok(z)
+                    }
+                })
+                .collect::<Result<Vec<f64>, (f64, f64)>>()
         });
-        if evaluated == 0 {
-            return Err(format!(
+        evaluated.map_err(|(u_m, v_m)| {
+            format!(
                 "the road surface has no height at u = {u_m} m, v = {v_m} m{}",
                 if messages.is_empty() {
                     String::new()
                 } else {
                     format!(" ({})", messages.join("; "))
                 }
-            ));
-        }
-        Ok(z)
+            )
+        })
     }
 }
 
@@ -282,16 +296,17 @@ impl RoadSurface {
         let (first_u_m, last_u_m) = self.u_range_m;
         let spacing_m = self.increments_m.0;
         let rows = ((last_u_m - first_u_m) / spacing_m).round() as usize + 1;
-        let heights_m = (0..rows)
+        let points: Vec<(f64, f64)> = (0..rows)
             .map(|k| {
                 let u_m = if k + 1 == rows {
                     last_u_m
                 } else {
                     first_u_m + k as f64 * spacing_m
                 };
-                self.height_m(u_m, v_m)
+                (u_m, v_m)
             })
-            .collect::<Result<Vec<f64>, String>>()?;
+            .collect();
+        let heights_m = self.heights_m(&points)?;
         TrackProfile::new(first_u_m, spacing_m, heights_m, beyond, offset_m)
     }
 }

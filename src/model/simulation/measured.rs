@@ -20,9 +20,7 @@ impl Simulation {
         speed_m_per_s: f64,
         input: Inputs,
     ) -> Result<Events, String> {
-        self.clock.check_step(step_s)?;
-        self.port_for(&input);
-        self.kept_unless_finite(step_s, |simulation| {
+        self.kept_unless_finite(step_s, &input, |simulation| {
             simulation.step_on_track(track, step_s, speed_m_per_s, input)
         })
     }

@@ -43,7 +43,7 @@ impl Simulation {
     }
 
     /// The drive in the ported layout if `input` needs the ports' chains.
-    pub(super) fn port_for(&mut self, input: &Inputs) {
+    fn port_for(&mut self, input: &Inputs) {
         if needs_ports(input) && !self.drive.is_ported() {
             self.drive = self.drive.ported();
         }
@@ -76,21 +76,22 @@ impl Simulation {
         speed_m_per_s: f64,
         input: Inputs,
     ) -> Result<Events, String> {
-        self.clock.check_step(step_s)?;
-        self.port_for(&input);
-        self.kept_unless_finite(step_s, |simulation| {
+        self.kept_unless_finite(step_s, &input, |simulation| {
             simulation.step_ported(step_s, speed_m_per_s, input)
         })
     }
 
-    /// Runs `advance`, a step of `step_s` (its drive ported as it needs), and keeps what it did
-    /// only if the state, the statistics and the distance stay finite; else puts everything
-    /// back and refuses the step (see [`Self::checked_step`]).
+    /// Checks a step of `step_s` with `input`, ports the drive as the input needs, runs
+    /// `advance` and keeps what it did only if the state, the statistics and the distance stay
+    /// finite; else puts everything back and refuses the step (see [`Self::checked_step`]).
     pub(super) fn kept_unless_finite(
         &mut self,
         step_s: f64,
+        input: &Inputs,
         advance: impl FnOnce(&mut Self) -> Events,
     ) -> Result<Events, String> {
+        self.clock.check_step(step_s)?;
+        self.port_for(input);
         // What the step may change, copied (the statistics only if it reaches a sample).
         let (distance_m, time_mark) = (self.distance_m, self.clock.time_mark());
         let statistics = self
