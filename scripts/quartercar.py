@@ -1,6 +1,6 @@
 """Drives QuarterCar.fmu through fmpy's FMU2Slave: the one small module the scripts and the
 tests share. It opens the FMU once per process (model description and extraction), sets and
-gets variables by name (Integer or Real as the contract says), and captures the FMU's log.
+gets variables by name (Real, Integer, Boolean or String as the contract says), and captures the FMU's log.
 
     from quartercar import Instance
     car = Instance.open("target/fmu/QuarterCar.fmu").initialize({"speed": 20.0})
@@ -72,8 +72,8 @@ class Instance:
 
     def set_values(self, values):
         """Sets variables from a {name: value} mapping, in one call per base type."""
-        by_type = {"Integer": ([], []), "Boolean": ([], []), "Real": ([], [])}
-        convert = {"Integer": int, "Boolean": bool, "Real": float}
+        by_type = {"Integer": ([], []), "Boolean": ([], []), "String": ([], []), "Real": ([], [])}
+        convert = {"Integer": int, "Boolean": bool, "String": str, "Real": float}
         for name, value in values.items():
             variable = self.variables[name]
             kind = variable.type if variable.type in by_type else "Real"
@@ -83,6 +83,8 @@ class Instance:
             self.slave.setInteger(*by_type["Integer"])
         if by_type["Boolean"][0]:
             self.slave.setBoolean(*by_type["Boolean"])
+        if by_type["String"][0]:
+            self.slave.setString(*by_type["String"])
         if by_type["Real"][0]:
             self.slave.setReal(*by_type["Real"])
 
@@ -108,6 +110,8 @@ class Instance:
                 values.append(self.slave.getInteger([variable.valueReference])[0])
             elif variable.type == "Boolean":
                 values.append(self.slave.getBoolean([variable.valueReference])[0])
+            elif variable.type == "String":
+                values.append(self.slave.getString([variable.valueReference])[0].decode())
             else:
                 values.append(self.slave.getReal([variable.valueReference])[0])
         return values

@@ -268,7 +268,7 @@ fn bad_values_are_refused_by_name_and_value_and_the_previous_value_kept() {
         &["c = -5"],
     );
     assert_eq!(fmu.get(vr::KS), 17_155.7);
-    fmu.assert_refused(fmu.set_integer(vr::ROAD_SOURCE, 4), &["roadSource", "4"]);
+    fmu.assert_refused(fmu.set_integer(vr::ROAD_SOURCE, 5), &["roadSource", "5"]);
     fmu.assert_refused(fmu.set_integer(vr::BODY_SOURCE, 0), &["body.source", "0"]);
     fmu.assert_refused(fmu.set_integer(vr::ROAD_CLASS, 0), &["road.class", "0"]);
     fmu.assert_refused(

@@ -115,7 +115,11 @@ impl Reference {
         let mut settings = with_start_values(Settings::default(), &CONTRACT);
         settings.speed_m_per_s = self.speed;
         settings.suspension = self.suspension();
-        self.mirror = Some(settings.build_continuous(0.0));
+        self.mirror = Some(
+            settings
+                .build_continuous(0.0, &Default::default())
+                .expect("a mirror on a road of its own"),
+        );
     }
 
     fn inputs(&self) -> ContinuousInputs {

@@ -1,4 +1,4 @@
-//! A quarter car on a measured track (`Simulation::checked_step_on_track`) against the exact
+//! A quarter car on a measured track (`Track::Measured`) against the exact
 //! solution of the paper's linear quarter car to the piecewise-linear road, integrated here on
 //! its own: the state `[x, zg, zg']` of the suspension with the road's ramp, the matrix
 //! exponential over each stretch between rows (nalgebra), a jump where a repeated track's period
@@ -6,7 +6,18 @@
 
 use nalgebra::{SMatrix, SVector};
 use quartercar::model::track::{Beyond, TrackProfile};
-use quartercar::model::{Inputs, SamplingPlan, Simulation, SuspensionParameters};
+use quartercar::model::{Inputs, SamplingPlan, Simulation, SuspensionParameters, Track};
+use std::sync::Arc;
+
+/// A quarter car at rest on `track` at `u0_m`.
+fn on_track(p: &SuspensionParameters, track: &TrackProfile, u0_m: f64) -> Simulation {
+    let track = Track::Measured {
+        profile: Arc::new(track.clone()),
+        offset_m: u0_m,
+        external_body: false,
+    };
+    Simulation::new(*p, track, 0.0, SamplingPlan::paper(p))
+}
 
 /// A track of `rows` pseudo-random heights (a few centimetres) 5 cm apart from u = 2 m.
 fn track(beyond: Beyond, rows: usize) -> TrackProfile {
@@ -48,18 +59,20 @@ fn exact_piece(
     next.fixed_rows::<4>(0).into_owned()
 }
 
-/// The exact state after driving from `u0_m` for `time_s` at `speed`, from rest at the road's
-/// height there, stretch by stretch between the rows.
-fn exact(
+/// The exact state after driving `duration_s` at `speed` from `x` at `u_m`, stretch by
+/// stretch between the rows, and where the wheel is then.
+fn exact_step(
     p: &SuspensionParameters,
     track: &TrackProfile,
-    u0_m: f64,
+    (mut x, mut u): (SVector<f64, 4>, f64),
     speed: f64,
-    time_s: f64,
-) -> SVector<f64, 4> {
-    let z0 = track.height_m(u0_m);
-    let mut x = SVector::<f64, 4>::new(0.0, z0, 0.0, z0);
-    let (mut u, end_u) = (u0_m, u0_m + speed * time_s);
+    duration_s: f64,
+) -> (SVector<f64, 4>, f64) {
+    let end_u = u + speed * duration_s;
+    if speed == 0.0 {
+        let piece = track.piece_from(u);
+        return (exact_piece(p, x, piece.start_height_m, 0.0, duration_s), u);
+    }
     while u < end_u - 1e-12 {
         let piece = track.piece_from(u);
         let to = piece.end_u_m.min(end_u);
@@ -72,7 +85,13 @@ fn exact(
         );
         u = to;
     }
-    x
+    (x, end_u)
+}
+
+/// At rest at the road's height at `u0_m`.
+fn rest(track: &TrackProfile, u0_m: f64) -> (SVector<f64, 4>, f64) {
+    let z0 = track.height_m(u0_m);
+    (SVector::<f64, 4>::new(0.0, z0, 0.0, z0), u0_m)
 }
 
 #[test]
@@ -82,19 +101,20 @@ fn a_step_on_a_measured_track_is_the_exact_response_to_its_piecewise_linear_road
         // 40 rows: 1.95 m of data, driven for 6 m at 10 m/s from u = 1.5 m (before the rows).
         let track = track(beyond, 40);
         let (u0, speed) = (1.5, 10.0);
-        let mut sim = Simulation::external(p, u0, track.height_m(u0), 0.0, SamplingPlan::paper(&p));
+        let mut sim = on_track(&p, &track, u0);
+        let mut reference = rest(&track, u0);
         let mut t = 0.0;
         let mut k = 0;
         let mut worst: f64 = 0.0;
         while t < 0.6 - 1e-12 {
             // Uneven steps: 0.3 to 7.3 ms, a row every 5 ms.
             let h = (1e-3 * (0.3 + ((k * 37) % 71) as f64 / 10.0)).min(0.6 - t);
-            sim.checked_step_on_track(&track, h, speed, Inputs::held(0.0))
-                .unwrap();
+            sim.checked_step(h, speed, Inputs::held(0.0)).unwrap();
+            reference = exact_step(&p, &track, reference, speed, h);
             t += h;
             k += 1;
             if k % 10 == 0 {
-                let x = exact(&p, &track, u0, speed, t);
+                let x = reference.0;
                 let out = sim.outputs(0.0);
                 worst = worst.max((out.z2 - x[1]).abs()).max((out.z1 - x[3]).abs());
             }
@@ -106,13 +126,36 @@ fn a_step_on_a_measured_track_is_the_exact_response_to_its_piecewise_linear_road
 }
 
 #[test]
+fn at_a_speed_changed_every_step_each_step_is_exact_at_its_speed() {
+    let p = SuspensionParameters::PAPER;
+    let track = track(Beyond::Repeat, 40);
+    let mut sim = on_track(&p, &track, 2.3);
+    let mut reference = rest(&track, 2.3);
+    let mut worst: f64 = 0.0;
+    for k in 0..400 {
+        // 2 to 25 m/s, a new speed every step (the live plant's path), 1 to 3 ms steps.
+        let speed = 2.0 + 23.0 * (((k * 53) % 97) as f64 / 96.0);
+        let h = 1e-3 * (1.0 + ((k * 29) % 21) as f64 / 10.0);
+        sim.checked_step(h, speed, Inputs::held(0.0)).unwrap();
+        reference = exact_step(&p, &track, reference, speed, h);
+        let out = sim.outputs(0.0);
+        worst = worst
+            .max((out.z2 - reference.0[1]).abs())
+            .max((out.z1 - reference.0[3]).abs());
+        assert!((out.road_position - reference.1).abs() < 1e-12);
+        assert!((out.road_displacement - track.height_m(reference.1)).abs() < 1e-12);
+    }
+    println!("changing speed: worst |z1|, |z2| error: {worst:.2e} m");
+    assert!(worst < 1e-11, "{worst}");
+}
+
+#[test]
 fn a_standing_wheel_stays_on_its_piece() {
     let p = SuspensionParameters::PAPER;
     let track = track(Beyond::Keep, 10);
-    let mut sim = Simulation::external(p, 2.12, track.height_m(2.12), 0.0, SamplingPlan::paper(&p));
+    let mut sim = on_track(&p, &track, 2.12);
     for _ in 0..100 {
-        sim.checked_step_on_track(&track, 1e-3, 0.0, Inputs::held(0.0))
-            .unwrap();
+        sim.checked_step(1e-3, 0.0, Inputs::held(0.0)).unwrap();
     }
     let out = sim.outputs(0.0);
     // At rest on the height under it.

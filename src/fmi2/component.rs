@@ -6,10 +6,9 @@ use super::failure::CallResult;
 use super::fmu_state;
 use super::instance::Instance;
 use super::logging::Logger;
-use super::model::Model;
+use super::model::{Model, Text};
 use super::state::{FmiState, Interface};
 use super::types::{fmi2Boolean, fmi2Byte, fmi2EventInfo, fmi2FMUstate};
-use crate::contract::ValueType;
 
 /// An instance of some model, as the exports call it.
 pub trait Component {
@@ -75,8 +74,14 @@ pub trait Component {
     fn get_boolean(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult;
     /// `fmi2SetBoolean`.
     fn set_boolean(&mut self, value_references: &[u32], values: &[i32]) -> CallResult;
-    /// `fmi2Get/SetString`: no variables of this type.
-    fn set_none(&mut self, value_type: ValueType, value_references: &[u32]) -> CallResult;
+    /// `fmi2GetString`.
+    fn get_string(
+        &mut self,
+        value_references: &[u32],
+        values: &mut [*const std::ffi::c_char],
+    ) -> CallResult;
+    /// `fmi2SetString`.
+    fn set_string(&mut self, value_references: &[u32], values: &[Text]) -> CallResult;
     /// `fmi2SetRealInputDerivatives`.
     fn set_input_derivatives(
         &mut self,
@@ -241,8 +246,15 @@ impl<M: Model> Component for Instance<M> {
     fn set_boolean(&mut self, value_references: &[u32], values: &[i32]) -> CallResult {
         Instance::set_boolean(self, value_references, values)
     }
-    fn set_none(&mut self, value_type: ValueType, value_references: &[u32]) -> CallResult {
-        Instance::set_none(self, value_type, value_references)
+    fn get_string(
+        &mut self,
+        value_references: &[u32],
+        values: &mut [*const std::ffi::c_char],
+    ) -> CallResult {
+        Instance::get_string(self, value_references, values)
+    }
+    fn set_string(&mut self, value_references: &[u32], values: &[Text]) -> CallResult {
+        Instance::set_string(self, value_references, values)
     }
     fn set_input_derivatives(
         &mut self,
@@ -301,6 +313,8 @@ impl<M: Model> Component for Instance<M> {
         state: *mut fmi2FMUstate,
     ) -> CallResult {
         // SAFETY: forwarded contract.
-        unsafe { fmu_state::deserialize::<M>(bytes, size, state, self.core.interface) }
+        unsafe {
+            fmu_state::deserialize::<M>(bytes, size, state, self.core.interface, &self.environment)
+        }
     }
 }

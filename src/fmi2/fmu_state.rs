@@ -4,7 +4,7 @@
 
 use super::failure::{CallResult, Failure};
 use super::instance::Instance;
-use super::model::Model;
+use super::model::{Environment, Model};
 use super::pointers::{carries_mark, input_slice, output_slice, output_value};
 use super::saved_state::SavedState;
 use super::state::Interface;
@@ -147,6 +147,7 @@ pub(crate) unsafe fn deserialize<M: Model>(
     size: usize,
     state: *mut fmi2FMUstate,
     interface: Interface,
+    environment: &Environment,
 ) -> CallResult {
     // SAFETY: the importer's buffer and writable state pointer.
     let (input, _) = unsafe {
@@ -155,7 +156,7 @@ pub(crate) unsafe fn deserialize<M: Model>(
             output_value(state, "FMUstate")?,
         )
     };
-    let saved = SavedState::<M>::deserialize(input, interface)
+    let saved = SavedState::<M>::deserialize(input, interface, environment)
         .map_err(|e| Failure::error(format!("{e}; nothing changed")))?;
     // SAFETY: checked non-NULL above.
     unsafe { store_state(state, saved) };

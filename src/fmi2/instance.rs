@@ -3,7 +3,7 @@
 
 use super::failure::{CallResult, Failure};
 use super::logging::{Category, Logger};
-use super::model::{InputDerivatives, Model, ModelSettings, Notice, Source};
+use super::model::{Environment, InputDerivatives, Model, ModelSettings, Notice, Source, Text};
 use super::state::{FmiState, Interface};
 use super::types::fmi2Status;
 use crate::contract::{Causality, ValueType, Variability, Variable};
@@ -20,6 +20,9 @@ pub struct Instance<M: Model> {
     pub(crate) core: Core<M>,
     /// Values of the settings alone, computed when first read after they changed.
     cache: M::Cache,
+    /// Where the instance runs (its resources), as fmi2Instantiate said: kept by fmi2Reset
+    /// and fmi2SetFMUstate.
+    pub(crate) environment: Environment,
 }
 
 /// What determines an instance's future, whatever its interface: its place in the state
@@ -66,12 +69,13 @@ impl<M: Model> Core<M> {
 
 impl<M: Model> Instance<M> {
     /// A just-instantiated instance for `interface`.
-    pub fn new(logger: Logger, interface: Interface) -> Self {
+    pub fn new(logger: Logger, interface: Interface, environment: Environment) -> Self {
         Self {
             magic: M::INSTANCE_MAGIC,
             logger,
             core: Core::new(interface),
             cache: M::Cache::default(),
+            environment,
         }
     }
 
@@ -129,11 +133,14 @@ impl<M: Model> Instance<M> {
             .settings
             .validate_all()
             .map_err(|e| Failure::error(format!("{e}; still in initialization mode")))?;
-        self.core.simulation = Some(M::build(
+        let simulation = M::build(
             &self.core.settings,
             self.core.time_s,
             self.core.interface,
-        ));
+            &self.environment,
+        )
+        .map_err(|e| Failure::error(format!("{e}; still in initialization mode")))?;
+        self.core.simulation = Some(simulation);
         self.core.simulation_is_stale = false;
         self.core.event_time_s = self.core.time_s;
         // Model Exchange begins with an event (FMI 2.0, section 3.2.3).
@@ -216,16 +223,17 @@ impl<M: Model> Instance<M> {
     /// and inputs set before initialization ends change the initial outputs.
     fn commit(&mut self, candidate: M::Settings, parameters_changed: bool) {
         let old = std::mem::replace(&mut self.core.settings, candidate);
+        let new = &self.core.settings;
         match self.core.state {
             FmiState::Instantiated | FmiState::InitializationMode => {
-                if parameters_changed || M::changes_initial_state(&old, &candidate) {
+                if parameters_changed || M::changes_initial_state(&old, new) {
                     self.core.simulation_is_stale = true;
                 }
             }
             _ => {
                 if parameters_changed {
                     if let Some(simulation) = &mut self.core.simulation {
-                        M::retune(simulation, &old, &candidate);
+                        M::retune(simulation, &old, new);
                     }
                 }
             }
@@ -259,7 +267,7 @@ impl<M: Model> Instance<M> {
     /// `fmi2SetReal` in general, with every rule checked and explained.
     #[inline(never)]
     fn set_real_checked(&mut self, value_references: &[u32], values: &[f64]) -> CallResult {
-        let mut candidate = self.core.settings;
+        let mut candidate = self.core.settings.clone();
         let mut parameters_changed = false;
         for (&value_reference, &value) in value_references.iter().zip(values) {
             let variable = self.variable(value_reference, ValueType::Real)?;
@@ -315,21 +323,21 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// `fmi2SetInteger` and `fmi2SetBoolean` (parameters alone in these types): each value
+    /// `fmi2SetInteger`, `fmi2SetBoolean` and `fmi2SetString` (parameters alone in these types): each value
     /// checked as settable and `store`d into a candidate, then all validated together before
     /// any is taken.
-    fn set_parameters<T: Copy>(
+    fn set_parameters<T: Clone>(
         &mut self,
         value_type: ValueType,
         value_references: &[u32],
         values: &[T],
         store: impl Fn(&mut M::Settings, &Variable, T) -> Result<(), Failure>,
     ) -> CallResult {
-        let mut candidate = self.core.settings;
-        for (&value_reference, &value) in value_references.iter().zip(values) {
+        let mut candidate = self.core.settings.clone();
+        for (&value_reference, value) in value_references.iter().zip(values) {
             let variable = self.variable(value_reference, value_type)?;
             self.check_settable(variable)?;
-            store(&mut candidate, variable, value)?;
+            store(&mut candidate, variable, value.clone())?;
         }
         candidate
             .validate_values()
@@ -351,14 +359,36 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// `fmi2GetString` / `fmi2SetString`: the contract has no such variables.
-    pub fn set_none(&mut self, value_type: ValueType, value_references: &[u32]) -> CallResult {
-        match value_references.first() {
-            None => Ok(fmi2Status::fmi2OK),
-            Some(&value_reference) => self
-                .variable(value_reference, value_type)
-                .map(|_| fmi2Status::fmi2OK),
+    /// `fmi2GetString`: each value a pointer into the settings' own copy, valid until the
+    /// value is next set (FMI 2.0: until the next call that changes it).
+    pub fn get_string(
+        &mut self,
+        value_references: &[u32],
+        values: &mut [*const std::ffi::c_char],
+    ) -> CallResult {
+        for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
+            let variable = self.variable(value_reference, ValueType::String)?;
+            let current =
+                self.core.settings.string(value_reference).ok_or_else(|| {
+                    Failure::error(format!("{} has no value here", variable.name))
+                })?;
+            *value = current.as_ptr();
         }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetString`: all values are checked before any is taken (the importer's strings,
+    /// read by the export, are copied).
+    pub fn set_string(&mut self, value_references: &[u32], values: &[Text]) -> CallResult {
+        self.set_parameters(
+            ValueType::String,
+            value_references,
+            values,
+            |s, v, value| {
+                s.set_string(v.value_reference, value);
+                Ok(())
+            },
+        )
     }
 
     /// The simulation whose outputs are current: in initialization mode it is rebuilt when a
@@ -368,11 +398,14 @@ impl<M: Model> Instance<M> {
             self.core.settings.validate_all().map_err(|e| {
                 Failure::error(format!("the initial outputs cannot be computed: {e}"))
             })?;
-            self.core.simulation = Some(M::build(
+            let simulation = M::build(
                 &self.core.settings,
                 self.core.time_s,
                 self.core.interface,
-            ));
+                &self.environment,
+            )
+            .map_err(|e| Failure::error(format!("the initial outputs cannot be computed: {e}")))?;
+            self.core.simulation = Some(simulation);
             self.core.simulation_is_stale = false;
         }
         let simulation = self

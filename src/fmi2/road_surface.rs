@@ -32,6 +32,10 @@ const MESSAGE_LEVEL_WARN: c_int = 2;
 /// of the road's width.
 const MODIFIER_REF_POINT_V: u32 = 29;
 const MODIFIER_REF_POINT_V_FRACTION: u32 = 30;
+/// The other modifiers that place the reference point (`dCrgModRefPointU`, `...UFrac`, `...X`,
+/// `...Y`, `...Z`, `...Phi`): with any of them set the library moves the surface by its
+/// reference point.
+const MODIFIERS_REF_POINT_ELSE: [u32; 6] = [32, 33, 35, 36, 37, 38];
 /// Option of a contact point: what happens beyond the data in `u` / in `v`.
 const OPTION_BORDER_MODE_U: u32 = 1;
 const OPTION_BORDER_MODE_V: u32 = 2;
@@ -111,6 +115,19 @@ pub enum BorderMode {
     Reflect = 4,
 }
 
+impl BorderMode {
+    /// The mode of OpenCRG's code (`road.border`'s 1 to 4), `None` for another.
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            1 => Some(BorderMode::Zero),
+            2 => Some(BorderMode::Keep),
+            3 => Some(BorderMode::Repeat),
+            4 => Some(BorderMode::Reflect),
+            _ => None,
+        }
+    }
+}
+
 /// A road surface read from an OpenCRG file.
 #[derive(Debug)]
 pub struct RoadSurface {
@@ -146,17 +163,19 @@ impl RoadSurface {
             // held.
             unsafe {
                 // The reference point, which the modifiers move to z = 0, on the reference line
-                // (v = 0) where the file does not place it: the library's check would otherwise
-                // put it at the road's right edge (fraction 0), which its own documentation and
-                // pycrg (whose sequence skips the check) do not.
+                // (v = 0) where the modifiers place it but not in v: the library's check would
+                // otherwise put it at the road's right edge (fraction 0), which its own
+                // documentation and pycrg (whose sequence skips the check) do not. Where no
+                // modifier places it (a file's own $ROAD_CRG_MODS without one), the surface is
+                // not moved by it, and nothing is added.
                 let mut placed = 0.0;
-                if crgDataSetModifierGetDouble(data_set, MODIFIER_REF_POINT_V, &mut placed) == 0
-                    && crgDataSetModifierGetDouble(
-                        data_set,
-                        MODIFIER_REF_POINT_V_FRACTION,
-                        &mut placed,
-                    ) == 0
-                {
+                let mut is_set = |modifier: u32| {
+                    crgDataSetModifierGetDouble(data_set, modifier, &mut placed) != 0
+                };
+                let placed_in_v =
+                    is_set(MODIFIER_REF_POINT_V) || is_set(MODIFIER_REF_POINT_V_FRACTION);
+                let placed_else = MODIFIERS_REF_POINT_ELSE.into_iter().any(&mut is_set);
+                if placed_else && !placed_in_v {
                     crgDataSetModifierSetDouble(data_set, MODIFIER_REF_POINT_V, 0.0);
                 }
                 if crgCheck(data_set) == 0 {
@@ -202,6 +221,18 @@ impl RoadSurface {
             unsafe {
                 crgContactPointOptionSetInt(contact_point, OPTION_BORDER_MODE_U, u as c_int);
                 crgContactPointOptionSetInt(contact_point, OPTION_BORDER_MODE_V, v as c_int);
+            }
+        });
+    }
+
+    /// Sets what the surface is beyond the data in `u` (overriding the file's
+    /// `$ROAD_CRG_OPTS`; its mode in `v` stays).
+    pub fn set_border_mode_u(&mut self, u: BorderMode) {
+        let contact_point = self.contact_point;
+        with_library(|| {
+            // SAFETY: the contact point is this surface's; the lock is held.
+            unsafe {
+                crgContactPointOptionSetInt(contact_point, OPTION_BORDER_MODE_U, u as c_int);
             }
         });
     }

@@ -3,11 +3,12 @@
 
 use super::failure::CallResult;
 use super::instance::{Core, Instance};
-use super::model::{InputDerivatives, Model, ModelSettings};
+use super::model::{Environment, InputDerivatives, Model, ModelSettings, Text};
 use super::state::{FmiState, Interface};
 use super::types::fmi2Status;
 use crate::contract::{self, Causality, ValueType};
 use crate::model::codec::{Reader, Writer};
+use std::ffi::CString;
 
 /// Everything that determines an instance's future. `repr(C)` keeps the mark (the model's
 /// [`Model::STATE_MAGIC`]) first.
@@ -87,7 +88,11 @@ fn encode_settings<M: Model>(w: &mut Writer, s: &M::Settings) {
             ValueType::Integer => w.i32(s.integer(v.value_reference).unwrap_or(i32::MIN)),
             // A missing Boolean is written as 2, which decoding refuses.
             ValueType::Boolean => w.u8(s.boolean(v.value_reference).map_or(2, u8::from)),
-            _ => w.f64(s.real(v.value_reference).unwrap_or(f64::NAN)),
+            ValueType::String => w.byte_string(
+                s.string(v.value_reference)
+                    .map_or(&[][..], |text| text.to_bytes()),
+            ),
+            ValueType::Real => w.f64(s.real(v.value_reference).unwrap_or(f64::NAN)),
         }
     }
 }
@@ -98,7 +103,12 @@ fn decode_settings<M: Model>(r: &mut Reader) -> Result<M::Settings, String> {
         let stored = match v.value_type {
             ValueType::Integer => s.set_integer(v.value_reference, r.i32(v.name)?),
             ValueType::Boolean => s.set_boolean(v.value_reference, r.bool(v.name)?),
-            _ => s.set_real(v.value_reference, r.finite(v.name)?),
+            ValueType::String => {
+                let text = CString::new(r.byte_string(v.name)?)
+                    .map_err(|_| format!("{} holds a NUL character (corrupt)", v.name))?;
+                s.set_string(v.value_reference, Text::from(text))
+            }
+            ValueType::Real => s.set_real(v.value_reference, r.finite(v.name)?),
         };
         if !stored {
             return Err(format!("{} has no place in this build's settings", v.name));
@@ -155,7 +165,11 @@ impl<M: Model> SavedState<M> {
 
     /// Reads and checks serialized bytes for an instance of `interface`; any mismatch is
     /// refused with the reason.
-    pub fn deserialize(bytes: &[u8], interface: Interface) -> Result<SavedState<M>, String> {
+    pub fn deserialize(
+        bytes: &[u8],
+        interface: Interface,
+        environment: &Environment,
+    ) -> Result<SavedState<M>, String> {
         let header = M::SERIAL_MAGIC.len() + 4 + 2;
         if bytes.len() < header + 4 || &bytes[..8] != M::SERIAL_MAGIC {
             return Err(format!(
@@ -256,7 +270,7 @@ impl<M: Model> SavedState<M> {
                 );
             }
             settings.validate_all().map_err(|e| e.to_string())?;
-            let mut simulation = M::build(&settings, start_time_s, interface);
+            let mut simulation = M::build(&settings, start_time_s, interface, environment)?;
             M::decode(&mut simulation, &mut r)?;
             Some(simulation)
         } else {

@@ -3,8 +3,8 @@
 
 use super::failure::Failure;
 use super::model::{
-    require_declared_range, with_start_values, EventUpdate, InputDerivatives, Model, ModelSettings,
-    Notice, Source,
+    require_declared_range, with_start_values, Environment, EventUpdate, InputDerivatives, Model,
+    ModelSettings, Notice, Source,
 };
 use super::state::Interface;
 use crate::contract::vehicle_body::{self as contract, vr, Quantity};
@@ -134,9 +134,19 @@ impl Model for VehicleBody {
     /// When an episode past the small angles began in the call, s.
     type Events = Option<f64>;
 
-    fn build(settings: &Settings, start_s: f64, _interface: Interface) -> BodySimulation {
+    fn build(
+        settings: &Settings,
+        start_s: f64,
+        _interface: Interface,
+        _environment: &Environment,
+    ) -> Result<BodySimulation, String> {
         let plan = BodySimulation::plan(settings.stats_start_s, settings.stats_interval_s);
-        BodySimulation::new(settings.body, plan, start_s, &settings.forces_n())
+        Ok(BodySimulation::new(
+            settings.body,
+            plan,
+            start_s,
+            &settings.forces_n(),
+        ))
     }
 
     fn changes_initial_state(old: &Settings, new: &Settings) -> bool {

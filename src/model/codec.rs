@@ -34,6 +34,11 @@ impl Writer {
     pub fn f64s(&mut self, values: &[f64]) {
         values.iter().for_each(|&v| self.f64(v));
     }
+    /// Writes a byte string: its length (a `u64`), then its bytes.
+    pub fn byte_string(&mut self, value: &[u8]) {
+        self.u64(value.len() as u64);
+        self.bytes.extend_from_slice(value);
+    }
 }
 
 /// Reads fields back in the order they were written.
@@ -115,6 +120,20 @@ impl<'a> Reader<'a> {
             0 => Ok(false),
             1 => Ok(true),
             other => Err(format!("{what} = {other} is not a boolean")),
+        }
+    }
+    /// Reads a byte string written by [`Writer::byte_string`].
+    pub fn byte_string(&mut self, what: &str) -> Result<Vec<u8>, String> {
+        let length = self.u64(what)?;
+        match usize::try_from(length) {
+            Ok(length) if length <= self.bytes.len() => {
+                let (head, rest) = self.bytes.split_at(length);
+                self.bytes = rest;
+                Ok(head.to_vec())
+            }
+            _ => Err(format!(
+                "{what} announces {length} bytes, more than the state holds"
+            )),
         }
     }
     /// Reads `out.len()` finite `f64`.

@@ -94,6 +94,34 @@ impl TrackProfile {
         self.first_u_m + self.spacing_m * (self.heights_m.len() - 1) as f64
     }
 
+    /// A digest of the rows, their place and the border mode (FNV-1a over their bits): what a
+    /// saved state records of the road it was saved on, so that a state is not restored onto
+    /// another road under the same file name.
+    pub fn fingerprint(&self) -> u64 {
+        let beyond = match self.beyond {
+            Beyond::Zero => 1u64,
+            Beyond::Keep => 2,
+            Beyond::Repeat => 3,
+            Beyond::Reflect => 4,
+        };
+        let words = [
+            self.first_u_m.to_bits(),
+            self.spacing_m.to_bits(),
+            self.offset_beyond_m.to_bits(),
+            beyond,
+        ];
+        let mut hash = 0xcbf2_9ce4_8422_2325_u64;
+        for word in words
+            .into_iter()
+            .chain(self.heights_m.iter().map(|z| z.to_bits()))
+        {
+            for byte in word.to_le_bytes() {
+                hash = (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        }
+        hash
+    }
+
     /// The rows' span, m.
     fn period_m(&self) -> f64 {
         self.spacing_m * (self.heights_m.len() - 1) as f64

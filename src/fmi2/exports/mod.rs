@@ -17,7 +17,7 @@ use super::component::Component;
 use super::failure::Failure;
 use super::instance::Instance;
 use super::logging::{log_to, sanitize, Category, Logger};
-use super::model::Model;
+use super::model::{Environment, Model};
 use super::models::{first_model_where, model_guids};
 use super::pointers::{input_slice, output_value};
 use super::state::{Function, Interface};
@@ -54,7 +54,12 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 
 /// A new instance of model `M` for `interface`, as the importer's opaque pointer; NULL, with
 /// the reason logged, for Model Exchange of a model that does not declare it.
-fn instantiate<M: Model>(logger: Logger, name: &str, interface: Interface) -> fmi2Component {
+fn instantiate<M: Model>(
+    logger: Logger,
+    name: &str,
+    interface: Interface,
+    environment: Environment,
+) -> fmi2Component {
     if interface == Interface::ModelExchange && !M::CONTRACT.model_exchange {
         logger.log(
             fmi2Status::fmi2Error,
@@ -66,7 +71,7 @@ fn instantiate<M: Model>(logger: Logger, name: &str, interface: Interface) -> fm
         );
         return std::ptr::null_mut();
     }
-    let instance = Box::new(Instance::<M>::new(logger, interface));
+    let instance = Box::new(Instance::<M>::new(logger, interface, environment));
     instance.info(&format!(
         "fmi2Instantiate: instance {name} of {} {} created for {}",
         M::CONTRACT.model_identifier,
@@ -87,8 +92,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
-    // The model reads no resources.
-    _fmu_resource_location: fmi2String,
+    fmu_resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -132,6 +136,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(guid) => guid,
             Err(e) => return early_error(&name, &format!("fmi2Instantiate: {e}")),
         };
+        // SAFETY: as above. (NULL or unreadable: the instance knows no resources folder.)
+        let location =
+            unsafe { string_argument(fmu_resource_location, "fmuResourceLocation") }.ok();
+        let environment = Environment::from_resource_location(location.as_deref());
         let logger = || {
             Logger::new(
                 functions.logger,
@@ -141,7 +149,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             )
         };
         first_model_where!(
-            M: guid == M::CONTRACT.guid => instantiate::<M>(logger(), &name, interface);
+            M: guid == M::CONTRACT.guid => instantiate::<M>(logger(), &name, interface, environment.clone());
             else early_error(
                 &name,
                 &format!(

@@ -1,11 +1,13 @@
 //! `fmi2Get*` and `fmi2Set*` of the four base types.
 
-use crate::contract::ValueType;
 use crate::fmi2::boundary::with_instance;
 use crate::fmi2::component::Component;
+use crate::fmi2::failure::Failure;
+use crate::fmi2::model::Text;
 use crate::fmi2::pointers::{input_slice, output_slice};
 use crate::fmi2::state::Function;
 use crate::fmi2::types::*;
+use std::ffi::CStr;
 
 /// `fmi2GetReal`.
 ///
@@ -82,7 +84,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     unsafe { with_instance(c, Function::GetBoolean, body) }
 }
 
-/// `fmi2GetString`: the contract has no String variables.
+/// `fmi2GetString`: pointers into the instance's own copies, valid until the values change.
 ///
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements.
@@ -95,13 +97,13 @@ pub unsafe extern "C" fn fmi2GetString(
 ) -> fmi2Status {
     let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
-        let (vr, _) = unsafe {
+        let (vr, value) = unsafe {
             (
                 input_slice(vr, nvr, "vr")?,
                 output_slice(value, nvr, "value")?,
             )
         };
-        instance.set_none(ValueType::String, vr)
+        instance.get_string(vr, value)
     };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::GetString, body) }
@@ -182,10 +184,11 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     unsafe { with_instance(c, Function::SetBoolean, body) }
 }
 
-/// `fmi2SetString`: the contract has no String variables.
+/// `fmi2SetString`: each string copied; a NULL pointer among them is refused, with nothing
+/// taken.
 ///
 /// # Safety
-/// `vr` and `value` must hold `nvr` elements.
+/// `vr` and `value` must hold `nvr` elements, each value NULL or NUL-terminated.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
@@ -195,14 +198,36 @@ pub unsafe extern "C" fn fmi2SetString(
 ) -> fmi2Status {
     let body = |instance: &mut dyn Component| {
         // SAFETY: the importer's arrays of nvr elements.
-        let (vr, _) = unsafe {
+        let (vr, value) = unsafe {
             (
                 input_slice(vr, nvr, "vr")?,
                 input_slice(value, nvr, "value")?,
             )
         };
-        instance.set_none(ValueType::String, vr)
+        // SAFETY: each non-NULL value is NUL-terminated, by the standard.
+        let texts = unsafe { texts(value)? };
+        instance.set_string(vr, &texts)
     };
     // SAFETY: `c` is NULL or the instance fmi2Instantiate returned (see with_instance).
     unsafe { with_instance(c, Function::SetString, body) }
+}
+
+/// The importer's strings, copied.
+///
+/// # Safety
+/// Each non-NULL pointer must be NUL-terminated.
+unsafe fn texts(values: &[fmi2String]) -> Result<Vec<Text>, Failure> {
+    values
+        .iter()
+        .enumerate()
+        .map(|(k, &pointer)| {
+            if pointer.is_null() {
+                return Err(Failure::error(format!(
+                    "value[{k}] is a NULL pointer, not a string; nothing is taken"
+                )));
+            }
+            // SAFETY: non-NULL and NUL-terminated (the caller's contract).
+            Ok(Text::from(unsafe { CStr::from_ptr(pointer) }))
+        })
+        .collect()
 }

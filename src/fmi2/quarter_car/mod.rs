@@ -6,7 +6,7 @@ pub mod run;
 pub mod settings;
 
 use super::failure::Failure;
-use super::model::{EventUpdate, InputDerivatives, Model, Notice, Source};
+use super::model::{Environment, EventUpdate, InputDerivatives, Model, Notice, Source};
 use super::state::Interface;
 use crate::contract::quarter_car::{self as contract, vr, Quantity};
 use crate::contract::Contract;
@@ -57,7 +57,7 @@ impl Model for QuarterCar {
     const INSTANCE_MAGIC: u64 = 0x5143_4152_464d_5532;
     const STATE_MAGIC: u64 = 0x5143_4152_5354_4154;
     const SERIAL_MAGIC: &'static [u8; 8] = b"QCARSTAT";
-    const SERIAL_FORMAT_VERSION: u32 = 10;
+    const SERIAL_FORMAT_VERSION: u32 = 11;
     /// In the order of the ramps of `step_inputs`.
     const INTERPOLATED_INPUTS: &'static [u32] = &[
         vr::ZG,
@@ -71,11 +71,18 @@ impl Model for QuarterCar {
     type Cache = AnalyticCache;
     type Events = Events;
 
-    fn build(settings: &Settings, start_s: f64, interface: Interface) -> Run {
-        match interface {
-            Interface::CoSimulation => Run::Exact(settings.build_simulation(start_s)),
-            Interface::ModelExchange => Run::Integrated(settings.build_continuous(start_s)),
-        }
+    fn build(
+        settings: &Settings,
+        start_s: f64,
+        interface: Interface,
+        environment: &Environment,
+    ) -> Result<Run, String> {
+        Ok(match interface {
+            Interface::CoSimulation => Run::Exact(settings.build_simulation(start_s, environment)?),
+            Interface::ModelExchange => {
+                Run::Integrated(settings.build_continuous(start_s, environment)?)
+            }
+        })
     }
 
     fn changes_initial_state(old: &Settings, new: &Settings) -> bool {

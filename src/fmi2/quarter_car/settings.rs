@@ -3,24 +3,37 @@
 
 use crate::contract::quarter_car::{vr, CONTRACT};
 use crate::contract::Variable;
-use crate::fmi2::model::{require_declared_range, with_start_values, ModelSettings};
-use crate::model::parameters::{require_non_negative, require_sampling};
+use crate::fmi2::model::{
+    empty_text, require_declared_range, with_start_values, Environment, ModelSettings, Text,
+};
+use crate::fmi2::road_surface::{BorderMode, RoadSurface};
+use crate::model::parameters::{require_between, require_non_negative, require_sampling};
+use crate::model::track::TrackProfile;
 use crate::model::SamplingPlan;
 use crate::model::{
     BumpParameters, Coupling, Inputs, ParameterError, Ramp, RoadClass, RoadParameters, RoadSource,
     Simulation, SuspensionParameters, Track,
 };
+use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Every settable value of one instance, as last accepted.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
     /// `m1`, `m2`, `kw`, `ks`, `c`, the damper's factors and the stops (the tire's contact is
     /// `tire_contact`'s: see [`Self::model_suspension`]).
     pub suspension: SuspensionParameters,
     /// `tire.contact`: 1 unilateral (the road only pushes), 2 the paper's linear tire.
     pub tire_contact: i32,
-    /// `roadSource`: 1 external `zg`, 2 generated, 3 external `road.velocity`.
+    /// `roadSource`: 1 external `zg`, 2 generated, 3 external `road.velocity`, 4 measured.
     pub road_source: i32,
+    /// `road.file`: the OpenCRG file of the measured road.
+    pub road_file: Text,
+    /// `road.v`: the wheel's lateral position on the measured road, m.
+    pub road_v_m: f64,
+    /// `road.border`: the measured road beyond its rows, 0 as its file says, else OpenCRG's
+    /// border mode (1 zero, 2 keep, 3 repeat, 4 reflect).
+    pub road_border: i32,
     /// `body.source`: 1 own sprung mass, 2 external body.
     pub body_source: i32,
     /// `road.class`: 1..8 = A..H, 9 custom.
@@ -57,6 +70,9 @@ impl Default for Settings {
             suspension: SuspensionParameters::PAPER,
             tire_contact: 0,
             road_source: 0,
+            road_file: empty_text(),
+            road_v_m: 0.0,
+            road_border: 0,
             body_source: 0,
             road_class: 0,
             road_gq_custom_m3: 0.0,
@@ -95,13 +111,26 @@ impl ModelSettings for Settings {
                 "must be 1 (unilateral: the road pushes the tire, never pulls it) or 2 (the paper's linear tire)",
             ));
         }
-        if !(1..=3).contains(&self.road_source) {
+        if !(1..=4).contains(&self.road_source) {
             return Err(integer_refusal(
                 "roadSource",
                 self.road_source,
-                "must be 1 (external input zg), 2 (generated road) or 3 (external input road.velocity)",
+                "must be 1 (external input zg), 2 (generated road), 3 (external input road.velocity) or 4 (the measured road road.file)",
             ));
         }
+        if !(0..=4).contains(&self.road_border) {
+            return Err(integer_refusal(
+                "road.border",
+                self.road_border,
+                "must be 0 (as the road file says), 1 (zero), 2 (the border height kept), 3 (the rows repeated) or 4 (the rows mirrored)",
+            ));
+        }
+        require_between(
+            "road.v",
+            self.road_v_m,
+            (-1e3, 1e3),
+            "a lateral position on a road, in metres from its reference line",
+        )?;
         if !(1..=2).contains(&self.body_source) {
             return Err(integer_refusal(
                 "body.source",
@@ -126,8 +155,16 @@ impl ModelSettings for Settings {
     /// Everything, including the checks across values (done at fmi2ExitInitializationMode).
     fn validate_all(&self) -> Result<(), ParameterError> {
         self.validate_values()?;
-        if self.road_source() == RoadSource::Generated {
-            self.road().validate_rebuild_length()?;
+        match self.road_source() {
+            RoadSource::Generated => self.road().validate_rebuild_length()?,
+            RoadSource::Measured if self.road_file.is_empty() => {
+                return Err(ParameterError::text(
+                    "road.file",
+                    "",
+                    "must name an OpenCRG file when roadSource = 4 (an absolute path, or one inside the FMU's resources folder)",
+                ))
+            }
+            _ => {}
         }
         Ok(())
     }
@@ -210,11 +247,21 @@ impl Settings {
     }
 
     /// The simulation these settings describe, starting at `start_s` (call after
-    /// [`Self::validate_all`]).
-    pub fn build_simulation(&self, start_s: f64) -> Simulation {
+    /// [`Self::validate_all`]), in `environment` (where a relative `road.file` lies); refused
+    /// where the measured road cannot be read.
+    pub fn build_simulation(
+        &self,
+        start_s: f64,
+        environment: &Environment,
+    ) -> Result<Simulation, String> {
         let plan = self.sampling_plan();
         let coupling = self.coupling();
         let track = match self.road_source() {
+            RoadSource::Measured => Track::Measured {
+                profile: self.measured_track(environment)?,
+                offset_m: self.road.offset_m,
+                external_body: coupling.external_body,
+            },
             RoadSource::Generated => Track::Generated {
                 road: self.road(),
                 bump: self.bump,
@@ -226,7 +273,44 @@ impl Settings {
                 coupling,
             },
         };
-        Simulation::new(self.model_suspension(), track, start_s, plan)
+        Ok(Simulation::new(
+            self.model_suspension(),
+            track,
+            start_s,
+            plan,
+        ))
+    }
+
+    /// The track of `road.file` at `road.v`, with `road.border`'s mode.
+    pub fn measured_track(&self, environment: &Environment) -> Result<Arc<TrackProfile>, String> {
+        let path = self.road_file_path(environment)?;
+        let mut surface = RoadSurface::open(&path)?;
+        if let Some(mode) = BorderMode::from_code(self.road_border) {
+            surface.set_border_mode_u(mode);
+        }
+        let track = surface.track(self.road_v_m).map_err(|why| {
+            format!(
+                "road.v = {} refused on the road file {}: {why}",
+                self.road_v_m,
+                path.display()
+            )
+        })?;
+        Ok(Arc::new(track))
+    }
+
+    /// Where `road.file` is: itself if absolute, else inside the FMU's resources folder.
+    fn road_file_path(&self, environment: &Environment) -> Result<PathBuf, String> {
+        let named = PathBuf::from(self.road_file.to_string_lossy().into_owned());
+        if named.is_absolute() {
+            return Ok(named);
+        }
+        match &environment.resources {
+            Some(resources) => Ok(resources.join(named)),
+            None => Err(format!(
+                "road.file = {} is a relative path, but the importer gave no resources folder (fmuResourceLocation) to find it in; give an absolute path",
+                named.display()
+            )),
+        }
     }
 }
 
@@ -236,17 +320,24 @@ impl Settings {
     pub fn build_continuous(
         &self,
         start_s: f64,
-    ) -> crate::model::simulation::continuous::ContinuousQuarterCar {
+        environment: &Environment,
+    ) -> Result<crate::model::simulation::continuous::ContinuousQuarterCar, String> {
+        let _ = environment;
+        if self.road_source() == RoadSource::Measured {
+            return Err("roadSource = 4 (a measured road) is not yet served in Model Exchange; use Co-Simulation".into());
+        }
         let generated =
             (self.road_source() == RoadSource::Generated).then(|| (self.road(), self.bump));
-        crate::model::simulation::continuous::ContinuousQuarterCar::new(
-            self.model_suspension(),
-            generated,
-            self.zg_m,
-            self.road.offset_m,
-            self.coupling(),
-            start_s,
-            self.sampling_plan(),
+        Ok(
+            crate::model::simulation::continuous::ContinuousQuarterCar::new(
+                self.model_suspension(),
+                generated,
+                self.zg_m,
+                self.road.offset_m,
+                self.coupling(),
+                start_s,
+                self.sampling_plan(),
+            ),
         )
     }
 }
@@ -258,6 +349,7 @@ fn integer_refusal(name: &'static str, value: i32, requirement: &str) -> Paramet
     ParameterError {
         name,
         value: f64::from(value),
+        text: None,
         requirement: requirement.to_string(),
     }
 }
@@ -275,13 +367,15 @@ mod tests {
             let has_value = match v.value_type {
                 ValueType::Integer => settings.integer(v.value_reference).is_some(),
                 ValueType::Boolean => settings.boolean(v.value_reference).is_some(),
-                _ => settings.real(v.value_reference).is_some(),
+                ValueType::String => settings.string(v.value_reference).is_some(),
+                ValueType::Real => settings.real(v.value_reference).is_some(),
             };
-            let mut copy = settings;
+            let mut copy = settings.clone();
             let settable = match v.value_type {
                 ValueType::Integer => copy.set_integer(v.value_reference, 1),
                 ValueType::Boolean => copy.set_boolean(v.value_reference, true),
-                _ => copy.set_real(v.value_reference, 1.0),
+                ValueType::String => copy.set_string(v.value_reference, Text::from(c"x")),
+                ValueType::Real => copy.set_real(v.value_reference, 1.0),
             };
             match v.causality {
                 Causality::Parameter | Causality::Input => {

@@ -10,8 +10,22 @@ pub struct ParameterError {
     pub name: &'static str,
     /// The refused value.
     pub value: f64,
+    /// The refused value of a String parameter, shown instead of `value`.
+    pub text: Option<String>,
     /// What the value must be.
     pub requirement: String,
+}
+
+impl ParameterError {
+    /// A refused String value.
+    pub fn text(name: &'static str, value: &str, requirement: impl Into<String>) -> Self {
+        Self {
+            name,
+            value: f64::NAN,
+            text: Some(format!("{value:?}")),
+            requirement: requirement.into(),
+        }
+    }
 }
 
 /// A number as messages show it: huge and tiny values in exponent form (-1e300, not three
@@ -32,13 +46,16 @@ impl fmt::Display for Shown {
 
 impl fmt::Display for ParameterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} = {} refused: {}",
-            self.name,
-            Shown(self.value),
-            self.requirement
-        )
+        match &self.text {
+            Some(text) => write!(f, "{} = {text} refused: {}", self.name, self.requirement),
+            None => write!(
+                f,
+                "{} = {} refused: {}",
+                self.name,
+                Shown(self.value),
+                self.requirement
+            ),
+        }
     }
 }
 
@@ -52,6 +69,7 @@ pub(super) fn refuse(
     ParameterError {
         name,
         value,
+        text: None,
         requirement: requirement.into(),
     }
 }

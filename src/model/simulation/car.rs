@@ -18,6 +18,8 @@ use crate::model::outputs::View;
 use crate::model::parameters::{BumpParameters, RoadParameters, SuspensionParameters};
 use crate::model::statistics::{Events, SamplingPlan, Statistics};
 use crate::model::suspension::BODY_VELOCITY;
+use crate::model::track::TrackProfile;
+use std::sync::Arc;
 
 /// What the quarter car's saved clock calls its values.
 const CLOCK_LABELS: ClockLabels = ClockLabels {
@@ -27,7 +29,7 @@ const CLOCK_LABELS: ClockLabels = ClockLabels {
 };
 
 /// The road a quarter car drives on, and how it is coupled: what a [`Simulation`] starts from.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Track {
     /// The external road (`zg`, or the integral of `road.velocity` from `zg0`), its own or an
     /// external body as `coupling` says, the wheel at `offset_m` along the road.
@@ -48,6 +50,16 @@ pub enum Track {
         /// `body.source = 2`.
         external_body: bool,
     },
+    /// A measured road: one track of an OpenCRG file, the wheel at `offset_m` along it
+    /// (its `u`), under an external body when `external_body`.
+    Measured {
+        /// The track's heights.
+        profile: Arc<TrackProfile>,
+        /// `road.offset`: the track's `u` at the start, m.
+        offset_m: f64,
+        /// `body.source = 2`.
+        external_body: bool,
+    },
 }
 
 /// A quarter car in motion: the Wk filter, where the wheel is along the road, the clock with
@@ -59,6 +71,9 @@ pub struct Simulation {
     pub(super) distance_m: f64,
     pub(super) clock: SampledClock,
     pub(super) drive: Drive,
+    /// The measured road the external drive's `zg` follows (`roadSource` 4), if any: shared,
+    /// never changed, by every copy of the simulation.
+    pub(super) measured: Option<Arc<TrackProfile>>,
     /// The events and warnings of the current step, for the log (not saved: each step's are
     /// taken after it).
     pub(super) journal: Journal,
@@ -71,7 +86,28 @@ impl Simulation {
         start_s: f64,
         sampling: SamplingPlan,
     ) -> Self {
+        let mut measured = None;
         let (drive, offset_m) = match track {
+            Track::Measured {
+                profile,
+                offset_m,
+                external_body,
+            } => {
+                let zg0_m = profile.height_m(offset_m);
+                measured = Some(profile);
+                let coupling = Coupling {
+                    road_velocity_input: false,
+                    external_body,
+                };
+                let drive = if external_body {
+                    Drive::ExternalPorted(Box::new(PortedExternal::new(
+                        suspension, zg0_m, coupling,
+                    )))
+                } else {
+                    Drive::External(PlainExternal::new(suspension, zg0_m))
+                };
+                (drive, offset_m)
+            }
             Track::External {
                 zg0_m,
                 offset_m,
@@ -113,6 +149,7 @@ impl Simulation {
             distance_m: 0.0,
             clock: SampledClock::new(sampling, start_s),
             drive,
+            measured,
             journal: Journal::default(),
         };
         if simulation.clock.sample_due_now() {
@@ -162,7 +199,35 @@ impl Simulation {
 
     /// Which road drives the tire.
     pub fn road_source(&self) -> RoadSource {
-        self.drive.source()
+        if self.measured.is_some() {
+            RoadSource::Measured
+        } else {
+            self.drive.source()
+        }
+    }
+
+    /// The measured road under the tire (`roadSource` 4), if it is one.
+    pub fn measured_track(&self) -> Option<&TrackProfile> {
+        self.measured.as_deref()
+    }
+
+    /// `inputs` with the measured road's `zg` from the wheel's place on, ahead of it (its
+    /// height and rate at `speed_m_per_s`), on a measured road; `inputs` elsewhere.
+    fn with_measured_road(&self, inputs: &Inputs, speed_m_per_s: f64) -> Inputs {
+        match &self.measured {
+            Some(track) => {
+                let piece = track.piece_from(self.offset_m + self.distance_m);
+                Inputs {
+                    zg_m: Ramp {
+                        value: piece.start_height_m,
+                        rate: piece.slope * speed_m_per_s,
+                        ..Ramp::default()
+                    },
+                    ..*inputs
+                }
+            }
+            None => *inputs,
+        }
     }
 
     /// The suspension parameters in use.
@@ -233,7 +298,10 @@ impl Simulation {
         let position = self.offset_m + self.distance_m;
         with_drive!(&self.drive, d => {
             let y = d.state();
-            let road = d.road_now(inputs);
+            let road = match &self.measured {
+                Some(track) => track.height_m(position),
+                None => d.road_now(inputs),
+            };
             let mut view = view_in(d.suspension(), &self.wk, y, d.wk_first(), road, position);
             let external_body = d.ports().is_some_and(|ports| ports.external_body);
             view.actuator_n = inputs.actuator_force_n.value;
@@ -304,6 +372,8 @@ impl Simulation {
     /// derivatives.
     pub fn derivative_views(&self, speed_m_per_s: f64, input: &Inputs) -> (View<'_>, View<'_>) {
         let wk = &self.wk;
+        let measured_input = self.with_measured_road(input, speed_m_per_s);
+        let input = &measured_input;
         let (first, second) = if needs_ports(input) && !self.drive.is_ported() {
             // An actuator force given since the last step: the derivatives see it, from the
             // same state in the ported layout (the views keep only numbers of it).
@@ -335,6 +405,9 @@ impl Simulation {
         for code in self.suspension().modes.codes() {
             w.u8(code);
         }
+        if let Some(track) = &self.measured {
+            w.u64(track.fingerprint());
+        }
         with_drive!(&self.drive, d => d.encode(w));
     }
 
@@ -363,6 +436,15 @@ impl Simulation {
             }
         };
         let modes = super::layout::read_modes(r, self.suspension(), drive.is_ported())?;
+        if let Some(track) = &self.measured {
+            let saved = r.u64("the measured road's fingerprint")?;
+            if saved != track.fingerprint() {
+                return Err(format!(
+                    "the state was saved on another measured road (fingerprint {saved:016x}; road.file now reads as {:016x})",
+                    track.fingerprint()
+                ));
+            }
+        }
         let suspension = self.suspension().in_modes(modes);
         with_drive!(&mut drive, d => d.set_suspension(suspension));
         let position_m = self.offset_m + distance;

@@ -1,4 +1,5 @@
-//! A step on a measured track ([`crate::model::track`]): the external road's `zg` follows the
+//! A step on a measured track ([`crate::model::track`], a simulation built on
+//! [`super::car::Track::Measured`]): the external road's `zg` follows the
 //! track's linear pieces, the step split where the wheel passes a row of the grid, each piece
 //! exact (a ramp of `zg`, as the external road steps one), a jump where a repeated track's
 //! period ends. The wheel is at the simulation's position along the road (`road.offset` plus
@@ -11,9 +12,10 @@ use crate::model::statistics::Events;
 use crate::model::track::{Piece, TrackProfile};
 
 impl Simulation {
-    /// [`Self::checked_step`] with `zg` from `track` (whatever `input.zg_m` says), the speed
-    /// held: refused as a whole, the state kept, if any piece of it would leave floating point.
-    pub fn checked_step_on_track(
+    /// [`Self::checked_step`] on the measured road `track` (the simulation's own), `zg` from
+    /// it whatever `input.zg_m` says, the speed held: refused as a whole, the state kept, if
+    /// any piece of it would leave floating point.
+    pub(super) fn checked_step_on_track(
         &mut self,
         track: &TrackProfile,
         step_s: f64,

@@ -65,7 +65,7 @@ impl Simulation {
         events
     }
 
-    /// [`Self::step`], refused (with the state kept) where it would take the state or the
+    /// [`Self::step`] (on a measured road, its pieces: `measured.rs`), refused (with the state kept) where it would take the state or the
     /// statistics beyond the range of floating point, or hold more samples than one step may
     /// ([`super::clock::MOST_SAMPLES_PER_STEP`]): every state a run reaches is one a saved
     /// state can hold, and no step runs for minutes. The inputs' declared ranges keep ordinary
@@ -76,6 +76,9 @@ impl Simulation {
         speed_m_per_s: f64,
         input: Inputs,
     ) -> Result<Events, String> {
+        if let Some(track) = self.measured.clone() {
+            return self.checked_step_on_track(&track, step_s, speed_m_per_s, input);
+        }
         self.kept_unless_finite(step_s, &input, |simulation| {
             simulation.step_ported(step_s, speed_m_per_s, input)
         })

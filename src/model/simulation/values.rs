@@ -81,6 +81,8 @@ pub enum RoadSource {
     Generated,
     /// 3: the integral of the input `road.velocity`.
     RoadVelocity,
+    /// 4: a measured road, one track of an OpenCRG file.
+    Measured,
 }
 
 impl RoadSource {
@@ -90,6 +92,7 @@ impl RoadSource {
             RoadSource::External => 1,
             RoadSource::Generated => 2,
             RoadSource::RoadVelocity => 3,
+            RoadSource::Measured => 4,
         }
     }
 
@@ -99,6 +102,7 @@ impl RoadSource {
             1 => Some(RoadSource::External),
             2 => Some(RoadSource::Generated),
             3 => Some(RoadSource::RoadVelocity),
+            4 => Some(RoadSource::Measured),
             _ => None,
         }
     }
@@ -109,11 +113,12 @@ impl RoadSource {
             RoadSource::External => "external (zg)",
             RoadSource::Generated => "generated",
             RoadSource::RoadVelocity => "external (road.velocity)",
+            RoadSource::Measured => "measured (road.file)",
         }
     }
 
     /// Whether the road is the external one (`zg` or `road.velocity`).
     pub fn is_external(self) -> bool {
-        self != RoadSource::Generated
+        matches!(self, RoadSource::External | RoadSource::RoadVelocity)
     }
 }

@@ -1,0 +1,172 @@
+"""roadSource = 4, a measured road from an ASAM OpenCRG file, through fmpy: the road under the
+tire equals what two other readers of the file say (pycrg, the Python bindings to ASAM's own C
+library, and pyopencrg, a reader of its own in pure Python), the wheel is found in the FMU's
+resources, bad files are refused by name at initialization, and a saved state comes back."""
+
+import pathlib
+import shutil
+import warnings
+import zipfile
+
+import fmpy
+import numpy as np
+import pycrg
+import pyopencrg
+import pytest
+
+from conftest import FMU_PATH, ROOT, assert_restored_run_repeats
+
+SAMPLES = ROOT / "vendor" / "opencrg" / "samples"
+# testOptionBorderMode.crg is an include file: it names its data by a path inside ASAM's
+# repository (../../../crg-txt/handmade_sloped_opt.crg), which no reader finds here.
+FILES = sorted(p for p in SAMPLES.glob("*.crg") if p.name != "testOptionBorderMode.crg")
+BELGIAN_BLOCK = SAMPLES / "belgian_block.crg"
+
+
+def drive(path, v, speed, u0, stop_time, step, extra=None):
+    """roadDisplacement and roadPosition of a CS run on `path` at `v`, from `u0` at `speed`."""
+    start = {"roadSource": 4, "road.file": str(path), "road.v": float(v), "speed": speed, "road.offset": u0}
+    start.update(extra or {})
+    result = fmpy.simulate_fmu(
+        str(FMU_PATH), stop_time=stop_time, step_size=step, output_interval=step, start_values=start,
+        output=["roadDisplacement", "roadPosition", "z1", "z2"],
+    )
+    return result
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: p.name)
+def test_the_road_under_the_tire_is_the_c_librarys_and_pyopencrgs(path):
+    surface = pycrg.RoadSurface.open(str(path))
+    (u_first, u_last), (v_right, v_left) = surface.u_range(), surface.v_range()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # pyopencrg's notes on how a sample is written
+        independent = pyopencrg.read(str(path), apply_mods=True)
+    # pyopencrg centres a grid whose file gives no lateral positions (LONG_SECTION_V_RIGHT),
+    # where the C library starts it at v = 0: the same surface, shifted in v.
+    v_shift = float(independent.v[0]) - v_right
+    worst_c = worst_independent = scale = 0.0
+    for v in np.linspace(v_right, v_left, 5):
+        # Across the rows in 1 s, at an uneven step: the wheel's u is between rows mostly.
+        result = drive(path, v, 0.999 * (u_last - u_first), u_first, 1.0, 0.00073)
+        u = result["roadPosition"]
+        z = result["roadDisplacement"]
+        by_c = np.array(surface.uv_to_z_many(u, np.full(len(u), v)))
+        by_independent = np.asarray(independent.uv_to_z(u, np.full(len(u), v + v_shift)))
+        worst_c = max(worst_c, np.max(np.abs(z - by_c)))
+        worst_independent = max(worst_independent, np.max(np.abs(z - by_independent)))
+        scale = max(scale, np.max(np.abs(by_c)))
+    print(f"{path.name}: against pycrg {worst_c:.2e} m, against pyopencrg {worst_independent:.2e} m "
+          f"(heights to {scale:.3g} m)")
+    assert worst_c < 1e-12
+    # The C library keeps the data as float32 (its text formats too); pyopencrg as float64.
+    assert worst_independent < 1e-7 * max(scale, 1.0)
+
+
+def test_the_belgian_block_repeated_is_driven_for_a_minute_as_its_period_says():
+    surface = pycrg.RoadSurface.open(str(BELGIAN_BLOCK))
+    u_first, u_last = surface.u_range()
+    period = u_last - u_first
+    result = drive(BELGIAN_BLOCK, 0.7, 30 / 3.6, u_first, 60.0, 0.001, {"road.border": 3})
+    u, z = result["roadPosition"], result["roadDisplacement"]
+    assert u[-1] == pytest.approx(u_first + 500.0, rel=1e-12)
+    folded = u_first + np.mod(u - u_first, period)
+    inside = (folded > u_first + 1e-9) & (folded < u_last - 1e-9)
+    by_c = np.array(surface.uv_to_z_many(folded[inside], np.full(inside.sum(), 0.7)))
+    assert np.max(np.abs(z[inside] - by_c)) < 1e-12
+    assert np.all(np.isfinite(result["z1"])) and np.std(result["z2"]) > 1e-3
+
+
+def test_border_modes_keep_zero_and_reflect_the_road_beyond_its_rows():
+    surface = pycrg.RoadSurface.open(str(SAMPLES / "handmade_sloped.crg"))
+    u_first, u_last = surface.u_range()
+    heights = {}
+    for mode in (1, 2, 4):
+        result = drive(SAMPLES / "handmade_sloped.crg", 0.0, 10.0, u_first, 3.0, 0.01, {"road.border": mode})
+        heights[mode] = (result["roadPosition"], result["roadDisplacement"])
+    u, z = heights[2]
+    last = surface.uv_to_z(u_last, 0.0)
+    beyond = u > u_last + 1e-9
+    assert np.allclose(z[beyond], last, atol=1e-12)  # kept
+    assert np.allclose(heights[1][1][beyond], 0.0, atol=1e-12)  # zero
+    mirrored = heights[4]
+    back = 2 * u_last - mirrored[0][beyond]
+    ok = back > u_first
+    expected = np.array(surface.uv_to_z_many(back[ok], np.zeros(ok.sum())))
+    assert np.max(np.abs(mirrored[1][beyond][ok] - expected)) < 1e-12  # reflected
+
+
+def test_a_road_packed_in_the_fmus_resources_is_found_by_a_relative_path(tmp_path):
+    packed = tmp_path / "QuarterCar.fmu"
+    shutil.copy(FMU_PATH, packed)
+    with zipfile.ZipFile(packed, "a") as archive:
+        archive.write(SAMPLES / "handmade_curved.crg", "resources/roads/curved.crg")
+    start = {"roadSource": 4, "road.file": "roads/curved.crg", "road.v": 0.5, "speed": 10.0}
+    result = fmpy.simulate_fmu(str(packed), stop_time=1.0, step_size=0.01, start_values=start,
+                               output=["roadDisplacement", "roadPosition"])
+    surface = pycrg.RoadSurface.open(str(SAMPLES / "handmade_curved.crg"))
+    u = result["roadPosition"]
+    expected = np.array(surface.uv_to_z_many(u, np.full(len(u), 0.5)))
+    assert np.max(np.abs(result["roadDisplacement"] - expected)) < 1e-12
+
+
+def test_road_file_is_read_back_as_set(make_instance):
+    fmu = make_instance({"roadSource": 4, "road.file": str(BELGIAN_BLOCK), "road.v": 0.7})
+    assert fmu.get("road.file") == str(BELGIAN_BLOCK)
+    assert fmu.get("roadSource") == 4
+
+
+def refused(make_instance, values):
+    """The errors logged when initialization with `values` is refused; the instance stays in
+    initialization mode and initializes once the road is fixed."""
+    fmu = make_instance(initialize=False, logging_on=True)
+    fmu.slave.setupExperiment(startTime=0.0)
+    fmu.slave.enterInitializationMode()
+    fmu.set_values(values)
+    with pytest.raises(Exception):
+        fmu.slave.exitInitializationMode()
+    errors = " ".join(fmu.errors())
+    fmu.set_values({"road.file": str(SAMPLES / "handmade_straight.crg"), "road.v": 0.0})
+    fmu.slave.exitInitializationMode()
+    fmu.step(0.01)
+    return errors
+
+
+def test_bad_road_files_are_refused_at_initialization_by_name_and_why(make_instance, tmp_path):
+    missing = tmp_path / "nowhere.crg"
+    errors = refused(make_instance, {"roadSource": 4, "road.file": str(missing)})
+    assert "nowhere.crg" in errors and "cannot read" in errors, errors
+    damaged = SAMPLES / "damaged" / "belgian_block.crg"
+    errors = refused(make_instance, {"roadSource": 4, "road.file": str(damaged), "road.v": 0.7})
+    assert str(damaged) in errors and "refused" in errors, errors
+    unknown = tmp_path / "unknown.crg"
+    unknown.write_bytes(BELGIAN_BLOCK.read_bytes().replace(b"#:KRBI", b"#:XYZW", 1))
+    errors = refused(make_instance, {"roadSource": 4, "road.file": str(unknown), "road.v": 0.7})
+    assert "unknown.crg" in errors and "XYZW" in errors, errors
+    errors = refused(make_instance, {"roadSource": 4, "road.file": str(BELGIAN_BLOCK), "road.v": 2.5})
+    assert "road.v = 2.5" in errors and "width" in errors, errors
+    errors = refused(make_instance, {"roadSource": 4})
+    assert "road.file" in errors and "roadSource = 4" in errors, errors
+
+
+def test_a_saved_state_on_a_measured_road_comes_back_and_continues_bit_for_bit(make_instance):
+    values = {"roadSource": 4, "road.file": str(BELGIAN_BLOCK), "road.v": -0.4, "road.border": 3,
+              "speed": 12.0, "road.offset": 731.0}
+    fmu = make_instance(values)
+    for _ in range(200):
+        fmu.step(0.002)
+    assert_restored_run_repeats(make_instance, fmu, values, 300, 0.002,
+                                ["z1", "z2", "roadDisplacement", "tireDynamicLoad"])
+
+
+def test_a_state_saved_on_one_road_is_refused_on_another(make_instance, tmp_path):
+    other = tmp_path / "other.crg"
+    other.write_bytes((SAMPLES / "handmade_straight.crg").read_bytes().replace(b"0.0111111", b"0.0222222"))
+    values = {"roadSource": 4, "road.file": str(other), "speed": 5.0}
+    fmu = make_instance(values, logging_on=True)
+    fmu.step(0.1)
+    saved = fmu.slave.serializeFMUstate(fmu.slave.getFMUstate())
+    shutil.copy(SAMPLES / "handmade_straight.crg", other)
+    again = make_instance(values, name="again", logging_on=True)
+    with pytest.raises(Exception):
+        again.slave.deSerializeFMUstate(saved)
+    assert "another measured road" in " ".join(again.errors())
