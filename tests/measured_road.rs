@@ -164,3 +164,83 @@ fn a_standing_wheel_stays_on_its_piece() {
             && (out.z2 - track.height_m(2.12)).abs() < 1e-15
     );
 }
+
+/// Model Exchange's quarter car on a measured track, moved by hand as a solver would: the wheel
+/// set to `u_m` (the suspension at rest where it starts), an event, the indicator of the rows.
+mod model_exchange {
+    use super::*;
+    use quartercar::model::codec::{Reader, Writer};
+    use quartercar::model::simulation::continuous::{
+        ContinuousInputs, ContinuousQuarterCar, ContinuousRoad, CONTINUOUS_STATES,
+        EVENT_INDICATORS, ROAD_POSITION,
+    };
+    use quartercar::model::Coupling;
+
+    fn integrated(track: &TrackProfile, u0_m: f64) -> ContinuousQuarterCar {
+        let p = SuspensionParameters::PAPER;
+        ContinuousQuarterCar::new(
+            p,
+            ContinuousRoad::Measured(Arc::new(track.clone())),
+            u0_m,
+            Coupling::default(),
+            0.0,
+            SamplingPlan::paper(&p),
+        )
+    }
+
+    fn moved_to(model: &mut ContinuousQuarterCar, u_m: f64) {
+        let mut x: [f64; CONTINUOUS_STATES] = *model.states();
+        x[ROAD_POSITION] = u_m;
+        model.set_states(&x);
+    }
+
+    #[test]
+    fn each_row_is_an_event_and_the_road_between_rows_is_the_tracks() {
+        let track = track(Beyond::Repeat, 40);
+        let mut model = integrated(&track, 2.01);
+        let inputs = ContinuousInputs {
+            speed_m_per_s: 10.0,
+            ..ContinuousInputs::default()
+        };
+        let mut indicators = [0.0; EVENT_INDICATORS];
+        let mut rows = 0;
+        // Across 3 periods of the track, 7 mm at a time (rows 5 cm apart): an event wherever
+        // the rows' indicator crossed zero, as a solver would locate it.
+        for k in 1..1200 {
+            let u = 2.01 + 0.007 * k as f64;
+            moved_to(&mut model, u);
+            model.event_indicators(&inputs, &mut indicators);
+            if indicators[0] >= 0.0 {
+                rows += model.event(&inputs).rows_passed;
+            }
+            let zg = model.road_displacement(&inputs);
+            assert!((zg - track.height_m(u)).abs() < 1e-12, "at u = {u}: {zg}");
+        }
+        // The rows 5 cm apart from u = 2 m, passed between 2.01 m and the last place.
+        let last_u: f64 = 2.01 + 0.007 * 1199.0;
+        assert_eq!(rows, ((last_u - 2.0) / 0.05).floor() as u32);
+    }
+
+    #[test]
+    fn a_saved_state_reads_back_and_is_refused_on_another_track() {
+        let track_a = track(Beyond::Keep, 40);
+        let mut model = integrated(&track_a, 2.3);
+        let inputs = ContinuousInputs::default();
+        moved_to(&mut model, 2.43);
+        model.event(&inputs);
+        let mut w = Writer::default();
+        model.encode(&mut w);
+        let mut again = integrated(&track_a, 2.3);
+        again.decode(&mut Reader::new(&w.bytes)).unwrap();
+        assert_eq!(again.states(), model.states());
+        assert_eq!(
+            again.road_displacement(&inputs),
+            model.road_displacement(&inputs)
+        );
+        let other = TrackProfile::new(2.0, 0.05, vec![0.01; 40], Beyond::Keep, 0.0).unwrap();
+        let e = integrated(&other, 2.3)
+            .decode(&mut Reader::new(&w.bytes))
+            .unwrap_err();
+        assert!(e.contains("another measured road"), "{e}");
+    }
+}

@@ -170,3 +170,39 @@ def test_a_state_saved_on_one_road_is_refused_on_another(make_instance, tmp_path
     with pytest.raises(Exception):
         again.slave.deSerializeFMUstate(saved)
     assert "another measured road" in " ".join(again.errors())
+
+
+def test_model_exchange_drives_the_measured_road_as_co_simulation_within_the_solvers_tolerance():
+    values = {"roadSource": 4, "road.file": str(BELGIAN_BLOCK), "road.v": 0.7, "speed": 8.0,
+              "road.border": 3, "road.offset": 730.0}
+    names = ["z1", "z2", "roadDisplacement", "roadPosition"]
+    exact = fmpy.simulate_fmu(str(FMU_PATH), stop_time=1.0, step_size=0.001, output_interval=0.001,
+                              start_values=values, output=names)
+    integrated = fmpy.simulate_fmu(str(FMU_PATH), fmi_type="ModelExchange", stop_time=1.0,
+                                   output_interval=0.001, relative_tolerance=1e-8, start_values=values,
+                                   output=names)
+    for name in ("z1", "z2"):
+        followed = np.interp(exact["time"], integrated["time"], integrated[name])
+        error = np.max(np.abs(followed - exact[name]))
+        print(f"{name}: ME against CS {error:.2e} m (scale {np.max(np.abs(exact[name])):.3g} m)")
+        assert error < 1e-6 * np.max(np.abs(exact[name]))
+    surface = pycrg.RoadSurface.open(str(BELGIAN_BLOCK))
+    u_first, u_last = surface.u_range()
+    u = u_first + np.mod(integrated["roadPosition"] - u_first, u_last - u_first)
+    by_c = np.array(surface.uv_to_z_many(u, np.full(len(u), 0.7)))
+    assert np.max(np.abs(integrated["roadDisplacement"] - by_c)) < 1e-9
+
+
+def test_model_exchange_at_a_live_speed_finds_every_row_by_its_event_indicator():
+    """The speed changes continuously (an input), so the rows predicted as time events come
+    early or late; the indicator finds each row, and the road under the tire stays the file's."""
+    values = {"roadSource": 4, "road.file": str(SAMPLES / "handmade_sloped.crg"), "road.v": 0.3}
+    t = np.linspace(0.0, 2.0, 201)
+    signals = np.array(list(zip(t, 6.0 + 4.0 * np.sin(3.0 * t))), dtype=[("time", float), ("speed", float)])
+    result = fmpy.simulate_fmu(str(FMU_PATH), fmi_type="ModelExchange", stop_time=2.0, output_interval=0.002,
+                               start_values=values, input=signals, output=["roadDisplacement", "roadPosition"])
+    surface = pycrg.RoadSurface.open(str(SAMPLES / "handmade_sloped.crg"))
+    u = result["roadPosition"]
+    assert u[-1] == pytest.approx(12.0 + 4.0 / 3.0 * (1.0 - np.cos(6.0)), rel=1e-3)  # the speed followed
+    by_c = np.array(surface.uv_to_z_many(u, np.full(len(u), 0.3)))
+    assert np.max(np.abs(result["roadDisplacement"] - by_c)) < 1e-9

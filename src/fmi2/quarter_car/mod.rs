@@ -392,15 +392,24 @@ impl Model for QuarterCar {
         let model = integrated_mut(simulation)?;
         let outcome = model.event(&continuous_inputs(settings));
         let road = outcome.road;
-        let note = (road.cells_entered + road.bump_edges > 0).then(|| {
-            format!(
+        let note = if road.cells_entered + road.bump_edges > 0 {
+            Some(format!(
                 "at t = {} s the wheel entered {} noise cell(s), now cell {}, and reached {} bump edge(s)",
                 model.time_s(),
                 road.cells_entered,
                 road.cell,
                 road.bump_edges
-            )
-        });
+            ))
+        } else if outcome.rows_passed > 0 {
+            Some(format!(
+                "at t = {} s the wheel reached {} row(s) of the measured road, now at u = {} m",
+                model.time_s(),
+                outcome.rows_passed,
+                model.states()[continuous::ROAD_POSITION]
+            ))
+        } else {
+            None
+        };
         Ok(EventUpdate {
             events: outcome.events,
             next_time_s: outcome.next_time_s,

@@ -8,6 +8,7 @@ use crate::fmi2::model::{
 };
 use crate::fmi2::road_surface::{BorderMode, RoadSurface};
 use crate::model::parameters::{require_between, require_non_negative, require_sampling};
+use crate::model::simulation::continuous::{ContinuousQuarterCar, ContinuousRoad};
 use crate::model::track::TrackProfile;
 use crate::model::SamplingPlan;
 use crate::model::{
@@ -321,24 +322,22 @@ impl Settings {
         &self,
         start_s: f64,
         environment: &Environment,
-    ) -> Result<crate::model::simulation::continuous::ContinuousQuarterCar, String> {
-        let _ = environment;
-        if self.road_source() == RoadSource::Measured {
-            return Err("roadSource = 4 (a measured road) is not yet served in Model Exchange; use Co-Simulation".into());
-        }
-        let generated =
-            (self.road_source() == RoadSource::Generated).then(|| (self.road(), self.bump));
-        Ok(
-            crate::model::simulation::continuous::ContinuousQuarterCar::new(
-                self.model_suspension(),
-                generated,
-                self.zg_m,
-                self.road.offset_m,
-                self.coupling(),
-                start_s,
-                self.sampling_plan(),
-            ),
-        )
+    ) -> Result<ContinuousQuarterCar, String> {
+        let road = match self.road_source() {
+            RoadSource::Generated => ContinuousRoad::Generated(self.road(), self.bump),
+            RoadSource::Measured => ContinuousRoad::Measured(self.measured_track(environment)?),
+            RoadSource::External | RoadSource::RoadVelocity => {
+                ContinuousRoad::External { zg0_m: self.zg_m }
+            }
+        };
+        Ok(ContinuousQuarterCar::new(
+            self.model_suspension(),
+            road,
+            self.road.offset_m,
+            self.coupling(),
+            start_s,
+            self.sampling_plan(),
+        ))
     }
 }
 

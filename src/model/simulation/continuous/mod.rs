@@ -13,10 +13,11 @@
 //! ```
 //!
 //! On the generated road `zg = zn + (h/2) (1 - cos 2π (x - start) / L)` on the bump, `zn`
-//! elsewhere; on the external road `zg` is the input, or the state `∫ road.velocity dt`.
+//! elsewhere; on the external road `zg` is the input, or the state `∫ road.velocity dt`; on a
+//! measured road the track's height at `x`, linear between its rows (`measured.rs`).
 //!
 //! The discrete state changes only at events: the noise `ξ_k` when the wheel enters a new
-//! cell, the bump's term at its edges (an event indicator each, on the travelled distance, and
+//! cell, a measured road's piece when the wheel reaches a row, the bump's term at its edges (an event indicator each, on the travelled distance, and
 //! a time event for each predicted from the speed), and the statistics sampled at
 //! `stats.interval` (time events); so do the corner's modes (the damper's stroke, the tire's
 //! contact, the stops), each at the zero of its event indicator. No continuous state jumps: `zn` is
@@ -24,10 +25,12 @@
 //! where they switch.
 
 mod equations;
+mod measured;
 mod road;
 mod states;
 
 pub use equations::Equations;
+use measured::MeasuredRoad;
 use road::GeneratedRoad;
 pub use road::RoadEvents;
 pub use states::*;
@@ -45,6 +48,23 @@ use super::super::rest;
 use super::super::statistics::{Events, Sample, SamplingPlan, Statistics};
 use super::super::suspension::{StateSpace, BODY_VELOCITY, STATES, WHEEL_VELOCITY};
 use super::values::{Coupling, RoadSource};
+use crate::model::track::TrackProfile;
+use std::sync::Arc;
+
+/// The road a [`ContinuousQuarterCar`] starts on.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ContinuousRoad {
+    /// The external road (`zg`, or the integral of `road.velocity` as the coupling says),
+    /// `zg` at the start.
+    External {
+        /// `zg` at the start, m.
+        zg0_m: f64,
+    },
+    /// The generated road with its bump.
+    Generated(RoadParameters, BumpParameters),
+    /// A measured road's track.
+    Measured(Arc<TrackProfile>),
+}
 
 /// What the saved continuous model calls its clock's values.
 const CLOCK_LABELS: ClockLabels = ClockLabels {
@@ -63,6 +83,7 @@ pub struct ContinuousQuarterCar {
     source: RoadSource,
     external_body: bool,
     road: Option<GeneratedRoad>,
+    measured: Option<MeasuredRoad>,
     x: [f64; CONTINUOUS_STATES],
     /// The time the solver set, with the statistics; the compensation stays 0.
     clock: SampledClock,
@@ -81,44 +102,58 @@ pub struct EventOutcome {
     pub events: Events,
     /// What the road's discrete state did (all 0 on the external road).
     pub road: RoadEvents,
+    /// Rows of a measured road the wheel reached.
+    pub rows_passed: u32,
     /// The next time event, s.
     pub next_time_s: Option<f64>,
 }
 
 impl ContinuousQuarterCar {
     /// A quarter car at `start_s` in static equilibrium on the road under it, as
-    /// [`super::Simulation::new`] starts: on the generated road (`generated` gives its
-    /// parameters) or on the external road from `zg0_m`, coupled as `coupling` says.
+    /// [`super::Simulation::new`] starts: on `road`, the wheel at `offset_m` along it (the
+    /// generated road's own offset on that road), coupled as `coupling` says.
     pub fn new(
         suspension: SuspensionParameters,
-        generated: Option<(RoadParameters, BumpParameters)>,
-        zg0_m: f64,
+        road: ContinuousRoad,
         offset_m: f64,
         coupling: Coupling,
         start_s: f64,
         sampling: SamplingPlan,
     ) -> Self {
-        let (source, road, position_m) = match generated {
-            Some((road, bump)) => (
-                RoadSource::Generated,
-                Some(GeneratedRoad::at(road, bump, road.offset_m)),
-                road.offset_m,
-            ),
-            None if coupling.road_velocity_input => (RoadSource::RoadVelocity, None, offset_m),
-            None => (RoadSource::External, None, offset_m),
-        };
+        let (mut source, mut generated_road, mut measured, mut position_m) =
+            (RoadSource::External, None, None, offset_m);
+        let mut zg0_m = 0.0;
+        match road {
+            ContinuousRoad::Generated(road, bump) => {
+                source = RoadSource::Generated;
+                generated_road = Some(GeneratedRoad::at(road, bump, road.offset_m));
+                position_m = road.offset_m;
+            }
+            ContinuousRoad::Measured(track) => {
+                source = RoadSource::Measured;
+                measured = Some(MeasuredRoad::at(track, offset_m));
+            }
+            ContinuousRoad::External { zg0_m: zg0 } => {
+                zg0_m = zg0;
+                if coupling.road_velocity_input {
+                    source = RoadSource::RoadVelocity;
+                }
+            }
+        }
         let mut x = [0.0; CONTINUOUS_STATES];
         x[ROAD_POSITION] = position_m;
-        let zg0 = match &road {
-            Some(generated) => {
+        let zg0 = match (&generated_road, &measured) {
+            (Some(generated), _) => {
                 x[ROAD_NOISE] = generated.profile.displacement_at(position_m);
                 x[ROAD_NOISE] + generated.bump_m(position_m).0
             }
-            None => zg0_m,
+            (None, Some(measured)) => measured.height_m(position_m).0,
+            (None, None) => zg0_m,
         };
         if source == RoadSource::RoadVelocity {
             x[ROAD_DISPLACEMENT] = zg0;
         }
+        let road = generated_road;
         // At rest as in Co-Simulation: under an external body the top mount at 0 and the
         // wheel where the strut and the tire balance.
         let rest = rest::at_rest(suspension, zg0, coupling.external_body);
@@ -131,6 +166,7 @@ impl ContinuousQuarterCar {
             source,
             external_body: coupling.external_body,
             road,
+            measured,
             x,
             clock: SampledClock::new(sampling, start_s),
             last_event_s: start_s,
@@ -201,6 +237,9 @@ impl ContinuousQuarterCar {
 
     /// The road displacement under the tire, m.
     pub fn road_displacement(&self, inputs: &ContinuousInputs) -> f64 {
+        if let Some(measured) = &self.measured {
+            return measured.height_m(self.x[ROAD_POSITION]).0;
+        }
         match (&self.road, self.source) {
             (Some(road), _) => self.x[ROAD_NOISE] + road.bump_m(self.x[ROAD_POSITION]).0,
             (None, RoadSource::RoadVelocity) => self.x[ROAD_DISPLACEMENT],
@@ -263,6 +302,9 @@ impl ContinuousQuarterCar {
 
     /// The directional derivative of the road displacement.
     fn road_along(&self, dx: &[f64; CONTINUOUS_STATES], du: &ContinuousInputs) -> f64 {
+        if let Some(measured) = &self.measured {
+            return measured.height_m(self.x[ROAD_POSITION]).1 * dx[ROAD_POSITION];
+        }
         match (&self.road, self.source) {
             (Some(road), _) => {
                 dx[ROAD_NOISE] + road.bump_m(self.x[ROAD_POSITION]).1 * dx[ROAD_POSITION]
@@ -310,12 +352,16 @@ impl ContinuousQuarterCar {
     /// stroke (1 with a symmetric one).
     pub fn event_indicators(&self, inputs: &ContinuousInputs, out: &mut [f64; EVENT_INDICATORS]) {
         let position = self.x[ROAD_POSITION];
-        let [cell, edge] = match &self.road {
-            Some(road) => [
+        let [cell, edge] = match (&self.road, &self.measured) {
+            (Some(road), _) => [
                 position - road.cell_end_m(),
                 road.next_edge_m().map_or(1.0, |edge| position - edge),
             ],
-            None => [1.0, 1.0],
+            // A measured road's rows take the cells' indicator.
+            (None, Some(measured)) if measured.piece_end_m().is_finite() => {
+                [position - measured.piece_end_m(), 1.0]
+            }
+            _ => [1.0, 1.0],
         };
         let view = self.view(inputs);
         let stroke = if self.suspension.is_asymmetric() {
@@ -349,6 +395,9 @@ impl ContinuousQuarterCar {
         let mut rates = [0.0; CONTINUOUS_STATES];
         self.derivatives(inputs, &mut rates);
         let road_rate = match (&self.road, self.source) {
+            (None, RoadSource::Measured) => self.measured.as_ref().map_or(0.0, |measured| {
+                measured.height_m(self.x[ROAD_POSITION]).1 * rates[ROAD_POSITION]
+            }),
             (Some(road), _) => {
                 rates[ROAD_NOISE] + road.bump_m(self.x[ROAD_POSITION]).1 * rates[ROAD_POSITION]
             }
@@ -459,6 +508,10 @@ impl ContinuousQuarterCar {
             .road
             .as_mut()
             .map_or(RoadEvents::default(), |road| road.follow(position));
+        let rows_passed = self
+            .measured
+            .as_mut()
+            .map_or(0, |measured| measured.follow(position));
         let mut events = Events::default();
         // The time in flight since the last event (the contact holds between events).
         let now_s = self.clock.time_s();
@@ -474,6 +527,7 @@ impl ContinuousQuarterCar {
         EventOutcome {
             events,
             road,
+            rows_passed,
             next_time_s: Some(self.next_time_event(inputs.speed_m_per_s)),
         }
     }
@@ -484,9 +538,13 @@ impl ContinuousQuarterCar {
     fn next_time_event(&self, speed_m_per_s: f64) -> f64 {
         let now_s = self.clock.time_s();
         let mut next_s = self.clock.next_sample_s();
-        if let (Some(road), true) = (&self.road, speed_m_per_s > 0.0) {
+        let ahead = match (&self.road, &self.measured) {
+            (Some(road), _) => [Some(road.cell_end_m()), road.next_edge_m()],
+            (None, Some(measured)) => [Some(measured.piece_end_m()), None],
+            (None, None) => [None, None],
+        };
+        if speed_m_per_s > 0.0 {
             let position = self.x[ROAD_POSITION];
-            let ahead = [Some(road.cell_end_m()), road.next_edge_m()];
             for edge in ahead.into_iter().flatten() {
                 let at_s = now_s + (edge - position).max(0.0) / speed_m_per_s;
                 if at_s.is_finite() {
@@ -522,6 +580,9 @@ impl ContinuousQuarterCar {
         if let Some(road) = &self.road {
             road.encode(w);
         }
+        if let Some(measured) = &self.measured {
+            measured.encode(w);
+        }
     }
 
     /// Reads what [`Self::encode`] wrote into a model built from the same parameters (`self`
@@ -537,12 +598,17 @@ impl ContinuousQuarterCar {
             Some(road) => Some(road.decoded(r, x[ROAD_POSITION])?),
             None => None,
         };
+        let measured = match &self.measured {
+            Some(measured) => Some(measured.decoded(r, x[ROAD_POSITION])?),
+            None => None,
+        };
         self.clock = clock;
         self.last_event_s = last_event_s;
         self.suspension.modes = modes;
         self.space = self.suspension.state_space();
         self.x = x;
         self.road = road;
+        self.measured = measured;
         Ok(())
     }
 }
