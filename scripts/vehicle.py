@@ -8,7 +8,14 @@ engine and a PNG in out/vehicle/:
   OspSystemStructure.xml (the ports' VariableGroupConnections), Ecos and OMSimulator its SSP
   SystemStructure.ssd (the same connections, one by one; OMSimulator as the .ssp package). Plotted: heave, pitch, roll, the
   seat's comfort, and the front left body acceleration of the coupled vehicle against the lone
-  quarter car."""
+  quarter car.
+
+With --road FILE.crg the seven-degree-of-freedom vehicle drives a measured road (an ASAM OpenCRG
+file; roadSource = 4): the file packed in the QuarterCar.fmu of the system as resources/road.crg,
+where road.file's start value finds it (OMSimulator's SSP import sets no String parameter),
+each wheel on its own track (v = +-track/2, the left wheels at positive v), the rear wheels a
+wheelbase behind the front ones, the road repeated beyond its rows (road.border = 3) unless
+--road-border says otherwise."""
 
 import argparse
 import csv
@@ -151,9 +158,10 @@ def rear_sees_front(rows, step):
     return worst
 
 
-def full_vehicle_folder(fmu_dir):
+def full_vehicle_folder(fmu_dir, road=None):
     """The full vehicle's system files with copies of both FMUs and their OSP descriptions
-    under resources/, as in target/ssp/full-vehicle.ssp (with OspSystemStructure.xml too)."""
+    under resources/, as in target/ssp/full-vehicle.ssp (with OspSystemStructure.xml too); on
+    the measured road `road` (a MeasuredRoad) if one is given."""
     folder = pathlib.Path(tempfile.mkdtemp(prefix="full-vehicle-"))
     for name in ("SystemStructure.ssd", "OspSystemStructure.xml"):
         shutil.copy(FULL_VEHICLE / name, folder / name)
@@ -161,17 +169,67 @@ def full_vehicle_folder(fmu_dir):
     for model in ("QuarterCar", "VehicleBody"):
         for name in (f"{model}.fmu", f"{model}_OspModelDescription.xml"):
             shutil.copy(fmu_dir / name, folder / "resources" / name)
+    if road is not None:
+        road.apply(folder)
     return folder
 
 
-def full_vehicle_libcosim(fmu_dir, step, steps):
+class MeasuredRoad:
+    """The full vehicle on an OpenCRG file: what changes in its system files."""
+
+    # Where each corner's wheel is on the road: its lateral position (VehicleBody's y of its
+    # top mount; OpenCRG's v is positive to the left too) and how far behind the front axle.
+    PLACES = {"frontLeft": (FRONT_LEFT[1], 0.0), "frontRight": (-FRONT_LEFT[1], 0.0),
+              "rearLeft": (FRONT_LEFT[1], WHEELBASE), "rearRight": (-FRONT_LEFT[1], WHEELBASE)}
+
+    def __init__(self, path, speed, start_u=0.0, border=3):
+        self.path = pathlib.Path(path).resolve()
+        self.speed, self.start_u, self.border = speed, start_u, border
+
+    def values(self, corner):
+        """The corner's parameters on this road (road.file keeps its start value, road.crg: the
+        road packed in the FMU)."""
+        v, behind = self.PLACES[corner]
+        return [("roadSource", "Integer", 4), ("road.v", "Real", v), ("road.border", "Integer", self.border),
+                ("road.offset", "Real", self.start_u - behind), ("speed", "Real", self.speed)]
+
+    def apply(self, folder):
+        """Packs the file into the system's QuarterCar.fmu and sets every corner on it in both
+        system structures (the road seed and offset, and the speed, replaced)."""
+        import zipfile
+
+        with zipfile.ZipFile(folder / "resources" / "QuarterCar.fmu", "a") as fmu:
+            fmu.write(self.path, "resources/road.crg")
+        replaced = ("road.offset", "road.seed", "speed")
+        for name, block, line in (
+            ("OspSystemStructure.xml", r'(<Simulator name="{}".*?</Simulator>)',
+             '        <InitialValue variable="{0}"><{1} value="{2}"/></InitialValue>'),
+            ("SystemStructure.ssd", r'(<ssd:Component name="{}".*?</ssd:Component>)',
+             '                  <ssv:Parameter name="{0}"><ssv:{1} value="{2}"/></ssv:Parameter>'),
+        ):
+            text = (folder / name).read_text()
+            for corner in CORNERS:
+                def rewrite(match, corner=corner, line=line):
+                    lines = [ln for ln in match.group(1).split("\n")
+                             if not any(f'"{variable}"' in ln for variable in replaced)]
+                    close = next(i for i, ln in enumerate(lines) if "</InitialValues>" in ln or "</ssv:Parameters>" in ln)
+                    added = [line.format(variable, kind, repr(value) if kind == "Real" else value)
+                             for variable, kind, value in self.values(corner)]
+                    return "\n".join(lines[:close] + added + lines[close:])
+
+                text, count = re.subn(block.format(corner), rewrite, text, count=1, flags=re.DOTALL)
+                assert count == 1, (name, corner)
+            (folder / name).write_text(text)
+
+
+def full_vehicle_libcosim(fmu_dir, step, steps, road=None):
     from libcosimpy.CosimExecution import CosimExecution
     from quartercar import value_references
 
     quiet_libcosim()
     body_refs = value_references(fmu_dir / "VehicleBody.fmu")
     corner_refs = value_references(fmu_dir / "QuarterCar.fmu")
-    folder = full_vehicle_folder(fmu_dir)
+    folder = full_vehicle_folder(fmu_dir, road)
     text = (folder / "OspSystemStructure.xml").read_text()
     (folder / "OspSystemStructure.xml").write_text(text.replace("<BaseStepSize>0.001</BaseStepSize>", f"<BaseStepSize>{step!r}</BaseStepSize>"))
     execution = CosimExecution.from_osp_config_file(osp_path=str(folder))
@@ -179,14 +237,14 @@ def full_vehicle_libcosim(fmu_dir, step, steps):
     return libcosim_rows(execution, step, steps, recorded)
 
 
-def full_vehicle_ecos(fmu_dir, step, steps):
+def full_vehicle_ecos(fmu_dir, step, steps, road=None):
     recorded = [("body", BODY_SIGNALS)] + [(corner, CORNER_SIGNALS) for corner in CORNERS]
-    return ecos_rows(full_vehicle_folder(fmu_dir), step, steps, recorded)
+    return ecos_rows(full_vehicle_folder(fmu_dir, road), step, steps, recorded)
 
 
-def full_vehicle_omsimulator(fmu_dir, step, steps):
+def full_vehicle_omsimulator(fmu_dir, step, steps, road=None):
     recorded = [("body", BODY_SIGNALS)] + [(corner, CORNER_SIGNALS) for corner in CORNERS]
-    return omsimulator_rows(full_vehicle_folder(fmu_dir), step, steps, recorded)
+    return omsimulator_rows(full_vehicle_folder(fmu_dir, road), step, steps, recorded)
 
 
 FULL_VEHICLE_ENGINES = {"libcosim": full_vehicle_libcosim, "ecos": full_vehicle_ecos,
@@ -238,10 +296,10 @@ def plot_corners(rows, out):
     plt.close(fig)
 
 
-def plot_full_vehicle(rows, lone, out, others=None):
+def plot_full_vehicle(rows, lone, out, others=None, title=None):
     """Heave, pitch and roll (and, dashed, those of the other engines' runs in `others`, a dict
     engine -> rows); the seat's comfort; the front left body acceleration of the coupled
-    vehicle against the lone quarter car's."""
+    vehicle against the lone quarter car's (where `lone` has one)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -261,7 +319,8 @@ def plot_full_vehicle(rows, lone, out, others=None):
     axes[1].plot(t, full_column(rows, "comfort.weightedRms"), lw=1.5, label="comfort.weightedRms")
     axes[1].set_ylabel("seat (m/s2)")
     axes[2].plot(t, front_left_acceleration(rows), lw=0.8, label="7-DOF vehicle, body at the front left strut")
-    axes[2].plot(lone[:, 0], column(lone, "frontLeft", "bodyAcceleration"), lw=0.8, alpha=0.8, label="lone quarter car (front left)")
+    if lone is not None:
+        axes[2].plot(lone[:, 0], column(lone, "frontLeft", "bodyAcceleration"), lw=0.8, alpha=0.8, label="lone quarter car (front left)")
     axes[2].set_ylabel("front left body\nacceleration (m/s2)")
     axes[3].plot(t, full_column(rows, "roadDisplacement", "frontLeft") * 1e3, lw=0.8, label="road under the front left wheel (mm)")
     axes[3].plot(t, full_column(rows, "suspensionDeflection", "frontLeft") * 1e3, lw=0.8, label="front left suspension deflection (mm)")
@@ -269,18 +328,19 @@ def plot_full_vehicle(rows, lone, out, others=None):
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper right")
-    axes[0].set_title(f"The seven-degree-of-freedom vehicle at {SPEED:g} m/s: VehicleBody on four QuarterCar corners")
+    axes[0].set_title(title or f"The seven-degree-of-freedom vehicle at {SPEED:g} m/s: VehicleBody on four QuarterCar corners")
     axes[-1].set_xlabel("time (s)")
     fig.tight_layout()
     fig.savefig(out / "full_vehicle.png", dpi=110)
     plt.close(fig)
 
 
-def run_full_vehicle(fmu_dir, step, steps, engines, out):
-    """The 7-DOF vehicle in each engine: CSVs, and the figures printed."""
+def run_full_vehicle(fmu_dir, step, steps, engines, out, road=None):
+    """The 7-DOF vehicle in each engine (on a measured road if `road` is one): CSVs, and the
+    figures printed."""
     results = {}
     for engine in engines:
-        rows = FULL_VEHICLE_ENGINES[engine](fmu_dir, step, steps)
+        rows = FULL_VEHICLE_ENGINES[engine](fmu_dir, step, steps, road)
         results[engine] = rows
         write(rows, out / f"full_vehicle_{engine}.csv", full_header())
         print(
@@ -312,6 +372,20 @@ def compare_engines(a, b):
     return worst
 
 
+def compare_states(a, b):
+    """The largest difference between two engines' runs of the 7-DOF vehicle in its states
+    (the body's motion, the corners' deflections and top mounts) over each one's scale: on a
+    measured road the outputs that feed through the road (zg, the tire's load, the
+    accelerations) may jump where a repeated road's period ends, and at a sample on that very
+    place rounding picks the side."""
+    names = ["heave", "pitch", "roll", "frontLeft.displacement"] + [f"{corner}.velocity" for corner in CORNERS]
+    columns = [1 + BODY_SIGNALS.index(name) for name in names]
+    columns += [1 + len(BODY_SIGNALS) + i * len(CORNER_SIGNALS) + CORNER_SIGNALS.index(signal)
+                for i in range(len(CORNERS)) for signal in ("suspensionDeflection", "strut.topDisplacement")]
+    scale = np.maximum(np.max(np.abs(a[:, columns]), axis=0), 1e-12)
+    return np.max(np.abs(a[:, columns] - b[:, columns]) / scale)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "QuarterCar.fmu"), help="QuarterCar.fmu; VehicleBody.fmu is taken beside it")
@@ -320,26 +394,38 @@ def main(argv=None):
     parser.add_argument("--step", type=float, default=STEP)
     parser.add_argument("--engines", nargs="+", default=["libcosim", "ecos", "omsimulator"], choices=sorted(ENGINES))
     parser.add_argument("--systems", nargs="+", default=["corners", "full"], choices=["corners", "full"])
+    parser.add_argument("--road", help="an OpenCRG file (.crg): the 7-DOF vehicle drives it (the corners' system is left out)")
+    parser.add_argument("--speed", type=float, default=SPEED, help="with --road: the speed, m/s")
+    parser.add_argument("--road-start", type=float, default=0.0, help="with --road: the front wheels' u at the start, m")
+    parser.add_argument("--road-border", type=int, default=3, choices=range(5),
+                        help="with --road: beyond the file's rows 0 as the file says, 1 zero, 2 kept, 3 repeated (default), 4 mirrored")
     args = parser.parse_args(argv)
+    road = None
+    if args.road:
+        road = MeasuredRoad(args.road, args.speed, args.road_start, args.road_border)
+        args.systems = ["full"]
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     steps = int(round(args.stop / args.step))
     results = {}
-    for engine in args.engines:
+    for engine in args.engines if "corners" in args.systems else []:
         rows = ENGINES[engine](args.fmu, args.step, steps)
         results[engine] = rows
         write(rows, out / f"vehicle_{engine}.csv")
         print(f"{engine}: {len(CORNERS)} independent corners, {steps} steps; rear road minus front road a wheelbase earlier: {rear_sees_front(rows, args.step):.2e} m")
-    first, *others = results
+    first, *others = results or [None]
     for other in others:
         difference = np.max(np.abs(results[first][:, 1:] - results[other][:, 1:]))
         print(f"{first} and {other} differ by at most {difference:.2e} (any signal)")
-    plot_corners(next(iter(results.values())), out)
-    print(f"wrote {out}/vehicle_*.csv and {out / 'vehicle.png'}")
+    if results:
+        plot_corners(next(iter(results.values())), out)
+        print(f"wrote {out}/vehicle_*.csv and {out / 'vehicle.png'}")
     if "full" in args.systems:
-        full = run_full_vehicle(pathlib.Path(args.fmu).parent, args.step, steps, args.engines, out)
-        if "libcosim" in full and "ecos" in full:
+        full = run_full_vehicle(pathlib.Path(args.fmu).parent, args.step, steps, args.engines, out, road)
+        if "libcosim" in full and "ecos" in full and road is None:
             print(f"7-DOF vehicle: libcosim and Ecos differ by at most {compare_engines(full['libcosim'], full['ecos']):.1e} of each signal's scale")
+        elif "libcosim" in full and "ecos" in full:
+            print(f"7-DOF vehicle: libcosim and Ecos differ by at most {compare_states(full['libcosim'], full['ecos']):.1e} of each state's scale")
         if "omsimulator" in full and len(full) > 1:
             other = next(engine for engine in full if engine != "omsimulator")
             differences = ", ".join(
@@ -347,8 +433,9 @@ def main(argv=None):
                 for name in ("heave", "pitch", "roll"))
             print(f"7-DOF vehicle: OMSimulator (its master orders the exchange its own way) differs from {other} by {differences} of each signal's scale")
         first_engine, *other_engines = full
-        plot_full_vehicle(full[first_engine], next(iter(results.values())), out,
-                          {engine: full[engine] for engine in other_engines})
+        lone = next(iter(results.values())) if results else None
+        title = road and f"The seven-degree-of-freedom vehicle at {road.speed:g} m/s on {road.path.name}"
+        plot_full_vehicle(full[first_engine], lone, out, {engine: full[engine] for engine in other_engines}, title)
         print(f"wrote {out}/full_vehicle_*.csv and {out / 'full_vehicle.png'}")
         results["full"] = full
     return results

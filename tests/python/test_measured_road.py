@@ -95,12 +95,16 @@ def test_border_modes_keep_zero_and_reflect_the_road_beyond_its_rows():
     assert np.max(np.abs(mirrored[1][beyond][ok] - expected)) < 1e-12  # reflected
 
 
-def test_a_road_packed_in_the_fmus_resources_is_found_by_a_relative_path(tmp_path):
+@pytest.mark.parametrize("packed_as, road_file", [("roads/curved.crg", "roads/curved.crg"), ("road.crg", None)])
+def test_a_road_packed_in_the_fmus_resources_is_found_by_a_relative_path(packed_as, road_file, tmp_path):
+    """By the path set, or, with road.file's start value, as resources/road.crg."""
     packed = tmp_path / "QuarterCar.fmu"
     shutil.copy(FMU_PATH, packed)
     with zipfile.ZipFile(packed, "a") as archive:
-        archive.write(SAMPLES / "handmade_curved.crg", "resources/roads/curved.crg")
-    start = {"roadSource": 4, "road.file": "roads/curved.crg", "road.v": 0.5, "speed": 10.0}
+        archive.write(SAMPLES / "handmade_curved.crg", f"resources/{packed_as}")
+    start = {"roadSource": 4, "road.v": 0.5, "speed": 10.0}
+    if road_file:
+        start["road.file"] = road_file
     result = fmpy.simulate_fmu(str(packed), stop_time=1.0, step_size=0.01, start_values=start,
                                output=["roadDisplacement", "roadPosition"])
     surface = pycrg.RoadSurface.open(str(SAMPLES / "handmade_curved.crg"))
@@ -144,8 +148,11 @@ def test_bad_road_files_are_refused_at_initialization_by_name_and_why(make_insta
     assert "unknown.crg" in errors and "XYZW" in errors, errors
     errors = refused(make_instance, {"roadSource": 4, "road.file": str(BELGIAN_BLOCK), "road.v": 2.5})
     assert "road.v = 2.5" in errors and "width" in errors, errors
-    errors = refused(make_instance, {"roadSource": 4})
+    errors = refused(make_instance, {"roadSource": 4, "road.file": ""})
     assert "road.file" in errors and "roadSource = 4" in errors, errors
+    # road.file's start value: a road packed in the FMU, which this one has not.
+    errors = refused(make_instance, {"roadSource": 4})
+    assert 'road.file = "road.crg" (in the FMU\'s resources folder)' in errors and "resources/road.crg" in errors, errors
 
 
 def test_a_saved_state_on_a_measured_road_comes_back_and_continues_bit_for_bit(make_instance):
@@ -206,3 +213,39 @@ def test_model_exchange_at_a_live_speed_finds_every_row_by_its_event_indicator()
     assert u[-1] == pytest.approx(12.0 + 4.0 / 3.0 * (1.0 - np.cos(6.0)), rel=1e-3)  # the speed followed
     by_c = np.array(surface.uv_to_z_many(u, np.full(len(u), 0.3)))
     assert np.max(np.abs(result["roadDisplacement"] - by_c)) < 1e-9
+
+
+def test_the_seven_dof_vehicle_drives_the_belgian_block_for_a_minute_in_libcosim_and_omsimulator():
+    """scripts/vehicle.py --road: VehicleBody on four corners, the block packed in their FMU
+    (resources/road.crg), repeated, at 30 km/h for 60 s, each wheel on its own track; in libcosim
+    (OspSystemStructure.xml) and OMSimulator (the .ssp). Each wheel's road is the C library's at
+    its (u, v); the engines agree on the body's motion as closely as their exchange orders do on
+    generated roads."""
+    import vehicle
+
+    surface = pycrg.RoadSurface.open(str(BELGIAN_BLOCK))
+    u_first, u_last = surface.u_range()
+    speed, step, steps = 30 / 3.6, 0.0025, 24000
+    road = vehicle.MeasuredRoad(BELGIAN_BLOCK, speed, u_first, border=3)
+    runs = {engine: vehicle.FULL_VEHICLE_ENGINES[engine](FMU_PATH.parent, step, steps, road)
+            for engine in ("libcosim", "omsimulator")}
+    for engine, rows in runs.items():
+        t = rows[:, 0]
+        for corner in vehicle.CORNERS:
+            v, behind = vehicle.MeasuredRoad.PLACES[corner]
+            u = u_first - behind + speed * t
+            folded = u_first + np.mod(u - u_first, u_last - u_first)
+            # (Off the period's end, where the repeated block jumps and rounding picks a side.)
+            away = np.minimum(folded - u_first, u_last - folded) > 1e-6
+            by_c = np.array(surface.uv_to_z_many(folded[away], np.full(away.sum(), v)))
+            road_here = vehicle.full_column(rows, "roadDisplacement", corner)[away]
+            assert np.max(np.abs(road_here - by_c)) < 1e-9, (engine, corner)
+        rms = {name: np.sqrt(np.mean(vehicle.full_column(rows, name) ** 2)) for name in ("heave", "pitch", "roll")}
+        print(f"{engine}: 60 s on the Belgian block at 30 km/h: RMS heave {rms['heave'] * 1e3:.2f} mm, "
+              f"pitch {rms['pitch'] * 1e3:.2f} mrad, roll {rms['roll'] * 1e3:.2f} mrad")
+        assert np.all(np.isfinite(rows)) and rms["heave"] > 1e-3 and rms["roll"] > 1e-3
+    for name in ("heave", "pitch", "roll"):
+        a, b = (vehicle.full_column(rows, name) for rows in runs.values())
+        difference = np.max(np.abs(a - b)) / np.max(np.abs(a))
+        print(f"{name}: OMSimulator against libcosim {difference * 100:.2f} % of scale")
+        assert difference < 0.05

@@ -15,7 +15,7 @@ use crate::model::{
     BumpParameters, Coupling, Inputs, ParameterError, Ramp, RoadClass, RoadParameters, RoadSource,
     Simulation, SuspensionParameters, Track,
 };
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// Every settable value of one instance, as last accepted.
@@ -285,7 +285,14 @@ impl Settings {
     /// The track of `road.file` at `road.v`, with `road.border`'s mode.
     pub fn measured_track(&self, environment: &Environment) -> Result<Arc<TrackProfile>, String> {
         let path = self.road_file_path(environment)?;
-        let mut surface = RoadSurface::open(&path)?;
+        let mut surface = RoadSurface::open(&path).map_err(|why| {
+            let named = self.road_file.to_string_lossy();
+            if Path::new(named.as_ref()).is_absolute() {
+                why
+            } else {
+                format!("road.file = {named:?} (in the FMU's resources folder): {why}")
+            }
+        })?;
         if let Some(mode) = BorderMode::from_code(self.road_border) {
             surface.set_border_mode_u(mode);
         }
