@@ -3,7 +3,6 @@ tire equals what two other readers of the file say (pycrg, the Python bindings t
 library, and pyopencrg, a reader of its own in pure Python), the wheel is found in the FMU's
 resources, bad files are refused by name at initialization, and a saved state comes back."""
 
-import pathlib
 import shutil
 import warnings
 import zipfile
@@ -60,6 +59,24 @@ def test_the_road_under_the_tire_is_the_c_librarys_and_pyopencrgs(path):
     assert worst_c < 1e-12
     # The C library keeps the data as float32 (its text formats too); pyopencrg as float64.
     assert worst_independent < 1e-7 * max(scale, 1.0)
+
+
+@pytest.mark.parametrize("data_format", ["KDBI", "KRBI", "LDFI"])
+def test_each_data_format_written_by_pyopencrg_reads_as_the_c_library_reads_it(data_format, tmp_path):
+    """The samples hold no KDBI file: pyopencrg writes the banked, sloped and curved road in
+    each format, and the FMU's road equals the C library's on it."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        written = tmp_path / f"banked_{data_format}.crg"
+        pyopencrg.read(str(SAMPLES / "handmade_banked.crg")).save(str(written), fmt=data_format)
+    assert f"#:{data_format}".encode() in written.read_bytes()
+    surface = pycrg.RoadSurface.open(str(written))
+    (u_first, u_last), (v_right, v_left) = surface.u_range(), surface.v_range()
+    for v in (v_right, 0.37, v_left):
+        result = drive(written, v, 0.999 * (u_last - u_first), u_first, 1.0, 0.00073)
+        u = result["roadPosition"]
+        by_c = np.array(surface.uv_to_z_many(u, np.full(len(u), v)))
+        assert np.max(np.abs(result["roadDisplacement"] - by_c)) < 1e-12, v
 
 
 def test_the_belgian_block_repeated_is_driven_for_a_minute_as_its_period_says():
@@ -249,3 +266,18 @@ def test_the_seven_dof_vehicle_drives_the_belgian_block_for_a_minute_in_libcosim
         difference = np.max(np.abs(a - b)) / np.max(np.abs(a))
         print(f"{name}: OMSimulator against libcosim {difference * 100:.2f} % of scale")
         assert difference < 0.05
+
+
+def test_the_readme_s_measured_road_command_runs_as_pasted():
+    """README's "Measured roads" command, pasted into a shell at the repository's root."""
+    import os
+    import re
+    import subprocess
+
+    section = (ROOT / "README.md").read_text().split("## Measured roads", 1)[1]
+    command = re.search(r"```sh\n(.*?)```", section, re.DOTALL).group(1)
+    done = subprocess.run(["bash", "-c", command], cwd=ROOT, capture_output=True, text=True, timeout=300,
+                          env=os.environ)
+    assert done.returncode == 0, done.stderr
+    rms, lift_offs = re.fullmatch(r"(\S+) m/s2; (\d+) lift-offs\n", done.stdout).groups()
+    assert 1.0 < float(rms) < 10.0 and int(lift_offs) > 0
