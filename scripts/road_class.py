@@ -73,13 +73,14 @@ def from_csv(path):
     return uniform(positions, heights)
 
 
-def from_fmu(fmu, road_class, seed, length_m, speed=20.0):
-    """(spacing, heights) of QuarterCar's generated road of class `road_class` (1 A ... 8 H)."""
+def from_fmu(fmu, road_class, seed, length_m, speed=20.0, lateral_m=0.0):
+    """(spacing, heights) of QuarterCar's generated road of class `road_class` (1 A ... 8 H), on
+    the track at `lateral_m` (road.v; 0 the reference track)."""
     sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
     from quartercar import Instance
 
     car = Instance.open(fmu, name="road-class")
-    car.initialize({"road.class": road_class, "road.seed": seed, "bump.height": 0.0, "speed": speed})
+    car.initialize({"road.class": road_class, "road.seed": seed, "road.v": lateral_m, "bump.height": 0.0, "speed": speed})
     spacing = car.get_reals(["road.dx"])[0]
     step = spacing / speed
     heights = []
@@ -163,7 +164,7 @@ def draw(result, title, path):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("file", nargs="?", help="an OpenCRG file (.crg) or a CSV of position and height")
-    parser.add_argument("--v", type=float, default=0.0, help="lateral position on an OpenCRG road, m (default 0)")
+    parser.add_argument("--v", type=float, default=0.0, help="lateral position on the road (an OpenCRG file's, or the generated road's track), m (default 0)")
     parser.add_argument("--generated", type=int, metavar="CLASS", help="QuarterCar's generated road of this road.class (1 A ... 8 H) instead of a file")
     parser.add_argument("--seed", type=int, default=1, help="the generated road's road.seed")
     parser.add_argument("--length", type=float, default=2000.0, help="the generated road's length, m")
@@ -171,7 +172,7 @@ def main(argv=None):
     parser.add_argument("--out", default="out/road-class")
     args = parser.parse_args(argv)
     if args.generated is not None:
-        spacing, heights = from_fmu(args.fmu, args.generated, args.seed, args.length)
+        spacing, heights = from_fmu(args.fmu, args.generated, args.seed, args.length, lateral_m=args.v)
         title = f"QuarterCar's road, road.class {args.generated}, seed {args.seed}, {args.length:g} m"
         stem = f"generated-{args.generated}-{args.seed}"
     elif args.file:

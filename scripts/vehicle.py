@@ -200,7 +200,7 @@ class MeasuredRoad:
 
         with zipfile.ZipFile(folder / "resources" / "QuarterCar.fmu", "a") as fmu:
             fmu.write(self.path, "resources/road.crg")
-        replaced = ("road.offset", "road.seed", "speed")
+        replaced = ("road.offset", "road.seed", "road.v", "speed")
         for name, block, line in (
             ("OspSystemStructure.xml", r'(<Simulator name="{}".*?</Simulator>)',
              '        <InitialValue variable="{0}"><{1} value="{2}"/></InitialValue>'),

@@ -19,7 +19,16 @@ fn road(class: u8, seed: i32) -> RoadParameters {
 
 #[test]
 fn every_way_to_reach_a_cell_gives_the_same_bits() {
-    let profile = RoadProfile::new(road(2, 7));
+    for lateral_m in [0.0, 0.66, -0.66] {
+        every_way_to_reach_a_cell_of_this_track_gives_the_same_bits(lateral_m);
+    }
+}
+
+fn every_way_to_reach_a_cell_of_this_track_gives_the_same_bits(lateral_m: f64) {
+    let profile = RoadProfile::new(RoadParameters {
+        lateral_m,
+        ..road(2, 7)
+    });
     let s = profile.block_cells;
     for target in [0, 1, s - 1, s, s + 1, 3 * s + 17, -1, -s, -s - 5, -22] {
         let direct = RoadWalker::at_cell(&profile, target);
@@ -31,7 +40,7 @@ fn every_way_to_reach_a_cell_gives_the_same_bits() {
             assert_eq!(
                 (walked.z_start_m.to_bits(), walked.xi.to_bits()),
                 (direct.z_start_m.to_bits(), direct.xi.to_bits()),
-                "cell {target} reached from {start}"
+                "cell {target} reached from {start} at v = {lateral_m} m"
             );
         }
     }
@@ -284,4 +293,45 @@ fn long_runs_have_the_held_noise_stationary_covariance() {
             }
         }
     }
+}
+
+/// Tracks beside the reference track (`road.v` ≠ 0): the noise of each is white with unit
+/// variance (so its PSD is the class's, the filter being the reference track's), shares the long
+/// waves with the reference's and with the track on the other side, and differs from both.
+#[test]
+fn lateral_tracks_take_a_white_noise_of_their_own_that_shares_the_long_waves() {
+    use quartercar::model::NoiseStream;
+    let cells = 400_000;
+    let noise = |lateral_m: f64| -> Vec<f64> {
+        let mut stream = NoiseStream::for_road(&RoadParameters {
+            lateral_m,
+            ..road(2, 3)
+        });
+        (0..cells).map(|k| stream.normal(k)).collect()
+    };
+    let (left, reference, right) = (noise(0.66), noise(0.0), noise(-0.66));
+    let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+    let covariance = |x: &[f64], y: &[f64], lag: usize| {
+        x[lag..].iter().zip(y).map(|(a, b)| a * b).sum::<f64>() / (x.len() - lag) as f64
+    };
+    // (Standard errors 1/sqrt(cells) = 0.0016, and sqrt(2/cells) = 0.0022 for the variance.)
+    for track in [&left, &right] {
+        assert!(mean(track).abs() < 0.008);
+        assert!((covariance(track, track, 0) - 1.0).abs() < 0.011);
+        for lag in [1, 2, 5, 20] {
+            assert!(covariance(track, track, lag).abs() < 0.008, "lag {lag}");
+        }
+    }
+    // The noises of the two sides, filtered to waves longer than 40 m (block means of 400 cells):
+    // nearly one, while cell by cell they differ.
+    let long = |x: &[f64]| -> Vec<f64> { x.chunks(400).map(mean).collect() };
+    let correlation = |x: &[f64], y: &[f64]| {
+        covariance(x, y, 0) / (covariance(x, x, 0) * covariance(y, y, 0)).sqrt()
+    };
+    assert!(correlation(&long(&left), &long(&right)) > 0.95);
+    assert!(correlation(&long(&left), &long(&reference)) > 0.95);
+    assert!(correlation(&left, &right) < 0.5);
+    // The reference track's noise is the road it always was: the stream of the seed alone.
+    let mut plain = NoiseStream::new(3);
+    assert!((0..1000).all(|k| plain.normal(k).to_bits() == reference[k as usize].to_bits()));
 }

@@ -5,7 +5,9 @@
 //! ```
 //!
 //! The noise `ξ_k` is held over cells of length `dx` and comes from a counter-based stream
-//! indexed by the cell number, so the road is a pure function of `(seed, position)`. The
+//! indexed by the cell number, so the road is a pure function of `(seed, position)`; a track at
+//! a lateral position `v` beside it takes a noise of its own that shares the long waves with
+//! the reference track's ([`LateralNoise`]), a pure function of `(seed, v, position)`. The
 //! filter state at the start of each cell is rebuilt from canonical anchors: cell `j S`
 //! (block `j`) starts from the value obtained by running the filter from zero over block
 //! `j - 1`, where `S` cells span the filter's memory `37 / (2π n1)` (e^-37 is below rounding).
@@ -17,25 +19,71 @@ use rand_chacha::ChaCha12Rng;
 use std::f64::consts::TAU;
 
 /// Standard normal numbers `ξ_k` indexed by cell number `k`: four ChaCha12 words at word
-/// position `4 k` (two 53-bit uniforms) turned into one normal by Box–Muller.
+/// position `4 k` (two 53-bit uniforms) turned into one normal by Box–Muller. The noise of the
+/// reference track (`road.v = 0`), or of a track beside it ([`LateralNoise`]).
 #[derive(Debug, Clone)]
 pub struct NoiseStream {
-    rng: ChaCha12Rng,
+    source: NoiseSource,
+}
+
+/// (The reference track's stream stays inline: it is every default road's, and read at every
+/// cell.)
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone)]
+enum NoiseSource {
+    Reference(CounterStream),
+    Lateral(Box<LateralNoise>),
 }
 
 impl NoiseStream {
-    /// The stream of realization `seed`.
+    /// The reference track's stream of realization `seed`.
     pub fn new(seed: i32) -> Self {
+        Self {
+            source: NoiseSource::Reference(CounterStream::new(seed, 0.0)),
+        }
+    }
+
+    /// The stream of the track the road's parameters name: the reference track's at
+    /// `road.v = 0`, bit for bit; a lateral track's elsewhere.
+    pub fn for_road(road: &RoadParameters) -> Self {
+        if road.lateral_m == 0.0 {
+            return Self::new(road.seed);
+        }
+        Self {
+            source: NoiseSource::Lateral(Box::new(LateralNoise::new(road))),
+        }
+    }
+
+    /// `ξ_k`, standard normal.
+    #[inline]
+    pub fn normal(&mut self, cell: i64) -> f64 {
+        match &mut self.source {
+            NoiseSource::Reference(stream) => stream.normal(cell),
+            NoiseSource::Lateral(lateral) => lateral.normal(cell),
+        }
+    }
+}
+
+/// The counter-based normals of one key.
+#[derive(Debug, Clone)]
+struct CounterStream {
+    rng: ChaCha12Rng,
+}
+
+impl CounterStream {
+    /// The stream of `seed` and of the lateral position `lateral_m` (0: the reference
+    /// track's, keyed as it always was).
+    fn new(seed: i32, lateral_m: f64) -> Self {
         let mut key = [0u8; 32];
         key[..8].copy_from_slice(&i64::from(seed).to_le_bytes());
         key[8..24].copy_from_slice(b"QuarterCar road\0");
+        key[24..].copy_from_slice(&lateral_m.to_bits().to_le_bytes());
         Self {
             rng: ChaCha12Rng::from_seed(key),
         }
     }
 
-    /// `ξ_k`, standard normal.
-    pub fn normal(&mut self, cell: i64) -> f64 {
+    fn normal(&mut self, cell: i64) -> f64 {
         let position = u128::from(cell as u64) * 4;
         if self.rng.get_word_pos() != position {
             self.rng.set_word_pos(position);
@@ -46,6 +94,160 @@ impl NoiseStream {
         let u2 = (self.rng.next_u64() >> 11) as f64 * scale;
         (-2.0 * u1.ln()).sqrt() * (TAU * u2).cos()
     }
+}
+
+/// The shape of the lateral tracks' coherence: `|C|² = (1 + a W) / (1 + b W + c W²)` with
+/// `W = (n / n_c)²` and `n_c = X_C / (2π · 2 |v|)`, fitted so that `|C|⁴`, the coherence of
+/// the tracks at `+v` and `-v`, follows that of a homogeneous isotropic surface whose tracks
+/// have the ISO 8608 PSD `∝ 1/(n² + n1²)`: `(X K1(X))²` with `X = 2π n b`, `b` the tracks'
+/// distance (Dodds and Robson 1973; the largest difference 0.0082 for `X` from 0.03 to 40).
+const COHERENCE_SHAPE: CoherenceShape = CoherenceShape {
+    x_c: 0.931_432_18,
+    a: 21.921_870_58,
+    b: 23.626_125_48,
+    c: 11.811_698_15,
+};
+
+#[derive(Debug, Clone, Copy)]
+struct CoherenceShape {
+    x_c: f64,
+    a: f64,
+    b: f64,
+    c: f64,
+}
+
+/// A second-order recursive filter over cells.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Biquad {
+    /// Numerator `b0 + b1 z⁻¹ + b2 z⁻²`.
+    numerator: [f64; 3],
+    /// Denominator `1 + a1 z⁻¹ + a2 z⁻²`: `[a1, a2]`.
+    denominator: [f64; 2],
+}
+
+impl Biquad {
+    /// The bilinear transform `s = k (1 - z⁻¹) / (1 + z⁻¹)` of the analog filter
+    /// `(n0 + n1 s + n2 s²) / (d0 + d1 s + d2 s²)`.
+    fn bilinear(analog_numerator: [f64; 3], analog_denominator: [f64; 3], k: f64) -> Self {
+        let digital = |[c0, c1, c2]: [f64; 3]| {
+            [
+                c0 + c1 * k + c2 * k * k,
+                2.0 * c0 - 2.0 * c2 * k * k,
+                c0 - c1 * k + c2 * k * k,
+            ]
+        };
+        let numerator = digital(analog_numerator);
+        let denominator = digital(analog_denominator);
+        let scale = denominator[0];
+        Self {
+            numerator: numerator.map(|c| c / scale),
+            denominator: [denominator[1] / scale, denominator[2] / scale],
+        }
+    }
+
+    /// The largest magnitude of its poles.
+    fn pole_radius(&self) -> f64 {
+        let [a1, a2] = self.denominator;
+        let discriminant = a1 * a1 - 4.0 * a2;
+        if discriminant >= 0.0 {
+            let root = discriminant.sqrt();
+            (0.5 * (-a1 + root)).abs().max((0.5 * (-a1 - root)).abs())
+        } else {
+            a2.sqrt()
+        }
+    }
+}
+
+/// The noise of a track at a lateral position `v ≠ 0`: `ξ_v = C[ξ_0] + S[η_v]`, recursive filters
+/// over cells of the reference track's noise `ξ_0` and of a noise `η_v` of its own (keyed by the
+/// seed and `v`), with `|C|² + |S|² = 1` at every frequency (a power-complementary pair, kept so
+/// by the bilinear transform): `ξ_v` is white with unit variance, so the track's PSD is the
+/// class's, exactly as the reference track's; the tracks at `0` and `v` share the long waves
+/// (coherence `|C|²`), the tracks at `+v` and `-v` share `|C|⁴` (isotropic, see
+/// [`COHERENCE_SHAPE`]). The road filter is the reference track's, so a step on it is exact
+/// the same way. The filters' values on a block of cells are computed from zero one block
+/// before it (the block spans their memory), so `ξ_v` is a pure function of
+/// `(seed, v, cell)`.
+#[derive(Debug, Clone)]
+pub struct LateralNoise {
+    reference: CounterStream,
+    own: CounterStream,
+    shared: Biquad,
+    own_part: Biquad,
+    block_cells: i64,
+    /// The block whose values are held, and the values (shared by clones).
+    block: Option<(i64, std::sync::Arc<[f64]>)>,
+}
+
+impl LateralNoise {
+    /// The noise of the track at `road.lateral_m` (not 0) of `road`.
+    pub fn new(road: &RoadParameters) -> Self {
+        let shape = COHERENCE_SHAPE;
+        let dx = road.cell_length_m;
+        let distance_m = 2.0 * road.lateral_m.abs();
+        // The corner, below the cells' Nyquist frequency (a track a few centimetres aside
+        // keeps nearly all of the reference's waves either way).
+        let corner_per_m = (shape.x_c / (TAU * distance_m)).min(0.45 / dx);
+        let k = 1.0 / (std::f64::consts::PI * corner_per_m * dx).tan();
+        let denominator = [1.0, (shape.b + 2.0 * shape.c.sqrt()).sqrt(), shape.c.sqrt()];
+        let shared = Biquad::bilinear([1.0, shape.a.sqrt(), 0.0], denominator, k);
+        let own_part = Biquad::bilinear(
+            [0.0, (shape.b - shape.a).sqrt(), shape.c.sqrt()],
+            denominator,
+            k,
+        );
+        let radius = shared.pole_radius().max(own_part.pole_radius());
+        let block_cells = ((37.0 / -radius.ln()).ceil() as i64).max(1);
+        Self {
+            reference: CounterStream::new(road.seed, 0.0),
+            own: CounterStream::new(road.seed, road.lateral_m),
+            shared,
+            own_part,
+            block_cells,
+            block: None,
+        }
+    }
+
+    /// `ξ_v` of cell `cell`.
+    pub fn normal(&mut self, cell: i64) -> f64 {
+        let block = cell.div_euclid(self.block_cells);
+        let at = (cell - block * self.block_cells) as usize;
+        match &self.block {
+            Some((held, values)) if *held == block => values[at],
+            _ => {
+                let values = self.block_values(block);
+                let value = values[at];
+                self.block = Some((block, values));
+                value
+            }
+        }
+    }
+
+    /// The values of block `block`, the filters run from zero over the block before it.
+    fn block_values(&mut self, block: i64) -> std::sync::Arc<[f64]> {
+        let start = block * self.block_cells;
+        let (mut shared, mut own) = ([0.0; 4], [0.0; 4]);
+        let mut values = Vec::with_capacity(self.block_cells as usize);
+        for k in start - self.block_cells..start + self.block_cells {
+            let value = filtered(&self.shared, &mut shared, self.reference.normal(k))
+                + filtered(&self.own_part, &mut own, self.own.normal(k));
+            if k >= start {
+                values.push(value);
+            }
+        }
+        values.into()
+    }
+}
+
+/// One step of `filter` on `input`, its past inputs and outputs in `memory`
+/// (`[x₋₁, x₋₂, y₋₁, y₋₂]`).
+#[inline]
+fn filtered(filter: &Biquad, memory: &mut [f64; 4], input: f64) -> f64 {
+    let [b0, b1, b2] = filter.numerator;
+    let [a1, a2] = filter.denominator;
+    let output = b0 * input + b1 * memory[0] + b2 * memory[1] - a1 * memory[2] - a2 * memory[3];
+    *memory = [input, memory[0], output, memory[2]];
+    output
 }
 
 /// The constants of the road filter for one parameter set.
@@ -127,7 +329,7 @@ impl RoadWalker {
     /// The walker at cell `cell`, rebuilt from its block's canonical anchor (at most two
     /// blocks of noise).
     pub fn at_cell(profile: &RoadProfile, cell: i64) -> Self {
-        let mut noise = NoiseStream::new(profile.parameters.seed);
+        let mut noise = NoiseStream::for_road(&profile.parameters);
         let block_start = cell.div_euclid(profile.block_cells) * profile.block_cells;
         let (decay, gain) = (profile.cell_decay, profile.cell_gain_m);
         let mut z = 0.0;
@@ -168,7 +370,7 @@ impl RoadWalker {
             z_start_m,
             xi,
             shadow_m,
-            noise: NoiseStream::new(profile.parameters.seed),
+            noise: NoiseStream::for_road(&profile.parameters),
         }
     }
 
@@ -187,5 +389,59 @@ impl RoadWalker {
             self.shadow_m = shadow_end;
         }
         self.xi = self.noise.normal(self.cell);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `filter`'s response at `theta` rad per cell: `(re, im)`.
+    fn response(filter: &Biquad, theta: f64) -> (f64, f64) {
+        let z = |k: f64| ((k * theta).cos(), -(k * theta).sin());
+        let sum = |c: [f64; 3]| {
+            (0..3).fold((0.0, 0.0), |(re, im), k| {
+                let (zr, zi) = z(k as f64);
+                (re + c[k] * zr, im + c[k] * zi)
+            })
+        };
+        let (nr, ni) = sum(filter.numerator);
+        let (dr, di) = sum([1.0, filter.denominator[0], filter.denominator[1]]);
+        let d2 = dr * dr + di * di;
+        ((nr * dr + ni * di) / d2, (ni * dr - nr * di) / d2)
+    }
+
+    #[test]
+    fn the_lateral_filters_are_power_complementary_and_follow_their_shape() {
+        let road = RoadParameters {
+            lateral_m: 0.66,
+            ..RoadParameters::PAPER
+        };
+        let noise = LateralNoise::new(&road);
+        let shape = COHERENCE_SHAPE;
+        let dx = road.cell_length_m;
+        let corner = shape.x_c / (TAU * 1.32);
+        for n in [0.011, 0.05, 0.1, 0.2, 0.5, 1.0, 2.83] {
+            let theta = TAU * n * dx;
+            let (cr, ci) = response(&noise.shared, theta);
+            let (sr, si) = response(&noise.own_part, theta);
+            let shared = cr * cr + ci * ci;
+            let own = sr * sr + si * si;
+            assert!(
+                (shared + own - 1.0).abs() < 1e-12,
+                "n = {n}: {}",
+                shared + own
+            );
+            // The analog shape at the prewarped frequency.
+            let w = ((std::f64::consts::PI * n * dx).tan()
+                / (std::f64::consts::PI * corner * dx).tan())
+            .powi(2);
+            let expected = (1.0 + shape.a * w) / (1.0 + shape.b * w + shape.c * w * w);
+            assert!(
+                (shared - expected).abs() < 1e-12,
+                "n = {n}: {shared} against {expected}"
+            );
+        }
+        assert!(noise.block_cells > 100 && noise.block_cells < 100_000);
     }
 }

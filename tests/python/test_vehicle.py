@@ -3,6 +3,7 @@ and the seven-degree-of-freedom vehicle it makes with four QuarterCar corners ag
 independent monolithic model (tests/python/seven_dof.py): first order in the communication
 step with held inputs, second order when the master passes the coupling signals' derivatives."""
 
+import re
 import sys
 import xml.etree.ElementTree as ET
 import zipfile
@@ -345,10 +346,12 @@ def test_a_coupled_vehicle_on_roads_away_from_zero_starts_where_its_body_is(make
     assert held[-1] < 1e-4 and ramped[-1] < 1e-7, (held, ramped)
 
 
-# The generated roads of scripts/systems/full-vehicle: left and right tracks seeds 1 and 2, the
-# rear wheels a wheelbase behind. Each starts away from 0 under its wheel.
-FULL_VEHICLE_ROADS = [{"road.seed": 1}, {"road.seed": 2}, {"road.seed": 1, "road.offset": -2.25},
-                      {"road.seed": 2, "road.offset": -2.25}]
+# The generated road of scripts/systems/full-vehicle: one seed, the left wheels on its track at
+# road.v = 0.66 m, the right ones at -0.66 m, the rear wheels a wheelbase behind. Each starts away
+# from 0 under its wheel.
+FULL_VEHICLE_ROADS = [{"road.seed": 1, "road.v": 0.66}, {"road.seed": 1, "road.v": -0.66},
+                      {"road.seed": 1, "road.v": 0.66, "road.offset": -2.25},
+                      {"road.seed": 1, "road.v": -0.66, "road.offset": -2.25}]
 
 
 def generated_coupled_error(make_body, make_corner, h, duration=2.0):
@@ -385,7 +388,7 @@ def test_the_coupled_vehicle_on_its_generated_roads_converges_to_the_monolithic_
 
 def one_track_run(h, duration, speed):
     """The full vehicle of scripts/systems/full-vehicle in libcosim with every wheel on road
-    seed 1 (one track: no roll) at `speed`, the rear wheels a wheelbase behind: heave, pitch
+    seed 1's reference track (road.v = 0: one track, no roll) at `speed`, the rear wheels a wheelbase behind: heave, pitch
     and the road under the front wheels at each step."""
     sys.path.insert(0, str(FMU_PATH.parents[2] / "scripts"))
     import vehicle as script
@@ -395,7 +398,7 @@ def one_track_run(h, duration, speed):
 
     folder = script.full_vehicle_folder(FMU_PATH.parent)
     osp = folder / "OspSystemStructure.xml"
-    text = osp.read_text().replace('<InitialValue variable="road.seed"><Integer value="2"/>', '<InitialValue variable="road.seed"><Integer value="1"/>')
+    text = re.sub(r'<InitialValue variable="road.v"><Real value="[^"]*"/>', '<InitialValue variable="road.v"><Real value="0.0"/>', osp.read_text())
     text = text.replace('<InitialValue variable="speed"><Real value="20.0"/>', f'<InitialValue variable="speed"><Real value="{speed!r}"/>')
     osp.write_text(text.replace("<BaseStepSize>0.001</BaseStepSize>", f"<BaseStepSize>{h!r}</BaseStepSize>"))
     execution = CosimExecution.from_osp_config_file(osp_path=str(folder))

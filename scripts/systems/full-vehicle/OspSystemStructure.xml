@@ -23,6 +23,7 @@
         <InitialValue variable="c"><Real value="2165.5"/></InitialValue>
         <InitialValue variable="road.offset"><Real value="0.0"/></InitialValue>
         <InitialValue variable="road.seed"><Integer value="1"/></InitialValue>
+        <InitialValue variable="road.v"><Real value="0.66"/></InitialValue>
         <InitialValue variable="speed"><Real value="20.0"/></InitialValue>
       </InitialValues>
     </Simulator>
@@ -33,7 +34,8 @@
         <InitialValue variable="ks"><Real value="17155.7"/></InitialValue>
         <InitialValue variable="c"><Real value="2165.5"/></InitialValue>
         <InitialValue variable="road.offset"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="road.seed"><Integer value="2"/></InitialValue>
+        <InitialValue variable="road.seed"><Integer value="1"/></InitialValue>
+        <InitialValue variable="road.v"><Real value="-0.66"/></InitialValue>
         <InitialValue variable="speed"><Real value="20.0"/></InitialValue>
       </InitialValues>
     </Simulator>
@@ -45,6 +47,7 @@
         <InitialValue variable="c"><Real value="1458.0"/></InitialValue>
         <InitialValue variable="road.offset"><Real value="-2.25"/></InitialValue>
         <InitialValue variable="road.seed"><Integer value="1"/></InitialValue>
+        <InitialValue variable="road.v"><Real value="0.66"/></InitialValue>
         <InitialValue variable="speed"><Real value="20.0"/></InitialValue>
       </InitialValues>
     </Simulator>
@@ -55,7 +58,8 @@
         <InitialValue variable="ks"><Real value="11449.0"/></InitialValue>
         <InitialValue variable="c"><Real value="1458.0"/></InitialValue>
         <InitialValue variable="road.offset"><Real value="-2.25"/></InitialValue>
-        <InitialValue variable="road.seed"><Integer value="2"/></InitialValue>
+        <InitialValue variable="road.seed"><Integer value="1"/></InitialValue>
+        <InitialValue variable="road.v"><Real value="-0.66"/></InitialValue>
         <InitialValue variable="speed"><Real value="20.0"/></InitialValue>
       </InitialValues>
     </Simulator>

@@ -7,7 +7,7 @@ use crate::fmi2::model::{
     empty_text, require_declared_range, with_start_values, Environment, ModelSettings, Text,
 };
 use crate::fmi2::road_surface::{BorderMode, RoadSurface};
-use crate::model::parameters::{require_between, require_non_negative, require_sampling};
+use crate::model::parameters::{require_non_negative, require_sampling};
 use crate::model::simulation::continuous::{ContinuousQuarterCar, ContinuousRoad};
 use crate::model::track::TrackProfile;
 use crate::model::SamplingPlan;
@@ -30,8 +30,6 @@ pub struct Settings {
     pub road_source: i32,
     /// `road.file`: the OpenCRG file of the measured road.
     pub road_file: Text,
-    /// `road.v`: the wheel's lateral position on the measured road, m.
-    pub road_v_m: f64,
     /// `road.border`: the measured road beyond its rows, 0 as its file says, else OpenCRG's
     /// border mode (1 zero, 2 keep, 3 repeat, 4 reflect).
     pub road_border: i32,
@@ -72,7 +70,6 @@ impl Default for Settings {
             tire_contact: 0,
             road_source: 0,
             road_file: empty_text(),
-            road_v_m: 0.0,
             road_border: 0,
             body_source: 0,
             road_class: 0,
@@ -126,12 +123,6 @@ impl ModelSettings for Settings {
                 "must be 0 (as the road file says), 1 (zero), 2 (the border height kept), 3 (the rows repeated) or 4 (the rows mirrored)",
             ));
         }
-        require_between(
-            "road.v",
-            self.road_v_m,
-            (-1e3, 1e3),
-            "a lateral position on a road, in metres from its reference line",
-        )?;
         if !(1..=2).contains(&self.body_source) {
             return Err(integer_refusal(
                 "body.source",
@@ -296,10 +287,10 @@ impl Settings {
         if let Some(mode) = BorderMode::from_code(self.road_border) {
             surface.set_border_mode_u(mode);
         }
-        let track = surface.track(self.road_v_m).map_err(|why| {
+        let track = surface.track(self.road.lateral_m).map_err(|why| {
             format!(
                 "road.v = {} refused on the road file {}: {why}",
-                self.road_v_m,
+                self.road.lateral_m,
                 path.display()
             )
         })?;

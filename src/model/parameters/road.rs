@@ -106,6 +106,9 @@ pub struct RoadParameters {
     pub seed: i32,
     /// `road.offset`: where the wheel is on the road at the start, m.
     pub offset_m: f64,
+    /// `road.v`: the wheel's lateral position on the road, m (0: the road's reference track;
+    /// elsewhere a track coherent with it, `road.rs`'s `LateralNoise`).
+    pub lateral_m: f64,
 }
 
 impl RoadParameters {
@@ -122,6 +125,7 @@ impl RoadParameters {
         cell_length_m: 0.1,
         seed: 1,
         offset_m: 0.0,
+        lateral_m: 0.0,
     };
 
     /// `Gq(n0)` in effect, m³.
@@ -149,6 +153,12 @@ impl RoadParameters {
         )?;
         require_positive("road.dx", self.cell_length_m)?;
         require_between(
+            "road.v",
+            self.lateral_m,
+            Self::LATERAL_RANGE_M,
+            "a lateral position on a road, in metres from its reference track",
+        )?;
+        require_between(
             "road.offset",
             self.offset_m,
             Self::OFFSET_RANGE_M,
@@ -161,6 +171,9 @@ impl RoadParameters {
 
     /// Where a wheel may start along the road, m.
     pub const OFFSET_RANGE_M: (f64, f64) = (-1e9, 1e9);
+
+    /// Where a wheel may be across the road, m.
+    pub const LATERAL_RANGE_M: (f64, f64) = (-1e3, 1e3);
 
     /// The cross-check of `road.n1` and `road.dx`: the road state is rebuilt from at most
     /// [`Self::MAX_REBUILD_CELLS`] cells (bounds the time to initialize).

@@ -43,7 +43,7 @@ impl GeneratedRoad {
     pub(super) fn at(road: RoadParameters, bump: BumpParameters, position_m: f64) -> Self {
         let profile = RoadProfile::new(road);
         let (cell, _) = profile.locate(position_m);
-        let mut noise = NoiseStream::new(road.seed);
+        let mut noise = NoiseStream::for_road(&road);
         let xi = noise.normal(cell);
         let zone = if !bump.is_active() || position_m < bump.start_m {
             BumpZone::Before
