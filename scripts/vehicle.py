@@ -61,21 +61,27 @@ def system_folder(fmu):
 
 
 def libcosim_rows(execution, step, steps, recorded):
-    """Steps a libcosim execution, a row per step: the time, then for each (instance, value
-    references) of `recorded` their last values."""
+    """Runs a libcosim execution for `steps` steps, a row per step: the time, then for each
+    (instance, value references) of `recorded` their values after the step (a time-series
+    observer, read once at the end)."""
+    from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimObserver import CosimObserver
 
     index = {info.name.decode(): info.index for info in execution.slave_infos()}
-    observer = CosimObserver.create_last_value()
+    observer = CosimObserver.create_time_series(buffer_size=steps + 10)
     execution.add_observer(observer=observer)
-    rows = []
-    for k in range(steps):
-        execution.step()
-        row = [(k + 1) * step]
-        for instance, references in recorded:
-            row += observer.last_real_values(slave_index=index[instance], variable_references=references)
-        rows.append(row)
-    return np.array(rows)
+    for instance, references in recorded:
+        for reference in references:
+            observer.start_time_series(slave_index=index[instance], value_reference=reference,
+                                       variable_type=CosimVariableType.REAL)
+    execution.simulate_until(target_time=int(round(steps * step * 1e9)))
+    columns = [(np.arange(steps) + 1) * step]
+    for instance, references in recorded:
+        for reference in references:
+            _, _, values = observer.time_series_real_samples(slave_index=index[instance], value_reference=reference,
+                                                             from_step=1, sample_count=steps)
+            columns.append(np.array(values))
+    return np.column_stack(columns)
 
 
 def ecos_rows(ssp_folder, step, steps, recorded):
