@@ -145,11 +145,11 @@ def test_the_four_corner_vehicle_in_libcosim_and_ecos(tmp_path):
     for engine, rows in results.items():
         # The rear wheels run in the front tracks: the same road one wheelbase later.
         assert vehicle.rear_sees_front(rows, step) < 1e-9 * 0.01, engine
-        # Left and right tracks are different roads.
+        # Left and right tracks are two tracks of one road, not the same.
         left, right = vehicle.column(rows, "frontLeft", "roadDisplacement"), vehicle.column(rows, "frontRight", "roadDisplacement")
         assert np.max(np.abs(left - right)) > 1e-3
         # The rear corner took its own parameters: it equals a lone fmpy run of them.
-        rear = {"m2": 290.0, "ks": 11449.0, "c": 1458.0, "road.offset": -2.25, "road.seed": 1, "speed": 20.0}
+        rear = {"m2": 290.0, "ks": 11449.0, "c": 1458.0, "road.offset": -2.25, "road.seed": 1, "road.v": 0.66, "speed": 20.0}
         expected = fmpy.simulate_fmu(str(FMU_PATH), step_size=step, output_interval=step, stop_time=3.0, start_values=rear, output=["tireDynamicLoad"])["tireDynamicLoad"][1:]
         assert np.max(np.abs(vehicle.column(rows, "rearLeft", "tireDynamicLoad") - expected)) < 1e-12 * 1000 * 10, engine
         assert (tmp_path / f"vehicle_{engine}.csv").stat().st_size > 1000

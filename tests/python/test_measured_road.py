@@ -164,7 +164,7 @@ def test_bad_road_files_are_refused_at_initialization_by_name_and_why(make_insta
     errors = refused(make_instance, {"roadSource": 4, "road.file": str(unknown), "road.v": 0.7})
     assert "unknown.crg" in errors and "XYZW" in errors, errors
     errors = refused(make_instance, {"roadSource": 4, "road.file": str(BELGIAN_BLOCK), "road.v": 2.5})
-    assert "road.v = 2.5" in errors and "width" in errors, errors
+    assert "road.v = 2.5 m" in errors and "width" in errors and "belgian_block.crg" in errors, errors
     errors = refused(make_instance, {"roadSource": 4, "road.file": ""})
     assert "road.file" in errors and "roadSource = 4" in errors, errors
     # road.file's start value: a road packed in the FMU, which this one has not.

@@ -289,9 +289,9 @@ impl Settings {
         }
         let track = surface.track(self.road.lateral_m).map_err(|why| {
             format!(
-                "road.v = {} refused on the road file {}: {why}",
-                self.road.lateral_m,
-                path.display()
+                "the road file {} refused at road.v = {} m: {why}",
+                path.display(),
+                self.road.lateral_m
             )
         })?;
         Ok(Arc::new(track))

@@ -74,6 +74,9 @@ pub struct Simulation {
     /// The measured road the external drive's `zg` follows (`roadSource` 4), if any: shared,
     /// never changed, by every copy of the simulation.
     pub(super) measured: Option<Arc<TrackProfile>>,
+    /// While a measured road's step is taken piece by piece, the step's length: its pieces
+    /// read that step's tables (`step.rs`) instead of an exponential of each one-off length.
+    pub(super) table_step_s: Option<f64>,
     /// The events and warnings of the current step, for the log (not saved: each step's are
     /// taken after it).
     pub(super) journal: Journal,
@@ -150,6 +153,7 @@ impl Simulation {
             clock: SampledClock::new(sampling, start_s),
             drive,
             measured,
+            table_step_s: None,
             journal: Journal::default(),
         };
         if simulation.clock.sample_due_now() {

@@ -37,6 +37,7 @@ impl Simulation {
     ) -> Events {
         let mut events = Events::default();
         let mut done_s = 0.0;
+        self.table_step_s = Some(step_s);
         loop {
             let left_s = step_s - done_s;
             let u_m = self.offset_m + self.distance_m;
@@ -75,6 +76,7 @@ impl Simulation {
             }
             done_s += piece_s;
         }
+        self.table_step_s = None;
         events
     }
 }

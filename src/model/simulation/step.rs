@@ -190,8 +190,10 @@ impl Simulation {
             clock,
             drive,
             journal,
+            table_step_s,
             ..
         } = self;
+        let table_step_s = *table_step_s;
         let stepped = with_drive!(drive, d => {
             // A corner with switches: its modes at the start must be those ahead, and on the
             // ground (a flight's time is the pieces' to add).
@@ -204,10 +206,19 @@ impl Simulation {
             } else {
                 None
             };
-            match d.prepare_samples_within(wk, step_s, speed_m_per_s) {
+            // (A measured road's piece: the tables of the whole step it belongs to.)
+            let table_step_s = table_step_s.unwrap_or(step_s);
+            match d.prepare_samples_within(wk, table_step_s, speed_m_per_s) {
                 None => false,
                 Some(prepared) => {
+                    let spanned = table_step_s > step_s;
+                    if spanned {
+                        d.set_table_span(Some(table_step_s));
+                    }
                     let sampled = d.advance_sampled(wk, step_s, speed_m_per_s, prepared);
+                    if spanned {
+                        d.set_table_span(None);
+                    }
                     // The samples the check of the modes reads, for the statistics: each
                     // sample's state is computed once.
                     let mut kept = KeptSamples::default();
@@ -293,11 +304,23 @@ impl Simulation {
             return;
         }
         let wk = &self.wk;
+        // A measured road's piece reads the tables of the whole step it belongs to (its own
+        // length is a one-off).
+        let (step_s, spanned) = match self.table_step_s {
+            Some(table_step_s) => (table_step_s, table_step_s > duration_s),
+            None => (step_s, false),
+        };
         // The common advances in one dispatch and a small frame: the linear corner's (one
         // comparison for its modes) and a switching corner's far from any switch.
         let done = with_drive!(&mut self.drive, d => {
             if !d.corner().forms().any() {
-                d.advance(wk, duration_s, speed_m_per_s);
+                if spanned {
+                    d.set_table_span(Some(step_s));
+                    d.advance(wk, duration_s, speed_m_per_s);
+                    d.set_table_span(None);
+                } else {
+                    d.advance(wk, duration_s, speed_m_per_s);
+                }
                 true
             } else if d.advance_holding_modes(wk, duration_s, step_s, speed_m_per_s) {
                 if d.suspension().in_flight() {
