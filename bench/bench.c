@@ -17,6 +17,7 @@ typedef int (*set_integer_t)(void *, const unsigned *, size_t, const int *);
 typedef int (*get_real_t)(void *, const unsigned *, size_t, double *);
 typedef int (*do_step_t)(void *, double, double, int);
 typedef void *(*floor_new_t)(int, double);
+typedef int (*set_string_t)(void *, const unsigned *, size_t, const char *const *);
 
 static void logger(void *env, const char *name, int status, const char *category, const char *message) {
     (void)env; (void)name; (void)category;
@@ -160,6 +161,35 @@ int main(int argc, char **argv) {
         }
         double m = median(ours, runs), fm = median(floors, runs);
         printf("%-42s %9.1f ns %9.1f ns %7.2fx\n", cases[i].name, 1e9 * m, 1e9 * fm, m / fm);
+    }
+    /* A measured road (roadSource 4): the Belgian block of ASAM's samples, repeated, at 30 km/h,
+     * a row every 1.2 ms, so nearly every 1 ms step is split at a row; beside the generated road
+     * at 20 m/s in the same runs. */
+    if (argc > 7) {
+        set_string_t set_string = sym(lib, "fmi2SetString");
+        const unsigned VR_FILE = 24, VR_V = 25, VR_BORDER = 26;
+        const char *file = argv[7];
+        const double v = 0.7, speed = 30.0 / 3.6;
+        const int measured = 4, repeat = 3;
+        long n = steps < 300000 ? steps : 300000;
+        double on_track[64], generated[64];
+        for (int r = 0; r < runs; r++) {
+            void *c = fresh(&a, guid);
+            a.set_integer(c, &VR_ROAD_SOURCE, 1, &measured);
+            a.set_integer(c, &VR_BORDER, 1, &repeat);
+            set_string(c, &VR_FILE, 1, &file);
+            a.set_real(c, &VR_V, 1, &v);
+            a.set_real(c, &VR_SPEED, 1, &speed);
+            a.enter(c);
+            if (a.exit_init(c) != 0) { fprintf(stderr, "the measured road %s was refused\n", file); exit(2); }
+            on_track[r] = drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, speed, n, h, &sink) / n;
+            a.free_instance(c);
+            c = make(&a, guid, 2, 20.0);
+            generated[r] = drive(a.set_real, a.do_step, a.get_real, c, VR_SPEED, 20.0, n, h, &sink) / n;
+            a.free_instance(c);
+        }
+        double m = median(on_track, runs), g = median(generated, runs);
+        printf("%-42s %9.1f ns  generated road 20 m/s %.1f ns, %.2fx\n", "measured road, Belgian block, 30 km/h", 1e9 * m, 1e9 * g, m / g);
     }
     /* An hour of driving at 1 ms on the generated road at 17 m/s. */
     {
