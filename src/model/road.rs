@@ -197,7 +197,8 @@ impl LateralNoise {
             k,
         );
         let radius = shared.pole_radius().max(own_part.pole_radius());
-        let block_cells = ((37.0 / -radius.ln()).ceil() as i64).max(1);
+        // (Saturated, so that the bound in `MAX_BLOCK_CELLS` can be checked before use.)
+        let block_cells = ((37.0 / -radius.ln()).ceil().min(1e15) as i64).max(1);
         Self {
             reference: CounterStream::new(road.seed, 0.0),
             own: CounterStream::new(road.seed, road.lateral_m),
@@ -206,6 +207,15 @@ impl LateralNoise {
             block_cells,
             block: None,
         }
+    }
+
+    /// The most cells a block may hold (its values are kept, 8 bytes a cell, and computed
+    /// from two blocks of noise): a track up to about 260 m aside at `road.dx` = 0.1 m.
+    pub const MAX_BLOCK_CELLS: i64 = 1_000_000;
+
+    /// The cells of one block: the filters' memory (`e^-37`), in cells.
+    pub fn block_cells(&self) -> i64 {
+        self.block_cells
     }
 
     /// `ξ_v` of cell `cell`.
@@ -357,21 +367,13 @@ impl RoadWalker {
         self.shadow_m
     }
 
-    /// A walker restored from saved values at `cell` (the noise stream seeks to it).
-    pub fn restore(
-        profile: &RoadProfile,
-        cell: i64,
-        z_start_m: f64,
-        xi: f64,
-        shadow_m: f64,
-    ) -> Self {
-        Self {
-            cell,
-            z_start_m,
-            xi,
-            shadow_m,
-            noise: NoiseStream::for_road(&profile.parameters),
-        }
+    /// Back to saved values at `cell`, keeping this walker's noise stream (a lateral track's
+    /// holds the filtered block it last read, which a stream made anew would compute again).
+    pub fn move_to(&mut self, cell: i64, z_start_m: f64, xi: f64, shadow_m: f64) {
+        self.cell = cell;
+        self.z_start_m = z_start_m;
+        self.xi = xi;
+        self.shadow_m = shadow_m;
     }
 
     /// Moves to the next cell.

@@ -82,3 +82,17 @@ def test_each_track_keeps_the_class_and_the_reference_track_is_the_road_of_its_s
     ratio = p_sides[band] / p_reference[band]
     print(f"the sides' PSD over the reference track's: {ratio.mean():.3f} on average, {ratio.min():.3f} to {ratio.max():.3f}")
     assert abs(ratio.mean() - 1) < 0.05
+
+
+def test_a_track_far_aside_is_refused_by_name_where_its_filters_would_not_fit(make_instance):
+    from conftest import refusal_in_initialization
+
+    errors = refusal_in_initialization(make_instance, "road.v", 900.0)
+    assert "road.v = 900 refused" in errors and "cells of noise" in errors, errors
+    # A wide vehicle's, or a lane away: accepted, and its road differs from the reference.
+    far = make_instance({"road.v": 40.0, "speed": 20.0})
+    near = make_instance({"road.v": 0.0, "speed": 20.0}, name="near")
+    for _ in range(100):
+        far.step(0.01)
+        near.step(0.01)
+    assert far.get("roadDisplacement") != near.get("roadDisplacement")

@@ -8,6 +8,7 @@ use crate::fmi2::model::{
 };
 use crate::fmi2::road_surface::{BorderMode, RoadSurface};
 use crate::model::parameters::{require_non_negative, require_sampling};
+use crate::model::road::LateralNoise;
 use crate::model::simulation::continuous::{ContinuousQuarterCar, ContinuousRoad};
 use crate::model::track::TrackProfile;
 use crate::model::SamplingPlan;
@@ -148,7 +149,10 @@ impl ModelSettings for Settings {
     fn validate_all(&self) -> Result<(), ParameterError> {
         self.validate_values()?;
         match self.road_source() {
-            RoadSource::Generated => self.road().validate_rebuild_length()?,
+            RoadSource::Generated => {
+                self.road().validate_rebuild_length()?;
+                self.validate_lateral_track()?;
+            }
             RoadSource::Measured if self.road_file.is_empty() => {
                 return Err(ParameterError::text(
                     "road.file",
@@ -180,6 +184,30 @@ impl ModelSettings for Settings {
 }
 
 impl Settings {
+    /// A generated road's track beside the reference track keeps a block of its filtered
+    /// noise: refused where the block would exceed [`LateralNoise::MAX_BLOCK_CELLS`] (a track
+    /// hundreds of metres aside, or on very short cells).
+    fn validate_lateral_track(&self) -> Result<(), ParameterError> {
+        let road = self.road();
+        if road.lateral_m == 0.0 {
+            return Ok(());
+        }
+        let cells = LateralNoise::new(&road).block_cells();
+        if cells > LateralNoise::MAX_BLOCK_CELLS {
+            return Err(ParameterError {
+                name: "road.v",
+                value: road.lateral_m,
+                text: None,
+                requirement: format!(
+                    "with road.dx = {} m the track this far aside would keep {cells} cells of noise, more than {}; its coherence with the reference track is nil at every wave the road has",
+                    road.cell_length_m,
+                    LateralNoise::MAX_BLOCK_CELLS
+                ),
+            });
+        }
+        Ok(())
+    }
+
     /// The road parameters in effect (class from `road.class` and `road.GqCustom`).
     pub fn road(&self) -> RoadParameters {
         RoadParameters {

@@ -281,13 +281,8 @@ impl RoadCursor {
 
     /// Back to `mark` (the noise stream seeks to its cell).
     pub(super) fn return_to(&mut self, mark: &CursorMark) {
-        self.walker = RoadWalker::restore(
-            &self.profile,
-            mark.cell,
-            mark.z_start_m,
-            mark.xi,
-            mark.shadow_m,
-        );
+        self.walker
+            .move_to(mark.cell, mark.z_start_m, mark.xi, mark.shadow_m);
         self.s_m = mark.s_m;
         self.zone = mark.zone;
     }
@@ -326,7 +321,7 @@ impl RoadCursor {
             ));
         }
         let zone = BumpZone::from_code(r.u8("the bump zone")?)?;
-        self.walker = RoadWalker::restore(&self.profile, cell, z_start, xi, shadow);
+        self.walker.move_to(cell, z_start, xi, shadow);
         self.s_m = s;
         self.zone = zone;
         Ok(())
