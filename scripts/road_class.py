@@ -79,16 +79,26 @@ def from_fmu(fmu, road_class, seed, length_m, speed=20.0, lateral_m=0.0):
     sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
     from quartercar import Instance
 
+    import ctypes
+
     car = Instance.open(fmu, name="road-class")
     car.initialize({"road.class": road_class, "road.seed": seed, "road.v": lateral_m, "bump.height": 0.0, "speed": speed})
     spacing = car.get_reals(["road.dx"])[0]
     step = spacing / speed
-    heights = []
-    for _ in range(int(round(length_m / spacing))):
-        car.step(step)
-        heights.append(car.get_reals(["roadDisplacement"])[0])
+    # The C functions themselves, with arrays made once: a sample a step, as many as a
+    # kilometre holds.
+    slave = car.slave
+    reference = (ctypes.c_uint * 1)(car.vr("roadDisplacement"))
+    value = (ctypes.c_double * 1)()
+    heights = np.empty(int(round(length_m / spacing)))
+    time_s = 0.0
+    for k in range(len(heights)):
+        if slave.fmi2DoStep(slave.component, time_s, step, 1) > 1 or slave.fmi2GetReal(slave.component, reference, 1, value) > 1:
+            raise SystemExit(f"road-class: the FMU refused the step at {time_s} s: {car.errors()}")
+        time_s += step
+        heights[k] = value[0]
     car.free()
-    return spacing, np.array(heights)
+    return spacing, heights
 
 
 def classify(spacing, heights):
