@@ -693,13 +693,17 @@ pub fn call_sequence(data: &[u8]) {
             }
             Op::Exit => {
                 let legal = model.state == State::Initialization;
+                // A measured road (roadSource = 4) on road.file's start value needs a road
+                // packed in the resources, which the harness's folder does not hold: refused,
+                // still in initialization mode.
+                let starts = legal && model.road_source != 4;
                 let status = (a.fmi2ExitInitializationMode)(c);
-                if legal && status == OK {
+                if starts && status == OK {
                     model.state = State::StepComplete;
                     model.start();
                 }
                 // After wild settings the reference cannot say whether they fit together.
-                (status, (model.tracking || !legal).then_some(legal))
+                (status, (model.tracking || !legal).then_some(starts))
             }
             Op::Terminate => {
                 let ok = model.state == State::StepComplete;
@@ -752,7 +756,7 @@ pub fn call_sequence(data: &[u8]) {
             Op::SetSource { source } => {
                 let source = i32::from(*source);
                 let ok = matches!(model.state, State::Instantiated | State::Initialization)
-                    && (1..=3).contains(&source);
+                    && (1..=4).contains(&source);
                 let status = fmu.set_integer(vr::ROAD_SOURCE, source);
                 if ok {
                     model.road_source = source;
