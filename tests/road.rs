@@ -331,6 +331,14 @@ fn lateral_tracks_take_a_white_noise_of_their_own_that_shares_the_long_waves() {
     assert!(correlation(&long(&left), &long(&right)) > 0.95);
     assert!(correlation(&long(&left), &long(&reference)) > 0.95);
     assert!(correlation(&left, &right) < 0.5);
+    // A wheel 2.5 cm further out (a rear track a little wider) sees nearly the same road: the
+    // noise cell by cell, not only its long waves.
+    let wider = noise(0.685);
+    assert!(
+        correlation(&left, &wider) > 0.99,
+        "{}",
+        correlation(&left, &wider)
+    );
     // The reference track's noise is the road it always was: the stream of the seed alone.
     let mut plain = NoiseStream::new(3);
     assert!((0..1000).all(|k| plain.normal(k).to_bits() == reference[k as usize].to_bits()));

@@ -39,7 +39,7 @@ impl NoiseStream {
     /// The reference track's stream of realization `seed`.
     pub fn new(seed: i32) -> Self {
         Self {
-            source: NoiseSource::Reference(CounterStream::new(seed, 0.0)),
+            source: NoiseSource::Reference(CounterStream::reference(seed)),
         }
     }
 
@@ -71,13 +71,17 @@ struct CounterStream {
 }
 
 impl CounterStream {
-    /// The stream of `seed` and of the lateral position `lateral_m` (0: the reference
-    /// track's, keyed as it always was).
-    fn new(seed: i32, lateral_m: f64) -> Self {
+    /// The reference track's stream of `seed`, keyed as it always was.
+    fn reference(seed: i32) -> Self {
+        Self::keyed(seed, b"QuarterCar road\0", 0)
+    }
+
+    /// The stream of `seed`, `tag` and `word`.
+    fn keyed(seed: i32, tag: &[u8; 16], word: u64) -> Self {
         let mut key = [0u8; 32];
         key[..8].copy_from_slice(&i64::from(seed).to_le_bytes());
-        key[8..24].copy_from_slice(b"QuarterCar road\0");
-        key[24..].copy_from_slice(&lateral_m.to_bits().to_le_bytes());
+        key[8..24].copy_from_slice(tag);
+        key[24..].copy_from_slice(&word.to_le_bytes());
         Self {
             rng: ChaCha12Rng::from_seed(key),
         }
@@ -107,6 +111,13 @@ const COHERENCE_SHAPE: CoherenceShape = CoherenceShape {
     b: 23.626_125_48,
     c: 11.811_698_15,
 };
+
+/// The spacing of the lines across the road whose noises the lateral tracks' own noises are
+/// drawn from, m: each track's own noise is `cos θ η_j + sin θ η_{j+1}` between lines `j` and
+/// `j + 1` (`θ` a quarter turn across the spacing), so a wheel a few centimetres aside (a rear
+/// track a little wider than the front) sees nearly the same road, and the wheels of an axle,
+/// on either side of the reference track, none of each other's.
+const LANE_LINES_M: f64 = 0.5;
 
 #[derive(Debug, Clone, Copy)]
 struct CoherenceShape {
@@ -159,8 +170,8 @@ impl Biquad {
 }
 
 /// The noise of a track at a lateral position `v ≠ 0`: `ξ_v = C[ξ_0] + S[η_v]`, recursive filters
-/// over cells of the reference track's noise `ξ_0` and of a noise `η_v` of its own (keyed by the
-/// seed and `v`), with `|C|² + |S|² = 1` at every frequency (a power-complementary pair, kept so
+/// over cells of the reference track's noise `ξ_0` and of a noise `η_v` of its own (drawn from
+/// the seed's lines across the road, [`LANE_LINES_M`]), with `|C|² + |S|² = 1` at every frequency (a power-complementary pair, kept so
 /// by the bilinear transform): `ξ_v` is white with unit variance, so the track's PSD is the
 /// class's, exactly as the reference track's; the tracks at `0` and `v` share the long waves
 /// (coherence `|C|²`), the tracks at `+v` and `-v` share `|C|⁴` (isotropic, see
@@ -171,7 +182,10 @@ impl Biquad {
 #[derive(Debug, Clone)]
 pub struct LateralNoise {
     reference: CounterStream,
-    own: CounterStream,
+    /// The own noises of the two lines of [`LANE_LINES_M`]'s grid on either side of the track,
+    /// and the track's weights on them (`cos θ`, `sin θ`: a unit variance).
+    own: [CounterStream; 2],
+    own_weights: [f64; 2],
     shared: Biquad,
     own_part: Biquad,
     block_cells: i64,
@@ -197,11 +211,20 @@ impl LateralNoise {
             k,
         );
         let radius = shared.pole_radius().max(own_part.pole_radius());
+        // The track's place between two lines of the grid: tracks a few centimetres apart
+        // share nearly all of their own noise, tracks a line or more apart none of it.
+        let position = road.lateral_m / LANE_LINES_M;
+        let lane = position.floor();
+        let angle = std::f64::consts::FRAC_PI_2 * (position - lane);
+        let line = |index: f64| {
+            CounterStream::keyed(road.seed, b"QuarterCar lane\0", (index as i64) as u64)
+        };
         // (Saturated, so that the bound in `MAX_BLOCK_CELLS` can be checked before use.)
         let block_cells = ((37.0 / -radius.ln()).ceil().min(1e15) as i64).max(1);
         Self {
-            reference: CounterStream::new(road.seed, 0.0),
-            own: CounterStream::new(road.seed, road.lateral_m),
+            reference: CounterStream::reference(road.seed),
+            own: [line(lane), line(lane + 1.0)],
+            own_weights: [angle.cos(), angle.sin()],
             shared,
             own_part,
             block_cells,
@@ -240,7 +263,12 @@ impl LateralNoise {
         let mut values = Vec::with_capacity(self.block_cells as usize);
         for k in start - self.block_cells..start + self.block_cells {
             let value = filtered(&self.shared, &mut shared, self.reference.normal(k))
-                + filtered(&self.own_part, &mut own, self.own.normal(k));
+                + filtered(
+                    &self.own_part,
+                    &mut own,
+                    self.own_weights[0] * self.own[0].normal(k)
+                        + self.own_weights[1] * self.own[1].normal(k),
+                );
             if k >= start {
                 values.push(value);
             }

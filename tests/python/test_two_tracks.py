@@ -96,3 +96,20 @@ def test_a_track_far_aside_is_refused_by_name_where_its_filters_would_not_fit(ma
         far.step(0.01)
         near.step(0.01)
     assert far.get("roadDisplacement") != near.get("roadDisplacement")
+
+
+def test_a_wheel_a_little_further_out_sees_nearly_the_same_road():
+    """A rear track 5 cm wider than the front one: the rear left wheel 2.5 cm further out than
+    the front left sees its road, at every wave of the band (scipy's coherence over 8 seeds)."""
+    cross = auto_x = auto_y = 0.0
+    for seed in range(1, 9):
+        spacing, front = road_class.from_fmu(str(FMU_PATH), 2, seed, LENGTH, speed=20.0, lateral_m=0.66)
+        _, rear = road_class.from_fmu(str(FMU_PATH), 2, seed, LENGTH, speed=20.0, lateral_m=0.685)
+        n, pxy = csd(front, rear, fs=1 / spacing, nperseg=1024)
+        _, pxx = welch(front, fs=1 / spacing, nperseg=1024)
+        _, pyy = welch(rear, fs=1 / spacing, nperseg=1024)
+        cross, auto_x, auto_y = cross + pxy, auto_x + pxx, auto_y + pyy
+    band = (n >= 0.011) & (n <= 2.83)
+    coherence = (np.abs(cross) ** 2 / (auto_x * auto_y))[band]
+    print(f"tracks 2.5 cm apart: coherence {coherence.min():.3f} to {coherence.max():.3f} over the ISO band")
+    assert coherence.min() > 0.95
