@@ -188,6 +188,6 @@ def test_the_seven_dof_vehicle_in_libcosim_and_ecos(tmp_path):
     if len(full) == 2:
         difference = vehicle.compare_engines(full["libcosim"], full["ecos"])
         print(f"7-DOF vehicle, libcosim against Ecos: {difference:.2e} of scale")
-        assert difference < 3e-13  # measured 4.3e-14
+        assert difference < 3e-13  # measured 3.0e-14
     else:
         pytest.skip("Ecos could not load here: " + ecos_available()[1])
