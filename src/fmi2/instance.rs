@@ -348,13 +348,24 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2GetBoolean`.
     pub fn get_boolean(&mut self, value_references: &[u32], values: &mut [i32]) -> CallResult {
+        self.get_settings(ValueType::Boolean, value_references, values, |s, vr| {
+            s.boolean(vr).map(i32::from)
+        })
+    }
+
+    /// `fmi2GetBoolean` and `fmi2GetString` (parameters alone in these types): each value as
+    /// `read` gives it from the settings.
+    fn get_settings<T>(
+        &self,
+        value_type: ValueType,
+        value_references: &[u32],
+        values: &mut [T],
+        read: impl Fn(&M::Settings, u32) -> Option<T>,
+    ) -> CallResult {
         for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
-            let variable = self.variable(value_reference, ValueType::Boolean)?;
-            let current =
-                self.core.settings.boolean(value_reference).ok_or_else(|| {
-                    Failure::error(format!("{} has no value here", variable.name))
-                })?;
-            *value = i32::from(current);
+            let variable = self.variable(value_reference, value_type)?;
+            *value = read(&self.core.settings, value_reference)
+                .ok_or_else(|| Failure::error(format!("{} has no value here", variable.name)))?;
         }
         Ok(fmi2Status::fmi2OK)
     }
@@ -366,15 +377,9 @@ impl<M: Model> Instance<M> {
         value_references: &[u32],
         values: &mut [*const std::ffi::c_char],
     ) -> CallResult {
-        for (&value_reference, value) in value_references.iter().zip(values.iter_mut()) {
-            let variable = self.variable(value_reference, ValueType::String)?;
-            let current =
-                self.core.settings.string(value_reference).ok_or_else(|| {
-                    Failure::error(format!("{} has no value here", variable.name))
-                })?;
-            *value = current.as_ptr();
-        }
-        Ok(fmi2Status::fmi2OK)
+        self.get_settings(ValueType::String, value_references, values, |s, vr| {
+            s.string(vr).map(|text| text.as_ptr())
+        })
     }
 
     /// `fmi2SetString`: all values are checked before any is taken (the importer's strings,

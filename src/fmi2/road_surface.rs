@@ -215,24 +215,24 @@ impl RoadSurface {
     /// Sets what the surface is beyond the data in `u` and in `v` (overriding the file's
     /// `$ROAD_CRG_OPTS`).
     pub fn set_border_modes(&mut self, u: BorderMode, v: BorderMode) {
-        let contact_point = self.contact_point;
-        with_library(|| {
-            // SAFETY: the contact point is this surface's; the lock is held.
-            unsafe {
-                crgContactPointOptionSetInt(contact_point, OPTION_BORDER_MODE_U, u as c_int);
-                crgContactPointOptionSetInt(contact_point, OPTION_BORDER_MODE_V, v as c_int);
-            }
-        });
+        self.set_options(&[(OPTION_BORDER_MODE_U, u), (OPTION_BORDER_MODE_V, v)]);
     }
 
     /// Sets what the surface is beyond the data in `u` (overriding the file's
     /// `$ROAD_CRG_OPTS`; its mode in `v` stays).
     pub fn set_border_mode_u(&mut self, u: BorderMode) {
+        self.set_options(&[(OPTION_BORDER_MODE_U, u)]);
+    }
+
+    /// Sets the contact point's border-mode `options`, in one hold of the library.
+    fn set_options(&mut self, options: &[(u32, BorderMode)]) {
         let contact_point = self.contact_point;
         with_library(|| {
-            // SAFETY: the contact point is this surface's; the lock is held.
-            unsafe {
-                crgContactPointOptionSetInt(contact_point, OPTION_BORDER_MODE_U, u as c_int);
+            for &(option, mode) in options {
+                // SAFETY: the contact point is this surface's; the lock is held.
+                unsafe {
+                    crgContactPointOptionSetInt(contact_point, option, mode as c_int);
+                }
             }
         });
     }

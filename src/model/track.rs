@@ -29,6 +29,8 @@ pub struct TrackProfile {
     /// Added to the height beyond the rows with `Zero` and `Keep` (OpenCRG's `BORDER_OFFSET_U`;
     /// repeated and mirrored rows are the data again, without it), m.
     offset_beyond_m: f64,
+    /// [`Self::fingerprint`], computed once: the track never changes.
+    fingerprint: u64,
 }
 
 /// A piece of the track where its height is linear in `u`: from `start_u_m` (its height there
@@ -80,13 +82,16 @@ impl TrackProfile {
                 Shown(offset_beyond_m)
             ));
         }
-        Ok(Self {
+        let mut track = Self {
             first_u_m,
             spacing_m,
             heights_m,
             beyond,
             offset_beyond_m,
-        })
+            fingerprint: 0,
+        };
+        track.fingerprint = track.digest();
+        Ok(track)
     }
 
     /// The last row's `u`, m.
@@ -98,6 +103,11 @@ impl TrackProfile {
     /// saved state records of the road it was saved on, so that a state is not restored onto
     /// another road under the same file name.
     pub fn fingerprint(&self) -> u64 {
+        self.fingerprint
+    }
+
+    /// The digest [`Self::fingerprint`] returns.
+    fn digest(&self) -> u64 {
         let beyond = match self.beyond {
             Beyond::Zero => 1u64,
             Beyond::Keep => 2,

@@ -210,11 +210,6 @@ impl Simulation {
         }
     }
 
-    /// The measured road under the tire (`roadSource` 4), if it is one.
-    pub fn measured_track(&self) -> Option<&TrackProfile> {
-        self.measured.as_deref()
-    }
-
     /// `inputs` with the measured road's `zg` from the wheel's place on, ahead of it (its
     /// height and rate at `speed_m_per_s`), on a measured road; `inputs` elsewhere.
     fn with_measured_road(&self, inputs: &Inputs, speed_m_per_s: f64) -> Inputs {

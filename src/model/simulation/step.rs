@@ -76,8 +76,8 @@ impl Simulation {
         speed_m_per_s: f64,
         input: Inputs,
     ) -> Result<Events, String> {
-        if let Some(track) = self.measured.clone() {
-            return self.checked_step_on_track(&track, step_s, speed_m_per_s, input);
+        if self.measured.is_some() {
+            return self.checked_step_on_track(step_s, speed_m_per_s, input);
         }
         self.kept_unless_finite(step_s, &input, |simulation| {
             simulation.step_ported(step_s, speed_m_per_s, input)
